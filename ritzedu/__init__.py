@@ -1,0 +1,71 @@
+"""ritzedu: rotordynamics by the Ritz series method, for teaching.
+
+The seed model is Zirkelback & Ginsberg, *Ritz Series Analysis of Rotating
+Shaft System* (J. Vib. Acoust. 124, 2002): a rotating Timoshenko shaft with
+rigid disks on nonconservative bearings, Ritz series for the displacements and
+rotations, and a state-space form with left and right eigenproblems.
+
+Quick start::
+
+    import ritzedu as rz
+    rotor = rz.load("lee2002")                     # the paper's Fig. 2 rotor
+    system = rz.assemble(rotor, "free-free-eb", 10)  # M, K, C, G1 (SPEC section 4)
+    rz.modal(system, speed=4.0)                     # whirl frequencies, log decrements
+    rz.campbell(system).critical_speeds()           # Table 1
+
+Everything is dimensionless (SPEC section 1) unless a result says otherwise.
+``import ritzedu`` stays light: submodules, matplotlib, ipywidgets and plugins
+load only when used.
+"""
+
+from importlib import import_module
+
+__version__ = "0.1.0"
+
+# public name -> module that defines it (imported on first access, PEP 562)
+_LAZY = {
+    "Rotor": "ritzedu.model",
+    "Shaft": "ritzedu.model",
+    "Disk": "ritzedu.model",
+    "Bearing": "ritzedu.model",
+    "Supports": "ritzedu.model",
+    "EndSupport": "ritzedu.model",
+    "Scales": "ritzedu.model",
+    "load": "ritzedu.model",
+    "loads": "ritzedu.model",
+    "save": "ritzedu.model",
+    "dumps": "ritzedu.model",
+    "examples": "ritzedu.model",
+    "assemble": "ritzedu.assembly",
+    "RitzSystem": "ritzedu.assembly",
+    "modal": "ritzedu.analysis",
+    "ModalResult": "ritzedu.analysis",
+    "campbell": "ritzedu.analysis",
+    "CampbellResult": "ritzedu.analysis",
+    "find_critical_speeds": "ritzedu.analysis",
+    "CriticalSpeeds": "ritzedu.analysis",
+    "BasisFamily": "ritzedu.bases",
+    "Basis": "ritzedu.bases",
+    "BearingModel": "ritzedu.bearings",
+    "Parameter": "ritzedu.bearings",
+}
+_SUBMODULES = {"model", "bases", "bearings", "assembly", "analysis", "plotting", "registry", "errors",
+               "cli", "tables", "testing", "widgets"}
+
+__all__ = sorted(_LAZY) + ["__version__"]
+
+
+def __getattr__(name):
+    if name in _LAZY:
+        value = getattr(import_module(_LAZY[name]), name)
+        globals()[name] = value
+        return value
+    if name in _SUBMODULES:
+        module = import_module(f"ritzedu.{name}")
+        globals()[name] = module
+        return module
+    raise AttributeError(f"module 'ritzedu' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_LAZY) | _SUBMODULES)

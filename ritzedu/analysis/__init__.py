@@ -1,0 +1,11 @@
+"""Eigen-analysis, Campbell diagrams and critical speeds (SPEC section 5)."""
+
+from .campbell import CampbellResult, campbell, mac, speed_grid
+from .critical import CriticalSpeed, CriticalSpeeds, critical_speeds, find_critical_speeds
+from .eigen import damping_ratio, log_decrement
+from .modal import ModalResult, modal
+from .whirl import WHIRL_THRESHOLD, circular_components, classify, whirl_ratio
+
+__all__ = ["CampbellResult", "campbell", "mac", "speed_grid", "CriticalSpeed", "CriticalSpeeds",
+           "critical_speeds", "find_critical_speeds", "damping_ratio", "log_decrement", "ModalResult",
+           "modal", "WHIRL_THRESHOLD", "circular_components", "classify", "whirl_ratio"]

@@ -1,0 +1,130 @@
+"""Left and right eigenproblems of the state-space form (SPEC section 5, Eqs. 23-29).
+
+With X = [q; q_t], S X_t - R X = F (Eq. 24), the right and left problems are
+R Phi_j = lambda_j S Phi_j and R^T PhiL_j = lambda_j S^T PhiL_j (Eq. 27). Both
+state-space forms (the paper's S = [[-K, 0], [0, M]], or S = diag(I, M) for a
+rotor with rigid-body freedom) share A = S^{-1} R, so the right eigenvectors
+come from one call of ``numpy.linalg.eig(A)`` and the left ones from the
+inverse of the right eigenvector matrix, PhiL = S^{-T} Phi^{-T}, which is
+bi-orthonormal by construction (Eq. 28): PhiL^T S Phi = I, PhiL^T R Phi = Lambda.
+
+Normalisation: each right eigenvector's displacement part q has unit modal
+mass, q^H M q = 1, and its largest component is real and positive.
+
+Reported quantities (Eq. 29): whirl frequency Im(lambda) (dimensionless, in
+units of 1/tau), log decrement delta = -2 pi Re(lambda)/|Im(lambda)|, damping
+ratio zeta = -Re(lambda)/|lambda|. Re(lambda) > 0 is an instability.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import AnalysisError
+from .whirl import WHIRL_THRESHOLD, classify, whirl_ratio
+
+__all__ = ["eigensolve", "half_spectrum", "log_decrement", "damping_ratio", "mode_whirl_ratio"]
+
+
+def log_decrement(lam):
+    """delta = -2 pi Re(lambda)/|Im(lambda)| (Eq. 29); inf for a non-oscillating mode."""
+    lam = np.asarray(lam)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(np.abs(lam.imag) > 0, -2.0 * np.pi * lam.real / np.abs(lam.imag), np.inf)
+
+
+def damping_ratio(lam):
+    """zeta = -Re(lambda)/|lambda|; 0 for lambda = 0."""
+    lam = np.asarray(lam)
+    mag = np.abs(lam)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(mag > 0, -lam.real / np.where(mag > 0, mag, 1.0), 0.0)
+
+
+def half_spectrum(eigenvalues):
+    """Indices of one eigenvalue per conjugate pair, ordered by increasing frequency.
+
+    The n eigenvalues with the largest imaginary parts are kept (an overdamped
+    pair shows as real eigenvalues; the larger one of each is kept), then
+    sorted by Im(lambda), ties by Re(lambda) descending.
+    """
+    lam = np.asarray(eigenvalues)
+    n = lam.size // 2
+    scale = max(np.abs(lam).max(), 1.0)
+    im = np.where(np.abs(lam.imag) <= 1e-12 * scale, 0.0, lam.imag)
+    top = np.lexsort((-lam.real, -im))[:n]
+    return top[np.lexsort((-lam.real[top], im[top]))]
+
+
+def _normalise(system, vectors):
+    """Scale state vectors so q^H M q = 1 and the largest |q_k| is real positive."""
+    n = system.n
+    q = vectors[:n]
+    mass = np.sum(q.conj() * (system.M @ q), axis=0).real
+    mass = np.where(mass > 0, mass, 1.0)
+    k = np.argmax(np.abs(q), axis=0)
+    phase = q[k, np.arange(q.shape[1])]
+    phase = np.where(np.abs(phase) > 0, phase / np.abs(phase), 1.0)
+    return vectors / (np.sqrt(mass) * phase)[None, :]
+
+
+def eigensolve(system, speed: float):
+    """All 2n eigenvalues and normalised right eigenvectors of A(speed): ``(lam, Phi)``.
+
+    Shapes ``(2n,)`` and ``(2n, 2n)``; column j of Phi is the state vector [q; q_t].
+    """
+    A = system.state_matrix(speed)
+    lam, vec = np.linalg.eig(A)
+    return lam, _normalise(system, vec)
+
+
+def left_vectors(system, speed, form, vectors):
+    """Bi-orthonormal left eigenvectors for the full set of right ones (Eq. 28).
+
+    Raises :class:`AnalysisError` when the right eigenvector matrix is singular
+    (a defective eigenvalue, e.g. the double zero of a rigid-body mode).
+    """
+    S, _ = system.state_matrices(speed, form)
+    cond = np.linalg.cond(vectors)
+    if not np.isfinite(cond) or cond > 1e12:
+        raise AnalysisError(
+            f"the right eigenvectors are (nearly) linearly dependent (condition number {cond:.2e}): "
+            "a defective eigenvalue such as the double zero of a rigid-body mode has no "
+            "bi-orthonormal left eigenvector; add bearings or supports, or use the direct "
+            "(frequency-response) route"
+        )
+    inv = np.linalg.inv(vectors)  # rows: PhiL_j^T S
+    return np.linalg.solve(S.T, inv.T)
+
+
+def mode_whirl_ratio(system, vectors):
+    """Mass-weighted whirl ratio (see :mod:`ritzedu.analysis.whirl`) of right eigenvectors.
+
+    ``vectors`` has shape ``(2n, k)`` or ``(n, k)``; uses the v and w parts along
+    the shaft (quadrature nodes) and at the disks.
+    """
+    sl = system.slices
+    pv, pw = system._cache.get("whirl_basis") or _whirl_basis(system)
+    V = pv @ vectors[sl["v"]]
+    W = pw @ vectors[sl["w"]]
+    return whirl_ratio(V, W, system._cache["whirl_weights"])
+
+
+def _whirl_basis(system):
+    x = system.nodes
+    weights = system.weights
+    disks = system.rotor.disks
+    if disks:
+        x = np.concatenate([x, [d.x for d in disks]])
+        weights = np.concatenate([weights, [d.mass_ratio for d in disks]])
+    pv = system.bases["v"].values(x)
+    pw = system.bases["w"].values(x)
+    system._cache["whirl_basis"] = (pv, pw)
+    system._cache["whirl_weights"] = weights
+    return pv, pw
+
+
+def classify_modes(system, vectors, threshold=WHIRL_THRESHOLD):
+    """Whirl ratios and labels (forward/backward/mixed) for right eigenvectors."""
+    ratio = mode_whirl_ratio(system, vectors)
+    return ratio, classify(ratio, threshold)

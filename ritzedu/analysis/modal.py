@@ -1,0 +1,148 @@
+"""Modal analysis at one spin speed: the result object of SPEC section 5."""
+
+from __future__ import annotations
+
+from functools import cached_property
+
+import numpy as np
+
+from ..tables import html_table, text_table
+from .eigen import (classify_modes, damping_ratio, eigensolve, half_spectrum, left_vectors,
+                    log_decrement)
+
+__all__ = ["ModalResult", "modal", "as_system"]
+
+
+def as_system(model, basis="free-free-eb", terms=10, **kwargs):
+    """A :class:`~ritzedu.assembly.RitzSystem` from a system, a Rotor, a file or an example name."""
+    from ..assembly import RitzSystem, assemble
+    from ..model import load
+
+    if isinstance(model, RitzSystem):
+        return model
+    return assemble(load(model), basis=basis, terms=terms, **kwargs)
+
+
+class ModalResult:
+    """Eigen-analysis of a Ritz system at spin speed ``speed`` (dimensionless).
+
+    One mode per conjugate pair, ascending whirl frequency. Attributes
+    (arrays of shape ``(n,)`` unless stated):
+
+    eigenvalues : complex lambda_j with Im >= 0
+    frequencies : Im(lambda), whirl frequency (units of 1/tau)
+    log_decrements, damping_ratios : Eq. 29
+    whirl_ratios : mass-weighted forward/backward balance in [-1, 1]
+    whirl : ``"forward" | "backward" | "mixed"`` per mode
+    vectors : (2n, n) right eigenvectors (state [q; q_t]), q^H M q = 1
+    left_vectors : (2n, n) bi-orthonormal left eigenvectors (computed on first use)
+    all_eigenvalues, all_vectors, all_left_vectors : the full 2n set
+    """
+
+    def __init__(self, system, speed, form="auto"):
+        self.system = system
+        self.speed = float(speed)
+        self.form = system.resolve_form(self.speed, form)
+        lam, vec = eigensolve(system, self.speed)
+        self.all_eigenvalues = lam
+        self.all_vectors = vec
+        self.index = half_spectrum(lam)
+        self.eigenvalues = lam[self.index]
+        self.vectors = vec[:, self.index]
+        self.whirl_ratios, self.whirl = classify_modes(system, self.vectors)
+
+    # -- derived quantities -----------------------------------------------------
+    @property
+    def frequencies(self):
+        return self.eigenvalues.imag
+
+    @property
+    def log_decrements(self):
+        return log_decrement(self.eigenvalues)
+
+    @property
+    def damping_ratios(self):
+        return damping_ratio(self.eigenvalues)
+
+    @property
+    def stable(self) -> bool:
+        """No eigenvalue with a positive real part (relative tolerance 1e-9)."""
+        lam = self.all_eigenvalues
+        return bool(np.all(lam.real <= 1e-9 * np.maximum(np.abs(lam), 1.0)))
+
+    @property
+    def rigid_body(self):
+        """Mask of (near-)zero eigenvalues: rigid-body modes of an under-supported rotor."""
+        scale = np.abs(self.all_eigenvalues).max()
+        return np.abs(self.eigenvalues) <= 1e-7 * scale
+
+    @property
+    def S(self):
+        return self.system.state_matrices(self.speed, self.form)[0]
+
+    @property
+    def R(self):
+        return self.system.state_matrices(self.speed, self.form)[1]
+
+    @cached_property
+    def all_left_vectors(self):
+        return left_vectors(self.system, self.speed, self.form, self.all_vectors)
+
+    @property
+    def left_vectors(self):
+        return self.all_left_vectors[:, self.index]
+
+    def biorthogonality_residual(self) -> float:
+        """max |PhiL^T S Phi - I| and max |PhiL^T R Phi - Lambda| / max|lambda| (Eq. 28)."""
+        S, R = self.system.state_matrices(self.speed, self.form)
+        L, P, lam = self.all_left_vectors, self.all_vectors, self.all_eigenvalues
+        e1 = np.abs(L.T @ S @ P - np.eye(lam.size)).max()
+        e2 = np.abs(L.T @ R @ P - np.diag(lam)).max() / max(np.abs(lam).max(), 1.0)
+        return float(max(e1, e2))
+
+    # -- presentation -----------------------------------------------------------------
+    def rows(self, count=None):
+        k = len(self.eigenvalues) if count is None else min(count, len(self.eigenvalues))
+        return [
+            {
+                "frequency": float(self.frequencies[j]),
+                "real_part": float(self.eigenvalues[j].real),
+                "log_decrement": float(self.log_decrements[j]),
+                "damping_ratio": float(self.damping_ratios[j]),
+                "whirl": str(self.whirl[j]),
+            }
+            for j in range(k)
+        ]
+
+    def to_dict(self, count=None):
+        return {"speed": self.speed, "modes": [
+            {k: r[k] for k in ("frequency", "log_decrement", "damping_ratio", "whirl")}
+            for r in self.rows(count)]}
+
+    _HEAD = ["mode", "frequency", "log dec.", "damping ratio", "whirl"]
+
+    def _table_rows(self, count):
+        return [[j + 1, r["frequency"], r["log_decrement"], r["damping_ratio"], r["whirl"]]
+                for j, r in enumerate(self.rows(count))]
+
+    def table(self, count=12) -> str:
+        return text_table(self._HEAD, self._table_rows(count))
+
+    def __str__(self):
+        return f"Modes of {self.system.rotor.name!r} at speed {self.speed:g} ({self.system.label})\n" + self.table()
+
+    def __repr__(self):
+        return f"<ModalResult speed={self.speed:g}, {len(self.eigenvalues)} modes>"
+
+    def _repr_html_(self):
+        return html_table(self._HEAD, self._table_rows(12),
+                          caption=f"Modes at speed {self.speed:g} ({self.system.label})")
+
+
+def modal(model, speed, basis="free-free-eb", terms=10, form="auto", **kwargs) -> ModalResult:
+    """Eigen-analysis of ``model`` (system, Rotor, file or example name) at ``speed``."""
+    from .._validate import nonnegative
+    from ..errors import AnalysisError
+
+    speed = nonnegative("speed", speed, AnalysisError)
+    return ModalResult(as_system(model, basis, terms, **kwargs), speed, form)

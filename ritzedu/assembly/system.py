@@ -1,0 +1,318 @@
+"""Assembly of M, K, C and G = Omega G1 (SPEC section 4, Eqs. 8-21).
+
+Coordinate order (Eq. 17): q = [q_v; q_alpha; q_w; q_beta], blocks of sizes
+(n_v, n_alpha, n_w, n_beta). Row = equation (virtual displacement), column =
+coordinate. Bearing terms are kept apart from the shaft terms, so a speed
+dependent bearing rebuilds only its own 2x2 coefficient sums.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..bases import get_family
+from ..errors import BasisError
+from . import integrands as ig
+from .quadrature import composite_rule
+
+__all__ = ["FIELDS", "RitzSystem", "assemble"]
+
+#: the four Ritz fields in the order of Eq. 17
+FIELDS = ("v", "alpha", "w", "beta")
+_PLANE = {"v": "y", "alpha": "y", "w": "z", "beta": "z"}
+
+
+@dataclass(eq=False)
+class RitzSystem:
+    """Assembled Ritz model of a rotor. Matrices are dimensionless (SPEC section 4).
+
+    Attributes
+    ----------
+    rotor : Rotor
+    bases : dict field -> Basis, for fields ``"v", "alpha", "w", "beta"``.
+    sizes : dict field -> int
+    slices : dict field -> slice into q
+    M : (n, n) inertia matrix (Eqs. 9, 10, 18), symmetric positive definite.
+    K_shaft : (n, n) shaft stiffness (Eqs. 13, 20 without bearings), symmetric.
+    C_shaft : (n, n) shaft dissipation (zero unless a shaft damping model is given).
+    G1 : (n, n) gyroscopic matrix per unit speed (Eq. 19), skew-symmetric; G = Omega G1.
+    nodes, weights : the quadrature rule used, shapes ``(m,)``.
+    """
+
+    rotor: object
+    bases: dict
+    basis_names: dict
+    M: np.ndarray
+    K_shaft: np.ndarray
+    C_shaft: np.ndarray
+    G1: np.ndarray
+    nodes: np.ndarray
+    weights: np.ndarray
+    bearing_values: list  # per bearing: (psi_y(x_b), psi_z(x_b)) over the full q
+    _bearing_models: list = field(repr=False, default_factory=list)
+    _cache: dict = field(repr=False, default_factory=dict)
+
+    # -- sizes ---------------------------------------------------------------
+    @property
+    def sizes(self) -> dict:
+        return {f: self.bases[f].n for f in FIELDS}
+
+    @property
+    def slices(self) -> dict:
+        out, start = {}, 0
+        for f in FIELDS:
+            out[f] = slice(start, start + self.bases[f].n)
+            start += self.bases[f].n
+        return out
+
+    @property
+    def n(self) -> int:
+        """Number of generalized coordinates (8N/2 = 4N when all series have N terms)."""
+        return self.M.shape[0]
+
+    @property
+    def label(self) -> str:
+        names = {self.basis_names[f] for f in FIELDS}
+        sizes = {self.bases[f].n for f in FIELDS}
+        name = "/".join(sorted(names))
+        size = "/".join(str(s) for s in sorted(sizes))
+        return f"{name} N={size}"
+
+    # -- speed-dependent parts ------------------------------------------------------
+    def bearing_matrices(self, speed: float = 0.0):
+        """Bearing stiffness and damping (Eqs. 15, 20, 21) at ``speed``: two (n, n) arrays.
+
+        Kb_ij = sum_b k_ij psi_i(x_b) psi_j(x_b)^T, with i the force plane (rows, the v
+        or w equations) and j the motion plane (columns).
+        """
+        key = ("bearings", float(speed) if self.speed_dependent else None)
+        if key in self._cache:
+            return self._cache[key]
+        n = self.n
+        Kb = np.zeros((n, n))
+        Cb = np.zeros((n, n))
+        for model, (py, pz) in zip(self._bearing_models, self.bearing_values):
+            k, c = model.coefficients(float(speed))
+            rows = (py, pz)
+            for i in range(2):
+                for j in range(2):
+                    outer = np.outer(rows[i], rows[j])
+                    if k[i, j]:
+                        Kb += k[i, j] * outer
+                    if c[i, j]:
+                        Cb += c[i, j] * outer
+        if len(self._cache) > 256:
+            self._cache.clear()
+        self._cache[key] = (Kb, Cb)
+        return Kb, Cb
+
+    @property
+    def speed_dependent(self) -> bool:
+        return any(m.speed_dependent for m in self._bearing_models)
+
+    def K(self, speed: float = 0.0) -> np.ndarray:
+        """Stiffness K (Eq. 20) at ``speed``: shaft plus bearings."""
+        return self.K_shaft + self.bearing_matrices(speed)[0]
+
+    def C(self, speed: float = 0.0) -> np.ndarray:
+        """Damping C (Eq. 21) at ``speed``: shaft dissipation plus bearings."""
+        return self.C_shaft + self.bearing_matrices(speed)[1]
+
+    def G(self, speed: float) -> np.ndarray:
+        """Gyroscopic matrix G = Omega G1 (Eq. 19)."""
+        return float(speed) * self.G1
+
+    def matrices(self, speed: float = 0.0):
+        """``(M, C, G, K)`` at ``speed`` for M q'' + (C + G) q' + K q = Q (Eq. 16)."""
+        return self.M, self.C(speed), self.G(speed), self.K(speed)
+
+    # -- state space ------------------------------------------------------------------
+    def has_rigid_body_freedom(self, speed: float = 0.0, rcond: float = 1e-10) -> bool:
+        """True when K is singular (too few supports): the paper's S = [[-K, 0], [0, M]]
+        cannot be used."""
+        K = self.K(speed)
+        s = np.linalg.svd(K, compute_uv=False)
+        return bool(s[-1] <= rcond * s[0]) if s[0] > 0 else True
+
+    def state_matrices(self, speed: float = 0.0, form: str = "auto"):
+        """``(S, R)`` of S X_t - R X = F, X = [q; q_t] (Eqs. 23-26).
+
+        ``form="paper"``: S = [[-K, 0], [0, M]], R = -[[0, K], [K, G + C]] (Eq. 25; K must be
+        nonsingular). ``form="identity"``: S = [[I, 0], [0, M]], R = [[0, I], [-K, -(G + C)]],
+        valid for rotors with rigid-body freedom. ``"auto"`` chooses ``"paper"`` unless K is
+        singular. Both give the same eigenvalues and right eigenvectors.
+        """
+        form = self.resolve_form(speed, form)
+        M, C, G, K = self.matrices(speed)
+        n = self.n
+        Z = np.zeros((n, n))
+        if form == "paper":
+            S = np.block([[-K, Z], [Z, M]])
+            R = -np.block([[Z, K], [K, G + C]])
+        else:
+            S = np.block([[np.eye(n), Z], [Z, M]])
+            R = np.block([[Z, np.eye(n)], [-K, -(G + C)]])
+        return S, R
+
+    def resolve_form(self, speed: float, form: str) -> str:
+        if form not in ("auto", "paper", "identity"):
+            raise ValueError(f"form = {form!r}: expected 'auto', 'paper' or 'identity'")
+        if form == "auto":
+            return "identity" if self.has_rigid_body_freedom(speed) else "paper"
+        if form == "paper" and self.has_rigid_body_freedom(speed):
+            from ..errors import AnalysisError
+
+            raise AnalysisError(
+                "form = 'paper' needs a nonsingular K, but this rotor has rigid-body freedom "
+                "(too few bearings or supports); use form='identity' or 'auto'"
+            )
+        return form
+
+    def state_matrix(self, speed: float = 0.0) -> np.ndarray:
+        """A = S^{-1} R = [[0, I], [-M^{-1} K, -M^{-1}(C + G)]], the same for both forms."""
+        minv_k, minv_c, minv_g1 = self._minv(speed)
+        n = self.n
+        A = np.zeros((2 * n, 2 * n))
+        A[:n, n:] = np.eye(n)
+        A[n:, :n] = -minv_k
+        A[n:, n:] = -(minv_c + float(speed) * minv_g1)
+        return A
+
+    def _minv(self, speed):
+        if "chol" not in self._cache:
+            from scipy.linalg import cho_factor, cho_solve
+
+            factor = cho_factor(self.M)
+            self._cache["chol"] = factor
+            self._cache["minv_g1"] = cho_solve(factor, self.G1)
+            self._cache["minv_shaft"] = (cho_solve(factor, self.K_shaft), cho_solve(factor, self.C_shaft))
+        key = ("minv_bearings", float(speed) if self.speed_dependent else None)
+        if key not in self._cache:
+            from scipy.linalg import cho_solve
+
+            Kb, Cb = self.bearing_matrices(speed)
+            mk, mc = self._cache["minv_shaft"]
+            both = cho_solve(self._cache["chol"], np.hstack([Kb, Cb]))
+            self._cache[key] = (mk + both[:, : self.n], mc + both[:, self.n:])
+        minv_k, minv_c = self._cache[key]
+        return minv_k, minv_c, self._cache["minv_g1"]
+
+    # -- fields ------------------------------------------------------------------------
+    def field_values(self, x, fieldname: str):
+        """Basis values of ``fieldname`` at ``x``: shape ``np.shape(x) + (n_field,)``."""
+        return self.bases[fieldname].values(x)
+
+    def __repr__(self):
+        return f"<RitzSystem {self.rotor.name!r}: {self.label}, {self.n} coordinates>"
+
+
+def _bases(rotor, basis, terms, rotation_basis, rotation_terms):
+    disp_family = get_family(basis)
+    rot_family = get_family(rotation_basis if rotation_basis is not None else basis)
+    n_rot = terms if rotation_terms is None else rotation_terms
+    out, names = {}, {}
+    for plane, (dfield, rfield) in (("y", ("v", "alpha")), ("z", ("w", "beta"))):
+        left, right = rotor.supports.plane(plane)
+        if disp_family is rot_family or type(disp_family) is type(rot_family):
+            d, r = disp_family.build_plane(terms, n_rot, left, right, rotor)
+        else:
+            d = disp_family.build(terms, "displacement", left, right, rotor)
+            r = rot_family.build(n_rot, "rotation", left, right, rotor)
+        out[dfield], out[rfield] = d, r
+        names[dfield], names[rfield] = disp_family.name, rot_family.name
+    return out, names
+
+
+def assemble(rotor, basis="free-free-eb", terms: int = 10, rotation_basis=None, rotation_terms=None,
+             points=None) -> RitzSystem:
+    """Assemble the Ritz model of ``rotor`` (SPEC section 4).
+
+    Parameters
+    ----------
+    rotor : Rotor
+    basis : str or BasisFamily
+        Family for the displacements v, w (and the rotations unless ``rotation_basis``).
+    terms : int
+        N, the number of functions in each displacement series (Eq. 7).
+    rotation_basis, rotation_terms : optional family and size for alpha and beta.
+    points : int, optional
+        Gauss points per segment; default: what the bases say is exact.
+
+    The quadrature is split at every disk, bearing and basis breakpoint, with
+    enough points per segment to integrate every product exactly (polynomials)
+    or to round-off (transcendental functions).
+    """
+    from ..model import Rotor
+
+    if not isinstance(rotor, Rotor):
+        raise TypeError(f"rotor = {rotor!r}: expected a ritzedu Rotor (see ritzedu.load)")
+    for name, value in (("terms", terms), ("rotation_terms", rotation_terms)):
+        if value is None and name == "rotation_terms":
+            continue
+        if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
+            raise BasisError(f"{name} = {value!r}: expected a whole number >= 1")
+    bases, names = _bases(rotor, basis, int(terms), rotation_basis,
+                          None if rotation_terms is None else int(rotation_terms))
+    breaks = set(rotor.stations)
+    for b in bases.values():
+        breaks.update(b.breakpoints)
+    m = points or max(b.quadrature_points for b in bases.values())
+    x, w = composite_rule(m, sorted(breaks))
+    vals = {f: bases[f](x) for f in FIELDS}  # (values, slopes), each (m, n_f)
+
+    r = rotor.shaft.radius
+    kappa = rotor.shaft.kappa_prime
+    sizes = [bases[f].n for f in FIELDS]
+    offsets = np.concatenate(([0], np.cumsum(sizes)))
+    sl = {f: slice(offsets[i], offsets[i + 1]) for i, f in enumerate(FIELDS)}
+    n = int(offsets[-1])
+    M = np.zeros((n, n))
+    K = np.zeros((n, n))
+    G1 = np.zeros((n, n))
+
+    # shaft integrals (Eqs. 9-13)
+    for disp, rot, sign in (("v", "alpha", -1.0), ("w", "beta", 1.0)):
+        psi, dpsi = vals[disp]
+        phi, dphi = vals[rot]
+        M[sl[disp], sl[disp]] = ig.translational_inertia(psi, w)
+        M[sl[rot], sl[rot]] = ig.rotary_inertia(phi, w, r)
+        K[sl[disp], sl[disp]] = ig.shear_displacement(dpsi, w, kappa)
+        K[sl[rot], sl[rot]] = ig.bending(dphi, w) + ig.shear_rotation(phi, w, kappa)
+        coupling = sign * ig.shear_coupling(dpsi, phi, w, kappa)
+        K[sl[disp], sl[rot]] = coupling
+        K[sl[rot], sl[disp]] = coupling.T
+    Bbar = ig.polar_inertia(vals["alpha"][0], vals["beta"][0], w, r)
+
+    # disks (Eqs. 9-11): evaluate every basis at all disk stations at once
+    if rotor.disks:
+        xd = np.array([d.x for d in rotor.disks])
+        mu = np.array([d.mass_ratio for d in rotor.disks])
+        rt2 = np.array([d.transverse_gyration for d in rotor.disks]) ** 2
+        rl2 = np.array([d.polar_gyration for d in rotor.disks]) ** 2
+        at = {f: bases[f].values(xd) for f in FIELDS}  # (n_disks, n_f)
+        for disp, rot in (("v", "alpha"), ("w", "beta")):
+            M[sl[disp], sl[disp]] += at[disp].T @ (mu[:, None] * at[disp])
+            M[sl[rot], sl[rot]] += at[rot].T @ ((mu * rt2)[:, None] * at[rot])
+        Bbar = Bbar + at["alpha"].T @ ((mu * rl2)[:, None] * at["beta"])
+
+    # gyroscopic coupling (Eq. 19): alpha rows / beta columns get -Bbar, beta rows / alpha columns +Bbar^T
+    G1[sl["alpha"], sl["beta"]] = -Bbar
+    G1[sl["beta"], sl["alpha"]] = Bbar.T
+
+    # bearings: displacement basis values at each bearing, embedded in full-length vectors
+    bearing_values, models = [], []
+    for i, b in enumerate(rotor.bearings):
+        py = np.zeros(n)
+        pz = np.zeros(n)
+        py[sl["v"]] = bases["v"].values(np.array([b.x]))[0]
+        pz[sl["w"]] = bases["w"].values(np.array([b.x]))[0]
+        bearing_values.append((py, pz))
+        models.append(b.model_instance())
+
+    C_shaft = np.zeros((n, n))
+    # M and the shaft K are symmetric by construction; remove the round-off of the products
+    M = 0.5 * (M + M.T)
+    K = 0.5 * (K + K.T)
+    return RitzSystem(rotor, bases, names, M, K, C_shaft, G1, x, w, bearing_values, models)

@@ -1,0 +1,194 @@
+"""The basis-family interface: what the assembler asks of a set of Ritz functions.
+
+Conventions (SPEC section 3, Eq. 7)
+-----------------------------------
+* Coordinates are dimensionless, x = X/L in [0, 1]; no hidden domain mapping.
+* A :class:`Basis` is ``n`` functions of x. Calling it with points ``x`` returns
+  ``(values, slopes)``, each of shape ``x.shape + (n,)``: ``values[..., j]`` is
+  f_j(x) and ``slopes[..., j]`` is df_j/dx.
+* Geometric end conditions (SPEC section 3): *pinned* holds the displacement,
+  *clamped* holds displacement and rotation, *guided* holds the rotation, *free*
+  holds nothing. A displacement basis must vanish where the displacement is held,
+  a rotation basis where the rotation is held.
+* A :class:`BasisFamily` builds the bases of one plane (y: v and alpha, or z: w
+  and beta) for given end conditions, sizes and rotor. Families that cannot
+  serve a combination of end conditions raise :class:`~ritzedu.errors.BasisError`.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from dataclasses import dataclass, field as dc_field
+from typing import Callable
+
+import numpy as np
+
+from ..errors import BasisError
+
+__all__ = [
+    "END_CONDITIONS",
+    "FIELDS",
+    "holds_displacement",
+    "holds_rotation",
+    "Basis",
+    "BasisFamily",
+]
+
+END_CONDITIONS = ("free", "pinned", "clamped", "guided")
+FIELDS = ("displacement", "rotation")
+
+
+def holds_displacement(end: str) -> bool:
+    """True where the end condition holds the transverse displacement (v or w = 0)."""
+    return end in ("pinned", "clamped")
+
+
+def holds_rotation(end: str) -> bool:
+    """True where the end condition holds the cross-section rotation (alpha or beta = 0)."""
+    return end in ("clamped", "guided")
+
+
+@dataclass(frozen=True, eq=False)
+class Basis:
+    """``n`` Ritz functions on [0, 1] with their first derivatives.
+
+    Attributes
+    ----------
+    n : int
+        Number of functions.
+    function : callable
+        ``function(x) -> (values, slopes)`` for a 1-D float array ``x`` of shape
+        ``(m,)``; each output has shape ``(m, n)``.
+    quadrature_points : int
+        Gauss-Legendre points per smooth segment that integrate the product of
+        any two functions (or of their derivatives) exactly for polynomials, or
+        to round-off for transcendental functions.
+    breakpoints : tuple of float
+        Interior points where the functions are only C0 (derivative jumps);
+        the assembler splits its quadrature there.
+    label : str
+        Human-readable description, e.g. ``"free-free-eb (displacement, N=10)"``.
+    """
+
+    n: int
+    function: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]]
+    quadrature_points: int
+    breakpoints: tuple = ()
+    label: str = ""
+    info: dict = dc_field(default_factory=dict)
+
+    def __call__(self, x):
+        """Values and slopes at ``x``: two arrays of shape ``np.shape(x) + (n,)``."""
+        x = np.asarray(x, dtype=float)
+        flat = np.atleast_1d(x).ravel()
+        values, slopes = self.function(flat)
+        shape = x.shape + (self.n,)
+        return values.reshape(shape), slopes.reshape(shape)
+
+    def values(self, x):
+        """f_j(x), shape ``np.shape(x) + (n,)``."""
+        return self(x)[0]
+
+    def slopes(self, x):
+        """df_j/dx, shape ``np.shape(x) + (n,)``."""
+        return self(x)[1]
+
+    def __repr__(self):
+        return f"<Basis {self.label or self.n}>"
+
+
+class BasisFamily(ABC):
+    """A family of Ritz functions, registered under a name in ``ritzedu.bases``.
+
+    Subclasses set :attr:`name`, :attr:`description`, :attr:`max_terms`,
+    :attr:`hierarchical` and implement :meth:`functions` (or override
+    :meth:`build_plane` when displacement and rotation functions come in pairs,
+    as for Timoshenko beam modes).
+    """
+
+    #: registry name
+    name: str = ""
+    #: one-line description for ``ritzedu bases``
+    description: str = ""
+    #: largest number of terms the family can deliver reliably (None: no limit)
+    max_terms: int | None = None
+    #: True when the first n functions of a size-N basis are the size-n basis,
+    #: so smaller series are leading blocks of larger matrices.
+    hierarchical: bool = True
+
+    # -- what a family must provide ------------------------------------------
+    def supports(self, field: str, left: str, right: str) -> bool:
+        """Whether the family can build ``field`` functions for these end conditions."""
+        return left == "free" and right == "free"
+
+    @abstractmethod
+    def functions(self, n: int, field: str, left: str, right: str, rotor=None) -> Basis:
+        """``n`` functions for ``field`` ("displacement" or "rotation") in one plane.
+
+        ``left`` and ``right`` are that plane's end conditions (one of
+        :data:`END_CONDITIONS`); ``rotor`` is the :class:`~ritzedu.model.Rotor`
+        (families may place breakpoints at its disks and bearings, or use its
+        shaft parameters). Arguments have been checked by :meth:`build`.
+        """
+
+    # -- what the assembler calls ------------------------------------------------
+    def build(self, n: int, field: str, left: str = "free", right: str = "free", rotor=None) -> Basis:
+        """Checked entry point: validates ``n``, ``field`` and the end conditions."""
+        self.check_request(n, field, left, right)
+        basis = self.functions(int(n), field, left, right, rotor)
+        if basis.n != int(n):
+            raise BasisError(f"basis family {self.name!r} returned {basis.n} functions, expected {n}")
+        return basis
+
+    def build_plane(self, n_disp: int, n_rot: int, left: str, right: str, rotor=None):
+        """Displacement and rotation bases of one plane: ``(Basis, Basis)``."""
+        return (
+            self.build(n_disp, "displacement", left, right, rotor),
+            self.build(n_rot, "rotation", left, right, rotor),
+        )
+
+    def check_request(self, n, field, left, right) -> None:
+        if field not in FIELDS:
+            raise BasisError(f"field = {field!r}: expected one of {', '.join(FIELDS)}")
+        for side, end in (("left", left), ("right", right)):
+            if end not in END_CONDITIONS:
+                raise BasisError(f"{side} end = {end!r}: expected one of {', '.join(END_CONDITIONS)}")
+        if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
+            raise BasisError(f"terms = {n!r}: expected a whole number >= 1")
+        if self.max_terms is not None and n > self.max_terms:
+            raise BasisError(
+                f"terms = {n}: basis family {self.name!r} supports at most {self.max_terms} terms"
+            )
+        if not self.supports(field, left, right):
+            raise BasisError(
+                f"basis family {self.name!r} cannot build {field} functions for end conditions "
+                f"left={left!r}, right={right!r}; {self.supported_description()}"
+            )
+
+    def supported_description(self) -> str:
+        """Which end conditions the family supports, in words (used in errors)."""
+        return "it supports free ends only (try a family that admits geometric end conditions)"
+
+    @classmethod
+    def check_contract(cls) -> None:
+        """Smoke test run when the plugin is loaded: right shapes on a small call."""
+        family = cls()
+        field, left, right = "displacement", "free", "free"
+        if not family.supports(field, left, right):
+            for end in END_CONDITIONS:
+                if family.supports(field, end, end):
+                    left = right = end
+                    break
+        basis = family.build(3, field, left, right, None)
+        x = np.linspace(0.0, 1.0, 5)
+        values, slopes = basis(x)
+        if values.shape != (5, 3) or slopes.shape != (5, 3):
+            raise TypeError(
+                f"basis family {cls.__name__} returned shapes {values.shape}, {slopes.shape}; "
+                "expected (5, 3) for 3 functions at 5 points"
+            )
+        if not (np.all(np.isfinite(values)) and np.all(np.isfinite(slopes))):
+            raise TypeError(f"basis family {cls.__name__} returned non-finite values")
+
+    def __repr__(self):
+        return f"<BasisFamily {self.name!r}>"

@@ -1,0 +1,7 @@
+"""Rotor models and model files."""
+
+from .io import dumps, examples, load, loads, save
+from .rotor import Bearing, Disk, EndSupport, Rotor, Scales, Shaft, Supports
+
+__all__ = ["Bearing", "Disk", "EndSupport", "Rotor", "Scales", "Shaft", "Supports",
+           "load", "loads", "save", "dumps", "examples"]

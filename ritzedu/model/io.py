@@ -1,0 +1,236 @@
+"""Model files: TOML in, TOML out, with a lossless round trip.
+
+Dimensionless schema (SPEC section 1 scalings)::
+
+    name = "lee2002"
+    [shaft]
+    kappa_prime = 2738.0
+    radius = 0.02499
+    [supports]              # "free" | "pinned" | "clamped" | "guided"
+    left = "free"           # or per plane: left = {y = "pinned", z = "free"}
+    right = "free"
+    [scales]                # optional: tau [s], length [m], flexural_rigidity [N m^2]
+    tau = 0.0016
+    [[disks]]
+    x = 1.0
+    mass_ratio = 0.4775
+    polar_gyration = 0.07303
+    transverse_gyration = 0.05164
+    [[bearings]]
+    x = 0.0
+    model = "linear"        # a name registered in the entry-point group ritzedu.bearings
+    kyy = 407.4
+
+SI schema: the same tables with ``units = "SI"`` at the top and SI fields
+(``[shaft]`` length, diameter, inner_diameter, youngs_modulus, shear_modulus or
+poisson_ratio, density, shear_coefficient; disks x [m], mass [kg],
+polar_inertia and transverse_inertia [kg m^2]; bearings x [m] and their
+parameters in N/m, N s/m, rad/s). An SI file loads into the dimensionless
+model with its scales; :func:`save` always writes the dimensionless form with a
+``[scales]`` table, so load -> save -> load gives an equal model.
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+import tomllib
+from importlib import resources
+from pathlib import Path
+
+from ..errors import ModelError, ModelFileError
+from .rotor import Bearing, Disk, EndSupport, Rotor, Scales, Shaft, Supports
+
+__all__ = ["load", "loads", "save", "dumps", "examples"]
+
+_TOP = {"name", "units", "shaft", "supports", "scales", "disks", "bearings"}
+_SHAFT = {"kappa_prime", "radius"}
+_SHAFT_SI = {"length", "diameter", "inner_diameter", "youngs_modulus", "shear_modulus",
+             "poisson_ratio", "density", "shear_coefficient"}
+_DISK = {"x", "mass_ratio", "polar_gyration", "transverse_gyration", "name"}
+_DISK_SI = {"x", "mass", "polar_inertia", "transverse_inertia", "name"}
+_SCALES = {"tau", "length", "flexural_rigidity"}
+
+
+def examples() -> list[str]:
+    """Names of the built-in example models."""
+    folder = resources.files("ritzedu.model") / "examples"
+    return sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".toml"))
+
+
+def load(source) -> Rotor:
+    """A :class:`Rotor` from a TOML path or a built-in example name (see :func:`examples`)."""
+    if isinstance(source, Rotor):
+        return source
+    path = Path(source)
+    if path.suffix == ".toml" or path.exists():
+        if not path.is_file():
+            raise ModelFileError(f"model file {str(path)!r} does not exist")
+        return loads(path.read_text(encoding="utf-8"), source=str(path))
+    name = str(source)
+    if name in examples():
+        text = (resources.files("ritzedu.model") / "examples" / f"{name}.toml").read_text(encoding="utf-8")
+        return loads(text, source=name)
+    raise ModelFileError(
+        f"model {name!r} is neither a TOML file nor a built-in example; examples: {', '.join(examples())}"
+    )
+
+
+def loads(text: str, source: str = "<string>") -> Rotor:
+    """A :class:`Rotor` from TOML text."""
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ModelFileError(f"{source}: not valid TOML: {exc}") from None
+    try:
+        return _from_dict(data)
+    except ModelFileError as exc:
+        raise ModelFileError(f"{source}: {exc}") from None
+    except ModelError as exc:
+        raise ModelFileError(f"{source}: {exc}") from None
+
+
+def _check_keys(where, table, allowed):
+    if not isinstance(table, dict):
+        raise ModelFileError(f"{where}: expected a table, got {table!r}")
+    for key in table:
+        if key not in allowed:
+            close = difflib.get_close_matches(key, allowed, n=1)
+            hint = f" (did you mean {close[0]!r}?)" if close else ""
+            raise ModelFileError(f"{where}: unknown key {key!r}{hint}; expected {', '.join(sorted(allowed))}")
+
+
+def _require(where, table, key):
+    if key not in table:
+        raise ModelFileError(f"{where}: missing required key {key!r}")
+    return table[key]
+
+
+def _from_dict(data: dict) -> Rotor:
+    _check_keys("top level", data, _TOP)
+    units = data.get("units", "dimensionless")
+    if units not in ("dimensionless", "SI"):
+        raise ModelFileError(f"units = {units!r}: expected 'dimensionless' or 'SI'")
+    name = data.get("name", "rotor")
+    if not isinstance(name, str):
+        raise ModelFileError(f"name = {name!r}: expected a string")
+    disks = data.get("disks", [])
+    bearings = data.get("bearings", [])
+    for where, value in (("disks", disks), ("bearings", bearings)):
+        if not isinstance(value, list):
+            raise ModelFileError(f"{where}: expected an array of tables ([[{where}]])")
+    supports = _supports(data.get("supports", {}))
+    shaft = _require("top level", data, "shaft")
+    if units == "SI":
+        return _from_si(name, shaft, disks, bearings, supports, data)
+    _check_keys("[shaft]", shaft, _SHAFT)
+    shaft_obj = Shaft(_require("[shaft]", shaft, "kappa_prime"), _require("[shaft]", shaft, "radius"))
+    scales = None
+    if "scales" in data:
+        _check_keys("[scales]", data["scales"], _SCALES)
+        _require("[scales]", data["scales"], "tau")
+        scales = Scales(**data["scales"])
+    disk_objs = []
+    for i, d in enumerate(disks):
+        where = f"disks[{i}]"
+        _check_keys(where, d, _DISK)
+        disk_objs.append(_with_where(where, Disk, _require(where, d, "x"), _require(where, d, "mass_ratio"),
+                                     d.get("polar_gyration", 0.0), d.get("transverse_gyration", 0.0),
+                                     d.get("name", "")))
+    bearing_objs = []
+    for i, b in enumerate(bearings):
+        where = f"bearings[{i}]"
+        if not isinstance(b, dict):
+            raise ModelFileError(f"{where}: expected a table")
+        b = dict(b)
+        x = _require(where, b, "x")
+        b.pop("x")
+        model = b.pop("model", "linear")
+        bname = b.pop("name", "")
+        bearing_objs.append(_with_where(where, Bearing, x, model, b, bname))
+    return Rotor(shaft_obj, tuple(disk_objs), tuple(bearing_objs), supports, name, scales)
+
+
+def _from_si(name, shaft, disks, bearings, supports, data):
+    from .si import rotor_from_si
+
+    if "scales" in data:
+        raise ModelFileError("[scales]: not allowed in an SI file (the scales follow from [shaft])")
+    _check_keys("[shaft]", shaft, _SHAFT_SI)
+    for i, d in enumerate(disks):
+        _check_keys(f"disks[{i}]", d, _DISK_SI)
+    return rotor_from_si(disks=disks, bearings=bearings, supports=supports, name=name, **shaft)
+
+
+def _with_where(where, cls, *args):
+    try:
+        return cls(*args)
+    except ModelError as exc:
+        msg = str(exc)
+        prefix = cls.__name__.lower()
+        raise ModelFileError(msg.replace(prefix, where, 1) if msg.startswith(prefix) else f"{where}: {msg}") \
+            from None
+
+
+def _supports(table) -> Supports:
+    _check_keys("[supports]", table, {"left", "right"})
+    return Supports(table.get("left", "free"), table.get("right", "free"))
+
+
+# ---------------------------------------------------------------------------- writing
+def _value(v) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, int):
+        return str(v)
+    if isinstance(v, float):
+        if not math.isfinite(v):
+            raise ModelError(f"cannot write non-finite value {v!r}")
+        return repr(v)  # shortest repr that round-trips exactly
+    if isinstance(v, str):
+        return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(v, (list, tuple)):
+        return "[" + ", ".join(_value(x) for x in v) + "]"
+    if isinstance(v, dict):
+        return "{" + ", ".join(f"{k} = {_value(x)}" for k, x in v.items()) + "}"
+    raise ModelError(f"cannot write value {v!r} to TOML")
+
+
+def _end(end: EndSupport):
+    return end.y if end.y == end.z else {"y": end.y, "z": end.z}
+
+
+def dumps(rotor: Rotor) -> str:
+    """TOML text of the dimensionless model (with ``[scales]`` when known)."""
+    lines = [f"name = {_value(rotor.name)}", "", "[shaft]",
+             f"kappa_prime = {_value(rotor.shaft.kappa_prime)}", f"radius = {_value(rotor.shaft.radius)}",
+             "", "[supports]", f"left = {_value(_end(rotor.supports.left))}",
+             f"right = {_value(_end(rotor.supports.right))}"]
+    if rotor.scales is not None:
+        lines += ["", "[scales]"]
+        for key in ("tau", "length", "flexural_rigidity"):
+            value = getattr(rotor.scales, key)
+            if value is not None:
+                lines.append(f"{key} = {_value(value)}")
+    for d in rotor.disks:
+        lines += ["", "[[disks]]", f"x = {_value(d.x)}", f"mass_ratio = {_value(d.mass_ratio)}",
+                  f"polar_gyration = {_value(d.polar_gyration)}",
+                  f"transverse_gyration = {_value(d.transverse_gyration)}"]
+        if d.name:
+            lines.append(f"name = {_value(d.name)}")
+    for b in rotor.bearings:
+        lines += ["", "[[bearings]]", f"x = {_value(b.x)}", f"model = {_value(b.model)}"]
+        if b.name:
+            lines.append(f"name = {_value(b.name)}")
+        defaults = {p.name: p.default for p in b.model_class().parameters}
+        for key, value in b.params.items():
+            if defaults.get(key) is None or value != defaults[key]:
+                lines.append(f"{key} = {_value(value)}")
+    return "\n".join(lines) + "\n"
+
+
+def save(rotor: Rotor, path) -> Path:
+    """Write ``rotor`` to ``path`` as TOML (see :func:`dumps`); returns the path."""
+    path = Path(path)
+    path.write_text(dumps(rotor), encoding="utf-8")
+    return path

@@ -1,0 +1,250 @@
+"""The rotor model: shaft, disks, bearings, end supports and scales (SPEC section 1).
+
+Everything is dimensionless (SPEC section 1): positions x = X/L in [0, 1], the
+shaft radius r scaled by L, disk masses scaled by rho A L, radii of gyration by
+L, bearing stiffness by EI/L^3 and damping by tau EI/L^3, time by
+tau = sqrt(rho A L^4 / (E I)), spin speed Omega by 1/tau. :class:`Scales` keeps
+the dimensional scales, when known, so results can also be reported in rad/s,
+Hz and rpm.
+
+All classes are frozen dataclasses validated on construction: a bad value
+raises :class:`~ritzedu.errors.ModelError` naming the field.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+from .._validate import finite, nonnegative, positive, unit_interval
+from ..errors import ModelError
+
+__all__ = ["Shaft", "Disk", "Bearing", "EndSupport", "Supports", "Scales", "Rotor", "END_CONDITIONS"]
+
+END_CONDITIONS = ("free", "pinned", "clamped", "guided")
+
+
+@dataclass(frozen=True)
+class Shaft:
+    """Uniform Timoshenko shaft on [0, 1].
+
+    kappa_prime : kappa G A L^2 / (E I) (Eq. 5), the dimensionless shear stiffness.
+    radius : r, the cross-section radius of gyration scaled so that rotary inertia per
+        length is r^2/4 and polar inertia r^2/2 (for a solid circle, r = radius/L).
+    """
+
+    kappa_prime: float
+    radius: float
+
+    def __post_init__(self):
+        object.__setattr__(self, "kappa_prime", positive("shaft.kappa_prime", self.kappa_prime))
+        object.__setattr__(self, "radius", positive("shaft.radius", self.radius))
+
+
+@dataclass(frozen=True)
+class Disk:
+    """Rigid disk at x: mass ratio mu = m/(rho A L), polar (r_L) and transverse (r_T)
+    radii of gyration scaled by L (Eq. 3)."""
+
+    x: float
+    mass_ratio: float
+    polar_gyration: float = 0.0
+    transverse_gyration: float = 0.0
+    name: str = ""
+
+    def __post_init__(self):
+        self._check("disk")
+
+    def _check(self, where):
+        object.__setattr__(self, "x", unit_interval(f"{where}.x", self.x))
+        object.__setattr__(self, "mass_ratio", positive(f"{where}.mass_ratio", self.mass_ratio))
+        object.__setattr__(self, "polar_gyration", nonnegative(f"{where}.polar_gyration", self.polar_gyration))
+        object.__setattr__(
+            self, "transverse_gyration", nonnegative(f"{where}.transverse_gyration", self.transverse_gyration)
+        )
+
+
+@dataclass(frozen=True)
+class Bearing:
+    """Bearing at x with a registered model name and its dimensionless parameters.
+
+    ``params`` are completed with the model's defaults and checked on
+    construction; :meth:`model_instance` gives the :class:`BearingModel`.
+    """
+
+    x: float
+    model: str = "linear"
+    params: dict = field(default_factory=dict)
+    name: str = ""
+
+    def __post_init__(self):
+        self._check("bearing")
+
+    def _check(self, where):
+        object.__setattr__(self, "x", unit_interval(f"{where}.x", self.x))
+        if not isinstance(self.model, str) or not self.model:
+            raise ModelError(f"{where}.model = {self.model!r}: expected a registered bearing model name")
+        cls = self.model_class()
+        object.__setattr__(self, "params", cls.validate(dict(self.params), f"{where} (model {self.model!r})"))
+
+    def model_class(self):
+        from ..registry import bearings
+
+        return bearings.get(self.model)
+
+    def model_instance(self):
+        """The :class:`~ritzedu.bearings.BearingModel` for this bearing."""
+        return self.model_class()(label=self.name or None, **self.params)
+
+
+@dataclass(frozen=True)
+class EndSupport:
+    """Geometric end condition at one end, per plane (y: v, alpha; z: w, beta)."""
+
+    y: str = "free"
+    z: str = "free"
+
+    def __post_init__(self):
+        for plane in ("y", "z"):
+            value = getattr(self, plane)
+            if value not in END_CONDITIONS:
+                raise ModelError(
+                    f"supports.{plane} = {value!r}: expected one of {', '.join(END_CONDITIONS)}"
+                )
+
+    @classmethod
+    def both(cls, condition: str) -> "EndSupport":
+        return cls(condition, condition)
+
+
+@dataclass(frozen=True)
+class Supports:
+    """End conditions at x = 0 (left) and x = 1 (right); free by default."""
+
+    left: EndSupport = field(default_factory=EndSupport)
+    right: EndSupport = field(default_factory=EndSupport)
+
+    def __post_init__(self):
+        for side in ("left", "right"):
+            value = getattr(self, side)
+            if isinstance(value, str):
+                object.__setattr__(self, side, _end_support(f"supports.{side}", value))
+            elif isinstance(value, dict):
+                object.__setattr__(self, side, _end_support(f"supports.{side}", value))
+            elif not isinstance(value, EndSupport):
+                raise ModelError(f"supports.{side} = {value!r}: expected an end condition name or EndSupport")
+
+    def plane(self, plane: str) -> tuple[str, str]:
+        """``(left, right)`` end conditions of plane ``"y"`` or ``"z"``."""
+        return getattr(self.left, plane), getattr(self.right, plane)
+
+
+def _end_support(field_name, value):
+    if isinstance(value, EndSupport):
+        return value
+    if isinstance(value, str):
+        if value not in END_CONDITIONS:
+            raise ModelError(f"{field_name} = {value!r}: expected one of {', '.join(END_CONDITIONS)}")
+        return EndSupport.both(value)
+    if isinstance(value, dict):
+        unknown = set(value) - {"y", "z"}
+        if unknown:
+            raise ModelError(f"{field_name}: unknown plane {sorted(unknown)[0]!r}; expected 'y' and/or 'z'")
+        try:
+            return EndSupport(value.get("y", "free"), value.get("z", "free"))
+        except ModelError as exc:
+            raise ModelError(str(exc).replace("supports.", f"{field_name}.", 1)) from None
+    raise ModelError(f"{field_name} = {value!r}: expected an end condition name or a {{y, z}} table")
+
+
+@dataclass(frozen=True)
+class Scales:
+    """Dimensional scales: tau = sqrt(rho A L^4/(E I)) in s; length L in m and
+    flexural rigidity E I in N m^2 when known (needed to convert forces and
+    displacements; speeds need tau only)."""
+
+    tau: float
+    length: float | None = None
+    flexural_rigidity: float | None = None
+
+    def __post_init__(self):
+        object.__setattr__(self, "tau", positive("scales.tau", self.tau))
+        for name in ("length", "flexural_rigidity"):
+            value = getattr(self, name)
+            if value is not None:
+                object.__setattr__(self, name, positive(f"scales.{name}", value))
+
+    def rad_per_s(self, omega):
+        """Dimensionless speed or frequency -> rad/s."""
+        return omega / self.tau
+
+    def hz(self, omega):
+        return omega / (2.0 * math.pi * self.tau)
+
+    def rpm(self, omega):
+        return omega * 60.0 / (2.0 * math.pi * self.tau)
+
+
+@dataclass(frozen=True)
+class Rotor:
+    """A shaft with disks and bearings, the seed paper's system (SPEC sections 1-2).
+
+    Use :meth:`from_si` to build one from SI quantities; :func:`ritzedu.load`
+    reads a TOML file or a built-in example by name.
+    """
+
+    shaft: Shaft
+    disks: tuple = ()
+    bearings: tuple = ()
+    supports: Supports = field(default_factory=Supports)
+    name: str = "rotor"
+    scales: Scales | None = None
+
+    def __post_init__(self):
+        if not isinstance(self.shaft, Shaft):
+            raise ModelError(f"shaft = {self.shaft!r}: expected a Shaft(kappa_prime, radius)")
+        object.__setattr__(self, "disks", tuple(self.disks))
+        object.__setattr__(self, "bearings", tuple(self.bearings))
+        for i, d in enumerate(self.disks):
+            if not isinstance(d, Disk):
+                raise ModelError(f"disks[{i}] = {d!r}: expected a Disk")
+        for i, b in enumerate(self.bearings):
+            if not isinstance(b, Bearing):
+                raise ModelError(f"bearings[{i}] = {b!r}: expected a Bearing")
+        if isinstance(self.supports, (str, dict)):
+            object.__setattr__(self, "supports", Supports(self.supports, self.supports))
+        if not isinstance(self.supports, Supports):
+            raise ModelError(f"supports = {self.supports!r}: expected Supports(left, right)")
+        if self.scales is not None and not isinstance(self.scales, Scales):
+            raise ModelError(f"scales = {self.scales!r}: expected Scales(tau, length, flexural_rigidity)")
+        if not isinstance(self.name, str):
+            raise ModelError(f"name = {self.name!r}: expected a string")
+
+    # convenience -------------------------------------------------------------
+    def replace(self, **changes) -> "Rotor":
+        """A copy with some fields changed (``dataclasses.replace``)."""
+        return replace(self, **changes)
+
+    def with_bearing(self, index: int, **params) -> "Rotor":
+        """A copy with bearing ``index``'s parameters updated."""
+        bearings = list(self.bearings)
+        old = bearings[index]
+        bearings[index] = Bearing(old.x, old.model, {**old.params, **params}, old.name)
+        return replace(self, bearings=tuple(bearings))
+
+    @property
+    def stations(self) -> tuple:
+        """Sorted distinct axial positions of disks and bearings."""
+        return tuple(sorted({d.x for d in self.disks} | {b.x for b in self.bearings}))
+
+    @property
+    def speed_dependent(self) -> bool:
+        """True when any bearing's coefficients depend on the spin speed."""
+        return any(b.model_class().speed_dependent for b in self.bearings)
+
+    @classmethod
+    def from_si(cls, **kwargs) -> "Rotor":
+        """Build a rotor from SI quantities; see :func:`ritzedu.model.si.rotor_from_si`."""
+        from .si import rotor_from_si
+
+        return rotor_from_si(**kwargs)

@@ -1,0 +1,138 @@
+"""The dimensional (SI) constructor: scales of SPEC section 1 and Eq. 5."""
+
+from __future__ import annotations
+
+import math
+
+from .._validate import finite, nonnegative, positive
+from ..errors import ModelError
+from .rotor import Bearing, Disk, Rotor, Scales, Shaft, Supports
+
+__all__ = ["rotor_from_si", "section_properties"]
+
+
+def section_properties(diameter: float, inner_diameter: float = 0.0):
+    """Area A (m^2) and second moment I (m^4) of a (hollow) circular section."""
+    area = math.pi * (diameter**2 - inner_diameter**2) / 4.0
+    inertia = math.pi * (diameter**4 - inner_diameter**4) / 64.0
+    return area, inertia
+
+
+def rotor_from_si(
+    *,
+    length,
+    diameter,
+    youngs_modulus,
+    density,
+    shear_modulus=None,
+    poisson_ratio=None,
+    shear_coefficient=None,
+    inner_diameter=0.0,
+    disks=(),
+    bearings=(),
+    supports=None,
+    name="rotor",
+):
+    """A dimensionless :class:`Rotor` with :class:`Scales` from SI inputs.
+
+    Parameters (SI)
+    ---------------
+    length, diameter, inner_diameter : m
+    youngs_modulus, shear_modulus : Pa (give shear_modulus or poisson_ratio)
+    density : kg/m^3
+    shear_coefficient : Timoshenko kappa; default Cowper's 6(1+nu)/(7+6nu) for a
+        solid circle (the paper uses 10/9 in its Eq. 5).
+    disks : iterable of dicts ``{x [m], mass [kg], polar_inertia [kg m^2],
+        transverse_inertia [kg m^2], name}``
+    bearings : iterable of dicts ``{x [m], model, name, <model parameters in SI>}``;
+        parameters convert by their declared kind (N/m, N s/m, rad/s).
+    supports : as for :class:`Supports` (a name, or ``{"left": ..., "right": ...}``).
+
+    Scaling (SPEC section 1): tau = sqrt(rho A L^4/(E I)), kappa' = kappa G A L^2/(E I),
+    r = 2 sqrt(I/A)/L, mu = m/(rho A L), r_L = sqrt(I_p/m)/L, r_T = sqrt(I_T/m)/L.
+    """
+    L = positive("shaft.length", length)
+    d = positive("shaft.diameter", diameter)
+    di = nonnegative("shaft.inner_diameter", inner_diameter)
+    if di >= d:
+        raise ModelError(f"shaft.inner_diameter = {di!r}: must be smaller than shaft.diameter = {d!r}")
+    E = positive("shaft.youngs_modulus", youngs_modulus)
+    rho = positive("shaft.density", density)
+    if (shear_modulus is None) == (poisson_ratio is None):
+        raise ModelError("shaft: give exactly one of shear_modulus (Pa) or poisson_ratio")
+    if shear_modulus is not None:
+        G = positive("shaft.shear_modulus", shear_modulus)
+        nu = E / (2.0 * G) - 1.0
+    else:
+        nu = finite("shaft.poisson_ratio", poisson_ratio)
+        if not -1.0 < nu < 0.5:
+            raise ModelError(f"shaft.poisson_ratio = {nu!r}: must lie in (-1, 0.5)")
+        G = E / (2.0 * (1.0 + nu))
+    if shear_coefficient is None:
+        kappa = 6.0 * (1.0 + nu) / (7.0 + 6.0 * nu)
+    else:
+        kappa = positive("shaft.shear_coefficient", shear_coefficient)
+    A, I = section_properties(d, di)
+    EI = E * I
+    tau = math.sqrt(rho * A * L**4 / EI)
+    scales = Scales(tau=tau, length=L, flexural_rigidity=EI)
+    shaft = Shaft(kappa_prime=kappa * G * A * L**2 / EI, radius=2.0 * math.sqrt(I / A) / L)
+    mass_scale = rho * A * L
+
+    disk_objs = []
+    for i, spec in enumerate(disks):
+        spec = dict(spec)
+        where = f"disks[{i}]"
+        _check_keys(where, spec, {"x", "mass", "polar_inertia", "transverse_inertia", "name"})
+        x = finite(f"{where}.x", spec.get("x", _missing(where, "x")))
+        m = positive(f"{where}.mass", spec.get("mass", _missing(where, "mass")))
+        ip = nonnegative(f"{where}.polar_inertia", spec.get("polar_inertia", 0.0))
+        it = nonnegative(f"{where}.transverse_inertia", spec.get("transverse_inertia", 0.0))
+        disk_objs.append(
+            _at(where, Disk, x / L, m / mass_scale, math.sqrt(ip / m) / L, math.sqrt(it / m) / L,
+                spec.get("name", ""))
+        )
+
+    bearing_objs = []
+    from ..registry import bearings as registry
+
+    for i, spec in enumerate(bearings):
+        spec = dict(spec)
+        where = f"bearings[{i}]"
+        x = finite(f"{where}.x", spec.pop("x", _missing(where, "x")))
+        model = spec.pop("model", "linear")
+        bname = spec.pop("name", "")
+        params = registry.get(model).from_si(spec, scales)
+        bearing_objs.append(_at(where, Bearing, x / L, model, params, bname))
+
+    sup = Supports() if supports is None else _supports(supports)
+    return Rotor(shaft, tuple(disk_objs), tuple(bearing_objs), sup, name, scales)
+
+
+def _missing(where, key):
+    raise ModelError(f"{where}: missing required field {key!r}")
+
+
+def _check_keys(where, spec, allowed):
+    for key in spec:
+        if key not in allowed:
+            raise ModelError(f"{where}: unknown field {key!r}; expected {', '.join(sorted(allowed))}")
+
+
+def _at(where, cls, *args):
+    try:
+        return cls(*args)
+    except ModelError as exc:
+        msg = str(exc)
+        prefix = cls.__name__.lower()
+        raise ModelError(msg.replace(prefix, where, 1) if msg.startswith(prefix) else f"{where}: {msg}") from None
+
+
+def _supports(value):
+    if isinstance(value, Supports):
+        return value
+    if isinstance(value, str):
+        return Supports(value, value)
+    if isinstance(value, dict):
+        return Supports(value.get("left", "free"), value.get("right", "free"))
+    raise ModelError(f"supports = {value!r}: expected a name or {{'left': ..., 'right': ...}}")
