@@ -1,0 +1,87 @@
+"""``ritzedu critical``, ``campbell`` and ``modal``."""
+
+from __future__ import annotations
+
+from . import add_model_options, build_system, emit_json, nonnegative_float, positive_float
+
+
+def register(sub):
+    p = sub.add_parser("critical", help="critical speeds (crossings with the 1X line, or nX)")
+    add_model_options(p)
+    p.add_argument("--max-speed", type=positive_float, default=50.0, help="largest spin speed (default: 50)")
+    p.add_argument("--orders", default="1", help="comma-separated nX orders (default: 1)")
+    p.set_defaults(func=run_critical)
+
+    p = sub.add_parser("campbell", help="Campbell diagram: tracked whirl-frequency branches against speed")
+    add_model_options(p)
+    p.add_argument("--speeds", default="0:50:201", help="START:STOP:COUNT (default: 0:50:201)")
+    p.add_argument("--branches", type=int, default=12, help="branches to report (default: 12)")
+    p.add_argument("--plot", metavar="FILE.png", help="write the diagram with the 1X line to a PNG")
+    p.set_defaults(func=run_campbell)
+
+    p = sub.add_parser("modal", help="modes at one spin speed")
+    add_model_options(p)
+    p.add_argument("--speed", type=nonnegative_float, required=True, help="spin speed (dimensionless)")
+    p.add_argument("--modes", type=int, default=12, help="modes to report (default: 12)")
+    p.set_defaults(func=run_modal)
+
+
+def _orders(text):
+    from . import CLIError
+
+    try:
+        orders = tuple(int(t) for t in text.split(","))
+    except ValueError:
+        raise CLIError(f"--orders {text!r}: expected whole numbers like 1 or 1,2") from None
+    if any(o < 1 for o in orders):
+        raise CLIError(f"--orders {text!r}: orders must be >= 1")
+    return orders
+
+
+def _grid_count(max_speed):
+    # at least 201 points, and no wider than 0.25 between speeds
+    return max(201, int(max_speed / 0.25) + 1)
+
+
+def run_critical(args):
+    from ..analysis import campbell
+
+    orders = _orders(args.orders)
+    system = build_system(args)
+    result = campbell(system, max_speed=args.max_speed, count=_grid_count(args.max_speed * max(orders)))
+    cs = result.critical_speeds(orders=orders)
+    if args.json:
+        emit_json({"model": system.rotor.name, "basis": args.basis, "terms": args.terms,
+                   "critical_speeds": cs.to_dict()})
+    else:
+        print(cs)
+    return 0
+
+
+def run_campbell(args):
+    from ..analysis import campbell
+
+    system = build_system(args)
+    result = campbell(system, speeds=args.speeds)
+    if args.plot:
+        from ..plotting.figures import save_figure
+
+        save_figure(lambda ax: result.plot(ax=ax), args.plot)
+    if args.json:
+        emit_json(result.to_dict(branches=range(min(args.branches, result.n_branches))))
+    else:
+        print(result)
+        if args.plot:
+            print(f"wrote {args.plot}")
+    return 0
+
+
+def run_modal(args):
+    from ..analysis import modal
+
+    result = modal(build_system(args), args.speed)
+    if args.json:
+        emit_json(result.to_dict(args.modes))
+    else:
+        print(str(result.__str__()) if args.modes == 12 else result.table(args.modes))
+    return 0
