@@ -193,6 +193,9 @@ bases = Registry(
     {
         "free-free-eb": "ritzedu.bases.free_free_eb:FreeFreeEB",
         "legendre": "ritzedu.bases.legendre:Legendre",
+        "eb-modes": "ritzedu.bases.eb_modes:EBModes",
+        "timoshenko": "ritzedu.bases.timoshenko:Timoshenko",
+        "piecewise-legendre": "ritzedu.bases.piecewise_legendre:PiecewiseLegendre",
     },
 )
 
