@@ -1,0 +1,275 @@
+"""Contract tests for basis families, shipped for plugin authors.
+
+Every built-in family passes these checks; a plugin's own test suite can run
+the same ones::
+
+    # tests/test_my_family.py in a plugin distribution
+    from ritzedu.testing import BasisFamilyContract
+    from my_plugin import MyFamily
+
+    class TestMyFamily(BasisFamilyContract):
+        family = MyFamily
+        terms = 6
+
+pytest then collects ``test_shapes``, ``test_derivatives``, ``test_end_conditions``,
+``test_independence``, ``test_hierarchical``, ``test_unsupported_raise`` and
+``test_smoke_assembly``. Each loops over every (field, left, right) combination
+the family says it supports (SPEC section 3) and names the failing one. The
+plain functions (``check_shapes(family, field, left, right, n)``, ...) can be
+parametrised directly; ``check_family(family)`` runs everything.
+
+No pytest import here: failures are ``AssertionError`` with a message.
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+
+__all__ = [
+    "contract_rotor",
+    "contract_cases",
+    "unsupported_cases",
+    "check_shapes",
+    "check_derivatives",
+    "check_end_conditions",
+    "check_independence",
+    "check_hierarchical",
+    "check_unsupported_raise",
+    "check_smoke_assembly",
+    "check_family",
+    "BasisFamilyContract",
+]
+
+#: Jacobi-scaled Gram condition number above which a set counts as dependent
+MAX_GRAM_CONDITION = 1e8
+
+
+def _family(family):
+    from .bases import get_family
+
+    return get_family(family)
+
+
+def contract_rotor():
+    """A small test rotor: lee2002's shaft, a bearing at 0.3, a disk at 0.7 (interior stations)."""
+    from .model import Bearing, Disk, Rotor, Shaft
+
+    return Rotor(Shaft(2738.0, 0.02499), disks=(Disk(0.7, 0.4775, 0.07303, 0.05164),),
+                 bearings=(Bearing(0.3, "linear", {"kyy": 400.0, "kzz": 650.0, "cyy": 5.0, "czz": 5.0}),),
+                 name="contract")
+
+
+def _combinations():
+    from .bases import END_CONDITIONS, FIELDS
+
+    return itertools.product(FIELDS, END_CONDITIONS, END_CONDITIONS)
+
+
+def contract_cases(family):
+    """Every supported ``(field, left, right)``, as a list."""
+    fam = _family(family)
+    return [c for c in _combinations() if fam.supports(*c)]
+
+
+def unsupported_cases(family):
+    fam = _family(family)
+    return [c for c in _combinations() if not fam.supports(*c)]
+
+
+def _where(fam, field, left, right, n):
+    return f"{fam.name} ({field}, left={left}, right={right}, N={n})"
+
+
+def check_shapes(family, field, left, right, n=6, rotor=None):
+    """``Basis(x)`` gives (values, slopes) of shape ``x.shape + (n,)``, finite; positive quadrature points."""
+    fam = _family(family)
+    rotor = rotor or contract_rotor()
+    basis = fam.build(n, field, left, right, rotor)
+    where = _where(fam, field, left, right, n)
+    assert basis.n == n, f"{where}: basis.n = {basis.n}"
+    for x in (np.linspace(0.0, 1.0, 7), np.array(0.5), np.linspace(0.0, 1.0, 6).reshape(2, 3)):
+        values, slopes = basis(x)
+        assert values.shape == x.shape + (n,) and slopes.shape == x.shape + (n,), (
+            f"{where}: shapes {values.shape}, {slopes.shape} for x of shape {x.shape}")
+        assert np.all(np.isfinite(values)) and np.all(np.isfinite(slopes)), f"{where}: non-finite output"
+    assert int(basis.quadrature_points) >= 1, f"{where}: quadrature_points = {basis.quadrature_points}"
+    assert all(0.0 < b < 1.0 for b in basis.breakpoints), f"{where}: breakpoints {basis.breakpoints}"
+
+
+def check_derivatives(family, field, left, right, n=6, rotor=None, rtol=1e-6):
+    """Slopes agree with a 5-point central difference of the values, away from breakpoints."""
+    fam = _family(family)
+    rotor = rotor or contract_rotor()
+    basis = fam.build(n, field, left, right, rotor)
+    h = 1e-4
+    x = np.linspace(0.01, 0.99, 59)
+    for b in basis.breakpoints:
+        x = x[np.abs(x - b) > 3 * h]
+    f = {k: basis.values(x + k * h) for k in (-2, -1, 1, 2)}
+    fd = (f[-2] - 8.0 * f[-1] + 8.0 * f[1] - f[2]) / (12.0 * h)
+    slopes = basis.slopes(x)
+    scale = np.max(np.abs(slopes), axis=0) + np.max(np.abs(basis.values(x)), axis=0)
+    err = np.max(np.abs(fd - slopes), axis=0) / scale
+    worst = int(np.argmax(err))
+    assert err[worst] <= rtol, (
+        f"{_where(fam, field, left, right, n)}: slope of function {worst + 1} differs from the finite "
+        f"difference of its values by {err[worst]:.2e} (relative)")
+
+
+def check_end_conditions(family, field, left, right, n=6, rotor=None, atol=1e-10):
+    """Functions vanish where the field is held and do not all vanish where it is not (SPEC section 3)."""
+    from .bases import holds_displacement, holds_rotation
+
+    fam = _family(family)
+    rotor = rotor or contract_rotor()
+    basis = fam.build(n, field, left, right, rotor)
+    holds = holds_displacement if field == "displacement" else holds_rotation
+    ends = basis.values(np.array([0.0, 1.0]))
+    size = np.max(np.abs(basis.values(np.linspace(0.0, 1.0, 101))))
+    where = _where(fam, field, left, right, n)
+    for i, (side, end) in enumerate((("left", left), ("right", right))):
+        largest = np.max(np.abs(ends[i]))
+        if holds(end):
+            assert largest <= atol * size, (
+                f"{where}: the {field} is held at the {side} end ({end}) but a function is "
+                f"{largest:.2e} there; every function must vanish")
+        else:
+            assert largest > 1e-3 * size, (
+                f"{where}: the {field} is free at the {side} end ({end}) but every function vanishes "
+                "there; the Ritz model would be over-constrained")
+
+
+def check_independence(family, field, left, right, n=6, rotor=None, max_condition=MAX_GRAM_CONDITION):
+    """The Gram matrix Int f_i f_j dx, scaled to unit diagonal, has condition number <= max_condition."""
+    from .assembly.quadrature import composite_rule
+
+    fam = _family(family)
+    rotor = rotor or contract_rotor()
+    basis = fam.build(n, field, left, right, rotor)
+    x, w = composite_rule(basis.quadrature_points + 8, basis.breakpoints)
+    v = basis.values(x)
+    gram = v.T @ (w[:, None] * v)
+    d = np.sqrt(np.diag(gram))
+    where = _where(fam, field, left, right, n)
+    assert np.all(d > 0), f"{where}: function {int(np.argmin(d)) + 1} is identically zero"
+    cond = np.linalg.cond(gram / np.outer(d, d))
+    assert cond <= max_condition, f"{where}: scaled Gram condition number {cond:.2e} > {max_condition:.0e}"
+
+
+def check_hierarchical(family, field, left, right, n=6, rotor=None):
+    """For ``hierarchical`` families the size-(n-1) functions are the first n-1 of size n."""
+    fam = _family(family)
+    if not fam.hierarchical or n < 2:
+        return
+    rotor = rotor or contract_rotor()
+    x = np.linspace(0.0, 1.0, 23)
+    big = fam.build(n, field, left, right, rotor)(x)
+    try:
+        small = fam.build(n - 1, field, left, right, rotor)(x)
+    except Exception:  # a family may need a minimum size (e.g. one function per vertex)
+        return
+    for a, b, what in ((big[0], small[0], "values"), (big[1], small[1], "slopes")):
+        err = np.max(np.abs(a[:, : n - 1] - b)) / max(np.max(np.abs(a)), 1.0)
+        assert err <= 1e-10, (
+            f"{_where(fam, field, left, right, n)}: declared hierarchical but the first {n - 1} "
+            f"{what} differ from the size-{n - 1} basis by {err:.2e}")
+
+
+def check_unsupported_raise(family, n=4, rotor=None):
+    """Every combination the family does not support raises BasisError (never a silent model)."""
+    from .errors import BasisError
+
+    fam = _family(family)
+    rotor = rotor or contract_rotor()
+    for field, left, right in unsupported_cases(fam):
+        try:
+            fam.build(n, field, left, right, rotor)
+        except BasisError:
+            continue
+        raise AssertionError(f"{_where(fam, field, left, right, n)}: unsupported but no BasisError raised")
+
+
+def check_smoke_assembly(family, n=6, rotor=None):
+    """Assemble a small rotor: M symmetric positive definite, K symmetric, G1 skew, all finite.
+
+    The y and z planes get different end conditions when the family supports
+    two, and the rotation series one term more than the displacement series.
+    """
+    from .assembly import assemble
+    from .model import EndSupport, Supports
+
+    fam = _family(family)
+    rotor = rotor or contract_rotor()
+    ok = [e for e in ("free", "pinned", "clamped", "guided")
+          if all(fam.supports(f, e, "free") and fam.supports(f, "free", e) for f in ("displacement", "rotation"))]
+    other = next((e for e in ok if e != "free"), "free")
+    if ok and "free" in ok:
+        rotor = rotor.replace(supports=Supports(EndSupport("free", other), EndSupport("free", "free")))
+    system = assemble(rotor, fam, n, rotation_terms=n + 1)
+    name = f"{fam.name}: smoke assembly of {rotor.name!r}, N={n}"
+    for label, m in (("M", system.M), ("K", system.K_shaft), ("G1", system.G1)):
+        assert np.all(np.isfinite(m)), f"{name}: {label} is not finite"
+    assert np.allclose(system.M, system.M.T, atol=1e-12 * np.abs(system.M).max()), f"{name}: M not symmetric"
+    assert np.allclose(system.G1, -system.G1.T, atol=1e-12 * max(np.abs(system.G1).max(), 1e-300)), \
+        f"{name}: G1 not skew-symmetric"
+    try:
+        np.linalg.cholesky(system.M)
+    except np.linalg.LinAlgError:
+        raise AssertionError(f"{name}: M is not positive definite (dependent functions?)") from None
+    lam = np.linalg.eigvalsh(system.K(0.0))
+    assert lam.min() >= -1e-8 * lam.max(), f"{name}: K has a negative eigenvalue {lam.min():.2e}"
+
+
+def check_family(family, n=6, rotor=None):
+    """Run every check on every supported case; raises AssertionError at the first failure."""
+    for case in contract_cases(family):
+        for check in (check_shapes, check_derivatives, check_end_conditions, check_independence,
+                      check_hierarchical):
+            check(family, *case, n=n, rotor=rotor)
+    check_unsupported_raise(family, rotor=rotor)
+    check_smoke_assembly(family, n=n, rotor=rotor)
+
+
+class BasisFamilyContract:
+    """Subclass as ``TestSomething`` with ``family = YourFamily`` to get the contract tests in pytest."""
+
+    family = None
+    terms = 6
+    rotor = None
+
+    def _args(self):
+        if self.family is None:
+            raise AssertionError("set `family = YourBasisFamily` on the test class")
+        return self.family, self.rotor
+
+    def _each(self, check):
+        family, rotor = self._args()
+        cases = contract_cases(family)
+        assert cases, f"{_family(family).name}: supports no combination of field and end conditions"
+        for case in cases:
+            check(family, *case, n=self.terms, rotor=rotor)
+
+    def test_shapes(self):
+        self._each(check_shapes)
+
+    def test_derivatives(self):
+        self._each(check_derivatives)
+
+    def test_end_conditions(self):
+        self._each(check_end_conditions)
+
+    def test_independence(self):
+        self._each(check_independence)
+
+    def test_hierarchical(self):
+        self._each(check_hierarchical)
+
+    def test_unsupported_raise(self):
+        family, rotor = self._args()
+        check_unsupported_raise(family, rotor=rotor)
+
+    def test_smoke_assembly(self):
+        family, rotor = self._args()
+        check_smoke_assembly(family, n=self.terms, rotor=rotor)
