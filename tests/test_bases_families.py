@@ -11,7 +11,7 @@ import pytest
 
 import ritzedu as rz
 from ritzedu import testing
-from ritzedu.assembly.quadrature import composite_rule, gauss_legendre
+from ritzedu.assembly.quadrature import gauss_legendre
 from ritzedu.bases import Basis, BasisFamily, get_family
 from ritzedu.errors import BasisError
 from ritzedu.model import Bearing, Disk, EndSupport, Rotor, Shaft, Supports

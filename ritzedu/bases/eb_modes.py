@@ -35,7 +35,7 @@ import numpy as np
 
 from .base import Basis, BasisFamily, holds_displacement, holds_rotation
 
-__all__ = ["END_DERIVATIVES", "eb_roots", "eb_modes", "rigid_modes", "EBModes"]
+__all__ = ["END_DERIVATIVES", "bisect_roots", "eb_roots", "eb_modes", "rigid_modes", "EBModes"]
 
 #: the two derivative orders that vanish at an end of each kind
 END_DERIVATIVES = {"free": (2, 3), "pinned": (0, 2), "clamped": (0, 1), "guided": (1, 3)}
@@ -69,6 +69,16 @@ def _determinant(beta, left, right):
     return np.linalg.det(_end_matrix(beta, left, right))
 
 
+def bisect_roots(f, a, b, fa, steps=60):
+    """Refine brackets [a, b] (arrays) of sign changes of the vectorised ``f`` by bisection."""
+    for _ in range(steps):
+        m = 0.5 * (a + b)
+        fm = f(m)
+        same = np.sign(fm) == np.sign(fa)
+        a, fa, b = np.where(same, m, a), np.where(same, fm, fa), np.where(same, b, m)
+    return 0.5 * (a + b)
+
+
 @lru_cache(maxsize=128)
 def eb_roots(n: int, left: str, right: str) -> np.ndarray:
     """The first ``n`` positive roots beta_k of the frequency equation, shape ``(n,)``.
@@ -84,14 +94,8 @@ def eb_roots(n: int, left: str, right: str) -> np.ndarray:
         grid = np.arange(start, stop, 0.05)
         f = _determinant(grid, left, right)
         i = np.nonzero(np.sign(f[:-1]) * np.sign(f[1:]) < 0)[0]
-        a, b, fa = grid[i], grid[i + 1], f[i]
-        for _ in range(60):
-            m = 0.5 * (a + b)
-            fm = _determinant(m, left, right)
-            same = np.sign(fm) == np.sign(fa)
-            a, fa = np.where(same, m, a), np.where(same, fm, fa)
-            b = np.where(same, b, m)
-        found = np.concatenate([found, 0.5 * (a + b)])
+        roots = bisect_roots(lambda b: _determinant(b, left, right), grid[i], grid[i + 1], f[i])
+        found = np.concatenate([found, roots])
         start = grid[-1]
     out = found[:n].copy()
     out.flags.writeable = False
@@ -170,6 +174,11 @@ class _Modes:
         return values, slopes
 
 
+@lru_cache(maxsize=128)
+def _modes(n, left, right):
+    return _Modes(n, left, right)
+
+
 def _mean_polynomial(left_held: bool, right_held: bool):
     """Lowest-order polynomial with the rotation's zeros and nonzero mean: (value, slope) at x."""
     if left_held and right_held:
@@ -203,7 +212,7 @@ class EBModes(BasisFamily):
     def functions(self, n, field, left, right, rotor=None):
         label = f"{self.name} ({field}, {left}-{right}, N={n})"
         if field == "displacement":
-            modes = _Modes(n, left, right)
+            modes = _modes(n, left, right)
 
             def evaluate(x):
                 return modes.evaluate(x)
@@ -211,7 +220,7 @@ class EBModes(BasisFamily):
             return Basis(n, evaluate, modes.quadrature_points, (), label, {"roots": modes.betas})
         extra = holds_displacement(left) and holds_displacement(right)
         translation = not (holds_displacement(left) or holds_displacement(right))
-        modes = _Modes(n - extra + translation, left, right)
+        modes = _modes(n - extra + translation, left, right)
         first = _mean_polynomial(holds_rotation(left), holds_rotation(right)) if extra else None
 
         def evaluate(x):

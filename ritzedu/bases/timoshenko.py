@@ -40,7 +40,7 @@ import numpy as np
 
 from ..errors import BasisError
 from .base import Basis, BasisFamily, holds_displacement, holds_rotation
-from .eb_modes import _mean_polynomial, rigid_modes
+from .eb_modes import _mean_polynomial, bisect_roots, rigid_modes
 
 __all__ = ["END_COMPONENTS", "timoshenko_frequencies", "TimoshenkoModes", "Timoshenko"]
 
@@ -58,7 +58,7 @@ def _roots_u(omega, kappa, rho):
 
 
 def _cs(u, x):
-    """C = cosh(sqrt(u) x) and S = sinh(sqrt(u) x)/sqrt(u) and their signs of u, entire in u."""
+    """C = cosh(sqrt(u) x) and S = sinh(sqrt(u) x)/sqrt(u) (cos and sin/sqrt(-u) for u < 0): entire in u."""
     lam = np.sqrt(np.abs(u))
     lx = lam * x
     pos = u > 0
@@ -111,16 +111,6 @@ def _determinant(omega, kappa, rho, left, right):
     return np.linalg.det(_end_rows(omega, kappa, rho, left, right))
 
 
-def _bisect(f, a, b, fa, steps=48):
-    # brackets are a few per cent wide: 48 halvings reach round-off
-    for _ in range(steps):
-        m = 0.5 * (a + b)
-        fm = f(m)
-        same = np.sign(fm) == np.sign(fa)
-        a, fa, b = np.where(same, m, a), np.where(same, fm, fa), np.where(same, b, m)
-    return 0.5 * (a + b)
-
-
 def _scan_grid(top, kappa, rho, start=0.1):
     """Grid in beta = sqrt(omega) fine enough to separate neighbouring roots.
 
@@ -142,8 +132,9 @@ def timoshenko_frequencies(top, kappa, rho, left, right):
     beta = _scan_grid(top, kappa, rho)
     f = _determinant(beta ** 2, kappa, rho, left, right)
     i = np.nonzero(np.sign(f[:-1]) * np.sign(f[1:]) < 0)[0]
-    return _bisect(lambda om: _determinant(om, kappa, rho, left, right),
-                   beta[i] ** 2, beta[i + 1] ** 2, f[i])
+    # brackets are a few per cent wide: 48 halvings reach round-off
+    return bisect_roots(lambda om: _determinant(om, kappa, rho, left, right),
+                        beta[i] ** 2, beta[i + 1] ** 2, f[i], steps=48)
 
 
 class TimoshenkoModes:
