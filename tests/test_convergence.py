@@ -121,3 +121,13 @@ def test_cli_converge_table_and_errors(capsys):
     assert "START <= STOP" in capsys.readouterr().err
     assert main(["converge", "lee2002", "--basis", "nope", "--terms", "4:5"]) == 2
     assert "available" in capsys.readouterr().err
+
+
+def test_columns_are_matched_one_to_one():
+    # one crossing near two close reference speeds fills only the nearer column
+    from types import SimpleNamespace
+
+    from ritzedu.analysis.convergence import _align
+
+    found = [SimpleNamespace(speed=4.15), SimpleNamespace(speed=30.0)]
+    assert list(_align(found, [4.03, 4.17, 26.8], 0.05)) == [-1, 0, -1]

@@ -52,14 +52,19 @@ def _critical(rotor, basis, n, max_speed, count, kwargs):
 
 
 def _align(found, columns, match):
-    """For each column speed, the index of the nearest found speed within ``match`` (or -1)."""
+    """For each column speed, the index of its found speed (or -1): a one-to-one assignment
+    minimising the total relative distance, pairs further apart than ``match`` dropped."""
+    from scipy.optimize import linear_sum_assignment
+
     out = np.full(len(columns), -1)
     speeds = np.array([c.speed for c in found])
-    if speeds.size == 0:
+    if speeds.size == 0 or len(columns) == 0:
         return out
-    for j, ref in enumerate(columns):
-        k = int(np.argmin(np.abs(speeds - ref)))
-        if abs(speeds[k] - ref) <= match * abs(ref):
+    cols = np.asarray(columns, dtype=float)
+    dist = np.abs(speeds[None, :] - cols[:, None]) / np.abs(cols)[:, None]
+    rows, picks = linear_sum_assignment(np.where(dist <= match, dist, 1e6))
+    for j, k in zip(rows, picks):
+        if dist[j, k] <= match:
             out[j] = k
     return out
 
