@@ -44,6 +44,14 @@ def plot_convergence(result, ax=None, critical=None, kind=None):
     else:
         ax.set_ylabel("critical speed (dimensionless)")
         ax.set_title(f"Rezoning: {result.rotor.name}")
+    if kind == "error":  # plain integer N on the log axis
+        from matplotlib.ticker import FixedFormatter, FixedLocator, NullFormatter, NullLocator
+
+        ticks = n if n.size <= 12 else n[:: int(np.ceil(n.size / 12))]
+        ax.xaxis.set_major_locator(FixedLocator(ticks))
+        ax.xaxis.set_major_formatter(FixedFormatter([str(int(t)) for t in ticks]))
+        ax.xaxis.set_minor_locator(NullLocator())
+        ax.xaxis.set_minor_formatter(NullFormatter())
     ax.set_xlabel("terms N per series")
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize="small")
