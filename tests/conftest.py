@@ -1,0 +1,62 @@
+"""Shared fixtures: the paper's rotor and small closed-form rotors."""
+
+import os
+
+import matplotlib
+import numpy as np
+import pytest
+
+matplotlib.use("Agg")
+os.environ.setdefault("MPLBACKEND", "Agg")
+
+import ritzedu as rz  # noqa: E402
+
+
+@pytest.fixture(scope="session")
+def lee2002():
+    return rz.load("lee2002")
+
+
+@pytest.fixture(scope="session")
+def lee_system(lee2002):
+    return rz.assemble(lee2002, "free-free-eb", 10)
+
+
+@pytest.fixture(scope="session")
+def lee_campbell(lee_system):
+    return rz.campbell(lee_system, max_speed=50.0, count=201)
+
+
+def rigid_rotor(k=1e-3, mu=1.0, r_polar=0.3, r_trans=0.2, c=0.0, radius=0.025):
+    """A uniform shaft with a centre disk on two isotropic bearings at the ends.
+
+    Soft bearings (k << the first flexible stiffness, about 500) make the rotor
+    move as a rigid body, for which closed forms exist (see rigid_closed_form).
+    """
+    shaft = rz.Shaft(kappa_prime=2.0 * (10 / 9) / (1.3 * radius**2), radius=radius)
+    disks = (rz.Disk(0.5, mu, r_polar, r_trans),)
+    bearings = (rz.Bearing(0.0, "isotropic", {"k": k, "c": c}), rz.Bearing(1.0, "isotropic", {"k": k, "c": c}))
+    return rz.Rotor(shaft, disks, bearings, name="rigid")
+
+
+def rigid_closed_form(rotor, speed):
+    """Rigid-body whirl frequencies of ``rigid_rotor`` (undamped), from Newton-Euler.
+
+    Translation: m w^2 = 2k. Conical: I_t w^2 - I_p Omega w - k_theta = 0 with
+    k_theta = 2 k (1/2)^2; forward root w_f > 0, backward root w_b = |negative root|.
+    I_t and I_p about the centre: shaft (1/12 + r^2/4, r^2/2) plus the disk (mu r_T^2, mu r_L^2).
+    """
+    r = rotor.shaft.radius
+    d = rotor.disks[0]
+    k = rotor.bearings[0].params["k"]
+    m = 1.0 + d.mass_ratio
+    it = 1.0 / 12.0 + r**2 / 4.0 + d.mass_ratio * d.transverse_gyration**2
+    ip = r**2 / 2.0 + d.mass_ratio * d.polar_gyration**2
+    kt = 2.0 * k * 0.25
+    disc = np.sqrt((ip * speed) ** 2 + 4.0 * it * kt)
+    return {
+        "translation": np.sqrt(2.0 * k / m),
+        "forward": (ip * speed + disc) / (2.0 * it),
+        "backward": (-ip * speed + disc) / (2.0 * it),
+        "I_t": it, "I_p": ip, "k_theta": kt, "m": m, "k": k,
+    }
