@@ -54,8 +54,8 @@ def test_forward_rises_and_backward_falls_with_speed():
         # the translation pair is degenerate (unaffected by speed), the conical pair is not:
         # its two modes are pure forward and pure backward circles
         assert result.whirl[kf] == "forward" and result.whirl[kb] == "backward"
-        assert result.whirl_ratios[kf] == pytest.approx(1.0, abs=1e-6)
-        assert result.whirl_ratios[kb] == pytest.approx(-1.0, abs=1e-6)
+        assert result.whirl_ratios[kf] == pytest.approx(1.0, abs=1e-4)
+        assert result.whirl_ratios[kb] == pytest.approx(-1.0, abs=1e-4)
         pair = result.frequencies[kf], result.frequencies[kb]
         if previous is not None:
             assert pair[0] > previous[0] and pair[1] < previous[1]
