@@ -68,33 +68,116 @@ def _normalise(system, vectors):
     return vectors / (np.sqrt(mass) * phase)[None, :]
 
 
-def eigensolve(system, speed: float):
-    """All 2n eigenvalues and normalised right eigenvectors of A(speed): ``(lam, Phi)``.
+def eigensolve(system, speed: float, left: bool = False):
+    """Eigenvalues and normalised right eigenvectors of A(speed): ``(lam, Phi)``.
 
     Shapes ``(2n,)`` and ``(2n, 2n)``; column j of Phi is the state vector [q; q_t].
+    With ``left=True`` also LAPACK's left eigenvectors of A, ``(lam, Phi, vl)``
+    (``vl[:, j]^H A = lambda_j vl[:, j]^H``), to be bi-orthonormalised by
+    :func:`left_vectors`.
     """
     A = system.state_matrix(speed)
+    if left:
+        from scipy.linalg import eig
+
+        lam, vl, vec = eig(A, left=True, right=True)
+        defective = _repair_clusters(A, lam, vec, vl)
+        return lam, _normalise(system, vec), vl, defective
     lam, vec = np.linalg.eig(A)
     return lam, _normalise(system, vec)
 
 
-def left_vectors(system, speed, form, vectors):
-    """Bi-orthonormal left eigenvectors for the full set of right ones (Eq. 28).
+def _clusters(lam, rtol=1e-6):
+    """Groups (index arrays, size >= 2) of eigenvalues equal to a relative ``rtol``."""
+    scale = np.abs(lam).max()
+    order = np.argsort(lam.imag + 1e-3 * lam.real)
+    groups, current = [], [order[0]]
+    for i in order[1:]:
+        ref = lam[current[-1]]
+        if abs(lam[i] - ref) <= rtol * max(abs(ref), 1e-6 * scale):
+            current.append(i)
+        else:
+            groups.append(current)
+            current = [i]
+    groups.append(current)
+    return [np.array(g) for g in groups if len(g) > 1]
 
-    Raises :class:`AnalysisError` when the right eigenvector matrix is singular
-    (a defective eigenvalue, e.g. the double zero of a rigid-body mode).
+
+def _repair_clusters(A, lam, vec, vl):
+    """Give each repeated eigenvalue well-separated right and left eigenvectors, in place.
+
+    LAPACK may return nearly parallel eigenvectors for a repeated (but not
+    defective) eigenvalue, e.g. the y and z modes of an isotropic rotor. For each
+    cluster of size k whose vectors are nearly dependent, the k smallest singular vectors of A - mean(lambda) I span
+    the right (and left) eigenspace; when fewer than k singular values are at
+    round-off level the eigenvalue is defective (a Jordan block). Returns a mask
+    of defective eigenvalues.
     """
-    S, _ = system.state_matrices(speed, form)
-    cond = np.linalg.cond(vectors)
-    if not np.isfinite(cond) or cond > 1e12:
+    defective = np.zeros(lam.size, dtype=bool)
+    norm = np.abs(A).max()
+    for group in _clusters(lam):
+        k = group.size
+        block = vec[:, group] / np.linalg.norm(vec[:, group], axis=0)
+        if np.linalg.svd(block, compute_uv=False)[-1] > 1e-4:
+            continue  # independent enough: LAPACK's vectors serve
+        centre = lam[group].mean()
+        u, sv, vh = np.linalg.svd(A - centre * np.eye(A.shape[0]))
+        if sv[-k] > 1e-8 * norm:
+            defective[group] = True
+            continue
+        vec[:, group] = vh[-k:].conj().T
+        vl[:, group] = u[:, -k:]
+    return defective
+
+
+def left_vectors(system, speed, form, lam, vectors, vl, defective=None):
+    """Bi-orthonormal left eigenvectors PhiL of the pencil (R, S) (Eqs. 27-28).
+
+    A left eigenvector y of A = S^{-1} R (y^T A = lambda y^T) gives PhiL = S^{-T} y.
+    Each is scaled so PhiL_j^T S Phi_j = 1, then the set is corrected by
+    (PhiL^T S Phi)^{-1}: that makes the pairs of a repeated eigenvalue (e.g. the
+    y and z modes of an isotropic rotor) bi-orthonormal too, so that
+    PhiL^T S Phi = I and PhiL^T R Phi = Lambda hold for the whole set.
+
+    Raises :class:`AnalysisError` for a defective eigenvalue (a Jordan block,
+    such as the double zero of a rigid-body mode), which has no bi-orthonormal
+    left eigenvector.
+    """
+    if defective is not None and np.any(defective):
+        value = complex(lam[np.argmax(defective)])
         raise AnalysisError(
-            f"the right eigenvectors are (nearly) linearly dependent (condition number {cond:.2e}): "
-            "a defective eigenvalue such as the double zero of a rigid-body mode has no "
+            f"eigenvalue {value:.6g} is defective (a repeated eigenvalue with too few eigenvectors, such "
+            "as the double zero of a rigid-body mode, or equal y and z stiffness with one-sided "
+            "cross-coupling): it has no bi-orthonormal left eigenvector; add bearings or supports, "
+            "or use the direct (frequency-response) route"
+        )
+    S, _ = system.state_matrices(speed, form)
+    L = np.linalg.solve(S.T, vl.conj())
+    SP = S @ vectors
+    d = np.sum(L * SP, axis=0)
+    size = np.linalg.norm(L, axis=0) * np.linalg.norm(SP, axis=0)
+    bad = np.abs(d) <= 1e-13 * size  # an exactly defective eigenvalue
+    if np.any(bad):
+        value = complex(lam[np.argmax(bad)])
+        raise AnalysisError(
+            f"eigenvalue {value:.6g} is defective (its left and right eigenvectors are S-orthogonal): a "
+            "repeated eigenvalue with a single eigenvector, such as the double zero of a rigid-body mode, "
+            "has no bi-orthonormal left eigenvector; add bearings or supports, or use the direct "
+            "(frequency-response) route"
+        )
+    L = L / d
+    D = L.T @ SP
+    cond = np.linalg.cond(D)
+    # D is I up to round-off for distinct eigenvalues and well conditioned for a repeated but
+    # non-defective one; a defective pair perturbed by round-off makes it singular to ~sqrt(eps)
+    if not np.isfinite(cond) or cond > 1e6:
+        raise AnalysisError(
+            f"the eigenvectors are (nearly) linearly dependent (condition number {cond:.2e}): a defective "
+            "or nearly defective eigenvalue, such as the double zero of a rigid-body mode, has no "
             "bi-orthonormal left eigenvector; add bearings or supports, or use the direct "
             "(frequency-response) route"
         )
-    inv = np.linalg.inv(vectors)  # rows: PhiL_j^T S
-    return np.linalg.solve(S.T, inv.T)
+    return L @ np.linalg.inv(D).T
 
 
 def mode_whirl_ratio(system, vectors):

@@ -43,7 +43,7 @@ class ModalResult:
         self.system = system
         self.speed = float(speed)
         self.form = system.resolve_form(self.speed, form)
-        lam, vec = eigensolve(system, self.speed)
+        lam, vec, self._vl, self._defective = eigensolve(system, self.speed, left=True)
         self.all_eigenvalues = lam
         self.all_vectors = vec
         self.index = half_spectrum(lam)
@@ -86,19 +86,27 @@ class ModalResult:
 
     @cached_property
     def all_left_vectors(self):
-        return left_vectors(self.system, self.speed, self.form, self.all_vectors)
+        return left_vectors(self.system, self.speed, self.form, self.all_eigenvalues, self.all_vectors,
+                            self._vl, self._defective)
 
     @property
     def left_vectors(self):
         return self.all_left_vectors[:, self.index]
 
     def biorthogonality_residual(self) -> float:
-        """max |PhiL^T S Phi - I| and max |PhiL^T R Phi - Lambda| / max|lambda| (Eq. 28)."""
+        """Largest scaled deviation from PhiL^T S Phi = I and PhiL^T R Phi = Lambda (Eq. 28).
+
+        Entry (i, j) is divided by sqrt(c_i c_j), c_j = |S^T PhiL_j| |Phi_j| >= 1 the
+        condition number of eigenvalue j (for which round-off is unavoidably amplified),
+        and the R residual also by max |lambda|. Well-conditioned modes have c_j ~ 1.
+        """
         S, R = self.system.state_matrices(self.speed, self.form)
         L, P, lam = self.all_left_vectors, self.all_vectors, self.all_eigenvalues
-        e1 = np.abs(L.T @ S @ P - np.eye(lam.size)).max()
-        e2 = np.abs(L.T @ R @ P - np.diag(lam)).max() / max(np.abs(lam).max(), 1.0)
-        return float(max(e1, e2))
+        c = np.linalg.norm(S.T @ L, axis=0) * np.linalg.norm(P, axis=0)
+        scale = np.sqrt(np.outer(c, c))
+        e1 = np.abs(L.T @ S @ P - np.eye(lam.size)) / scale
+        e2 = np.abs(L.T @ R @ P - np.diag(lam)) / scale / max(np.abs(lam).max(), 1.0)
+        return float(max(e1.max(), e2.max()))
 
     # -- presentation -----------------------------------------------------------------
     def rows(self, count=None):
