@@ -14,7 +14,7 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from ..tables import html_table, text_table
-from .eigen import classify_modes, eigensolve, half_spectrum
+from .eigen import classify_modes, eigensolve, half_spectrum, real_matmul
 
 __all__ = ["mac", "CampbellResult", "campbell", "speed_grid"]
 
@@ -23,9 +23,9 @@ def mac(system, a, b):
     """Mass-weighted modal assurance criterion between state vectors ``a`` (2n, i) and ``b`` (2n, j)."""
     n = system.n
     qa, qb = a[:n], b[:n]
-    Mb = system.M @ qb
+    Mb = real_matmul(system.M, qb)
     cross = np.abs(qa.conj().T @ Mb) ** 2
-    na = np.sum(qa.conj() * (system.M @ qa), axis=0).real
+    na = np.sum(qa.conj() * real_matmul(system.M, qa), axis=0).real
     nb = np.sum(qb.conj() * Mb, axis=0).real
     return cross / np.outer(na, nb)
 

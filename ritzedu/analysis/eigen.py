@@ -56,11 +56,17 @@ def half_spectrum(eigenvalues):
     return top[np.lexsort((-lam.real[top], im[top]))]
 
 
+def real_matmul(A, Z):
+    """``A @ Z`` for real ``A`` and complex ``Z`` through two real BLAS products
+    (numpy's mixed real-complex matmul does not use BLAS and is far slower)."""
+    return A @ Z.real + 1j * (A @ Z.imag)
+
+
 def _normalise(system, vectors):
     """Scale state vectors so q^H M q = 1 and the largest |q_k| is real positive."""
     n = system.n
     q = vectors[:n]
-    mass = np.sum(q.conj() * (system.M @ q), axis=0).real
+    mass = np.sum(q.conj() * real_matmul(system.M, q), axis=0).real
     mass = np.where(mass > 0, mass, 1.0)
     k = np.argmax(np.abs(q), axis=0)
     phase = q[k, np.arange(q.shape[1])]
@@ -188,8 +194,8 @@ def mode_whirl_ratio(system, vectors):
     """
     sl = system.slices
     pv, pw = system._cache.get("whirl_basis") or _whirl_basis(system)
-    V = pv @ vectors[sl["v"]]
-    W = pw @ vectors[sl["w"]]
+    V = real_matmul(pv, vectors[sl["v"]])
+    W = real_matmul(pw, vectors[sl["w"]])
     return whirl_ratio(V, W, system._cache["whirl_weights"])
 
 

@@ -39,8 +39,8 @@ def _orders(text):
 
 
 def _grid_count(max_speed):
-    # at least 201 points, and no wider than 0.25 between speeds
-    return max(201, int(max_speed / 0.25) + 1)
+    # brackets for the root finder: at least 101 points, no wider than 0.5 apart
+    return max(101, int(max_speed / 0.5) + 1)
 
 
 def run_critical(args):
