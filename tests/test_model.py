@@ -159,3 +159,16 @@ def test_unknown_model_name_lists_examples():
     with pytest.raises(ModelFileError, match="lee2002"):
         rz.load("no-such-rotor")
     assert "lee2002" in rz.examples()
+
+
+def test_results_in_si_units(lee_campbell, lee_system):
+    cs = lee_campbell.critical_speeds()
+    tau = 0.0016
+    assert cs.speeds_in("rad/s") == pytest.approx(cs.speeds / tau)
+    assert cs.speeds_in("Hz") == pytest.approx(cs.speeds / (2 * math.pi * tau))
+    assert cs.speeds_in("rpm") == pytest.approx(cs.speeds / (2 * math.pi * tau) * 60)
+    modes = rz.modal(lee_system, 4.0)
+    assert modes.frequencies_in("Hz") == pytest.approx(modes.frequencies / (2 * math.pi * tau))
+    bare = rz.modal(lee_system.rotor.replace(scales=None), 4.0)
+    with pytest.raises(ValueError, match="no scales"):
+        bare.frequencies_in("rpm")

@@ -55,6 +55,12 @@ class CriticalSpeeds(tuple):
     def scales(self):
         return self.system.rotor.scales
 
+    def speeds_in(self, unit: str):
+        """Critical speeds in ``"rad/s"``, ``"Hz"`` or ``"rpm"`` (needs the rotor's scales)."""
+        from .modal import convert
+
+        return convert(self.speeds, self.scales, unit)
+
     def to_dict(self):
         out = []
         for c in self:

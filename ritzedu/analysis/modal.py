@@ -10,7 +10,22 @@ from ..tables import html_table, text_table
 from .eigen import (classify_modes, damping_ratio, eigensolve, half_spectrum, left_vectors,
                     log_decrement)
 
-__all__ = ["ModalResult", "modal", "as_system"]
+__all__ = ["ModalResult", "modal", "as_system", "convert"]
+
+
+def convert(values, scales, unit: str):
+    """Dimensionless speeds or frequencies (units of 1/tau) in ``"rad/s"``, ``"Hz"`` or ``"rpm"``."""
+    from ..errors import AnalysisError
+
+    if unit == "dimensionless":
+        return np.asarray(values, dtype=float)
+    if scales is None:
+        raise AnalysisError(f"unit = {unit!r}: this rotor has no scales (tau); build it with Rotor.from_si "
+                            "or give a [scales] table in its model file")
+    table = {"rad/s": scales.rad_per_s, "Hz": scales.hz, "rpm": scales.rpm}
+    if unit not in table:
+        raise AnalysisError(f"unit = {unit!r}: expected 'dimensionless', 'rad/s', 'Hz' or 'rpm'")
+    return table[unit](np.asarray(values, dtype=float))
 
 
 def as_system(model, basis="free-free-eb", terms=10, **kwargs):
@@ -63,6 +78,10 @@ class ModalResult:
     @property
     def damping_ratios(self):
         return damping_ratio(self.eigenvalues)
+
+    def frequencies_in(self, unit: str):
+        """Whirl frequencies in ``"rad/s"``, ``"Hz"`` or ``"rpm"`` (needs the rotor's scales)."""
+        return convert(self.frequencies, self.system.rotor.scales, unit)
 
     @property
     def stable(self) -> bool:
