@@ -1,0 +1,249 @@
+"""Natural mode functions along the shaft (Eq. 30) and their whirl ellipses (SPEC section 6).
+
+Mode functions (Eq. 30): for the right eigenvector Phi of a mode (state [q; q_t]),
+Psi_v(x) = sum_j psi_j(x) Phi_(j), Psi_alpha(x) = sum_j phi_j(x) Phi_(N+j), and
+likewise Psi_w, Psi_beta, each complex, evaluated at any x in [0, 1].
+
+Whirl ellipse at one x: with v = Re(V e^{i w t}), w = Re(W e^{i w t}) the point
+v + i w traces r_f e^{i w t} + r_b e^{-i w t}, r_f = (V + i W)/2 (forward circle,
+turning from +Y to +Z with the spin), r_b = (conj V + i conj W)/2 (backward). So
+
+    a = |r_f| + |r_b|      semi-major axis,
+    b = |r_f| - |r_b|      signed semi-minor axis, b > 0 forward whirl,
+    theta = (arg r_f + arg r_b)/2   tilt of the major axis from +Y towards +Z,
+
+theta in (-pi/2, pi/2] (an axis has no direction). theta does not change when
+(V, W) is multiplied by a complex number, so it does not depend on the phase of
+the eigenvector; it is NaN where the orbit is a circle or a point (no major axis).
+
+Normalisation ("peak", the default): each mode is scaled so that the largest
+semi-major axis on the shaft is a = 1 (found on a fixed grid of 401 points plus
+the disk and bearing stations, whatever x is asked for), and its phase is turned
+so that at that station the orbit is at the end of its major axis at t = 0 with
+Re V >= 0. a, b (and theta) therefore compare across modes and speeds.
+``normalize="mass"`` keeps the modal-mass scaling of :func:`~ritzedu.analysis.modal`
+(q^H M q = 1) with the same phase rule.
+
+Forward, backward or mixed is decided for the whole mode by the mass-weighted
+whirl ratio of :mod:`ritzedu.analysis.whirl` (dominant sense along the shaft),
+not by the sign of b at one station.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..assembly.system import FIELDS
+from ..tables import html_table, text_table
+from .eigen import classify_modes
+
+__all__ = ["ellipse_parameters", "orbit_points", "mode_functions", "ModeShape", "mode_shape",
+           "mode_shapes", "critical_mode_shapes", "NORMALIZATIONS"]
+
+NORMALIZATIONS = ("peak", "mass")
+_REFERENCE_POINTS = 401
+_CIRCLE_TOL = 1e-9
+
+
+def ellipse_parameters(V, W):
+    """Semi-major a, signed semi-minor b (> 0 forward) and tilt theta of the orbits of V, W.
+
+    ``V`` and ``W`` are complex arrays of the same shape; the three outputs share
+    it. theta (radians, in (-pi/2, pi/2]) is NaN where |r_f| or |r_b| is below
+    1e-9 a (a circle or a point has no major axis).
+    """
+    from .whirl import circular_components
+
+    rf, rb = circular_components(V, W)
+    mf, mb = np.abs(rf), np.abs(rb)
+    a = mf + mb
+    b = mf - mb
+    theta = 0.5 * (np.angle(rf) + np.angle(rb))
+    # fold into (-pi/2, pi/2]
+    theta = theta - np.pi * np.ceil((theta - np.pi / 2) / np.pi)
+    degenerate = np.minimum(mf, mb) <= _CIRCLE_TOL * np.where(a > 0, a, 1.0)
+    theta = np.where(degenerate, np.nan, theta)
+    return a, b, theta
+
+
+def orbit_points(V, W, count: int = 73):
+    """The orbit (y(t), z(t)) = (Re V e^{it}, Re W e^{it}) at ``count`` phases over one period.
+
+    Returns two arrays of shape ``np.shape(V) + (count,)``.
+    """
+    phase = np.exp(1j * np.linspace(0.0, 2.0 * np.pi, int(count)))
+    V = np.asarray(V)[..., None]
+    W = np.asarray(W)[..., None]
+    return (V * phase).real, (W * phase).real
+
+
+def mode_functions(system, vectors, x):
+    """Eq. 30: the four mode functions at ``x`` for right eigenvectors ``vectors``.
+
+    ``vectors`` has shape ``(2n,)``/``(n,)`` or ``(2n, k)``/``(n, k)`` (only the q
+    part is used); ``x`` shape ``(m,)``. Returns a dict field -> complex array of
+    shape ``(m,)`` or ``(m, k)``.
+    """
+    x = np.atleast_1d(np.asarray(x, dtype=float))
+    sl = system.slices
+    return {f: system.field_values(x, f) @ np.asarray(vectors)[sl[f]] for f in FIELDS}
+
+
+def _reference_x(system):
+    return np.union1d(np.linspace(0.0, 1.0, _REFERENCE_POINTS), system.rotor.stations)
+
+
+def _normalising_factor(system, q, normalize):
+    """Complex c such that c q satisfies the stated normalisation (see module docstring)."""
+    if normalize not in NORMALIZATIONS:
+        raise ValueError(f"normalize = {normalize!r}: expected one of {', '.join(NORMALIZATIONS)}")
+    f = mode_functions(system, q, _reference_x(system))
+    a, _, _ = ellipse_parameters(f["v"], f["w"])
+    k = int(np.argmax(a))
+    from .whirl import circular_components
+
+    rf, rb = circular_components(f["v"][k], f["w"][k])
+    # multiplying V, W by c turns r_f by arg c and r_b by -arg c
+    if abs(rf) > 0 and abs(rb) > 0:
+        turn = np.exp(0.5j * (np.angle(rb) - np.angle(rf)))  # r_f, r_b aligned at t = 0
+    elif abs(rf) > 0:
+        turn = np.exp(-1j * np.angle(rf))
+    else:
+        turn = np.exp(1j * np.angle(rb))
+    if (turn * f["v"][k]).real < -1e-12 * a[k]:
+        turn = -turn
+    if normalize == "mass":
+        mass = np.real(np.conj(q) @ system.M @ q)
+        return turn / np.sqrt(mass) if mass > 0 else turn
+    return turn / a[k] if a[k] > 0 else turn
+
+
+class ModeShape:
+    """One natural mode along the shaft at one spin speed.
+
+    Attributes
+    ----------
+    system : RitzSystem
+    speed : spin speed Omega (dimensionless)
+    eigenvalue : complex lambda (Im >= 0); frequency = Im(lambda)
+    mode : index of the mode in :func:`~ritzedu.analysis.modal` order (ascending frequency)
+    q : (n,) complex generalized coordinates of the normalised mode
+    x : (m,) stations
+    fields : dict ``"v", "alpha", "w", "beta"`` -> (m,) complex mode functions (Eq. 30)
+    a, b, theta : (m,) whirl ellipse along x (theta in radians)
+    whirl_ratio, whirl : dominant whirl of the whole mode (forward/backward/mixed)
+    normalize : ``"peak"`` (max a = 1 on the shaft) or ``"mass"`` (q^H M q = 1)
+    label : a short legend label
+    """
+
+    def __init__(self, system, speed, eigenvalue, vector, x=None, normalize="peak", mode=None, label=None):
+        self.system = system
+        self.speed = float(speed)
+        self.eigenvalue = complex(eigenvalue)
+        self.mode = mode
+        self.normalize = normalize
+        vector = np.asarray(vector)
+        ratio, whirl = classify_modes(system, vector[:, None])
+        self.whirl_ratio, self.whirl = float(ratio[0]), str(whirl[0])
+        q = vector[: system.n]
+        self.q = q * _normalising_factor(system, q, normalize)
+        self.x = np.linspace(0.0, 1.0, 101) if x is None else np.atleast_1d(np.asarray(x, dtype=float))
+        self.fields = mode_functions(system, self.q, self.x)
+        self.a, self.b, self.theta = ellipse_parameters(self.fields["v"], self.fields["w"])
+        which = "mode" if mode is None else f"mode {mode + 1}"
+        self.label = label or f"{which} at speed {self.speed:.4g}"
+
+    @property
+    def frequency(self) -> float:
+        return self.eigenvalue.imag
+
+    @property
+    def theta_deg(self):
+        return np.degrees(self.theta)
+
+    def at(self, x):
+        """Mode functions at other stations: dict field -> complex array like ``x``."""
+        return mode_functions(self.system, self.q, x)
+
+    def ellipse_at(self, x):
+        """(a, b, theta) at other stations."""
+        f = self.at(x)
+        return ellipse_parameters(f["v"], f["w"])
+
+    def orbit(self, x, count=73):
+        """Orbit (y, z) of the cross-section at ``x`` over one period: two arrays ``(m, count)``."""
+        f = self.at(x)
+        return orbit_points(f["v"], f["w"], count)
+
+    def to_dict(self):
+        return {"speed": self.speed, "frequency": self.frequency, "whirl": self.whirl,
+                "whirl_ratio": self.whirl_ratio, "normalize": self.normalize, "x": self.x.tolist(),
+                "a": self.a.tolist(), "b": self.b.tolist(), "theta_deg": self.theta_deg.tolist()}
+
+    def plot(self, kind="ellipse", ax=None, **kwargs):
+        """``kind="ellipse"``: a, b, theta along x (the paper's Figs. 6-8); ``"3d"``: the whirling shaft."""
+        from ..plotting import modes as pm
+
+        if kind == "ellipse":
+            return pm.plot_ellipse_parameters([self], axes=ax, **kwargs)
+        if kind == "3d":
+            return pm.plot_mode_3d(self, ax=ax, **kwargs)
+        raise ValueError(f"kind = {kind!r}: expected 'ellipse' or '3d'")
+
+    _HEAD = ["x", "a", "b", "theta (deg)"]
+
+    def _rows(self, count=11):
+        idx = np.unique(np.linspace(0, self.x.size - 1, min(count, self.x.size)).round().astype(int))
+        return [[float(self.x[i]), float(self.a[i]), float(self.b[i]), float(self.theta_deg[i])] for i in idx]
+
+    def __str__(self):
+        return (f"{self.label}: frequency {self.frequency:.6g}, {self.whirl} whirl "
+                f"(ratio {self.whirl_ratio:+.3f}), normalised {self.normalize!r}\n" + text_table(self._HEAD, self._rows()))
+
+    def __repr__(self):
+        return f"<ModeShape speed={self.speed:g} frequency={self.frequency:.6g} {self.whirl}>"
+
+    def _repr_html_(self):
+        return html_table(self._HEAD, self._rows(), caption=f"{self.label}: {self.whirl} whirl")
+
+
+def mode_shape(model, speed, mode=0, x=None, normalize="peak", basis="free-free-eb", terms=10, **kwargs):
+    """The ``mode``-th mode (0 = lowest frequency) of ``model`` at ``speed`` as a :class:`ModeShape`."""
+    return mode_shapes(model, speed, [mode], x, normalize, basis, terms, **kwargs)[0]
+
+
+def mode_shapes(model, speed, modes=(0, 1), x=None, normalize="peak", basis="free-free-eb", terms=10, **kwargs):
+    """Several modes at one speed: a list of :class:`ModeShape` (``modes`` are 0-based indices)."""
+    from ..errors import AnalysisError
+    from .modal import modal
+
+    result = modal(model, speed, basis=basis, terms=terms, **kwargs)
+    count = len(result.eigenvalues)
+    out = []
+    for k in modes:
+        if isinstance(k, bool) or not isinstance(k, (int, np.integer)) or not 0 <= k < count:
+            raise AnalysisError(f"mode = {k!r}: expected a whole number from 0 to {count - 1} (0 = lowest)")
+        out.append(ModeShape(result.system, result.speed, result.eigenvalues[k], result.vectors[:, k], x,
+                             normalize, mode=int(k)))
+    return out
+
+
+def critical_mode_shapes(critical, which=None, x=None, normalize="peak"):
+    """Mode shapes at critical speeds (the paper's Figs. 6-8).
+
+    ``critical`` is a :class:`~ritzedu.analysis.CriticalSpeeds`; ``which`` the
+    0-based indices to take (default all). The mode at each critical speed is
+    the one whose eigenvalue there is closest to the critical speed's eigenvalue.
+    """
+    from .modal import modal
+
+    system = critical.system
+    idx = range(len(critical)) if which is None else which
+    out = []
+    for i in idx:
+        c = critical[i]
+        result = modal(system, c.speed)
+        k = int(np.argmin(np.abs(result.eigenvalues - c.eigenvalue)))
+        out.append(ModeShape(system, c.speed, result.eigenvalues[k], result.vectors[:, k], x, normalize,
+                             mode=k, label=f"critical speed {i + 1} ({c.speed:.4g}, {c.whirl})"))
+    return out
