@@ -1,0 +1,7 @@
+"""Forced response: steady unbalance response (Eqs. 31-38) and time integration (SPEC section 7)."""
+
+from .forcing import Unbalance, disk_unbalances, scale_damping, unbalance_vector
+from .unbalance import UnbalanceResponse, direct_response, modal_response, unbalance_response
+
+__all__ = ["Unbalance", "disk_unbalances", "scale_damping", "unbalance_vector", "UnbalanceResponse",
+           "direct_response", "modal_response", "unbalance_response"]

@@ -1,0 +1,111 @@
+"""Unbalance loads (SPEC section 7, Eqs. 33-35) and a damping-scaled copy of a system.
+
+An unbalance of mass ratio m (scaled by rho A L) at eccentricity eps (scaled by
+L) and angle phase, at station x, on a shaft turning through the angle
+theta(t) (theta' = Omega), loads the v and w equations with
+
+    Q^v = psi(x) m eps (Omega^2 cos(theta + phase) + Omega' sin(theta + phase)),
+    Q^w = psi(x) m eps (Omega^2 sin(theta + phase) - Omega' cos(theta + phase)),
+
+the inertia of the eccentric mass (the Omega' terms vanish at constant speed).
+With the speed-independent complex vector Q0 (Q0^v = psi(x) m eps e^{i phase},
+Q0^w = -i Q0^v) this is Q(t) = Re((Omega^2 - i Omega') Q0 e^{i theta}); at
+constant speed Qhat = Omega^2 Q0 (Eq. 35 with the -i the printed paper drops:
+without it the load would not rotate forward).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+
+import numpy as np
+
+from .._validate import finite, nonnegative, positive, unit_interval
+from ..errors import AnalysisError
+
+__all__ = ["Unbalance", "disk_unbalances", "unbalance_vector", "scale_damping"]
+
+
+@dataclass(frozen=True)
+class Unbalance:
+    """An unbalance at station ``x``: mass ratio, eccentricity (scaled by L), phase (radians).
+
+    Use :meth:`on_disk` for the paper's case, an eccentric disk (m = mu_d).
+    """
+
+    x: float
+    mass_ratio: float
+    eccentricity: float
+    phase: float = 0.0
+
+    def __post_init__(self):
+        object.__setattr__(self, "x", unit_interval("unbalance.x", self.x, AnalysisError))
+        object.__setattr__(self, "mass_ratio", positive("unbalance.mass_ratio", self.mass_ratio, AnalysisError))
+        object.__setattr__(self, "eccentricity",
+                           nonnegative("unbalance.eccentricity", self.eccentricity, AnalysisError))
+        object.__setattr__(self, "phase", finite("unbalance.phase", self.phase, AnalysisError))
+
+    @classmethod
+    def on_disk(cls, rotor, index: int, eccentricity: float, phase: float = 0.0) -> "Unbalance":
+        """The eccentricity ``eccentricity`` of disk ``index`` of ``rotor`` (mass ratio mu_d)."""
+        disks = rotor.disks
+        if isinstance(index, bool) or not isinstance(index, (int, np.integer)) or not 0 <= index < len(disks):
+            raise AnalysisError(f"disk index = {index!r}: the rotor has {len(disks)} disk(s) "
+                                f"(indices 0 to {len(disks) - 1})")
+        d = disks[index]
+        return cls(d.x, d.mass_ratio, eccentricity, phase)
+
+    @property
+    def amplitude(self) -> float:
+        """m eps: the force per unit Omega^2."""
+        return self.mass_ratio * self.eccentricity
+
+
+def disk_unbalances(rotor, eccentricity: float = 1e-3, phase: float = 0.0) -> tuple:
+    """The same eccentricity and phase on every disk (the CLI default)."""
+    if not rotor.disks:
+        raise AnalysisError(f"rotor {rotor.name!r} has no disks: give the unbalances explicitly, "
+                            "e.g. Unbalance(x=1.0, mass_ratio=0.1, eccentricity=1e-3)")
+    return tuple(Unbalance.on_disk(rotor, i, eccentricity, phase) for i in range(len(rotor.disks)))
+
+
+def unbalance_vector(system, unbalances):
+    """Q0, shape ``(n,)`` complex: the unbalance load per unit Omega^2 (Qhat = Omega^2 Q0)."""
+    unbalances = tuple(unbalances)
+    if not unbalances or not all(isinstance(u, Unbalance) for u in unbalances):
+        raise AnalysisError("unbalances: expected one or more Unbalance(x, mass_ratio, eccentricity, phase)")
+    sl = system.slices
+    x = np.array([u.x for u in unbalances])
+    amp = np.array([u.amplitude * np.exp(1j * u.phase) for u in unbalances])
+    Q0 = np.zeros(system.n, dtype=complex)
+    Q0[sl["v"]] = system.field_values(x, "v").T @ amp
+    Q0[sl["w"]] = -1j * (system.field_values(x, "w").T @ amp)
+    return Q0
+
+
+class _ScaledDamping:
+    """A bearing model whose damping is ``factor`` times that of ``model``."""
+
+    def __init__(self, model, factor):
+        self.model = model
+        self.factor = factor
+        self.speed_dependent = model.speed_dependent
+
+    def coefficients(self, speed):
+        k, c = self.model.coefficients(speed)
+        return k, self.factor * np.asarray(c)
+
+
+def scale_damping(system, factor: float):
+    """A copy of ``system`` whose damping C (shaft and bearings) is ``factor`` times the original.
+
+    ``factor = 0.01`` is the paper's 1 % case (Fig. 9); ``factor = 1`` returns
+    ``system`` itself.
+    """
+    factor = nonnegative("damping scale", factor, AnalysisError)
+    if factor == 1.0:
+        return system
+    return dataclasses.replace(
+        system, C_shaft=factor * system.C_shaft,
+        _bearing_models=[_ScaledDamping(m, factor) for m in system._bearing_models], _cache={})
