@@ -181,14 +181,17 @@ class ModeShape:
                 "a": self.a.tolist(), "b": self.b.tolist(), "theta_deg": self.theta_deg.tolist()}
 
     def plot(self, kind="ellipse", ax=None, **kwargs):
-        """``kind="ellipse"``: a, b, theta along x (the paper's Figs. 6-8); ``"3d"``: the whirling shaft."""
+        """``kind="ellipse"``: a, b, theta along x (the paper's Figs. 6-8); ``"3d"``: the whirling
+        shaft; ``"orbits"``: orbits at a few stations."""
         from ..plotting import modes as pm
 
         if kind == "ellipse":
             return pm.plot_ellipse_parameters([self], axes=ax, **kwargs)
         if kind == "3d":
             return pm.plot_mode_3d(self, ax=ax, **kwargs)
-        raise ValueError(f"kind = {kind!r}: expected 'ellipse' or '3d'")
+        if kind == "orbits":
+            return pm.plot_mode_orbits(self, ax=ax, **kwargs)
+        raise ValueError(f"kind = {kind!r}: expected 'ellipse', '3d' or 'orbits'")
 
     _HEAD = ["x", "a", "b", "theta (deg)"]
 

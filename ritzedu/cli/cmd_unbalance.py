@@ -1,0 +1,57 @@
+"""``ritzedu unbalance``: steady unbalance response at one station over a speed range."""
+
+from __future__ import annotations
+
+from . import CLIError, add_model_options, build_system, emit_json, nonnegative_float, positive_float
+
+
+def register(sub):
+    p = sub.add_parser("unbalance", help="steady unbalance response (magnitude, phase) at one station")
+    add_model_options(p)
+    p.add_argument("--speeds", required=True, help="START:STOP:COUNT, e.g. 0:50:401")
+    p.add_argument("--at", type=_station, required=True, metavar="X", help="station x = X/L in [0, 1]")
+    p.add_argument("--eccentricity", type=positive_float, default=1e-3,
+                   help="eccentricity of every disk, scaled by L (default: 1e-3; phase 0)")
+    p.add_argument("--scale-damping", type=nonnegative_float, default=1.0, metavar="F",
+                   help="multiply the damping matrix by F (0.01: the paper's 1 %% case; default 1)")
+    p.add_argument("--method", choices=("modal", "direct"), default="direct",
+                   help="direct frequency response (Eq. 37, default) or modal sum (Eq. 34)")
+    p.add_argument("--plot", metavar="FILE.png", help="write magnitude and phase of v and w to a PNG")
+    p.set_defaults(func=run_unbalance)
+
+
+def _station(text):
+    import argparse
+
+    value = nonnegative_float(text)
+    if value > 1:
+        raise argparse.ArgumentTypeError(f"expected a station x in [0, 1], got {text!r}")
+    return value
+
+
+def run_unbalance(args):
+    from ..response import unbalance_response
+
+    system = build_system(args)
+    if not system.rotor.disks:
+        raise CLIError(f"model {system.rotor.name!r} has no disks: the default unbalance sits on every disk")
+    result = unbalance_response(system, args.speeds, eccentricity=args.eccentricity, method=args.method,
+                                damping_scale=args.scale_damping)
+    if args.plot:
+        from ..plotting.response import plot_unbalance_response
+        import matplotlib
+
+        matplotlib.use("Agg")
+        axes = plot_unbalance_response([result], x=args.at)
+        fig = axes[0, 0].figure
+        fig.tight_layout()
+        fig.savefig(args.plot, dpi=120)
+    if args.json:
+        emit_json(result.to_dict(args.at))
+    else:
+        print(f"Unbalance response of {system.rotor.name!r} at x = {args.at:g} ({args.method}, {system.label}, "
+              f"eccentricity {args.eccentricity:g}, damping x{args.scale_damping:g})")
+        print(result.table(args.at))
+        if args.plot:
+            print(f"wrote {args.plot}")
+    return 0

@@ -1,0 +1,109 @@
+"""Mode-function plots: the paper's Figs. 6-8 (a, b, theta along x) and a 3D whirling shaft."""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["plot_ellipse_parameters", "plot_mode_3d", "plot_mode_orbits"]
+
+
+def _axes(axes, rows, figsize, **kwargs):
+    import matplotlib.pyplot as plt
+
+    if axes is None:
+        _, axes = plt.subplots(rows, 1, figsize=figsize, sharex=True, **kwargs)
+    return np.atleast_1d(axes)
+
+
+def plot_ellipse_parameters(shapes, axes=None, degrees=True, x=None):
+    """a, b and theta along x for :class:`~ritzedu.analysis.modes.ModeShape` s (Figs. 6-8).
+
+    ``axes``: three axes (created if None); ``x``: stations (default each shape's own).
+    b > 0 is forward whirl; theta is the tilt of the major axis from +Y towards +Z.
+    Returns the three axes.
+    """
+    from .campbell import WHIRL_COLORS
+
+    axes = _axes(axes, 3, (6.5, 7.5))
+    styles = ["-", "--", "-.", ":"]
+    for i, shape in enumerate(shapes):
+        xs = shape.x if x is None else np.asarray(x, float)
+        a, b, theta = (shape.a, shape.b, shape.theta) if x is None else shape.ellipse_at(xs)
+        style = dict(color=WHIRL_COLORS.get(shape.whirl, None) if len(shapes) <= 2 else None,
+                     ls=styles[i % len(styles)], label=f"{shape.label}: {shape.whirl}")
+        axes[0].plot(xs, a, **style)
+        axes[1].plot(xs, b, **style)
+        axes[2].plot(xs, np.degrees(theta) if degrees else theta, **style)
+    axes[1].axhline(0.0, color="k", lw=0.6)
+    axes[0].set_ylabel("semi-major axis a")
+    axes[1].set_ylabel("semi-minor axis b\n(> 0 forward)")
+    axes[2].set_ylabel("tilt \u03b8 (deg)" if degrees else "tilt \u03b8 (rad)")
+    axes[2].set_xlabel("x = X/L")
+    norm = shapes[0].normalize if shapes else "peak"
+    axes[0].set_title(f"Mode functions as whirl ellipses ({'max a = 1' if norm == 'peak' else 'unit modal mass'})")
+    axes[0].legend(fontsize="small")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+        _mark_stations(ax, shapes[0].system.rotor if shapes else None)
+    return axes
+
+
+def _mark_stations(ax, rotor):
+    if rotor is None:
+        return
+    for b in rotor.bearings:
+        ax.axvline(b.x, color="0.5", lw=0.8, ls=":")
+    for d in rotor.disks:
+        ax.axvline(d.x, color="0.3", lw=1.2, ls="-", alpha=0.4)
+
+
+def plot_mode_3d(shape, ax=None, stations=21, snapshots=8, count=73):
+    """3D view of a mode: the orbits at ``stations`` points along the shaft (x horizontal,
+    v and w across) and the deflected shaft line at ``snapshots`` instants of one period.
+    Returns the 3D axes."""
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        fig = plt.figure(figsize=(8, 5))
+        ax = fig.add_subplot(projection="3d")
+    xs = np.linspace(0.0, 1.0, int(stations))
+    y, z = shape.orbit(xs, count)
+    for i, x0 in enumerate(xs):
+        ax.plot(np.full(count, x0), y[i], z[i], color="0.55", lw=0.8)
+    xl = np.linspace(0.0, 1.0, 201)
+    f = shape.at(xl)
+    for k, phase in enumerate(np.linspace(0.0, 2 * np.pi, int(snapshots), endpoint=False)):
+        rot = np.exp(1j * phase)
+        ax.plot(xl, (f["v"] * rot).real, (f["w"] * rot).real, color="tab:red" if k == 0 else "tab:blue",
+                lw=2.0 if k == 0 else 0.8, alpha=1.0 if k == 0 else 0.5)
+    ax.plot([0, 1], [0, 0], [0, 0], "k-", lw=0.6)
+    rotor = shape.system.rotor
+    for d in rotor.disks:
+        ax.scatter([d.x], [0], [0], color="k", s=40, marker="o")
+    for b in rotor.bearings:
+        ax.scatter([b.x], [0], [0], color="k", s=40, marker="^")
+    ax.set_xlabel("x")
+    ax.set_ylabel("v (Y)")
+    ax.set_zlabel("w (Z)")
+    ax.set_title(f"{shape.label}: {shape.whirl} whirl, frequency {shape.frequency:.4g}")
+    return ax
+
+
+def plot_mode_orbits(shape, stations=(0.0, 0.25, 0.5, 0.75, 1.0), ax=None, count=73):
+    """Orbits of the mode at a few stations, side by side on one axes (each centred at its x)."""
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        _, ax = plt.subplots(figsize=(8, 3))
+    stations = np.asarray(stations, float)
+    y, z = shape.orbit(stations, count)
+    scale = 0.4 * np.min(np.diff(stations)) if stations.size > 1 else 0.4
+    top = max(np.abs(y).max(), np.abs(z).max(), 1e-300)
+    for i, x0 in enumerate(stations):
+        ax.plot(x0 + scale * y[i] / top, scale * z[i] / top, color="tab:blue")
+        ax.plot(x0 + scale * y[i, 0] / top, scale * z[i, 0] / top, "ko", ms=3)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (orbits: Y to the right, Z up, dot at t = 0)")
+    ax.set_yticks([])
+    ax.set_title(f"Orbits of {shape.label} ({shape.whirl})")
+    return ax

@@ -1,0 +1,93 @@
+"""Response plots: the paper's Fig. 9 (unbalance response against speed), orbits, run-ups."""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["plot_unbalance_response", "plot_response_orbits", "plot_transient"]
+
+
+def _label(response):
+    scale = response.damping_scale
+    return "nominal damping" if scale == 1.0 else f"damping x {scale:g}"
+
+
+def plot_unbalance_response(responses, x=1.0, axes=None, labels=None, log=True, critical=None, unwrap=False):
+    """Magnitude and phase of v and w at ``x`` against speed for one or more
+    :class:`~ritzedu.response.UnbalanceResponse` (Fig. 9: nominal and 1 % damping).
+
+    ``axes``: a 2x2 array (magnitude row, phase row; v column, w column), created
+    if None. ``critical``: speeds to mark with vertical lines. Returns the axes.
+    """
+    import matplotlib.pyplot as plt
+
+    if axes is None:
+        _, axes = plt.subplots(2, 2, figsize=(10, 6.5), sharex=True)
+    axes = np.asarray(axes).reshape(2, 2)
+    labels = labels or [_label(r) for r in responses]
+    for r, label in zip(responses, labels):
+        for col, name in enumerate(("v", "w")):
+            axes[0, col].plot(r.speeds, r.magnitude(x, name), label=label)
+            axes[1, col].plot(r.speeds, r.phase_deg(x, name, unwrap=unwrap), label=label)
+    for col, name in enumerate(("v", "w")):
+        if log:
+            axes[0, col].set_yscale("log")
+        axes[0, col].set_ylabel(f"|{name}| at x = {x:g}")
+        axes[1, col].set_ylabel(f"phase of {name} (deg)")
+        axes[1, col].set_xlabel("spin speed \u03a9 (dimensionless)")
+        axes[0, col].set_title(f"Unbalance response {name} at x = {x:g}")
+        for ax in axes[:, col]:
+            ax.grid(alpha=0.3)
+            for c in (critical if critical is not None else []):
+                ax.axvline(getattr(c, "speed", c), color="0.5", lw=0.8, ls=":")
+    axes[0, 0].legend(fontsize="small")
+    return axes
+
+
+def plot_response_orbits(response, speed, stations=(0.0, 0.25, 0.5, 0.75, 1.0), ax=None, count=73):
+    """Steady unbalance orbits at ``stations`` at the grid speed nearest ``speed`` (common scale)."""
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        _, ax = plt.subplots(figsize=(8, 3))
+    stations = np.asarray(stations, float)
+    orbits = [response.orbit(x0, speed, count) for x0 in stations]
+    top = max(max(np.abs(y).max(), np.abs(z).max()) for y, z in orbits) or 1.0
+    scale = 0.4 * (np.min(np.diff(stations)) if stations.size > 1 else 1.0)
+    for x0, (y, z) in zip(stations, orbits):
+        ax.plot(x0 + scale * y / top, scale * z / top, color="tab:red")
+        ax.plot(x0 + scale * y[0] / top, scale * z[0] / top, "ko", ms=3)
+    i = int(np.argmin(np.abs(response.speeds - speed)))
+    ax.set_aspect("equal")
+    ax.set_yticks([])
+    ax.set_xlabel("x (orbits: Y to the right, Z up; dot at t = 0)")
+    ax.set_title(f"Unbalance orbits at speed {response.speeds[i]:.4g} (largest radius {top:.3g})")
+    return ax
+
+
+def plot_transient(result, x=1.0, axes=None, steady=None):
+    """Run-up envelope (largest radius per revolution) against speed and the orbit at ``x``.
+
+    ``steady``: an :class:`~ritzedu.response.UnbalanceResponse` whose semi-major
+    axis a at ``x`` is drawn for comparison. Returns the two axes.
+    """
+    import matplotlib.pyplot as plt
+
+    if axes is None:
+        _, axes = plt.subplots(1, 2, figsize=(11, 4), gridspec_kw={"width_ratios": [2, 1]})
+    speeds, env = result.envelope(x)
+    axes[0].plot(speeds, env, label="transient: max radius per revolution")
+    if steady is not None:
+        axes[0].plot(steady.speeds, steady.ellipse(x)[0], "k--", lw=1, label="steady: semi-major axis a")
+    axes[0].set_xlabel("spin speed \u03a9 (dimensionless)")
+    axes[0].set_ylabel(f"orbit radius at x = {x:g}")
+    axes[0].set_yscale("log")
+    axes[0].grid(alpha=0.3)
+    axes[0].legend(fontsize="small")
+    y, z = result.v(x), result.w(x)
+    axes[1].plot(y, z, lw=0.3)
+    axes[1].set_aspect("equal")
+    axes[1].set_xlabel("v (Y)")
+    axes[1].set_ylabel("w (Z)")
+    axes[1].set_title(f"orbit at x = {x:g}")
+    return axes

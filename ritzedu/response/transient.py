@@ -1,0 +1,238 @@
+"""Time integration of the equations of motion at a varying spin speed (SPEC section 7).
+
+Integrates  M q'' + (C(Omega) + Omega G1) q' + (K(Omega) + Omega' K_acc) q = Q(t)
+(Eq. 16 with Omega = Omega(t)) from given initial conditions (rest by default),
+by the Newmark average-acceleration (trapezoidal) rule with a fixed step dt:
+unconditionally stable, no numerical damping, a relative error of about
+(omega dt)^2 / 12 in the frequency of a component of frequency omega.
+
+K_acc carries the angular-acceleration term of the shaft's spin kinetic energy
+(T contains -Omega alpha_t beta Bbar, SPEC section 2, whose Lagrange derivative
+gives -Omega' Bbar beta in the alpha equations); it is the alpha-beta block of G1
+and vanishes at constant speed. ``acceleration_terms=False`` drops it and the
+Omega' part of the unbalance load (see :mod:`ritzedu.response.forcing`).
+
+Everything is dimensionless: time t/tau, displacements scaled by L.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..analysis.modal import as_system
+from ..errors import AnalysisError
+from .forcing import Unbalance, disk_unbalances, scale_damping, unbalance_vector
+
+__all__ = ["SpeedProfile", "constant_speed", "run_up", "integrate", "TransientResult",
+           "unbalance_transient", "run_up_response"]
+
+
+class SpeedProfile:
+    """Spin speed Omega(t), its rate Omega'(t) and the shaft angle theta(t) = Int Omega dt.
+
+    Each of ``speed``, ``rate``, ``angle`` is a vectorised callable of t.
+    """
+
+    def __init__(self, speed, rate, angle, label="speed profile"):
+        self.speed, self.rate, self.angle, self.label = speed, rate, angle, label
+
+    def __repr__(self):
+        return f"<SpeedProfile {self.label}>"
+
+
+def constant_speed(speed: float) -> SpeedProfile:
+    """Omega(t) = speed."""
+    w = float(speed)
+    return SpeedProfile(lambda t: np.full_like(np.asarray(t, float), w), lambda t: np.zeros_like(np.asarray(t, float)),
+                        lambda t: w * np.asarray(t, float), f"constant {w:g}")
+
+
+def run_up(start: float, stop: float, acceleration: float) -> SpeedProfile:
+    """Omega(t) = start + acceleration t up to t = (stop - start)/acceleration, then held at ``stop``."""
+    if not (acceleration > 0 and 0 <= start < stop):
+        raise AnalysisError(f"run-up from {start!r} to {stop!r} at {acceleration!r}: need 0 <= start < stop "
+                            "and acceleration > 0")
+    t_end = (stop - start) / acceleration
+
+    def speed(t):
+        return start + acceleration * np.clip(t, 0.0, t_end)
+
+    def rate(t):
+        return np.where(np.asarray(t) <= t_end, acceleration, 0.0)
+
+    def angle(t):
+        tc = np.clip(t, 0.0, t_end)
+        return start * tc + 0.5 * acceleration * tc ** 2 + stop * (np.asarray(t) - tc)
+
+    profile = SpeedProfile(speed, rate, angle, f"run-up {start:g} to {stop:g} at {acceleration:g}")
+    profile.duration = t_end
+    return profile
+
+
+def _profile(speed):
+    return speed if isinstance(speed, SpeedProfile) else constant_speed(speed)
+
+
+def _acceleration_matrix(system):
+    K_acc = np.zeros_like(system.G1)
+    a, b = system.slices["alpha"], system.slices["beta"]
+    K_acc[a, b] = system.G1[a, b]
+    return K_acc
+
+
+def integrate(system, duration, dt, force=None, speed=0.0, q0=None, qdot0=None, acceleration_terms=True,
+              every=1):
+    """Newmark integration over [0, duration] with step ``dt``: a :class:`TransientResult`.
+
+    ``force``: None (free motion), a callable ``force(t) -> (n,)``, or an array
+    ``(steps + 1, n)`` sampled at t = 0, dt, 2 dt, ...; ``speed``: a number or a
+    :class:`SpeedProfile`; ``q0``, ``qdot0``: initial state (default rest);
+    ``every``: keep every k-th step in the result.
+    """
+    from scipy.linalg import lu_factor, lu_solve
+
+    if not (dt > 0 and duration > 0):
+        raise AnalysisError(f"duration = {duration!r}, dt = {dt!r}: both must be positive")
+    profile = _profile(speed)
+    steps = int(np.ceil(duration / dt - 1e-9))
+    t = dt * np.arange(steps + 1)
+    n = system.n
+    if force is None:
+        forces = np.zeros((steps + 1, n))
+    elif callable(force) and getattr(force, "vectorised", False):
+        forces = np.asarray(force(t), dtype=float)
+    elif callable(force):
+        forces = np.array([force(ti) for ti in t], dtype=float).reshape(steps + 1, n)
+    else:
+        forces = np.asarray(force, dtype=float)
+        if forces.shape != (steps + 1, n):
+            raise AnalysisError(f"force: expected an array of shape {(steps + 1, n)} (one row per time step)")
+    omega, rate = profile.speed(t), profile.rate(t) * (1.0 if acceleration_terms else 0.0)
+    M, K_acc = system.M, _acceleration_matrix(system)
+    q = np.zeros(n) if q0 is None else np.asarray(q0, float).copy()
+    qd = np.zeros(n) if qdot0 is None else np.asarray(qdot0, float).copy()
+
+    def matrices(i):
+        return system.C(omega[i]) + omega[i] * system.G1, system.K(omega[i]) + rate[i] * K_acc
+
+    C, K = matrices(0)
+    qdd = np.linalg.solve(M, forces[0] - C @ qd - K @ q)
+    c0, c1 = 4.0 / dt ** 2, 2.0 / dt  # beta = 1/4, gamma = 1/2
+    keep = list(range(0, steps + 1, every))
+    out_q, out_qd = np.empty((len(keep), n)), np.empty((len(keep), n))
+    out_q[0], out_qd[0] = q, qd
+    row, key, lu = 1, None, None
+    for i in range(1, steps + 1):
+        if (omega[i], rate[i]) != key:
+            key = (omega[i], rate[i])
+            C, K = matrices(i)
+            lu = lu_factor(c0 * M + c1 * C + K, check_finite=False)
+        rhs = forces[i] + M @ (c0 * q + (4.0 / dt) * qd + qdd) + C @ (c1 * q + qd)
+        q_new = lu_solve(lu, rhs, check_finite=False)
+        qdd_new = c0 * (q_new - q) - (4.0 / dt) * qd - qdd
+        qd = qd + 0.5 * dt * (qdd + qdd_new)
+        q, qdd = q_new, qdd_new
+        if i % every == 0:
+            out_q[row], out_qd[row] = q, qd
+            row += 1
+    idx = np.array(keep)
+    return TransientResult(system, t[idx], profile.speed(t[idx]), profile.angle(t[idx]), out_q, out_qd)
+
+
+class TransientResult:
+    """A time history. Attributes: ``times`` (T,), ``speeds`` (T,) Omega(t), ``angles`` (T,)
+    theta(t), ``q`` and ``qdot`` (T, n) real, ``system``."""
+
+    def __init__(self, system, times, speeds, angles, q, qdot):
+        self.system, self.times, self.speeds, self.angles, self.q, self.qdot = system, times, speeds, angles, q, qdot
+
+    def field(self, x, name="v"):
+        """``name`` ("v", "alpha", "w", "beta") at ``x``: (T,) for scalar x, else (T, m)."""
+        values = self.system.field_values(np.atleast_1d(np.asarray(x, dtype=float)), name)
+        out = self.q[:, self.system.slices[name]] @ values.T
+        return out[:, 0] if np.ndim(x) == 0 else out
+
+    def v(self, x):
+        return self.field(x, "v")
+
+    def w(self, x):
+        return self.field(x, "w")
+
+    def radius(self, x):
+        """Orbit radius sqrt(v^2 + w^2) at ``x``: (T,)."""
+        return np.hypot(self.v(x), self.w(x))
+
+    def orbit(self, x, start=None, stop=None):
+        """(v, w) at ``x`` for times in [start, stop] (default: the last revolution)."""
+        if start is None:
+            start = np.interp(self.angles[-1] - 2 * np.pi, self.angles, self.times)
+        stop = self.times[-1] if stop is None else stop
+        sel = (self.times >= start) & (self.times <= stop)
+        return self.v(x)[sel], self.w(x)[sel]
+
+    def envelope(self, x):
+        """Largest orbit radius at ``x`` in each shaft revolution, against the mean speed of
+        the revolution: ``(speeds, radii)``, each (r,)."""
+        rev = np.floor(self.angles / (2 * np.pi)).astype(int)
+        r = self.radius(x)
+        edges = np.flatnonzero(np.diff(rev)) + 1
+        parts = np.split(np.arange(rev.size), edges)
+        parts = [p for p in parts if p.size > 1]
+        return (np.array([self.speeds[p].mean() for p in parts]), np.array([r[p].max() for p in parts]))
+
+    def harmonic_amplitude(self, x, name="v", revolutions=4):
+        """Complex amplitude A of a fit ``Re(A e^{i theta(t)})`` over the last ``revolutions``."""
+        sel = self.angles >= self.angles[-1] - 2 * np.pi * revolutions
+        th = self.angles[sel]
+        basis = np.column_stack([np.cos(th), -np.sin(th)])
+        (re, im), *_ = np.linalg.lstsq(basis, self.field(x, name)[sel], rcond=None)
+        return complex(re, im)
+
+    def plot(self, x=1.0, axes=None, **kwargs):
+        """Envelope against speed and the orbit at ``x`` (see :func:`ritzedu.plotting.response.plot_transient`)."""
+        from ..plotting.response import plot_transient
+
+        return plot_transient(self, x=x, axes=axes, **kwargs)
+
+    def __repr__(self):
+        return (f"<TransientResult {self.times.size} samples, t = 0 to {self.times[-1]:g}, "
+                f"speed {self.speeds[0]:g} to {self.speeds[-1]:g}>")
+
+
+def _unbalance_force(system, unbalances, profile, acceleration_terms):
+    Q0 = unbalance_vector(system, unbalances)
+
+    def force(t):
+        """Q(t) = Re((Omega^2 - i Omega') Q0 e^{i theta}); ``t`` of shape (T,) gives (T, n)."""
+        t = np.asarray(t, dtype=float)[..., None]
+        w, a = profile.speed(t), profile.rate(t) * (1.0 if acceleration_terms else 0.0)
+        return ((w ** 2 - 1j * a) * Q0 * np.exp(1j * profile.angle(t))).real
+
+    force.vectorised = True
+    return force
+
+
+def unbalance_transient(model, speed, duration, dt=None, unbalances=None, eccentricity=1e-3, damping_scale=1.0,
+                        acceleration_terms=True, every=1, points_per_revolution=200, basis="free-free-eb",
+                        terms=10, **kwargs) -> TransientResult:
+    """Unbalance response in time from rest: ``speed`` is a number or a :class:`SpeedProfile`.
+
+    Default ``dt``: ``points_per_revolution`` steps per revolution at the highest speed.
+    """
+    system = scale_damping(as_system(model, basis, terms, **kwargs), damping_scale)
+    profile = _profile(speed)
+    if unbalances is None:
+        unbalances = disk_unbalances(system.rotor, eccentricity)
+    elif isinstance(unbalances, Unbalance):
+        unbalances = (unbalances,)
+    if dt is None:
+        top = float(np.max(profile.speed(np.linspace(0.0, duration, 101))))
+        dt = min(2 * np.pi / (points_per_revolution * top), 0.05) if top > 0 else 0.05
+    force = _unbalance_force(system, unbalances, profile, acceleration_terms)
+    return integrate(system, duration, dt, force, profile, acceleration_terms=acceleration_terms, every=every)
+
+
+def run_up_response(model, start, stop, acceleration, **kwargs) -> TransientResult:
+    """Run-up through the critical speeds from ``start`` to ``stop`` at ``acceleration`` (from rest)."""
+    profile = run_up(start, stop, acceleration)
+    return unbalance_transient(model, profile, profile.duration, **kwargs)
