@@ -171,14 +171,15 @@ class TransientResult:
         return self.v(x)[sel], self.w(x)[sel]
 
     def envelope(self, x):
-        """Largest orbit radius at ``x`` in each shaft revolution, against the mean speed of
-        the revolution: ``(speeds, radii)``, each (r,)."""
+        """Largest orbit radius at ``x`` in each shaft revolution, with the speed at the moment
+        it occurs: ``(speeds, radii)``, each (r,)."""
         rev = np.floor(self.angles / (2 * np.pi)).astype(int)
         r = self.radius(x)
         edges = np.flatnonzero(np.diff(rev)) + 1
         parts = np.split(np.arange(rev.size), edges)
         parts = [p for p in parts if p.size > 1]
-        return (np.array([self.speeds[p].mean() for p in parts]), np.array([r[p].max() for p in parts]))
+        top = np.array([p[np.argmax(r[p])] for p in parts], dtype=int)
+        return self.speeds[top], r[top]
 
     def harmonic_amplitude(self, x, name="v", revolutions=4):
         """Complex amplitude A of a fit ``Re(A e^{i theta(t)})`` over the last ``revolutions``."""
@@ -213,11 +214,14 @@ def _unbalance_force(system, unbalances, profile, acceleration_terms):
 
 
 def unbalance_transient(model, speed, duration, dt=None, unbalances=None, eccentricity=1e-3, damping_scale=1.0,
-                        acceleration_terms=True, every=1, points_per_revolution=200, basis="free-free-eb",
-                        terms=10, **kwargs) -> TransientResult:
-    """Unbalance response in time from rest: ``speed`` is a number or a :class:`SpeedProfile`.
+                        acceleration_terms=True, every=1, points_per_revolution=200, initial="rest",
+                        basis="free-free-eb", terms=10, **kwargs) -> TransientResult:
+    """Unbalance response in time: ``speed`` is a number or a :class:`SpeedProfile`.
 
-    Default ``dt``: ``points_per_revolution`` steps per revolution at the highest speed.
+    ``initial="rest"`` starts from q = q' = 0; ``initial="steady"`` from the steady
+    harmonic solution (Eq. 37) at the initial speed, so that a run-up begun
+    above zero speed carries no start transient. Default ``dt``:
+    ``points_per_revolution`` steps per revolution at the highest speed.
     """
     system = scale_damping(as_system(model, basis, terms, **kwargs), damping_scale)
     profile = _profile(speed)
@@ -229,7 +233,17 @@ def unbalance_transient(model, speed, duration, dt=None, unbalances=None, eccent
         top = float(np.max(profile.speed(np.linspace(0.0, duration, 101))))
         dt = min(2 * np.pi / (points_per_revolution * top), 0.05) if top > 0 else 0.05
     force = _unbalance_force(system, unbalances, profile, acceleration_terms)
-    return integrate(system, duration, dt, force, profile, acceleration_terms=acceleration_terms, every=every)
+    q0 = qdot0 = None
+    if initial == "steady":
+        from .unbalance import direct_response
+
+        w0 = float(profile.speed(0.0))
+        qhat = direct_response(system, [w0], unbalance_vector(system, unbalances))[0] * np.exp(1j * profile.angle(0.0))
+        q0, qdot0 = qhat.real, (1j * w0 * qhat).real
+    elif initial != "rest":
+        raise AnalysisError(f"initial = {initial!r}: expected 'rest' or 'steady'")
+    return integrate(system, duration, dt, force, profile, q0=q0, qdot0=qdot0,
+                     acceleration_terms=acceleration_terms, every=every)
 
 
 def run_up_response(model, start, stop, acceleration, **kwargs) -> TransientResult:
