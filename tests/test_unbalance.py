@@ -184,3 +184,32 @@ def test_plots_draw(lee):
     assert len(axes[0, 0].lines) >= 2
     plot_response_orbits(r, 4.0)
     plt.close("all")
+
+
+class _StiffeningBearing:
+    """A bearing whose stiffness grows with speed: k(W) = k0 (1 + 0.02 W), damping c."""
+
+    speed_dependent = True
+
+    def __init__(self, k0, c):
+        self.k0, self.c = k0, c
+
+    def coefficients(self, speed):
+        return self.k0 * (1 + 0.02 * speed) * np.eye(2), self.c * np.eye(2)
+
+
+def test_speed_dependent_bearings_are_rebuilt_at_every_speed():
+    """Each speed's response equals that of a constant-coefficient rotor with the bearing
+    coefficients frozen at that speed (an independent assembly per speed)."""
+    import dataclasses
+
+    rotor = isotropic_rotor()
+    base = rz.assemble(rotor, "free-free-eb", 6)
+    system = dataclasses.replace(base, _bearing_models=[_StiffeningBearing(500.0, 4.0)] * 2, _cache={})
+    speeds = np.array([3.0, 17.0, 35.0])
+    for method in ("direct", "modal"):
+        r = unbalance_response(system, speeds, method=method)
+        for i, speed in enumerate(speeds):
+            frozen = rotor.with_bearing(0, k=500.0 * (1 + 0.02 * speed)).with_bearing(1, k=500.0 * (1 + 0.02 * speed))
+            ref = unbalance_response(rz.assemble(frozen, "free-free-eb", 6), [speed])
+            assert np.allclose(r.v(1.0)[i], ref.v(1.0)[0], rtol=1e-9, atol=0)

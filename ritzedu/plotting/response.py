@@ -12,7 +12,7 @@ def _label(response):
     return "nominal damping" if scale == 1.0 else f"damping x {scale:g}"
 
 
-def plot_unbalance_response(responses, x=1.0, axes=None, labels=None, log=True, critical=None, unwrap=False):
+def plot_unbalance_response(responses, x=1.0, axes=None, labels=None, log=True, critical=None, unwrap=True):
     """Magnitude and phase of v and w at ``x`` against speed for one or more
     :class:`~ritzedu.response.UnbalanceResponse` (Fig. 9: nominal and 1 % damping).
 

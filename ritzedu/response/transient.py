@@ -21,6 +21,7 @@ import numpy as np
 
 from ..analysis.modal import as_system
 from ..errors import AnalysisError
+from ._fields import SampledFields
 from .forcing import Unbalance, disk_unbalances, scale_damping, unbalance_vector
 
 __all__ = ["SpeedProfile", "constant_speed", "run_up", "integrate", "TransientResult",
@@ -139,24 +140,12 @@ def integrate(system, duration, dt, force=None, speed=0.0, q0=None, qdot0=None, 
     return TransientResult(system, t[idx], profile.speed(t[idx]), profile.angle(t[idx]), out_q, out_qd)
 
 
-class TransientResult:
+class TransientResult(SampledFields):
     """A time history. Attributes: ``times`` (T,), ``speeds`` (T,) Omega(t), ``angles`` (T,)
     theta(t), ``q`` and ``qdot`` (T, n) real, ``system``."""
 
     def __init__(self, system, times, speeds, angles, q, qdot):
         self.system, self.times, self.speeds, self.angles, self.q, self.qdot = system, times, speeds, angles, q, qdot
-
-    def field(self, x, name="v"):
-        """``name`` ("v", "alpha", "w", "beta") at ``x``: (T,) for scalar x, else (T, m)."""
-        values = self.system.field_values(np.atleast_1d(np.asarray(x, dtype=float)), name)
-        out = self.q[:, self.system.slices[name]] @ values.T
-        return out[:, 0] if np.ndim(x) == 0 else out
-
-    def v(self, x):
-        return self.field(x, "v")
-
-    def w(self, x):
-        return self.field(x, "w")
 
     def radius(self, x):
         """Orbit radius sqrt(v^2 + w^2) at ``x``: (T,)."""

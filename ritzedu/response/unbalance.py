@@ -28,6 +28,7 @@ from ..analysis.modal import as_system
 from ..analysis.modes import ellipse_parameters, orbit_points
 from ..errors import AnalysisError
 from ..tables import html_table, text_table
+from ._fields import SampledFields
 from .forcing import Unbalance, disk_unbalances, scale_damping, unbalance_vector
 
 __all__ = ["METHODS", "direct_response", "modal_response", "UnbalanceResponse", "unbalance_response"]
@@ -83,7 +84,7 @@ def _polish(result, speed, count=2):
     taken from the two-sided Rayleigh quotient PhiL^T R Phi / PhiL^T S Phi
     (Eq. 28), and rescaled so that PhiL_j^T S Phi_j = 1.
     """
-    S, R = result.S, result.R
+    S, R = result.system.state_matrices(speed, result.form)  # the S, R the left vectors were scaled with
     lam = result.all_eigenvalues.copy()
     right = result.all_vectors.copy()
     left = result.all_left_vectors.copy()
@@ -126,7 +127,7 @@ def _mass_norm(system, q):
     return np.sqrt(np.einsum("si,ij,sj->s", q.conj(), system.M, q).real)
 
 
-class UnbalanceResponse:
+class UnbalanceResponse(SampledFields):
     """Steady unbalance response over speeds.
 
     Attributes
@@ -154,20 +155,6 @@ class UnbalanceResponse:
     @property
     def reference_phase(self) -> float:
         return self.unbalances[0].phase
-
-    def field(self, x, name="v"):
-        """Complex amplitude of ``name`` ("v", "alpha", "w", "beta") at ``x``: (s,) for scalar x, else (s, m)."""
-        if name not in self.system.slices:
-            raise AnalysisError(f"field = {name!r}: expected one of v, alpha, w, beta")
-        values = self.system.field_values(np.atleast_1d(np.asarray(x, dtype=float)), name)
-        out = self.q[:, self.system.slices[name]] @ values.T
-        return out[:, 0] if np.ndim(x) == 0 else out
-
-    def v(self, x):
-        return self.field(x, "v")
-
-    def w(self, x):
-        return self.field(x, "w")
 
     def magnitude(self, x, name="v"):
         return np.abs(self.field(x, name))

@@ -1,0 +1,48 @@
+"""Speed of the unbalance response (issue 5): prints measured figures.
+
+Target: the direct unbalance response (Eq. 37) of lee2002, N = 10 (40 coordinates),
+at 400 speeds within 50 ms of compute (assembly excluded).
+Run: python benchmarks/bench_response.py
+"""
+
+import time
+
+import numpy as np
+
+import ritzedu as rz
+from ritzedu.response import direct_response, disk_unbalances, unbalance_response, unbalance_vector
+from ritzedu.response.transient import run_up_response
+
+
+def best_of(fn, repeat):
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return min(times), float(np.median(times))
+
+
+def main():
+    system = rz.assemble(rz.load("lee2002"), "free-free-eb", 10)
+    speeds = np.linspace(0.0, 50.0, 400)
+    Q0 = unbalance_vector(system, disk_unbalances(system.rotor))
+    best, median = best_of(lambda: direct_response(system, speeds, Q0), 15)
+    print(f"direct route, lee2002 N=10 ({system.n} coordinates), 400 speeds: best {best * 1e3:.1f} ms, "
+          f"median {median * 1e3:.1f} ms (target 50 ms)")
+    best, median = best_of(lambda: unbalance_response(system, speeds), 15)
+    print(f"unbalance_response(..., method='direct') incl. load and grid: best {best * 1e3:.1f} ms, "
+          f"median {median * 1e3:.1f} ms")
+    few = np.linspace(0.5, 50.0, 40)
+    best, _ = best_of(lambda: unbalance_response(system, few, method="modal"), 3)
+    print(f"modal route (all 2n modes, eigen-analysis at each speed), 40 speeds: {best * 1e3:.0f} ms "
+          f"({best / 40 * 1e3:.1f} ms per speed)")
+    t0 = time.perf_counter()
+    result = run_up_response(system, 0.0, 10.0, 0.1, points_per_revolution=100)
+    elapsed = time.perf_counter() - t0
+    steps = result.times.size - 1
+    print(f"run-up 0 -> 10 at 0.1 (Newmark, {steps} steps): {elapsed:.2f} s ({elapsed / steps * 1e6:.0f} us per step)")
+
+
+if __name__ == "__main__":
+    main()
