@@ -9,8 +9,8 @@ from scipy.signal import find_peaks
 import ritzedu as rz
 from ritzedu.cli import main
 from ritzedu.model import Bearing, Disk, Rotor, Shaft
-from ritzedu.response import (Unbalance, direct_response, disk_unbalances, scale_damping, unbalance_response,
-                              unbalance_vector)
+from ritzedu.response import (Unbalance, direct_response, disk_unbalances, modal_response, scale_damping,
+                              unbalance_response, unbalance_vector)
 
 
 @pytest.fixture(scope="module")
@@ -51,6 +51,16 @@ def test_modal_and_direct_routes_agree_with_all_modes(lee, lee_critical):
     err = mass_norm(lee, modal.q - direct.q) / mass_norm(lee, direct.q)
     assert err.max() < 1e-9
     assert np.allclose(modal.v(1.0), direct.v(1.0), rtol=1e-9, atol=0)
+
+
+@pytest.mark.parametrize("form", ["paper", "identity"])
+def test_modal_route_is_the_same_in_either_state_space_form(lee, form):
+    """S = [[-K, 0], [0, M]] or S = diag(I, M): F = [0; Q] either way (SPEC section 5)."""
+    speeds = np.array([4.1, 20.0, 42.0])
+    Q0 = unbalance_vector(lee, disk_unbalances(lee.rotor))
+    q = modal_response(lee, speeds, Q0, form=form)
+    exact = direct_response(lee, speeds, Q0)
+    assert (mass_norm(lee, q - exact) / mass_norm(lee, exact)).max() < 1e-9
 
 
 def test_truncated_modal_route_reports_its_error(lee):
@@ -160,6 +170,12 @@ def test_cli_json(capsys):
     ref = unbalance_response(system, np.linspace(1, 45, 5))
     assert np.allclose(data["v"]["magnitude"], ref.magnitude(1.0, "v"), rtol=1e-12)
     assert np.allclose(data["w"]["phase_deg"], ref.phase_deg(1.0, "w"), rtol=1e-12)
+
+
+def test_cli_plot(tmp_path, capsys):
+    out = tmp_path / "fig9.png"
+    assert main(["unbalance", "lee2002", "--speeds", "1:10:4", "--at", "1", "--terms", "4", "--plot", str(out)]) == 0
+    assert out.stat().st_size > 0 and "wrote" in capsys.readouterr().out
 
 
 def test_cli_modal_scaled_and_errors(capsys):

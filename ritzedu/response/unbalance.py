@@ -9,6 +9,10 @@ M q'' + (C + G(Omega)) q' + K q = Q (Eq. 16):
   F for the paper's S = [[-K, 0], [0, M]] and for S = diag(I, M)), and the
   bi-orthonormal left/right eigenvectors at each Omega (PhiL^T S Phi = I),
   Yhat_j = PhiL_j^T Fhat / (i Omega - lambda_j), Xhat = sum_j Phi_j Yhat_j.
+  The two eigenpairs nearest i Omega are polished by one step of two-sided
+  inverse iteration (see :func:`_polish`), which keeps the route within about
+  1e-10 of the direct one even at a lightly damped critical speed, where the
+  unpolished eigenpairs give ~1e-8 on lee2002.
   Truncated to the k lowest modes, each with its conjugate partner; the
   truncation error is reported as ||qhat_k - qhat|| / ||qhat|| in the mass norm
   (||q||^2 = q^H M q), against the direct solution.
@@ -98,12 +102,14 @@ def _polish(result, speed, count=2):
     return lam, right, left
 
 
-def modal_response(system, speeds, Q0, modes=None):
+def modal_response(system, speeds, Q0, modes=None, form="auto"):
     """qhat at each speed by the modal route (Eq. 34): ``(s, n)`` complex.
 
     ``modes`` None keeps all 2n state-space modes (``all_eigenvalues``,
     ``all_vectors``, ``all_left_vectors`` of :class:`~ritzedu.analysis.ModalResult`);
-    an integer k keeps the k lowest modes (and their conjugates).
+    an integer k keeps the k lowest modes (and their conjugates). ``form``: the
+    state-space form of the eigen-analysis (``"auto"``, ``"paper"``, ``"identity"``);
+    F = [0; Qhat] is the same for both.
     """
     from ..analysis.modal import ModalResult
 
@@ -113,7 +119,7 @@ def modal_response(system, speeds, Q0, modes=None):
     for i, speed in enumerate(speeds):
         if speed == 0:
             continue
-        result = ModalResult(system, speed)
+        result = ModalResult(system, speed, form)
         lam, right, left = _polish(result, speed)
         F = np.zeros(2 * n, dtype=complex)  # F = [0; Qhat] for either state-space form
         F[n:] = speed ** 2 * Q0
