@@ -48,8 +48,11 @@ def _dynamic_stiffness(system, speeds):
         K = np.stack([system.K(s) for s in speeds])
         C = np.stack([system.C(s) for s in speeds])
     else:
-        K, C = system.K(0.0)[None], system.C(0.0)[None]
-    return K + 1j * w * (C + w * system.G1[None]) - w ** 2 * system.M[None]
+        K, C = system.K(0.0), system.C(0.0)
+    D = np.empty((speeds.size, system.n, system.n), dtype=complex)
+    D.real = K - w ** 2 * system.M
+    D.imag = w * (C + w * system.G1)
+    return D
 
 
 def direct_response(system, speeds, Q0):
