@@ -169,7 +169,9 @@ class UnbalanceResponse(SampledFields):
         return np.abs(self.field(x, name))
 
     def phase_deg(self, x, name="v", unwrap=False):
-        """Phase of ``name`` relative to the same component of the unbalance force (degrees)."""
+        """Phase of ``name`` at ``x`` in degrees, (-180, 180] unless ``unwrap``: v and alpha against
+        the v component of the force (cos(Omega t + phase_1)), w and beta against the w component
+        (sin(Omega t + phase_1)). Zero where the response is exactly zero (Omega = 0)."""
         ref = np.exp(-1j * self.reference_phase) * (1j if name in ("w", "beta") else 1.0)
         ph = np.angle(self.field(x, name) * ref)
         return np.degrees(np.unwrap(ph, axis=0) if unwrap else ph)
