@@ -44,13 +44,19 @@ _LAZY = {
     "CampbellResult": "ritzedu.analysis",
     "find_critical_speeds": "ritzedu.analysis",
     "CriticalSpeeds": "ritzedu.analysis",
+    "mode_shape": "ritzedu.analysis.modes",
+    "mode_shapes": "ritzedu.analysis.modes",
+    "critical_mode_shapes": "ritzedu.analysis.modes",
+    "Unbalance": "ritzedu.response",
+    "unbalance_response": "ritzedu.response",
+    "run_up_response": "ritzedu.response",
     "BasisFamily": "ritzedu.bases",
     "Basis": "ritzedu.bases",
     "BearingModel": "ritzedu.bearings",
     "Parameter": "ritzedu.bearings",
 }
-_SUBMODULES = {"model", "bases", "bearings", "assembly", "analysis", "plotting", "registry", "errors",
-               "cli", "tables", "testing", "widgets"}
+_SUBMODULES = {"model", "bases", "bearings", "assembly", "analysis", "response", "plotting", "registry",
+               "errors", "cli", "tables", "testing", "widgets"}
 
 __all__ = sorted(_LAZY) + ["__version__"]
 

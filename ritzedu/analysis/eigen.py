@@ -78,18 +78,30 @@ def eigensolve(system, speed: float, left: bool = False):
     """Eigenvalues and normalised right eigenvectors of A(speed): ``(lam, Phi)``.
 
     Shapes ``(2n,)`` and ``(2n, 2n)``; column j of Phi is the state vector [q; q_t].
+    The solver works on a matrix similar to A in scaled modal coordinates, where the
+    undamped problem is skew-symmetric (see :meth:`~ritzedu.assembly.RitzSystem.eigen_matrix`);
+    on A itself for a rotor with rigid-body freedom.
     With ``left=True`` also LAPACK's left eigenvectors of A, ``(lam, Phi, vl)``
     (``vl[:, j]^H A = lambda_j vl[:, j]^H``), to be bi-orthonormalised by
     :func:`left_vectors`.
     """
-    A = system.state_matrix(speed)
+    B, scaling = system.eigen_matrix(speed)
     if left:
         from scipy.linalg import eig
 
-        lam, vl, vec = eig(A, left=True, right=True)
-        defective = _repair_clusters(A, lam, vec, vl)
+        lam, vl, vec = eig(B, left=True, right=True)
+        defective = _repair_clusters(B, lam, vec, vl)
+    else:
+        lam, vec = np.linalg.eig(B)
+    if scaling is not None:  # back from the scaled modal state X' to X = [q; q_t]
+        phi, omega = scaling
+        n = system.n
+        vec = np.concatenate([real_matmul(phi / omega[None, :], vec[:n]), real_matmul(phi, vec[n:])])
+        if left:
+            mphi = system.M @ phi
+            vl = np.concatenate([real_matmul(mphi * omega[None, :], vl[:n]), real_matmul(mphi, vl[n:])])
+    if left:
         return lam, _normalise(system, vec), vl, defective
-    lam, vec = np.linalg.eig(A)
     return lam, _normalise(system, vec)
 
 

@@ -132,9 +132,11 @@ class RitzSystem:
     def has_rigid_body_freedom(self, speed: float = 0.0, rcond: float = 1e-10) -> bool:
         """True when K is singular (too few supports): the paper's S = [[-K, 0], [0, M]]
         cannot be used."""
-        K = self.K(speed)
-        s = np.linalg.svd(K, compute_uv=False)
-        return bool(s[-1] <= rcond * s[0]) if s[0] > 0 else True
+        key = ("rigid", float(speed) if self.speed_dependent else None, rcond)
+        if key not in self._cache:
+            s = np.linalg.svd(self.K(speed), compute_uv=False)
+            self._cache[key] = bool(s[-1] <= rcond * s[0]) if s[0] > 0 else True
+        return self._cache[key]
 
     def state_matrices(self, speed: float = 0.0, form: str = "auto"):
         """``(S, R)`` of S X_t - R X = F, X = [q; q_t] (Eqs. 23-26).
@@ -179,6 +181,50 @@ class RitzSystem:
         A[n:, :n] = -minv_k
         A[n:, n:] = -(minv_c + float(speed) * minv_g1)
         return A
+
+    def modal_scaling(self):
+        """The similarity that makes A skew-symmetric plus damping: ``(Phi0, omega0)`` or None.
+
+        Phi0, omega0^2 solve the symmetric-definite problem sym(K(0)) Phi0 = M Phi0 omega0^2
+        (Phi0^T M Phi0 = I). In the state X' = [omega0 Phi0^{-1} q; Phi0^{-1} q_t] the
+        state matrix is B = [[0, omega0], [-Phi0^T K Phi0 / omega0, -Phi0^T (C + G) Phi0]]:
+        for symmetric K and no damping, [[0, omega0], [-omega0, -G~]] is skew-symmetric, so
+        its eigenvalues are computed with round-off of order eps * max|lambda| (A itself,
+        with ||A|| ~ max|lambda|^2, loses far more digits for stiff Ritz models). None when
+        sym(K) is not positive definite (rigid-body freedom, strong cross-coupling).
+        """
+        if "modal_scaling" not in self._cache:
+            from scipy.linalg import LinAlgError, eigh
+
+            K0 = self.K(0.0)
+            result = None
+            try:
+                w2, phi = eigh(0.5 * (K0 + K0.T), self.M)
+                if w2[0] > 1e-12 * w2[-1]:
+                    result = (phi, np.sqrt(w2))
+            except (LinAlgError, ValueError):
+                result = None
+            self._cache["modal_scaling"] = result
+        return self._cache["modal_scaling"]
+
+    def eigen_matrix(self, speed: float = 0.0):
+        """The matrix handed to the eigensolver and the map back: ``(B, scaling)``.
+
+        ``B`` is similar to A (same eigenvalues); ``scaling`` is the ``(Phi0, omega0)`` of
+        :meth:`modal_scaling`, with right eigenvectors X = blockdiag(Phi0 / omega0, Phi0) X'
+        and left ones y = blockdiag(M Phi0 omega0, M Phi0) y'; None when B is A itself.
+        """
+        scaling = None if self.has_rigid_body_freedom(speed) else self.modal_scaling()
+        if scaling is None:
+            return self.state_matrix(speed), None
+        phi, omega = scaling
+        M, C, G, K = self.matrices(speed)
+        n = self.n
+        B = np.zeros((2 * n, 2 * n))
+        B[:n, n:] = np.diag(omega)
+        B[n:, :n] = -(phi.T @ K @ phi) / omega[None, :]
+        B[n:, n:] = -(phi.T @ (C + G) @ phi)
+        return B, scaling
 
     def _minv(self, speed):
         if "chol" not in self._cache:

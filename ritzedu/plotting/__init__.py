@@ -1,5 +1,8 @@
 """Plots of ritzedu results (matplotlib, imported only when a plot is made)."""
 
 from .campbell import plot_campbell
+from .modes import plot_ellipse_parameters, plot_mode_3d, plot_mode_orbits
+from .response import plot_response_orbits, plot_transient, plot_unbalance_response
 
-__all__ = ["plot_campbell"]
+__all__ = ["plot_campbell", "plot_ellipse_parameters", "plot_mode_3d", "plot_mode_orbits",
+           "plot_response_orbits", "plot_transient", "plot_unbalance_response"]
