@@ -1,7 +1,7 @@
 """Property-based tests: the structure of SPEC sections 4-5 holds for random rotors."""
 
 import numpy as np
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 import ritzedu as rz
@@ -30,19 +30,32 @@ def rotors(draw, damped=True, symmetric=False):
         c = draw(st.floats(0.0, 10.0)) if damped else 0.0
         bearings.append(rz.Bearing(x, "linear", {"kyy": kyy, "kzz": kzz, "kyz": kyz, "kzy": kzy,
                                                  "cyy": c, "czz": c}))
-    return rz.Rotor(rz.Shaft(kappa, radius), disks, tuple(bearings))
+    ends = st.sampled_from(["free", "pinned", "clamped", "guided"])
+    supports = rz.Supports({"y": draw(ends), "z": draw(ends)}, {"y": draw(ends), "z": draw(ends)})
+    return rz.Rotor(rz.Shaft(kappa, radius), disks, tuple(bearings), supports)
 
 
-families = st.sampled_from(["free-free-eb", "legendre"])
+families = st.sampled_from(["free-free-eb", "legendre", "eb-modes", "piecewise-legendre"])
+
+
+def build(rotor, family, n):
+    """The assembled system, or None when the family cannot serve the rotor's ends or size
+    (free-free-eb admits free ends only; piecewise-legendre needs a vertex per station)."""
+    try:
+        return rz.assemble(rotor, family, n)
+    except rz.errors.BasisError:
+        return None
 sizes = st.integers(2, 12)
 speeds = st.floats(0.0, 60.0)
-FAST = settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+FAST = settings(max_examples=30, deadline=None,
+                suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 
 
 @FAST
 @given(rotors(), families, sizes, speeds)
 def test_matrix_structure(rotor, family, n, speed):
-    s = rz.assemble(rotor, family, n)
+    s = build(rotor, family, n)
+    assume(s is not None)
     M, C, G, K = s.matrices(speed)
     assert np.array_equal(M, M.T) and np.linalg.eigvalsh(M).min() > 0
     assert np.array_equal(G, -G.T)
@@ -52,14 +65,18 @@ def test_matrix_structure(rotor, family, n, speed):
 @FAST
 @given(rotors(symmetric=True), families, sizes)
 def test_symmetric_bearings_give_symmetric_k(rotor, family, n):
-    K = rz.assemble(rotor, family, n).K(0.0)
+    s = build(rotor, family, n)
+    assume(s is not None)
+    K = s.K(0.0)
     assert np.array_equal(K, K.T)
 
 
 @FAST
 @given(rotors(damped=False, symmetric=True), families, sizes, speeds)
 def test_undamped_conservative_rotors_have_imaginary_eigenvalues(rotor, family, n, speed):
-    lam = rz.modal(rz.assemble(rotor, family, n), speed).all_eigenvalues
+    s = build(rotor, family, n)
+    assume(s is not None)
+    lam = rz.modal(s, speed).all_eigenvalues
     assert np.all(np.abs(lam.real) <= 1e-9 * np.abs(lam))
 
 
@@ -76,7 +93,8 @@ def eigenvalue_condition(A):
 @FAST
 @given(rotors(), families, sizes, speeds)
 def test_bi_orthonormality_for_any_rotor(rotor, family, n, speed):
-    system = rz.assemble(rotor, family, n)
+    system = build(rotor, family, n)
+    assume(system is not None)
     result = rz.modal(system, speed)
     try:
         residual = result.biorthogonality_residual()
