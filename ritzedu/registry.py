@@ -203,6 +203,7 @@ bearings = Registry(
     {
         "linear": "ritzedu.bearings.linear:Linear",
         "isotropic": "ritzedu.bearings.linear:Isotropic",
+        "tabulated": "ritzedu.bearings.tabulated:Tabulated",
     },
 )
 

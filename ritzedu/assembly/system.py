@@ -14,6 +14,7 @@ import numpy as np
 
 from ..bases import get_family
 from ..errors import BasisError
+from . import dissipation
 from . import integrands as ig
 from .quadrature import composite_rule
 
@@ -36,8 +37,12 @@ class RitzSystem:
     slices : dict field -> slice into q
     M : (n, n) inertia matrix (Eqs. 9, 10, 18), symmetric positive definite.
     K_shaft : (n, n) shaft stiffness (Eqs. 13, 20 without bearings), symmetric.
-    C_shaft : (n, n) shaft dissipation (zero unless a shaft damping model is given).
+    C_shaft : (n, n) shaft dissipation: external c_e Int psi psi^T plus internal eta K_shaft
+        (zero unless the Shaft has external_damping or internal_damping; see
+        :mod:`ritzedu.assembly.dissipation`).
     G1 : (n, n) gyroscopic matrix per unit speed (Eq. 19), skew-symmetric; G = Omega G1.
+    K_circ1 : (n, n) circulatory stiffness per unit speed from internal damping,
+        skew-symmetric (zero without internal damping); K(Omega) includes Omega K_circ1.
     nodes, weights : the quadrature rule used, shapes ``(m,)``.
     """
 
@@ -53,6 +58,11 @@ class RitzSystem:
     bearing_values: list  # per bearing: (psi_y(x_b), psi_z(x_b)) over the full q
     _bearing_models: list = field(repr=False, default_factory=list)
     _cache: dict = field(repr=False, default_factory=dict)
+    K_circ1: np.ndarray | None = None
+
+    def __post_init__(self):
+        if self.K_circ1 is None:
+            self.K_circ1 = np.zeros_like(self.K_shaft)
 
     # -- sizes ---------------------------------------------------------------
     @property
@@ -113,8 +123,9 @@ class RitzSystem:
         return any(m.speed_dependent for m in self._bearing_models)
 
     def K(self, speed: float = 0.0) -> np.ndarray:
-        """Stiffness K (Eq. 20) at ``speed``: shaft plus bearings."""
-        return self.K_shaft + self.bearing_matrices(speed)[0]
+        """Stiffness K (Eq. 20) at ``speed``: shaft, bearings and the circulatory
+        Omega K_circ1 of internal damping (nonsymmetric when either is nonconservative)."""
+        return self.K_shaft + self.bearing_matrices(speed)[0] + float(speed) * self.K_circ1
 
     def C(self, speed: float = 0.0) -> np.ndarray:
         """Damping C (Eq. 21) at ``speed``: shaft dissipation plus bearings."""
@@ -188,6 +199,7 @@ class RitzSystem:
             self._cache["chol"] = factor
             self._cache["minv_g1"] = cho_solve(factor, self.G1)
             self._cache["minv_shaft"] = (cho_solve(factor, self.K_shaft), cho_solve(factor, self.C_shaft))
+            self._cache["minv_circ1"] = cho_solve(factor, self.K_circ1)
         key = ("minv_bearings", float(speed) if self.speed_dependent else None)
         if key not in self._cache:
             from scipy.linalg import cho_solve
@@ -197,6 +209,8 @@ class RitzSystem:
             both = cho_solve(self._cache["chol"], np.hstack([Kb, Cb]))
             self._cache[key] = (mk + both[:, : self.n], mc + both[:, self.n:])
         minv_k, minv_c = self._cache[key]
+        if speed:
+            minv_k = minv_k + float(speed) * self._cache["minv_circ1"]
         return minv_k, minv_c, self._cache["minv_g1"]
 
     # -- fields ------------------------------------------------------------------------
@@ -311,8 +325,18 @@ def assemble(rotor, basis="free-free-eb", terms: int = 10, rotation_basis=None, 
         bearing_values.append((py, pz))
         models.append(b.model_instance())
 
-    C_shaft = np.zeros((n, n))
     # M and the shaft K are symmetric by construction; remove the round-off of the products
     M = 0.5 * (M + M.T)
     K = 0.5 * (K + K.T)
-    return RitzSystem(rotor, bases, names, M, K, C_shaft, G1, x, w, bearing_values, models)
+
+    # shaft dissipation (SPEC section 2; assembly/dissipation.py)
+    shaft = rotor.shaft
+    C_shaft = np.zeros((n, n))
+    K_circ1 = np.zeros((n, n))
+    if shaft.external_damping:
+        C_shaft += dissipation.external_damping(vals, w, sl, n, shaft.external_damping)
+    if shaft.internal_damping:
+        C_shaft += shaft.internal_damping * K
+        ops = dissipation.strain_operators(vals, sl, n)
+        K_circ1 = dissipation.internal_circulatory(ops, w, kappa, shaft.internal_damping)
+    return RitzSystem(rotor, bases, names, M, K, C_shaft, G1, x, w, bearing_values, models, K_circ1=K_circ1)

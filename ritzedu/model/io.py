@@ -6,6 +6,8 @@ Dimensionless schema (SPEC section 1 scalings)::
     [shaft]
     kappa_prime = 2738.0
     radius = 0.02499
+    external_damping = 0.0  # optional: viscous c_e = c_E tau/(rho A) on v_t, w_t per length
+    internal_damping = 0.0  # optional: rotating (Kelvin-Voigt) retardation time eta = t_r/tau
     [supports]              # "free" | "pinned" | "clamped" | "guided"
     left = "free"           # or per plane: left = {y = "pinned", z = "free"}
     right = "free"
@@ -25,7 +27,10 @@ SI schema: the same tables with ``units = "SI"`` at the top and SI fields
 (``[shaft]`` length, diameter, inner_diameter, youngs_modulus, shear_modulus or
 poisson_ratio, density, shear_coefficient; disks x [m], mass [kg],
 polar_inertia and transverse_inertia [kg m^2]; bearings x [m] and their
-parameters in N/m, N s/m, rad/s). An SI file loads into the dimensionless
+parameters in N/m, N s/m, rad/s; the shaft's optional external_damping in N s/m^2
+and internal_damping as a retardation time in s). A bearing parameter that is a
+file path (e.g. the ``file`` of a ``tabulated`` bearing) is read relative to the
+model file's folder. An SI file loads into the dimensionless
 model with its scales; :func:`save` always writes the dimensionless form with a
 ``[scales]`` table, so load -> save -> load gives an equal model.
 """
@@ -44,9 +49,10 @@ from .rotor import Bearing, Disk, EndSupport, Rotor, Scales, Shaft, Supports
 __all__ = ["load", "loads", "save", "dumps", "examples"]
 
 _TOP = {"name", "units", "shaft", "supports", "scales", "disks", "bearings"}
-_SHAFT = {"kappa_prime", "radius"}
+_SHAFT_DAMPING = ("external_damping", "internal_damping")
+_SHAFT = {"kappa_prime", "radius", *_SHAFT_DAMPING}
 _SHAFT_SI = {"length", "diameter", "inner_diameter", "youngs_modulus", "shear_modulus",
-             "poisson_ratio", "density", "shear_coefficient"}
+             "poisson_ratio", "density", "shear_coefficient", *_SHAFT_DAMPING}
 _DISK = {"x", "mass_ratio", "polar_gyration", "transverse_gyration", "name"}
 _DISK_SI = {"x", "mass", "polar_inertia", "transverse_inertia", "name"}
 _SCALES = {"tau", "length", "flexural_rigidity"}
@@ -66,7 +72,7 @@ def load(source) -> Rotor:
     if path.suffix == ".toml" or path.exists():
         if not path.is_file():
             raise ModelFileError(f"model file {str(path)!r} does not exist")
-        return loads(path.read_text(encoding="utf-8"), source=str(path))
+        return loads(path.read_text(encoding="utf-8"), source=str(path), folder=path.parent)
     name = str(source)
     if name in examples():
         text = (resources.files("ritzedu.model") / "examples" / f"{name}.toml").read_text(encoding="utf-8")
@@ -76,18 +82,39 @@ def load(source) -> Rotor:
     )
 
 
-def loads(text: str, source: str = "<string>") -> Rotor:
-    """A :class:`Rotor` from TOML text."""
+def loads(text: str, source: str = "<string>", folder=None) -> Rotor:
+    """A :class:`Rotor` from TOML text; relative file paths in it are read from ``folder``
+    (default: the working directory)."""
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ModelFileError(f"{source}: not valid TOML: {exc}") from None
     try:
+        _resolve_paths(data.get("bearings", []), folder)
         return _from_dict(data)
     except ModelFileError as exc:
         raise ModelFileError(f"{source}: {exc}") from None
     except ModelError as exc:
         raise ModelFileError(f"{source}: {exc}") from None
+
+
+def _resolve_paths(bearings, folder):
+    """Make a bearing's relative path parameters (declared ``type="path"``) relative to ``folder``."""
+    if folder is None or not isinstance(bearings, list):
+        return
+    from ..registry import bearings as registry
+
+    for b in bearings:
+        if not isinstance(b, dict) or not isinstance(b.get("model", "linear"), str):
+            continue
+        try:
+            cls = registry.get(b.get("model", "linear"))
+        except LookupError:
+            continue  # reported with the bearing's position by _from_dict
+        for p in cls.parameters:
+            value = b.get(p.name)
+            if p.type == "path" and isinstance(value, str) and value and not Path(value).is_absolute():
+                b[p.name] = str(Path(folder) / value)
 
 
 def _check_keys(where, table, allowed):
@@ -124,7 +151,8 @@ def _from_dict(data: dict) -> Rotor:
     if units == "SI":
         return _from_si(name, shaft, disks, bearings, supports, data)
     _check_keys("[shaft]", shaft, _SHAFT)
-    shaft_obj = Shaft(_require("[shaft]", shaft, "kappa_prime"), _require("[shaft]", shaft, "radius"))
+    shaft_obj = Shaft(_require("[shaft]", shaft, "kappa_prime"), _require("[shaft]", shaft, "radius"),
+                      *(shaft.get(k, 0.0) for k in _SHAFT_DAMPING))
     scales = None
     if "scales" in data:
         _check_keys("[scales]", data["scales"], _SCALES)
@@ -204,6 +232,7 @@ def dumps(rotor: Rotor) -> str:
     """TOML text of the dimensionless model (with ``[scales]`` when known)."""
     lines = [f"name = {_value(rotor.name)}", "", "[shaft]",
              f"kappa_prime = {_value(rotor.shaft.kappa_prime)}", f"radius = {_value(rotor.shaft.radius)}",
+             *(f"{k} = {_value(getattr(rotor.shaft, k))}" for k in _SHAFT_DAMPING if getattr(rotor.shaft, k)),
              "", "[supports]", f"left = {_value(_end(rotor.supports.left))}",
              f"right = {_value(_end(rotor.supports.right))}"]
     if rotor.scales is not None:

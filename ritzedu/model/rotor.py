@@ -26,19 +26,38 @@ END_CONDITIONS = ("free", "pinned", "clamped", "guided")
 
 @dataclass(frozen=True)
 class Shaft:
-    """Uniform Timoshenko shaft on [0, 1].
+    """Uniform Timoshenko shaft on [0, 1], with an optional dissipation model (SPEC section 2).
 
     kappa_prime : kappa G A L^2 / (E I) (Eq. 5), the dimensionless shear stiffness.
     radius : r, the cross-section radius of gyration scaled so that rotary inertia per
         length is r^2/4 and polar inertia r^2/2 (for a solid circle, r = radius/L).
+    external_damping : c_e >= 0, viscous damping per unit length on the shaft's
+        translations in the fixed frame (e.g. a surrounding fluid): the force per
+        length is -c_e (v_t, w_t). Scaled: c_e = c_E tau / (rho A), c_E in N s/m^2.
+        Adds c_e Int psi psi^T to the v and w blocks of C. Default 0.
+    internal_damping : eta >= 0, the retardation time of a Kelvin-Voigt shaft material
+        (stress = E (strain + eta strain_t), G likewise) scaled by tau. The damping
+        acts on the strain rate seen in the rotating shaft; in the fixed frame it adds
+        eta K_shaft to C and the circulatory, skew-symmetric Omega K_circ1 to K, which
+        destabilises forward whirl above a critical speed (see
+        :mod:`ritzedu.assembly.dissipation`). Default 0.
     """
 
     kappa_prime: float
     radius: float
+    external_damping: float = 0.0
+    internal_damping: float = 0.0
 
     def __post_init__(self):
         object.__setattr__(self, "kappa_prime", positive("shaft.kappa_prime", self.kappa_prime))
         object.__setattr__(self, "radius", positive("shaft.radius", self.radius))
+        for name in ("external_damping", "internal_damping"):
+            object.__setattr__(self, name, nonnegative(f"shaft.{name}", getattr(self, name)))
+
+    @property
+    def damped(self) -> bool:
+        """True when either shaft dissipation coefficient is nonzero."""
+        return bool(self.external_damping or self.internal_damping)
 
 
 @dataclass(frozen=True)

@@ -28,6 +28,8 @@ def rotor_from_si(
     poisson_ratio=None,
     shear_coefficient=None,
     inner_diameter=0.0,
+    external_damping=0.0,
+    internal_damping=0.0,
     disks=(),
     bearings=(),
     supports=None,
@@ -42,6 +44,8 @@ def rotor_from_si(
     density : kg/m^3
     shear_coefficient : Timoshenko kappa; default Cowper's 6(1+nu)/(7+6nu) for a
         solid circle (the paper uses 10/9 in its Eq. 5).
+    external_damping : N s/m^2, viscous damping per unit length (c_e = c_E tau/(rho A)).
+    internal_damping : s, retardation time of the Kelvin-Voigt material (eta = t_r/tau).
     disks : iterable of dicts ``{x [m], mass [kg], polar_inertia [kg m^2],
         transverse_inertia [kg m^2], name}``
     bearings : iterable of dicts ``{x [m], model, name, <model parameters in SI>}``;
@@ -76,7 +80,9 @@ def rotor_from_si(
     EI = E * I
     tau = math.sqrt(rho * A * L**4 / EI)
     scales = Scales(tau=tau, length=L, flexural_rigidity=EI)
-    shaft = Shaft(kappa_prime=kappa * G * A * L**2 / EI, radius=2.0 * math.sqrt(I / A) / L)
+    shaft = Shaft(kappa_prime=kappa * G * A * L**2 / EI, radius=2.0 * math.sqrt(I / A) / L,
+                  external_damping=nonnegative("shaft.external_damping", external_damping) * tau / (rho * A),
+                  internal_damping=nonnegative("shaft.internal_damping", internal_damping) / tau)
     mass_scale = rho * A * L
 
     disk_objs = []
