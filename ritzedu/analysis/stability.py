@@ -1,0 +1,347 @@
+"""Stability: the onset speed of instability, and a stability map (SPEC section 5).
+
+An eigenvalue with Re(lambda) > 0 is a growing motion: the rotor is unstable.
+Nonconservative forces - cross-coupled bearing stiffness (k_yz != k_zy), the
+circulatory term of internal shaft damping - can drive a mode's real part
+through zero as the spin speed rises.
+
+* :func:`stability` follows the branches of a Campbell diagram by mode identity
+  (MAC), finds where Re(lambda) of a branch changes sign on the grid and refines
+  each crossing with Brent's method (``scipy.optimize.brentq``), the branch
+  being re-identified at every trial speed by its eigenvector. The *onset speed*
+  is the lowest speed at which a branch becomes unstable; its branch and whirl
+  direction (forward/backward) are reported.
+* :func:`stability_map` sweeps one model parameter (e.g. a bearing's
+  cross-coupled stiffness, given by a path like ``"bearings[*].kyz"``) and the
+  speed, and gives the largest real part over all modes on the grid, with the
+  onset speed at each parameter value.
+
+A mode counts as unstable when Re(lambda) > tolerance * max(1, |lambda|)
+(default 1e-9), so that the round-off of an undamped model is not an instability.
+Everything is dimensionless (speeds and growth rates in units of 1/tau).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq
+
+from ..tables import html_table, text_table
+from .campbell import campbell
+from .critical import _tracked
+from .eigen import classify_modes, eigensolve, half_spectrum
+
+__all__ = ["Crossing", "StabilityResult", "stability", "StabilityMap", "stability_map"]
+
+TOLERANCE = 1e-9
+
+
+@dataclass(frozen=True)
+class Crossing:
+    """Where branch ``branch`` (0-based, as in the Campbell result) changes stability.
+
+    ``kind`` is ``"onset"`` (becomes unstable), ``"restabilising"`` or
+    ``"unstable at start"`` (already unstable at the first speed of the grid).
+    """
+
+    speed: float
+    branch: int
+    kind: str
+    eigenvalue: complex
+    whirl: str
+    whirl_ratio: float
+
+    @property
+    def frequency(self) -> float:
+        """Whirl frequency Im(lambda) at the crossing."""
+        return float(self.eigenvalue.imag)
+
+
+def _growth_threshold(lam, tolerance):
+    return tolerance * np.maximum(1.0, np.abs(lam))
+
+
+def _growth(system, speed, tolerance):
+    """``(largest Re(lambda), largest Re(lambda) - threshold)`` over all modes at ``speed``."""
+    lam = np.linalg.eigvals(system.state_matrix(speed))
+    return float(lam.real.max()), float(np.max(lam.real - _growth_threshold(lam, tolerance)))
+
+
+def _max_real(system, speed, tolerance):
+    return _growth(system, speed, tolerance)[1]
+
+
+def _most_unstable_mode(system, speed):
+    lam, vec = eigensolve(system, speed)
+    idx = half_spectrum(lam)
+    k = idx[int(np.argmax(lam[idx].real))]
+    ratio, label = classify_modes(system, vec[:, [k]])
+    return complex(lam[k]), str(label[0]), float(ratio[0])
+
+
+def _refine_onset(system, a, b, tolerance, xtol):
+    """Root of the largest real part over all modes in [a, b] (a stable, b unstable)."""
+    return brentq(lambda s: _max_real(system, s, tolerance), a, b, xtol=xtol)
+
+
+class StabilityResult:
+    """Stability of a model over a speed range: onset speed, its branch and whirl.
+
+    Attributes
+    ----------
+    campbell : the :class:`~ritzedu.analysis.CampbellResult` the branches come from
+    crossings : tuple of :class:`Crossing`, ascending speed
+    onset_speed : lowest speed at which a branch becomes unstable, or None (stable
+        on the whole range); equals the first speed when unstable from the start
+    branch, whirl, eigenvalue, frequency : of the onset (None when stable)
+    growth_rates : (s, b) Re(lambda) of the tracked branches
+    """
+
+    def __init__(self, campbell_result, crossings, tolerance):
+        self.campbell = campbell_result
+        self.system = campbell_result.system
+        self.speeds = campbell_result.speeds
+        self.crossings = tuple(sorted(crossings, key=lambda c: (c.speed, c.branch)))
+        self.tolerance = tolerance
+        onsets = [c for c in self.crossings if c.kind != "restabilising"]
+        self.onset = onsets[0] if onsets else None
+
+    @property
+    def onset_speed(self):
+        return None if self.onset is None else self.onset.speed
+
+    @property
+    def branch(self):
+        return None if self.onset is None else self.onset.branch
+
+    @property
+    def whirl(self):
+        return None if self.onset is None else self.onset.whirl
+
+    @property
+    def eigenvalue(self):
+        return None if self.onset is None else self.onset.eigenvalue
+
+    @property
+    def frequency(self):
+        return None if self.onset is None else self.onset.frequency
+
+    @property
+    def stable(self) -> bool:
+        """True when no branch is unstable anywhere on the speed range."""
+        return self.onset is None
+
+    @property
+    def growth_rates(self):
+        return self.campbell.eigenvalues.real
+
+    def to_dict(self):
+        out = {"model": self.system.rotor.name, "max_speed": float(self.speeds[-1]),
+               "onset_speed": self.onset_speed, "branch": self.branch, "whirl": self.whirl,
+               "frequency": self.frequency}
+        scales = self.system.rotor.scales
+        if self.onset is not None:
+            out["whirl_frequency_ratio"] = self.frequency / self.onset_speed if self.onset_speed else None
+            if scales is not None:
+                out["onset_speed_rpm"] = float(scales.rpm(self.onset_speed))
+        out["crossings"] = [{"speed": c.speed, "branch": c.branch, "kind": c.kind, "whirl": c.whirl,
+                             "frequency": c.frequency} for c in self.crossings]
+        return out
+
+    _HEAD = ["speed", "branch", "change", "whirl", "frequency"]
+
+    def _rows(self):
+        return [[c.speed, c.branch + 1, c.kind, c.whirl, c.frequency] for c in self.crossings]
+
+    def summary(self) -> str:
+        top = self.speeds[-1]
+        if self.onset is None:
+            return f"stable up to speed {top:g} (all branches have Re(lambda) <= 0)"
+        where = "from the start of the range" if self.onset.kind == "unstable at start" else \
+            f"at speed {self.onset_speed:.6g}"
+        return (f"unstable {where}: branch {self.branch + 1} ({self.whirl} whirl, frequency "
+                f"{self.frequency:.6g})")
+
+    def __str__(self):
+        head = f"Stability of {self.system.rotor.name!r} ({self.system.label}), speeds 0 to " \
+               f"{self.speeds[-1]:g}: {self.summary()}"
+        return head + ("\n" + text_table(self._HEAD, self._rows()) if self.crossings else "")
+
+    def __repr__(self):
+        return f"<StabilityResult onset_speed={self.onset_speed}>"
+
+    def _repr_html_(self):
+        return html_table(self._HEAD, self._rows(), caption=self.summary())
+
+    def plot(self, ax=None, **kwargs):
+        """Re(lambda) of the branches against speed (see :func:`ritzedu.plotting.plot_stability`)."""
+        from ..plotting.stability import plot_stability
+
+        return plot_stability(self, ax=ax, **kwargs)
+
+
+def _crossing(system, speed, branch, kind, lam, vec):
+    ratio, label = classify_modes(system, vec[:, None])
+    return Crossing(float(speed), int(branch), kind, complex(lam), str(label[0]), float(ratio[0]))
+
+
+def stability(model, max_speed=50.0, count=201, speeds=None, basis="free-free-eb", terms=10,
+              tolerance=TOLERANCE, xtol=1e-10, **kwargs) -> StabilityResult:
+    """Onset speed of instability of ``model`` (system, Rotor, file or example name).
+
+    Branches are tracked over ``speeds`` (default ``linspace(0, max_speed, count)``);
+    each sign change of Re(lambda) is refined to ``xtol`` by Brent's method.
+    """
+    result = campbell(model, speeds=speeds, basis=basis, terms=terms, max_speed=max_speed, count=count,
+                      **kwargs)
+    system, grid, lam = result.system, result.speeds, result.eigenvalues
+    growth = lam.real - _growth_threshold(lam, tolerance)
+    crossings = []
+    for k in range(result.n_branches):
+        g = growth[:, k]
+        if g[0] > 0:
+            crossings.append(_crossing(system, grid[0], k, "unstable at start", lam[0, k], result.vectors[0, :, k]))
+        for i in np.nonzero((g[:-1] > 0) != (g[1:] > 0))[0]:
+            ref = result.vectors[i + 1, :, k]
+            level = _growth_threshold(lam[i + 1, k], tolerance)
+
+            def f(speed, ref=ref, level=level):
+                return _tracked(system, speed, ref)[0].real - level
+
+            a, b = grid[i], grid[i + 1]
+            onset = g[i + 1] > 0
+            if (f(a) > 0) != (f(b) > 0):
+                root = brentq(f, a, b, xtol=xtol)
+            elif onset:  # the tracked identity changed inside the interval: use all modes
+                root = _refine_onset(system, a, b, tolerance, xtol)
+            else:
+                continue
+            lam_r, vec_r = _tracked(system, root, ref)
+            crossings.append(_crossing(system, root, k, "onset" if onset else "restabilising", lam_r, vec_r))
+    return StabilityResult(result, crossings, tolerance)
+
+
+# ----------------------------------------------------------------------------- map
+def _setter(parameter):
+    from ..model.edit import with_parameter
+
+    if callable(parameter):
+        return parameter, getattr(parameter, "__name__", "parameter")
+    if isinstance(parameter, str):
+        parameter = {parameter: 1.0}
+    if not isinstance(parameter, dict) or not parameter:
+        raise TypeError(f"parameter = {parameter!r}: expected a path like 'bearings[0].kyz', a dict "
+                        "{path: factor}, or a function (rotor, value) -> rotor")
+    items = [(path, float(factor)) for path, factor in parameter.items()]
+
+    def apply(rotor, value):
+        for path, factor in items:
+            rotor = with_parameter(rotor, path, factor * value)
+        return rotor
+
+    label = ", ".join(path if factor == 1.0 else f"{path} (x {factor:g})" for path, factor in items)
+    return apply, label
+
+
+class StabilityMap:
+    """Stability over a grid of one parameter's ``values`` (p,) and ``speeds`` (s,).
+
+    Attributes
+    ----------
+    parameter : label of the swept parameter
+    values : (p,) parameter values; speeds : (s,) spin speeds
+    max_real : (p, s) largest Re(lambda) over all modes (the growth rate)
+    stable : (p, s) True where no mode grows
+    onset_speeds : (p,) onset speed at each value, refined by Brent's method; NaN when
+        stable over the whole range (the first speed when unstable from the start)
+    onset_whirl : (p,) whirl of the mode that goes unstable ("" when none)
+    """
+
+    def __init__(self, parameter, values, speeds, max_real, stable, onset_speeds, onset_whirl, label):
+        self.parameter = parameter
+        self.values = values
+        self.speeds = speeds
+        self.max_real = max_real
+        self.stable = stable
+        self.onset_speeds = onset_speeds
+        self.onset_whirl = onset_whirl
+        self.label = label
+
+    def to_dict(self):
+        return {"parameter": self.parameter, "values": self.values.tolist(), "speeds": self.speeds.tolist(),
+                "max_real": self.max_real.tolist(),
+                "onset_speeds": [None if np.isnan(s) else float(s) for s in self.onset_speeds],
+                "onset_whirl": [w or None for w in self.onset_whirl]}
+
+    def _rows(self):
+        return [[float(v), "stable" if np.isnan(s) else float(s), w or "-"]
+                for v, s, w in zip(self.values, self.onset_speeds, self.onset_whirl)]
+
+    def _head(self):
+        return [self.parameter, "onset speed", "whirl"]
+
+    def table(self) -> str:
+        return text_table(self._head(), self._rows())
+
+    def __str__(self):
+        return (f"Stability map of {self.label}: {self.parameter} x speed 0 to {self.speeds[-1]:g}\n"
+                + self.table())
+
+    def __repr__(self):
+        return f"<StabilityMap {self.parameter}: {self.values.size} values x {self.speeds.size} speeds>"
+
+    def _repr_html_(self):
+        return html_table(self._head(), self._rows(), caption=f"Stability map ({self.label})")
+
+    def plot(self, ax=None, **kwargs):
+        """Growth rate over (speed, parameter) with the stability boundary
+        (see :func:`ritzedu.plotting.plot_stability_map`)."""
+        from ..plotting.stability import plot_stability_map
+
+        return plot_stability_map(self, ax=ax, **kwargs)
+
+
+def _assembler(model, basis, terms, kwargs):
+    from ..assembly import RitzSystem, assemble
+    from ..model import load
+
+    if isinstance(model, RitzSystem):
+        names, sizes = model.basis_names, model.sizes
+        return model.rotor, lambda rotor: assemble(rotor, names["v"], sizes["v"], rotation_basis=names["alpha"],
+                                                   rotation_terms=sizes["alpha"], **kwargs)
+    return load(model), lambda rotor: assemble(rotor, basis, terms, **kwargs)
+
+
+def stability_map(model, parameter, values, speeds=None, max_speed=50.0, count=101, basis="free-free-eb",
+                  terms=10, tolerance=TOLERANCE, xtol=1e-8, **kwargs) -> StabilityMap:
+    """Growth rate and onset speed over a grid of ``parameter`` values and speeds.
+
+    ``parameter`` is a path (``"bearings[0].kyz"``, ``"bearings[*].kyz"``,
+    ``"shaft.internal_damping"``; see :mod:`ritzedu.model.edit`), a dict
+    ``{path: factor}`` setting several fields from one value (e.g.
+    ``{"bearings[*].kyz": 1, "bearings[*].kzy": -1}`` for a skew cross-coupling q),
+    or a function ``(rotor, value) -> rotor``. ``model`` is a Rotor, file, example
+    name or RitzSystem (whose basis and sizes are then kept).
+    """
+    from .campbell import speed_grid
+
+    rotor, build = _assembler(model, basis, terms, kwargs)
+    apply, plabel = _setter(parameter)
+    values = np.asarray(values, dtype=float).ravel()
+    grid = speed_grid(speeds, max_speed, count)
+    max_real = np.empty((values.size, grid.size))
+    stable = np.empty((values.size, grid.size), dtype=bool)
+    onset = np.full(values.size, np.nan)
+    whirl = [""] * values.size
+    for i, value in enumerate(values):
+        system = build(apply(rotor, float(value)))
+        growth = np.array([_growth(system, s, tolerance) for s in grid])
+        max_real[i], stable[i] = growth[:, 0], growth[:, 1] <= 0
+        unstable = np.nonzero(~stable[i])[0]
+        if unstable.size:
+            j = unstable[0]
+            onset[i] = grid[0] if j == 0 else _refine_onset(system, grid[j - 1], grid[j], tolerance, xtol)
+            whirl[i] = _most_unstable_mode(system, onset[i] + (xtol if j else 0.0))[1]
+    return StabilityMap(plabel, values, grid, max_real, stable, onset, whirl, rotor.name)

@@ -1,0 +1,31 @@
+"""``ritzedu stability``: the onset speed of instability, its branch and whirl (SPEC section 5)."""
+
+from __future__ import annotations
+
+from . import add_model_options, build_system, emit_json, positive_float
+
+
+def register(sub):
+    p = sub.add_parser("stability", help="onset speed of instability (a branch's Re(lambda) crossing zero)")
+    add_model_options(p)
+    p.add_argument("--max-speed", type=positive_float, default=50.0, help="largest spin speed (default: 50)")
+    p.add_argument("--count", type=int, default=None,
+                   help="speeds in the grid (default: at least 201, no wider than 0.25 apart)")
+    p.set_defaults(func=run)
+
+
+def run(args):
+    from ..analysis import stability
+    from . import CLIError
+
+    count = args.count if args.count is not None else max(201, int(args.max_speed / 0.25) + 1)
+    if count < 2:
+        raise CLIError(f"--count {count}: expected at least 2 speeds")
+    system = build_system(args)
+    result = stability(system, max_speed=args.max_speed, count=count)
+    if args.json:
+        # branch: 0-based index of the Campbell branch (as in `ritzedu campbell --json`)
+        emit_json({"basis": args.basis, "terms": args.terms, **result.to_dict()})
+    else:
+        print(result)
+    return 0
