@@ -113,8 +113,9 @@ class RitzSystem:
                         Kb += k[i, j] * outer
                     if c[i, j]:
                         Cb += c[i, j] * outer
-        if len(self._cache) > 256:
-            self._cache.clear()
+        if len(self._cache) > 256:  # forget per-speed entries only, keep the factorisation of M
+            for stale in [k for k in self._cache if isinstance(k, tuple)]:
+                del self._cache[stale]
         self._cache[key] = (Kb, Cb)
         return Kb, Cb
 

@@ -90,8 +90,8 @@ def rotor_from_si(
         spec = dict(spec)
         where = f"disks[{i}]"
         _check_keys(where, spec, {"x", "mass", "polar_inertia", "transverse_inertia", "name"})
-        x = finite(f"{where}.x", spec.get("x", _missing(where, "x")))
-        m = positive(f"{where}.mass", spec.get("mass", _missing(where, "mass")))
+        x = finite(f"{where}.x", _required(where, spec, "x"))
+        m = positive(f"{where}.mass", _required(where, spec, "mass"))
         ip = nonnegative(f"{where}.polar_inertia", spec.get("polar_inertia", 0.0))
         it = nonnegative(f"{where}.transverse_inertia", spec.get("transverse_inertia", 0.0))
         disk_objs.append(
@@ -105,7 +105,8 @@ def rotor_from_si(
     for i, spec in enumerate(bearings):
         spec = dict(spec)
         where = f"bearings[{i}]"
-        x = finite(f"{where}.x", spec.pop("x", _missing(where, "x")))
+        x = finite(f"{where}.x", _required(where, spec, "x"))
+        spec.pop("x")
         model = spec.pop("model", "linear")
         bname = spec.pop("name", "")
         params = registry.get(model).from_si(spec, scales)
@@ -115,8 +116,10 @@ def rotor_from_si(
     return Rotor(shaft, tuple(disk_objs), tuple(bearing_objs), sup, name, scales)
 
 
-def _missing(where, key):
-    raise ModelError(f"{where}: missing required field {key!r}")
+def _required(where, spec, key):
+    if key not in spec:
+        raise ModelError(f"{where}: missing required field {key!r}")
+    return spec[key]
 
 
 def _check_keys(where, spec, allowed):
