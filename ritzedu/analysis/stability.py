@@ -81,9 +81,22 @@ def _most_unstable_mode(system, speed):
     return complex(lam[k]), str(label[0]), float(ratio[0])
 
 
+def _root(f, a, b, level, xtol):
+    """Zero of ``f`` in [a, b]; of ``f - level`` when round-off hides the sign change of ``f``.
+
+    The threshold ``level`` decides what counts as unstable on the grid; the crossing
+    itself is Re(lambda) = 0 wherever that is bracketed.
+    """
+    fa, fb = f(a), f(b)
+    if (fa > 0) != (fb > 0) and fa != 0 and fb != 0:
+        return brentq(f, a, b, xtol=xtol)
+    return brentq(lambda s: f(s) - level(s), a, b, xtol=xtol)
+
+
 def _refine_onset(system, a, b, tolerance, xtol):
-    """Root of the largest real part over all modes in [a, b] (a stable, b unstable)."""
-    return brentq(lambda s: _max_real(system, s, tolerance), a, b, xtol=xtol)
+    """Where the largest real part over all modes crosses zero in [a, b] (a stable, b unstable)."""
+    return _root(lambda s: _growth(system, s, tolerance)[0], a, b,
+                 lambda s: _growth(system, s, tolerance)[0] - _max_real(system, s, tolerance), xtol)
 
 
 class StabilityResult:
@@ -205,15 +218,15 @@ def stability(model, max_speed=50.0, count=201, speeds=None, basis="free-free-eb
             crossings.append(_crossing(system, grid[0], k, "unstable at start", lam[0, k], result.vectors[0, :, k]))
         for i in np.nonzero((g[:-1] > 0) != (g[1:] > 0))[0]:
             ref = result.vectors[i + 1, :, k]
-            level = _growth_threshold(lam[i + 1, k], tolerance)
+            level = float(_growth_threshold(lam[i + 1, k], tolerance))
 
-            def f(speed, ref=ref, level=level):
-                return _tracked(system, speed, ref)[0].real - level
+            def f(speed, ref=ref):
+                return _tracked(system, speed, ref)[0].real
 
             a, b = grid[i], grid[i + 1]
             onset = g[i + 1] > 0
-            if (f(a) > 0) != (f(b) > 0):
-                root = brentq(f, a, b, xtol=xtol)
+            if ((f(a) > level) != (f(b) > level)):
+                root = _root(f, a, b, lambda s, level=level: level, xtol)
             elif onset:  # the tracked identity changed inside the interval: use all modes
                 root = _refine_onset(system, a, b, tolerance, xtol)
             else:
