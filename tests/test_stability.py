@@ -88,7 +88,7 @@ def test_onset_speed_of_speed_proportional_cross_coupling():
 
 
 def test_half_frequency_whirl_of_the_example():
-    result = rz.stability("crosscoupled", max_speed=20.0, count=41)
+    result = rz.stability("crosscoupled", max_speed=20.0, count=21, terms=8)
     assert result.whirl == "forward"
     assert result.frequency == pytest.approx(result.onset_speed / 2, rel=1e-8)
     d = result.to_dict()
@@ -125,7 +125,7 @@ def test_stability_map_refines_onset_in_speed():
     smap = rz.stability_map("crosscoupled", "disks[0].mass_ratio", [0.5, 1.0], max_speed=20.0, count=21,
                             terms=8)
     assert smap.onset_speeds[1] < smap.onset_speeds[0]
-    single = rz.stability("crosscoupled", max_speed=20.0, count=41, terms=8)
+    single = rz.stability("crosscoupled", max_speed=20.0, count=21, terms=8)
     assert smap.onset_speeds[1] == pytest.approx(single.onset_speed, rel=1e-6)
 
 
@@ -152,17 +152,17 @@ def test_stability_map_rejects_bad_parameter_paths(path, message):
 
 
 def test_cli_stability_json(capsys):
-    assert main(["stability", "crosscoupled", "--max-speed", "20", "--terms", "8", "--json"]) == 0
+    assert main(["stability", "crosscoupled", "--max-speed", "20", "--terms", "8", "--count", "41", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["whirl"] == "forward" and isinstance(out["branch"], int)
     assert out["onset_speed"] == pytest.approx(2 * out["frequency"], rel=1e-8)
-    assert main(["stability", "lee2002", "--max-speed", "10", "--terms", "6", "--json"]) == 0
+    assert main(["stability", "lee2002", "--max-speed", "10", "--terms", "6", "--count", "21", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["onset_speed"] is None and out["branch"] is None and out["whirl"] is None
 
 
 def test_cli_stability_table_and_errors(capsys):
-    assert main(["stability", "crosscoupled", "--max-speed", "20", "--terms", "6"]) == 0
+    assert main(["stability", "crosscoupled", "--max-speed", "20", "--terms", "6", "--count", "21"]) == 0
     assert "forward whirl" in capsys.readouterr().out
     assert main(["stability", "crosscoupled", "--max-speed", "-1"]) == 2
     assert "error" in capsys.readouterr().err

@@ -99,6 +99,10 @@ def _refine_onset(system, a, b, tolerance, xtol):
                  lambda s: _growth(system, s, tolerance)[0] - _max_real(system, s, tolerance), xtol)
 
 
+def _of_onset(name, doc):
+    return property(lambda self: None if self.onset is None else getattr(self.onset, name), doc=doc)
+
+
 class StabilityResult:
     """Stability of a model over a speed range: onset speed, its branch and whirl.
 
@@ -121,25 +125,11 @@ class StabilityResult:
         onsets = [c for c in self.crossings if c.kind != "restabilising"]
         self.onset = onsets[0] if onsets else None
 
-    @property
-    def onset_speed(self):
-        return None if self.onset is None else self.onset.speed
-
-    @property
-    def branch(self):
-        return None if self.onset is None else self.onset.branch
-
-    @property
-    def whirl(self):
-        return None if self.onset is None else self.onset.whirl
-
-    @property
-    def eigenvalue(self):
-        return None if self.onset is None else self.onset.eigenvalue
-
-    @property
-    def frequency(self):
-        return None if self.onset is None else self.onset.frequency
+    onset_speed = _of_onset("speed", "Lowest speed at which a branch is unstable (None: stable)")
+    branch = _of_onset("branch", "0-based Campbell branch of the onset (None: stable)")
+    whirl = _of_onset("whirl", "'forward' | 'backward' | 'mixed' whirl of the onset mode (None: stable)")
+    eigenvalue = _of_onset("eigenvalue", "lambda of the onset mode, Re(lambda) = 0 (None: stable)")
+    frequency = _of_onset("frequency", "Whirl frequency Im(lambda) at the onset (None: stable)")
 
     @property
     def stable(self) -> bool:
