@@ -10,6 +10,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 import ritzedu as rz
 from ritzedu.bearings.tabulated import COLUMNS, Tabulated
@@ -259,3 +261,22 @@ def test_constant_bearings_bad_input(model, body, message):
 
 def test_columns_cover_the_eight_coefficients():
     assert COLUMNS == tuple(f"{a}{i}{j}" for a in "kc" for i in "yz" for j in "yz")
+
+
+# -- a property of every table: rows reproduced, values bounded by the neighbouring rows -----------
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.floats(0.0, 100.0), min_size=2, max_size=6, unique=True),
+       st.data(), st.sampled_from(["linear", "pchip"]))
+def test_tabulated_property(speeds, data, interpolation):
+    speeds = sorted(speeds)
+    if min(np.diff(speeds)) < 1e-6:
+        return
+    kyy = data.draw(st.lists(st.floats(0.0, 1e3), min_size=len(speeds), max_size=len(speeds)))
+    b = Tabulated(speeds=speeds, kyy=kyy, kzz=kyy, interpolation=interpolation)
+    for s, k in zip(speeds, kyy):
+        assert b.coefficients(s)[0][0, 0] == pytest.approx(k, abs=1e-9)
+    s = data.draw(st.floats(speeds[0], speeds[-1]))
+    i = min(int(np.searchsorted(speeds, s, side="right")) - 1, len(speeds) - 2)
+    lo, hi = sorted((kyy[i], kyy[i + 1]))
+    assert lo - 1e-9 <= b.coefficients(s)[0][0, 0] <= hi + 1e-9  # linear and PCHIP do not overshoot
+    assert b.coefficients(speeds[-1] + 1.0)[0][0, 0] == pytest.approx(kyy[-1])  # hold

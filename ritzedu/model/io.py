@@ -22,6 +22,12 @@ Dimensionless schema (SPEC section 1 scalings)::
     x = 0.0
     model = "linear"        # a name registered in the entry-point group ritzedu.bearings
     kyy = 407.4
+    [[bearings]]            # coefficients against speed (ritzedu.bearings.tabulated)
+    x = 0.5
+    model = "tabulated"
+    speeds = [0.0, 50.0]    # or: file = "table.csv", relative to this file
+    kyy = [407.4, 420.0]
+    kzz = [651.9, 660.0]
 
 SI schema: the same tables with ``units = "SI"`` at the top and SI fields
 (``[shaft]`` length, diameter, inner_diameter, youngs_modulus, shear_modulus or
