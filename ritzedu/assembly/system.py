@@ -324,7 +324,7 @@ def assemble(rotor, basis="free-free-eb", terms: int = 10, rotation_basis=None, 
         py[sl["v"]] = bases["v"].values(np.array([b.x]))[0]
         pz[sl["w"]] = bases["w"].values(np.array([b.x]))[0]
         bearing_values.append((py, pz))
-        models.append(b.model_instance())
+        models.append(b.model_instance(f"bearings[{i}] (model {b.model!r})"))
 
     # M and the shaft K are symmetric by construction; remove the round-off of the products
     M = 0.5 * (M + M.T)

@@ -111,9 +111,10 @@ class Bearing:
 
         return bearings.get(self.model)
 
-    def model_instance(self):
-        """The :class:`~ritzedu.bearings.BearingModel` for this bearing."""
-        return self.model_class()(label=self.name or None, **self.params)
+    def model_instance(self, label=None):
+        """The :class:`~ritzedu.bearings.BearingModel` for this bearing (``label`` names it in
+        errors; default: the bearing's name)."""
+        return self.model_class()(label=self.name or label, **self.params)
 
 
 @dataclass(frozen=True)
