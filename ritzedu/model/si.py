@@ -105,8 +105,7 @@ def rotor_from_si(
     for i, spec in enumerate(bearings):
         spec = dict(spec)
         where = f"bearings[{i}]"
-        x = finite(f"{where}.x", _required(where, spec, "x"))
-        spec.pop("x")
+        x = finite(f"{where}.x", _required(where, spec, "x", pop=True))
         model = spec.pop("model", "linear")
         bname = spec.pop("name", "")
         params = registry.get(model).from_si(spec, scales)
@@ -116,10 +115,10 @@ def rotor_from_si(
     return Rotor(shaft, tuple(disk_objs), tuple(bearing_objs), sup, name, scales)
 
 
-def _required(where, spec, key):
+def _required(where, spec, key, pop=False):
     if key not in spec:
         raise ModelError(f"{where}: missing required field {key!r}")
-    return spec[key]
+    return spec.pop(key) if pop else spec[key]
 
 
 def _check_keys(where, spec, allowed):
