@@ -112,3 +112,19 @@ def test_without_internal_damping_the_shaft_stays_stable():
 def test_below_onset_all_modes_decay():
     s = rz.assemble(pinned_shaft(0.5, 0.01), "legendre", 10)
     assert rz.modal(s, 14.0).stable and not rz.modal(s, 16.0).stable
+
+
+def test_speed_dependence_reaches_the_response_code():
+    # internal damping makes K depend on speed: the direct route (Eq. 37) must use K(Omega)
+    from ritzedu.response.unbalance import direct_response
+
+    s = rz.assemble(pinned_shaft(0.5, 0.01), "legendre", 8)
+    assert s.speed_dependent
+    Q0 = np.zeros(s.n, dtype=complex)
+    Q0[s.slices["v"]] = s.field_values(np.array([0.5]), "v")[0]
+    Q0[s.slices["w"]] = -1j * Q0[s.slices["v"]]
+    speed = 12.0
+    D = (s.K_shaft + s.bearing_matrices(speed)[0] + speed * s.K_circ1
+         + 1j * speed * (s.C(speed) + speed * s.G1) - speed**2 * s.M)
+    expected = np.linalg.solve(D, speed**2 * Q0)
+    np.testing.assert_allclose(direct_response(s, [speed], Q0)[0], expected, rtol=1e-10)

@@ -97,7 +97,7 @@ class RitzSystem:
         Kb_ij = sum_b k_ij psi_i(x_b) psi_j(x_b)^T, with i the force plane (rows, the v
         or w equations) and j the motion plane (columns).
         """
-        key = ("bearings", float(speed) if self.speed_dependent else None)
+        key = ("bearings", float(speed) if self._bearings_vary else None)
         if key in self._cache:
             return self._cache[key]
         n = self.n
@@ -121,6 +121,12 @@ class RitzSystem:
 
     @property
     def speed_dependent(self) -> bool:
+        """True when K or C change with speed besides G = Omega G1: a speed-dependent bearing,
+        or internal shaft damping (Omega K_circ1 in K)."""
+        return self._bearings_vary or bool(np.any(self.K_circ1))
+
+    @property
+    def _bearings_vary(self) -> bool:
         return any(m.speed_dependent for m in self._bearing_models)
 
     def K(self, speed: float = 0.0) -> np.ndarray:
@@ -201,7 +207,7 @@ class RitzSystem:
             self._cache["minv_g1"] = cho_solve(factor, self.G1)
             self._cache["minv_shaft"] = (cho_solve(factor, self.K_shaft), cho_solve(factor, self.C_shaft))
             self._cache["minv_circ1"] = cho_solve(factor, self.K_circ1)
-        key = ("minv_bearings", float(speed) if self.speed_dependent else None)
+        key = ("minv_bearings", float(speed) if self._bearings_vary else None)
         if key not in self._cache:
             from scipy.linalg import cho_solve
 
