@@ -81,22 +81,24 @@ def _most_unstable_mode(system, speed):
     return complex(lam[k]), str(label[0]), float(ratio[0])
 
 
-def _root(f, a, b, level, xtol):
-    """Zero of ``f`` in [a, b]; of ``f - level`` when round-off hides the sign change of ``f``.
+def _root(f, a, b, fallback, xtol):
+    """Zero of ``f`` (Re(lambda)) in [a, b], or of ``fallback`` (Re(lambda) less the threshold)
+    when round-off hides the sign change of ``f``; ``b`` when neither is bracketed.
 
-    The threshold ``level`` decides what counts as unstable on the grid; the crossing
-    itself is Re(lambda) = 0 wherever that is bracketed.
+    The threshold decides what counts as unstable on the grid; the crossing itself
+    is Re(lambda) = 0 wherever that is bracketed.
     """
-    fa, fb = f(a), f(b)
-    if (fa > 0) != (fb > 0) and fa != 0 and fb != 0:
-        return brentq(f, a, b, xtol=xtol)
-    return brentq(lambda s: f(s) - level(s), a, b, xtol=xtol)
+    for g in (f, fallback):
+        ga, gb = g(a), g(b)
+        if ga <= 0 < gb or gb <= 0 < ga:
+            return brentq(g, a, b, xtol=xtol)
+    return float(b)  # e.g. another mode already unstable at a: the grid point is the estimate
 
 
 def _refine_onset(system, a, b, tolerance, xtol):
     """Where the largest real part over all modes crosses zero in [a, b] (a stable, b unstable)."""
-    return _root(lambda s: _growth(system, s, tolerance)[0], a, b,
-                 lambda s: _growth(system, s, tolerance)[0] - _max_real(system, s, tolerance), xtol)
+    return _root(lambda s: _growth(system, s, tolerance)[0], a, b, lambda s: _max_real(system, s, tolerance),
+                 xtol)
 
 
 def _of_onset(name, doc):
@@ -215,8 +217,8 @@ def stability(model, max_speed=50.0, count=201, speeds=None, basis="free-free-eb
 
             a, b = grid[i], grid[i + 1]
             onset = g[i + 1] > 0
-            if ((f(a) > level) != (f(b) > level)):
-                root = _root(f, a, b, lambda s, level=level: level, xtol)
+            if (f(a) > level) != (f(b) > level):
+                root = _root(f, a, b, lambda s, f=f, level=level: f(s) - level, xtol)
             elif onset:  # the tracked identity changed inside the interval: use all modes
                 root = _refine_onset(system, a, b, tolerance, xtol)
             else:
