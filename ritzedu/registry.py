@@ -206,6 +206,7 @@ bearings = Registry(
     {
         "linear": "ritzedu.bearings.linear:Linear",
         "isotropic": "ritzedu.bearings.linear:Isotropic",
+        "tabulated": "ritzedu.bearings.tabulated:Tabulated",
     },
 )
 
