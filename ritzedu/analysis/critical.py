@@ -9,7 +9,7 @@ branch being re-identified at every trial speed by its eigenvector (MAC).
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 
 import numpy as np
 from scipy.optimize import brentq

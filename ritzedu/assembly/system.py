@@ -138,6 +138,18 @@ class RitzSystem:
         """Damping C (Eq. 21) at ``speed``: shaft dissipation plus bearings."""
         return self.C_shaft + self.bearing_matrices(speed)[1]
 
+    def with_damping_scale(self, factor: float) -> "RitzSystem":
+        """A copy whose whole damping is ``factor`` times this one's: the shaft dissipation
+        C_shaft, the circulatory Omega K_circ1 that internal damping brings, and every
+        bearing's damping coefficients (the paper's 1 % case is ``factor = 0.01``)."""
+        from dataclasses import replace
+
+        factor = float(factor)
+        if factor == 1.0:
+            return self
+        return replace(self, C_shaft=factor * self.C_shaft, K_circ1=factor * self.K_circ1,
+                       _bearing_models=[_ScaledDamping(m, factor) for m in self._bearing_models], _cache={})
+
     def G(self, speed: float) -> np.ndarray:
         """Gyroscopic matrix G = Omega G1 (Eq. 19)."""
         return float(speed) * self.G1
@@ -273,6 +285,19 @@ class RitzSystem:
 
     def __repr__(self):
         return f"<RitzSystem {self.rotor.name!r}: {self.label}, {self.n} coordinates>"
+
+
+class _ScaledDamping:
+    """A bearing model whose damping is ``factor`` times that of ``model``."""
+
+    def __init__(self, model, factor):
+        self.model = model
+        self.factor = factor
+        self.speed_dependent = model.speed_dependent
+
+    def coefficients(self, speed):
+        k, c = self.model.coefficients(speed)
+        return k, self.factor * np.asarray(c)
 
 
 def _bases(rotor, basis, terms, rotation_basis, rotation_terms):

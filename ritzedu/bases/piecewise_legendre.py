@@ -32,13 +32,22 @@ from .legendre import held_ends, legendre_table
 __all__ = ["element_vertices", "piecewise_layout", "piecewise_values", "PiecewiseLegendre"]
 
 
+#: shortest element: closer stations are merged into one vertex
+MIN_ELEMENT = 1e-6
+
+
 def element_vertices(rotor=None, breakpoints=()) -> np.ndarray:
     """Sorted element vertices, 0 and 1 included, from the rotor's stations and extra breakpoints."""
     cuts = list(breakpoints)
     if rotor is not None:
         cuts += list(rotor.stations)
-    inner = sorted({float(c) for c in cuts if 1e-12 < c < 1.0 - 1e-12})
-    return np.array([0.0] + inner + [1.0])
+    # stations closer than MIN_ELEMENT to a vertex already placed (or to an end) share it: an
+    # element of length 1e-10 would make K hopelessly ill-conditioned (~kappa'/h^2)
+    vertices = [0.0]
+    for c in sorted({float(c) for c in cuts}):
+        if c - vertices[-1] >= MIN_ELEMENT and 1.0 - c >= MIN_ELEMENT:
+            vertices.append(c)
+    return np.array(vertices + [1.0])
 
 
 def piecewise_layout(n: int, elements: int, left_held: bool, right_held: bool):

@@ -16,7 +16,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field, replace
 
-from .._validate import finite, nonnegative, positive, unit_interval
+from .._validate import nonnegative, positive, unit_interval
 from ..errors import ModelError
 
 __all__ = ["Shaft", "Disk", "Bearing", "EndSupport", "Supports", "Scales", "Rotor", "END_CONDITIONS"]

@@ -16,7 +16,6 @@ without it the load would not rotate forward).
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -84,28 +83,11 @@ def unbalance_vector(system, unbalances):
     return Q0
 
 
-class _ScaledDamping:
-    """A bearing model whose damping is ``factor`` times that of ``model``."""
-
-    def __init__(self, model, factor):
-        self.model = model
-        self.factor = factor
-        self.speed_dependent = model.speed_dependent
-
-    def coefficients(self, speed):
-        k, c = self.model.coefficients(speed)
-        return k, self.factor * np.asarray(c)
-
-
 def scale_damping(system, factor: float):
-    """A copy of ``system`` whose damping C (shaft and bearings) is ``factor`` times the original.
+    """A copy of ``system`` whose damping (shaft and bearings) is ``factor`` times the original.
 
     ``factor = 0.01`` is the paper's 1 % case (Fig. 9); ``factor = 1`` returns
-    ``system`` itself.
+    ``system`` itself. See :meth:`~ritzedu.assembly.RitzSystem.with_damping_scale`.
     """
     factor = nonnegative("damping scale", factor, AnalysisError)
-    if factor == 1.0:
-        return system
-    return dataclasses.replace(
-        system, C_shaft=factor * system.C_shaft,
-        _bearing_models=[_ScaledDamping(m, factor) for m in system._bearing_models], _cache={})
+    return system.with_damping_scale(factor)
