@@ -54,6 +54,8 @@ _LAZY = {
     "StabilityResult": "ritzedu.analysis",
     "stability_map": "ritzedu.analysis",
     "StabilityMap": "ritzedu.analysis",
+    "convergence_study": "ritzedu.analysis.convergence",
+    "ConvergenceResult": "ritzedu.analysis.convergence",
     "BasisFamily": "ritzedu.bases",
     "Basis": "ritzedu.bases",
     "BearingModel": "ritzedu.bearings",
