@@ -14,7 +14,7 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from ..tables import html_table, text_table
-from .eigen import classify_modes, eigensolve, half_spectrum, real_matmul
+from .eigen import EigenvalueQuantities, classify_modes, eigensolve, half_spectrum, real_matmul
 
 __all__ = ["mac", "CampbellResult", "campbell", "speed_grid"]
 
@@ -69,7 +69,7 @@ def speed_grid(spec=None, max_speed=50.0, count=201):
     return speeds
 
 
-class CampbellResult:
+class CampbellResult(EigenvalueQuantities):
     """Tracked eigenvalue branches over a speed grid.
 
     Attributes
@@ -88,22 +88,6 @@ class CampbellResult:
         self.vectors = vectors
         self.whirl_ratios = whirl_ratios
         self.whirl = whirl
-
-    @property
-    def frequencies(self):
-        return self.eigenvalues.imag
-
-    @property
-    def log_decrements(self):
-        from .eigen import log_decrement
-
-        return log_decrement(self.eigenvalues)
-
-    @property
-    def damping_ratios(self):
-        from .eigen import damping_ratio
-
-        return damping_ratio(self.eigenvalues)
 
     @property
     def n_branches(self):

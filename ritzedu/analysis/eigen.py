@@ -41,6 +41,23 @@ def damping_ratio(lam):
         return np.where(mag > 0, -lam.real / np.where(mag > 0, mag, 1.0), 0.0)
 
 
+class EigenvalueQuantities:
+    """Eq. 29 quantities of an object's ``eigenvalues`` array (any shape), as properties."""
+
+    @property
+    def frequencies(self):
+        """Whirl frequencies Im(lambda), units of 1/tau."""
+        return self.eigenvalues.imag
+
+    @property
+    def log_decrements(self):
+        return log_decrement(self.eigenvalues)
+
+    @property
+    def damping_ratios(self):
+        return damping_ratio(self.eigenvalues)
+
+
 def half_spectrum(eigenvalues):
     """Indices of one eigenvalue per conjugate pair, ordered by increasing frequency.
 

@@ -7,8 +7,7 @@ from functools import cached_property
 import numpy as np
 
 from ..tables import html_table, text_table
-from .eigen import (classify_modes, damping_ratio, eigensolve, half_spectrum, left_vectors,
-                    log_decrement)
+from .eigen import EigenvalueQuantities, classify_modes, eigensolve, half_spectrum, left_vectors
 
 __all__ = ["ModalResult", "modal", "as_system", "convert"]
 
@@ -38,7 +37,7 @@ def as_system(model, basis="free-free-eb", terms=10, **kwargs):
     return assemble(load(model), basis=basis, terms=terms, **kwargs)
 
 
-class ModalResult:
+class ModalResult(EigenvalueQuantities):
     """Eigen-analysis of a Ritz system at spin speed ``speed`` (dimensionless).
 
     One mode per conjugate pair, ascending whirl frequency. Attributes
@@ -67,18 +66,6 @@ class ModalResult:
         self.whirl_ratios, self.whirl = classify_modes(system, self.vectors)
 
     # -- derived quantities -----------------------------------------------------
-    @property
-    def frequencies(self):
-        return self.eigenvalues.imag
-
-    @property
-    def log_decrements(self):
-        return log_decrement(self.eigenvalues)
-
-    @property
-    def damping_ratios(self):
-        return damping_ratio(self.eigenvalues)
-
     def frequencies_in(self, unit: str):
         """Whirl frequencies in ``"rad/s"``, ``"Hz"`` or ``"rpm"`` (needs the rotor's scales)."""
         return convert(self.frequencies, self.system.rotor.scales, unit)

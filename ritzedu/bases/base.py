@@ -115,11 +115,14 @@ class BasisFamily(ABC):
     #: True when the first n functions of a size-N basis are the size-n basis,
     #: so smaller series are leading blocks of larger matrices.
     hierarchical: bool = True
+    #: True when the family serves every combination of end conditions; otherwise
+    #: free ends only, unless :meth:`supports` is overridden.
+    any_end_conditions: bool = False
 
     # -- what a family must provide ------------------------------------------
     def supports(self, field: str, left: str, right: str) -> bool:
         """Whether the family can build ``field`` functions for these end conditions."""
-        return left == "free" and right == "free"
+        return self.any_end_conditions or (left == "free" and right == "free")
 
     @abstractmethod
     def functions(self, n: int, field: str, left: str, right: str, rotor=None) -> Basis:
@@ -167,6 +170,8 @@ class BasisFamily(ABC):
 
     def supported_description(self) -> str:
         """Which end conditions the family supports, in words (used in errors)."""
+        if self.any_end_conditions:
+            return "it supports every combination of free, pinned, clamped and guided ends"
         return "it supports free ends only (try a family that admits geometric end conditions)"
 
     @classmethod

@@ -202,12 +202,7 @@ class EBModes(BasisFamily):
     description = "Euler-Bernoulli beam modes for the rotor's end conditions (slopes for rotations)"
     max_terms = 120
     hierarchical = True
-
-    def supports(self, field, left, right):
-        return True
-
-    def supported_description(self):
-        return "it supports every combination of free, pinned, clamped and guided ends"
+    any_end_conditions = True
 
     def functions(self, n, field, left, right, rotor=None):
         label = f"{self.name} ({field}, {left}-{right}, N={n})"

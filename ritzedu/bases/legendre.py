@@ -96,12 +96,7 @@ class Legendre(BasisFamily):
     description = "Legendre polynomials on [0, 1] (integrated Legendre where an end is held)"
     max_terms = 120
     hierarchical = True
-
-    def supports(self, field, left, right):
-        return True
-
-    def supported_description(self):
-        return "it supports every combination of free, pinned, clamped and guided ends"
+    any_end_conditions = True
 
     def functions(self, n, field, left, right, rotor=None):
         lh, rh = held_ends(field, left, right)

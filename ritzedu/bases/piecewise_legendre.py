@@ -104,12 +104,7 @@ class PiecewiseLegendre(BasisFamily):
     description = "C0 piecewise Legendre (p-version), breakpoints at the rotor's bearings and disks"
     max_terms = 400
     hierarchical = True
-
-    def supports(self, field, left, right):
-        return True
-
-    def supported_description(self):
-        return "it supports every combination of free, pinned, clamped and guided ends"
+    any_end_conditions = True
 
     def functions(self, n, field, left, right, rotor=None):
         vertices = element_vertices(rotor)

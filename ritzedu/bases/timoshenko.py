@@ -223,12 +223,7 @@ class Timoshenko(BasisFamily):
     description = "Timoshenko beam modes for the shaft's kappa' and r and the rotor's end conditions"
     max_terms = 60
     hierarchical = True
-
-    def supports(self, field, left, right):
-        return True
-
-    def supported_description(self):
-        return "it supports every combination of free, pinned, clamped and guided ends"
+    any_end_conditions = True
 
     def _basis(self, modes, n, field):
         def evaluate(x):

@@ -45,12 +45,7 @@ class Chebyshev(BasisFamily):
     description = "Chebyshev polynomials T_k(2x - 1), combined to vanish at held ends (plugin example)"
     max_terms = 60
     hierarchical = True
-
-    def supports(self, field, left, right):
-        return True
-
-    def supported_description(self):
-        return "it supports every combination of free, pinned, clamped and guided ends"
+    any_end_conditions = True
 
     def functions(self, n, field, left, right, rotor=None):
         holds = holds_displacement if field == "displacement" else holds_rotation
