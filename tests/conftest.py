@@ -2,9 +2,13 @@
 
 import os
 
-import matplotlib
-import numpy as np
-import pytest
+# the matrices here are small (tens to a few hundred rows): threaded BLAS only fights over the cores
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
+import matplotlib  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
 
 matplotlib.use("Agg")
 os.environ.setdefault("MPLBACKEND", "Agg")
