@@ -1,0 +1,160 @@
+"""Generalized-coordinate study (the paper's Section 6, Fig. 5).
+
+At a critical speed the eigenvector's displacement part q = [q_v; q_alpha;
+q_w; q_beta] (Eq. 17) says how much each Ritz function contributes to the
+mode. A series that has converged shows it in the coordinates themselves:
+the last ones are small compared with the first. This module reports, for each
+critical speed and each field f in (v, alpha, w, beta),
+
+    m_j^f = |q_j^f| / max_k |q_k^f|,   j = 1..N_f,
+
+the magnitude of coordinate j relative to the largest one of the same field
+(``normalise="field"``, the paper's presentation), or relative to the largest
+coordinate of the whole mode (``normalise="mode"``), which also shows how the
+fields compare. Magnitudes are dimensionless; a field that carries no motion
+in a mode (max |q^f| below 1e-10 of the mode's largest) is NaN.
+
+The eigenvectors are the right eigenvectors of the state-space problem (Eq. 27)
+at each critical speed, q part, normalised q^H M q = 1 (see
+:mod:`ritzedu.analysis.eigen`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import AnalysisError
+from ..tables import html_table, text_table
+
+__all__ = ["CoordinateStudy", "coordinate_study", "mode_coordinates"]
+
+FIELDS = ("v", "alpha", "w", "beta")
+_QUIET = 1e-10
+
+
+def mode_coordinates(system, q, normalise="field"):
+    """Relative magnitudes of the displacement vector ``q`` (n,) by field: dict f -> (n_f,)."""
+    if normalise not in ("field", "mode"):
+        raise AnalysisError(f"normalise = {normalise!r}: expected 'field' or 'mode'")
+    mag = np.abs(np.asarray(q)[: system.n])
+    top = mag.max() if mag.size else 0.0
+    out = {}
+    for f, sl in system.slices.items():
+        part = mag[sl]
+        big = part.max() if part.size else 0.0
+        if top == 0.0 or big <= _QUIET * top:
+            out[f] = np.full(part.shape, np.nan)
+        else:
+            out[f] = part / (big if normalise == "field" else top)
+    return out
+
+
+class CoordinateStudy:
+    """Relative magnitudes of the generalized coordinates at each critical speed.
+
+    Attributes
+    ----------
+    system : the RitzSystem (size N)
+    critical : CriticalSpeeds analysed
+    normalise : ``"field"`` or ``"mode"``
+    magnitudes : dict field -> (c, N_f) array, row k for critical speed k
+    """
+
+    def __init__(self, system, critical, magnitudes, normalise):
+        self.system = system
+        self.critical = critical
+        self.magnitudes = magnitudes
+        self.normalise = normalise
+
+    @property
+    def speeds(self):
+        return np.array([c.speed for c in self.critical])
+
+    def last_ratio(self, last=2):
+        """(c, 4) array: the largest of the last ``last`` magnitudes of each field (order of FIELDS).
+
+        With ``normalise="field"`` this is how far below the field's largest
+        coordinate its last ones sit; NaN for a field without motion.
+        """
+        out = np.full((len(self.critical), len(FIELDS)), np.nan)
+        for i, f in enumerate(FIELDS):
+            m = self.magnitudes[f]
+            if m.shape[1]:
+                out[:, i] = np.max(m[:, -last:], axis=1)
+        return out
+
+    def orders_of_magnitude(self, last=2):
+        """(c,) decades between each mode's largest coordinate and its last ones
+        (worst field, -log10 of :meth:`last_ratio` maximised over the fields)."""
+        return -np.log10(np.nanmax(self.last_ratio(last), axis=1))
+
+    # -- presentation -----------------------------------------------------------
+    def _head(self):
+        width = max(m.shape[1] for m in self.magnitudes.values())
+        return ["#", "speed", "field"] + [f"q{j + 1}" for j in range(width)]
+
+    def _rows(self):
+        width = max(m.shape[1] for m in self.magnitudes.values())
+        rows = []
+        for k, c in enumerate(self.critical):
+            for f in FIELDS:
+                m = list(map(float, self.magnitudes[f][k]))
+                rows.append([k + 1 if f == "v" else "", c.speed if f == "v" else "", f]
+                            + [f"{v:.1e}" if np.isfinite(v) else "nan" for v in m] + [""] * (width - len(m)))
+        return rows
+
+    def table(self) -> str:
+        return text_table(self._head(), self._rows())
+
+    def __str__(self):
+        return (f"Generalized coordinates at the critical speeds of {self.system.rotor.name!r} "
+                f"({self.system.label}), |q_j| / max |q| per {self.normalise}\n" + self.table())
+
+    def __repr__(self):
+        return f"<CoordinateStudy {len(self.critical)} critical speeds, {self.system.label}>"
+
+    def _repr_html_(self):
+        return html_table(self._head(), self._rows(),
+                          caption=f"Generalized coordinates, |q_j| / max |q| per {self.normalise} ({self.system.label})")
+
+    def to_dict(self):
+        def clean(a):
+            return [None if not np.isfinite(v) else float(v) for v in a]
+
+        return {"model": self.system.rotor.name, "system": self.system.label, "normalise": self.normalise,
+                "critical_speeds": [
+                    {"speed": c.speed, "whirl": c.whirl,
+                     "magnitudes": {f: clean(self.magnitudes[f][k]) for f in FIELDS}}
+                    for k, c in enumerate(self.critical)]}
+
+    def plot(self, axes=None, **kwargs):
+        """Fig. 5: log magnitudes against j; see :func:`ritzedu.plotting.coordinates.plot_coordinates`."""
+        from ..plotting.coordinates import plot_coordinates
+
+        return plot_coordinates(self, axes=axes, **kwargs)
+
+
+def coordinate_study(model, basis="free-free-eb", terms=10, critical=None, max_speed=50.0, count=201,
+                     normalise="field", **kwargs) -> CoordinateStudy:
+    """Relative generalized-coordinate magnitudes at the critical speeds of ``model``.
+
+    ``model`` is a RitzSystem, Rotor, TOML path or example name (assembled with
+    ``basis``, ``terms``); ``critical`` are its CriticalSpeeds (found on
+    ``linspace(0, max_speed, count)`` when not given).
+    """
+    from .campbell import campbell
+    from .leading import mode_at
+    from .modal import as_system
+
+    system = as_system(model, basis, terms, **kwargs)
+    if critical is None:
+        critical = campbell(system, max_speed=max_speed, count=count).critical_speeds()
+    mode_coordinates(system, np.zeros(system.n), normalise)  # checks ``normalise`` early
+    rows = {f: [] for f in FIELDS}
+    for c in critical:
+        _, vec, _ = mode_at(system, c.speed, eigenvalue=c.eigenvalue)
+        for f, m in mode_coordinates(system, vec[: system.n], normalise).items():
+            rows[f].append(m)
+    sizes = system.sizes
+    magnitudes = {f: np.array(rows[f]).reshape(len(critical), sizes[f]) for f in FIELDS}
+    return CoordinateStudy(system, critical, magnitudes, normalise)
