@@ -1,0 +1,195 @@
+"""Error estimates from one assembly (the paper's Section 6): leading blocks and honest bounds.
+
+Reference values: the piecewise-legendre family at N = 30 (exponentially convergent
+on these rotors, see tests/test_convergence.py), refined by Newton's method. The
+size-N models for N = 6, 8, 10, 14 are leading blocks of one size-14 assembly per
+family; that they equal separate assemblies is itself tested here.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+import ritzedu as rz
+from ritzedu.analysis.estimate import (CriticalSpeedEstimate, critical_speeds_with_errors,
+                                       eigenvalues_with_errors, estimate_critical_speeds,
+                                       format_with_error, increment_bound)
+from ritzedu.analysis.leading import follow_critical_speeds, leading_block
+from ritzedu.assembly import FIELDS
+from ritzedu.bases.legendre import Legendre
+from ritzedu.errors import AnalysisError
+from ritzedu.model import Bearing, Disk, Rotor, Shaft, Supports
+
+FAMILIES = ("free-free-eb", "eb-modes", "legendre", "piecewise-legendre", "timoshenko")
+SIZES = (6, 8, 10, 14)
+GRID = dict(max_speed=48.0, count=49)
+
+
+@pytest.fixture(autouse=True, scope="module")
+def one_blas_thread():
+    try:
+        from threadpoolctl import threadpool_limits
+    except ImportError:
+        yield
+        return
+    with threadpool_limits(1):
+        yield
+
+
+def pinned_disk():
+    """Pinned-pinned shaft with one off-centre disk, no bearings: undamped, gyroscopic."""
+    return Rotor(Shaft(2738.0, 0.02499), disks=(Disk(0.35, 0.6, 0.12, 0.085),),
+                 supports=Supports("pinned", "pinned"), name="pinned-disk")
+
+
+def three_bearings():
+    """Free ends on three anisotropic damped bearings, two disks."""
+    def b(x, ky, kz, c):
+        return Bearing(x, "linear", dict(kyy=ky, kzz=kz, cyy=c, czz=c))
+
+    return Rotor(Shaft(2738.0, 0.02499), disks=(Disk(0.3, 0.4, 0.07, 0.05), Disk(0.8, 0.3, 0.06, 0.045)),
+                 bearings=(b(0.0, 800.0, 1000.0, 3.0), b(0.55, 1500.0, 1300.0, 4.0), b(1.0, 600.0, 900.0, 2.0)),
+                 name="three-bearings")
+
+
+ROTORS = {"lee2002": lambda: rz.load("lee2002"), "pinned-disk": pinned_disk, "three-bearings": three_bearings}
+
+
+@pytest.fixture(scope="module")
+def rotors():
+    return {name: make() for name, make in ROTORS.items()}
+
+
+@pytest.fixture(scope="module")
+def references(rotors):
+    return {name: rz.campbell(rz.assemble(r, "piecewise-legendre", 30), **GRID).critical_speeds().speeds
+            for name, r in rotors.items()}
+
+
+@pytest.fixture(scope="module")
+def assemblies(rotors):
+    out = {}
+    for name, r in rotors.items():
+        for fam in FAMILIES:
+            family = rz.bases.get_family(fam)
+            if all(family.supports(f, *r.supports.plane(p)) for f in ("displacement", "rotation") for p in "yz"):
+                out[name, fam] = rz.assemble(r, fam, max(SIZES))
+    return out
+
+
+def test_smaller_series_are_leading_blocks_of_one_assembly(rotors):
+    for fam in FAMILIES:
+        big = rz.assemble(rotors["lee2002"], fam, 12)
+        small = rz.assemble(rotors["lee2002"], fam, 7)
+        block = leading_block(big, 7)
+        assert block.sizes == small.sizes
+        for a in ("M", "K_shaft", "G1"):
+            np.testing.assert_allclose(getattr(block, a), getattr(small, a), atol=1e-11 * np.abs(getattr(small, a)).max())
+        np.testing.assert_allclose(block.K(3.0), small.K(3.0), atol=1e-9 * np.abs(small.K(3.0)).max())
+        x = np.linspace(0, 1, 7)
+        np.testing.assert_allclose(block.bases["v"].values(x), small.bases["v"].values(x), atol=1e-12)
+
+
+def test_continuation_in_n_agrees_with_direct_critical_speeds(assemblies):
+    system = assemblies["lee2002", "legendre"]
+    top = rz.campbell(system, **GRID).critical_speeds()
+    ns, speeds, _ = follow_critical_speeds(system, top, [10])
+    direct = rz.campbell(leading_block(system, 10), **GRID).critical_speeds().speeds
+    np.testing.assert_allclose(speeds[0], direct, rtol=1e-9)
+
+
+def _pairs(found, reference):
+    """One-to-one nearest pairing of found critical speeds with reference ones."""
+    from scipy.optimize import linear_sum_assignment
+
+    dist = np.abs(found[:, None] - reference[None, :])
+    rows, cols = linear_sum_assignment(dist)
+    return rows, cols
+
+
+@pytest.mark.parametrize("rotor", list(ROTORS))
+def test_estimate_bounds_the_true_error_for_every_family_and_size(rotor, assemblies, references, record_property):
+    ref = references[rotor]
+    ratios = []
+    checked = 0
+    for fam in FAMILIES:
+        if (rotor, fam) not in assemblies:
+            continue  # e.g. free-free-eb cannot build pinned ends (a BasisError, tested in the basis suite)
+        for n in SIZES:
+            system = leading_block(assemblies[rotor, fam], n)
+            found = rz.campbell(system, **GRID).critical_speeds()
+            est = estimate_critical_speeds(system, found)
+            rows, cols = _pairs(est.speeds, ref)
+            for i, k in zip(rows, cols):
+                true = abs(est[i].speed - ref[k])
+                assert true <= est[i].error, f"{rotor} {fam} N={n}: {est[i]} vs reference {ref[k]:.8g}"
+                if math.isfinite(est[i].error):
+                    ratios.append(est[i].error / max(true, 1e-12 * ref[k]))
+                checked += 1
+            if n >= 10:  # every reference critical speed is found once the series is fair
+                assert len(rows) >= np.sum(ref < 0.9 * GRID["max_speed"])
+    assert checked >= 40
+    record_property("ratios", (min(ratios), float(np.median(ratios))))
+    assert min(ratios) >= 1.0
+
+
+def test_free_free_eb_at_ten_terms_the_paper_case(assemblies, references):
+    # the paper: N = 10 free-free modes, one critical speed 2.5 % off; the estimate must say so
+    est = critical_speeds_with_errors(leading_block(assemblies["lee2002", "free-free-eb"], 10), **GRID)
+    rel = est.errors / est.speeds
+    true = np.abs(est.speeds - references["lee2002"]) / references["lee2002"]
+    assert true.max() > 0.015 and np.all(rel >= true)
+    assert np.all(rel < 0.5)  # useful: not everything is "unknown"
+
+
+def test_estimate_of_a_converged_series_is_small(assemblies, references):
+    est = estimate_critical_speeds(assemblies["lee2002", "piecewise-legendre"],
+                                   rz.campbell(assemblies["lee2002", "piecewise-legendre"], **GRID).critical_speeds())
+    # conservative for exponential convergence (it assumes at worst 1/N), yet far below the global families
+    assert np.all(est.errors / est.speeds < 1e-2)
+    assert np.all(np.abs(est.speeds - references["lee2002"]) <= est.errors)
+
+
+def test_increment_bound_on_an_algebraic_sequence():
+    # Omega_n = 1 + 1/n: error at N is exactly 1/N (closed form); the bound must cover it
+    for N in (6, 10, 20, 40):
+        seq = 1.0 + 1.0 / np.arange(1, N + 1)
+        assert increment_bound(seq, N) >= 1.0 / N
+        assert increment_bound(seq, N) <= 3.0 / N  # and not absurdly loose
+
+
+def test_increment_bound_on_a_geometric_sequence_and_missing_entries():
+    seq = 2.0 + 0.5 ** np.arange(1, 11)
+    assert increment_bound(seq, 10) >= 0.5 ** 10  # the tail sum of 0.5^n beyond n = 10
+    assert increment_bound([1.0, np.nan, 1.1, 1.05, 1.02], 5) == math.inf
+    assert increment_bound([1.0], 1) == math.inf
+
+
+def test_eigenvalue_errors_bound_the_true_error(assemblies):
+    system = leading_block(assemblies["three-bearings", "legendre"], 10)
+    lam, err = eigenvalues_with_errors(system, 20.0, modes=range(6))
+    ref_system = rz.assemble(three_bearings(), "piecewise-legendre", 30)
+    ref = rz.modal(ref_system, 20.0).eigenvalues
+    for l, e in zip(lam, err):
+        assert np.min(np.abs(ref - l)) <= e
+
+
+def test_format_and_result_objects(assemblies):
+    assert format_with_error(30.7149, 0.043) == "30.71 +/- 0.05"
+    assert format_with_error(4.027389, 3.2e-7) == "4.0273890 +/- 0.0000004"
+    assert format_with_error(41.7, 12.0) == "42 +/- 20"
+    assert "unresolved" in format_with_error(41.7, math.inf)
+    est = critical_speeds_with_errors(leading_block(assemblies["lee2002", "legendre"], 8), **GRID)
+    assert isinstance(est[0], CriticalSpeedEstimate)
+    assert f"{est[0]}".startswith("4") and "+/-" in str(est)
+    assert est._repr_html_().startswith("<table>")
+    data = est.to_dict()
+    assert len(data) == len(est) and data[0]["error"] > 0 and len(data[0]["history"]) == 4
+
+
+def test_non_hierarchical_family_is_a_clear_error(rotors, monkeypatch):
+    monkeypatch.setattr(Legendre, "hierarchical", False)
+    system = rz.assemble(rotors["lee2002"], "legendre", 6)
+    with pytest.raises(AnalysisError, match="not hierarchical"):
+        critical_speeds_with_errors(system, **GRID)
