@@ -16,7 +16,6 @@ from ritzedu.analysis.estimate import (CriticalSpeedEstimate, critical_speeds_wi
                                        eigenvalues_with_errors, estimate_critical_speeds,
                                        format_with_error, increment_bound)
 from ritzedu.analysis.leading import follow_critical_speeds, leading_block
-from ritzedu.assembly import FIELDS
 from ritzedu.bases.legendre import Legendre
 from ritzedu.errors import AnalysisError
 from ritzedu.model import Bearing, Disk, Rotor, Shaft, Supports
@@ -26,15 +25,7 @@ SIZES = (6, 8, 10, 14)
 GRID = dict(max_speed=48.0, count=49)
 
 
-@pytest.fixture(autouse=True, scope="module")
-def one_blas_thread():
-    try:
-        from threadpoolctl import threadpool_limits
-    except ImportError:
-        yield
-        return
-    with threadpool_limits(1):
-        yield
+pytestmark = pytest.mark.usefixtures("single_blas_thread")
 
 
 def pinned_disk():
@@ -193,3 +184,18 @@ def test_non_hierarchical_family_is_a_clear_error(rotors, monkeypatch):
     system = rz.assemble(rotors["lee2002"], "legendre", 6)
     with pytest.raises(AnalysisError, match="not hierarchical"):
         critical_speeds_with_errors(system, **GRID)
+
+
+def test_cli_critical_estimate(capsys):
+    import json
+
+    from ritzedu.cli import main
+
+    assert main(["critical", "lee2002", "--basis", "legendre", "--terms", "8", "--max-speed", "45",
+                 "--estimate"]) == 0
+    out = capsys.readouterr().out
+    assert "+/-" in out and "with error estimates" in out
+    assert main(["critical", "lee2002", "--basis", "legendre", "--terms", "8", "--max-speed", "45",
+                 "--estimate", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert len(data["critical_speeds"]) == 6 and all(c["error"] > 0 for c in data["critical_speeds"])

@@ -206,11 +206,10 @@ def critical_speeds_with_errors(model, basis="free-free-eb", terms=10, max_speed
     with ``basis`` and ``terms`` (a hierarchical family) serves all sizes.
     """
     from .campbell import campbell
+    from .leading import check_hierarchical
     from .modal import as_system
 
     system = as_system(model, basis, terms, **kwargs)
-    from .leading import check_hierarchical
-
     check_hierarchical(system)
     critical = campbell(system, max_speed=max_speed, count=count).critical_speeds(orders=orders)
     return estimate_critical_speeds(system, critical)

@@ -193,14 +193,44 @@ def solve_critical_speed(system, speed, eigenvalue, vector, order=1, slope=0.0, 
     return None if secant is None else secant[:4]
 
 
-def follow_critical_speeds(system, critical, terms, xtol=1e-10):
+def _moved(vector, old, new):
+    """A state vector of ``old`` expressed in ``new`` (both leading blocks of one assembly):
+    restricted to the kept coordinates when ``new`` is smaller, padded with zeros when larger."""
+    if new.n == old.n:
+        return vector
+    if new.n < old.n:
+        return vector[_state_indices(old, new)]
+    out = np.zeros(2 * new.n, dtype=complex)
+    out[_state_indices(new, old)] = vector
+    return out
+
+
+def _follow_one(c, lam, vec, start, subs, xtol):
+    """Continue critical speed ``c`` of ``start`` through the models ``subs`` in order."""
+    speeds = np.full(len(subs), np.nan)
+    lams = np.full(len(subs), np.nan, dtype=complex)
+    big, speed = start, c.speed
+    for i, sub in enumerate(subs):
+        vec = _moved(vec, big, sub)
+        found = solve_critical_speed(sub, speed, lam, vec, c.order, xtol=xtol)
+        if found is None or found[3] < LOST_MAC:
+            break
+        speed, lam, vec, _ = found
+        speeds[i], lams[i] = speed, lam
+        big = sub
+    return speeds, lams
+
+
+def follow_critical_speeds(system, critical, terms, xtol=1e-10, start=None):
     """Critical speeds of the leading-block models of sizes ``terms``, continued from ``critical``.
 
     Parameters
     ----------
-    system : RitzSystem of a hierarchical family, size N
-    critical : sequence of :class:`~ritzedu.analysis.critical.CriticalSpeed` of ``system``
-    terms : sizes n < N, visited in decreasing order
+    system : RitzSystem of a hierarchical family, size N (the one assembly)
+    critical : sequence of :class:`~ritzedu.analysis.critical.CriticalSpeed` of ``start``
+    terms : sizes to visit, below the start size (visited downwards) or above it, up to N
+        (visited upwards, the eigenvector padded with zeros for the new coordinates)
+    start : the model ``critical`` belong to: ``system`` (default) or one of its leading blocks
 
     Returns
     -------
@@ -209,22 +239,19 @@ def follow_critical_speeds(system, critical, terms, xtol=1e-10):
     eigenvalues : (t, c) complex eigenvalues there
     """
     check_hierarchical(system)
-    ns = sorted({int(n) for n in terms}, reverse=True)
+    start = system if start is None else start
+    top = start.sizes["v"]
+    ns = sorted({int(n) for n in terms if int(n) != top}, reverse=True)
+    down = [leading_block(system, n, check=False) for n in ns if n < top]
+    up = [leading_block(system, n, check=False) for n in reversed(ns) if n > top]
     speeds = np.full((len(ns), len(critical)), np.nan)
     lams = np.full((len(ns), len(critical)), np.nan, dtype=complex)
-    subs = [leading_block(system, n, check=False) for n in ns]
     for j, c in enumerate(critical):
-        lam, vec = _start_vector(system, c)
-        big, speed = system, c.speed
-        for i, sub in enumerate(subs):
-            if sub is not big:
-                vec = vec[_state_indices(big, sub)]
-            found = solve_critical_speed(sub, speed, lam, vec, c.order, xtol=xtol)
-            if found is None or found[3] < LOST_MAC:
-                break
-            speed, lam, vec, _ = found
-            speeds[i, j], lams[i, j] = speed, lam
-            big = sub
+        lam, vec = _start_vector(start, c)
+        s_down, l_down = _follow_one(c, lam, vec, start, down, xtol)
+        s_up, l_up = _follow_one(c, lam, vec, start, up, xtol)
+        speeds[:, j] = np.concatenate([s_up[::-1], s_down])
+        lams[:, j] = np.concatenate([l_up[::-1], l_down])
     return np.array(ns), speeds, lams
 
 

@@ -10,6 +10,8 @@ def register(sub):
     add_model_options(p)
     p.add_argument("--max-speed", type=positive_float, default=50.0, help="largest spin speed (default: 50)")
     p.add_argument("--orders", default="1", help="comma-separated nX orders (default: 1)")
+    p.add_argument("--estimate", action="store_true",
+                   help="attach an a-posteriori error estimate to each critical speed (hierarchical families)")
     p.set_defaults(func=run_critical)
 
     p = sub.add_parser("campbell", help="Campbell diagram: tracked whirl-frequency branches against speed")
@@ -50,6 +52,10 @@ def run_critical(args):
     system = build_system(args)
     result = campbell(system, max_speed=args.max_speed, count=_grid_count(args.max_speed * max(orders)))
     cs = result.critical_speeds(orders=orders)
+    if args.estimate:
+        from ..analysis.estimate import estimate_critical_speeds
+
+        cs = estimate_critical_speeds(system, cs)
     if args.json:
         emit_json({"model": system.rotor.name, "basis": args.basis, "terms": args.terms,
                    "critical_speeds": cs.to_dict()})

@@ -1,0 +1,138 @@
+"""The rezoning study from one assembly per family (Fig. 4, fast).
+
+:func:`~ritzedu.analysis.convergence.convergence_study` assembles and scans a
+Campbell diagram at every N. For a hierarchical family the size-n models are
+leading blocks of the size-N one (:mod:`ritzedu.analysis.leading`), so
+:func:`rezoning_study` assembles once at the largest N, finds the critical
+speeds of a fair leading block (:func:`scan_size`: Campbell grid, crossings
+refined by Newton's method, :mod:`ritzedu.analysis.newton`), and continues
+each one up and down to every size by its eigenvector. A mode that the scan
+size does not yet have is not followed: the study's columns are the scan's
+critical speeds, continued to the largest N. Columns are the critical speeds of the largest N
+(or the reference's, aligned one to one as in ``convergence_study``); a
+column is NaN from the size at which the smaller series no longer has that
+mode. Whirl labels are those of the tracked mode at the largest N. The result
+is a :class:`~ritzedu.analysis.convergence.ConvergenceResult` (table, plot,
+JSON). Non-hierarchical families fall back to ``convergence_study``.
+"""
+
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+import numpy as np
+
+from ..errors import AnalysisError, BasisError
+
+__all__ = ["rezoning_study", "newton_crossings", "scan_size"]
+
+
+def newton_crossings(result, orders=(1,)):
+    """Critical speeds from a CampbellResult, each grid crossing refined by Newton's method.
+
+    Returns :class:`~ritzedu.analysis.critical.CriticalSpeeds`. A crossing whose
+    Newton iteration fails, leaves its grid interval or changes mode is refined
+    by the Brent bisection of :func:`~ritzedu.analysis.critical.critical_speeds`.
+    """
+    from .critical import CriticalSpeed, CriticalSpeeds, critical_speeds
+    from .eigen import classify_modes, damping_ratio, log_decrement
+    from .leading import LOST_MAC, solve_critical_speed
+
+    system, speeds = result.system, result.speeds
+    found, retry = [], set()
+    for order in orders:
+        gap = result.frequencies - order * speeds[:, None]
+        for k in range(result.n_branches):
+            g = gap[:, k]
+            for i in np.nonzero(np.sign(g[:-1]) * np.sign(g[1:]) < 0)[0]:
+                a, b = speeds[i], speeds[i + 1]
+                guess = a + (b - a) * g[i] / (g[i] - g[i + 1])
+                near = i if guess - a < b - guess else i + 1
+                got = solve_critical_speed(system, guess, result.eigenvalues[near, k],
+                                           result.vectors[near, :, k], order)
+                h = b - a
+                if got is None or got[3] < LOST_MAC or not (a - 0.5 * h <= got[0] <= b + 0.5 * h):
+                    retry.add((order, k))
+                    continue
+                root, lam, vec, _ = got
+                ratio, label = classify_modes(system, vec[:, None])
+                found.append(CriticalSpeed(float(root), int(order), int(k), complex(lam),
+                                           float(log_decrement(lam)), float(damping_ratio(lam)),
+                                           str(label[0]), float(ratio[0])))
+    for order, k in sorted(retry):
+        found = [c for c in found if not (c.order == order and c.branch == k)]
+        found += list(critical_speeds(result, orders=(order,), branches=[k]))
+    return CriticalSpeeds(found, system)
+
+
+def scan_size(ns) -> int:
+    """The size whose Campbell diagram is scanned for crossings: the largest N up to 12,
+    else max(12, 2 N_max / 3) (a fair series, a third of the cost of the largest)."""
+    top = max(ns)
+    return top if top <= 12 else max(12, (2 * top) // 3)
+
+
+def _one_family(rotor, basis, ns, max_speed, count, kwargs):
+    from ..assembly import assemble
+    from .campbell import campbell
+    from .eigen import log_decrement
+    from .leading import follow_critical_speeds, leading_block
+
+    top = max(ns)
+    system = assemble(rotor, basis, top, **kwargs)
+    scan = leading_block(system, scan_size(ns), check=False)
+    critical = newton_crossings(campbell(scan, max_speed=max_speed, count=count))
+    sizes, speeds, lams = follow_critical_speeds(system, critical, ns, start=scan)
+    table = {int(n): (s, l) for n, s, l in zip(sizes, speeds, lams)}
+    table[scan.sizes["v"]] = (critical.speeds, np.array([c.eigenvalue for c in critical]))
+    # columns: the critical speeds of the largest model (where the scan's modes are continued to)
+    top_speeds = table[top][0]
+    rows = [table.get(int(n), (np.full(len(critical), np.nan), np.full(len(critical), np.nan + 0j)))
+            for n in ns]
+    sp = np.array([r[0] for r in rows]).reshape(len(ns), len(critical))
+    dec = np.array([log_decrement(r[1]) for r in rows]).reshape(len(ns), len(critical))
+    whirl = np.array([[c.whirl for c in critical]] * len(ns), dtype=object).reshape(len(ns), len(critical))
+    return top_speeds, sp, np.where(np.isnan(sp), np.nan, dec), whirl
+
+
+def rezoning_study(model, bases=("free-free-eb",), terms=range(2, 21), max_speed=50.0, count=101,
+                   reference=None, match=0.05, **kwargs):
+    """Critical speeds and log decrements against N, one assembly per family.
+
+    Same parameters and result as :func:`~ritzedu.analysis.convergence.convergence_study`.
+    """
+    from ..bases import get_family
+    from ..model import Rotor, load
+    from .convergence import ConvergenceResult, _align, _reference, convergence_study, parse_terms
+
+    rotor = model if isinstance(model, Rotor) else load(model)
+    families = [get_family(b) for b in bases]
+    if not families:
+        raise AnalysisError("bases: give at least one basis family")
+    if not all(f.hierarchical for f in families):
+        return convergence_study(rotor, bases, terms, max_speed, count, reference, match, **kwargs)
+    ns = parse_terms(terms) if isinstance(terms, str) else parse_terms(list(terms))
+    ref, ref_label = _reference(rotor, reference, max_speed, count, kwargs)
+    names = [f.name for f in families]
+    runs, failures = {}, {}
+    for family in families:
+        try:
+            runs[family.name] = _one_family(rotor, family, ns, max_speed, count, kwargs)
+        except BasisError as exc:
+            failures[family.name, max(ns)] = str(exc)
+    if ref is not None:
+        columns = ref
+    elif names[0] in runs:
+        columns = runs[names[0]][0]
+    else:
+        columns = np.empty(0)
+    shape = (len(ns), columns.size)
+    speeds = {n: np.full(shape, np.nan) for n in names}
+    decs = {n: np.full(shape, np.nan) for n in names}
+    whirl = {n: np.full(shape, "", dtype=object) for n in names}
+    for name, (top, sp, dec, wh) in runs.items():
+        found = [SimpleNamespace(speed=s) for s in top]
+        for j, k in enumerate(_align(found, columns, match)):
+            if k >= 0:
+                speeds[name][:, j], decs[name][:, j], whirl[name][:, j] = sp[:, k], dec[:, k], wh[:, k]
+    return ConvergenceResult(rotor, names, ns, speeds, decs, whirl, columns, ref, failures, ref_label)
