@@ -16,6 +16,7 @@ from ritzedu.analysis.estimate import (CriticalSpeedEstimate, critical_speeds_wi
                                        eigenvalues_with_errors, estimate_critical_speeds,
                                        format_with_error, increment_bound)
 from ritzedu.analysis.leading import follow_critical_speeds, leading_block
+from ritzedu.analysis.rezoning import newton_crossings
 from ritzedu.bases.legendre import Legendre
 from ritzedu.errors import AnalysisError
 from ritzedu.model import Bearing, Disk, Rotor, Shaft, Supports
@@ -54,7 +55,7 @@ def rotors():
 
 @pytest.fixture(scope="module")
 def references(rotors):
-    return {name: rz.campbell(rz.assemble(r, "piecewise-legendre", 30), **GRID).critical_speeds().speeds
+    return {name: newton_crossings(rz.campbell(rz.assemble(r, "piecewise-legendre", 30), **GRID)).speeds
             for name, r in rotors.items()}
 
 
@@ -109,7 +110,7 @@ def test_estimate_bounds_the_true_error_for_every_family_and_size(rotor, assembl
             continue  # e.g. free-free-eb cannot build pinned ends (a BasisError, tested in the basis suite)
         for n in SIZES:
             system = leading_block(assemblies[rotor, fam], n)
-            found = rz.campbell(system, **GRID).critical_speeds()
+            found = newton_crossings(rz.campbell(system, **GRID))  # Brent's refinement agrees: test_rezoning
             est = estimate_critical_speeds(system, found)
             rows, cols = _pairs(est.speeds, ref)
             for i, k in zip(rows, cols):
