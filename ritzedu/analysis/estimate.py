@@ -8,31 +8,36 @@ the size-N mode by its eigenvector). The estimate of the error of Omega_N is
 
     error = SAFETY * max_{N-w < n <= N} d_n n^2 / N,   d_n = |Omega_n - Omega_{n-1}|,
 
-w = 4 increments, SAFETY = 1.5, and a floor of 1e-9 |Omega_N| (the
-solver tolerance). Why: the true error is the sum of the increments still to
-come, sum_{m>N} d_m. On a shaft with point forces (bearings, disks) the mode
-shapes have slope kinks that global smooth series resolve only algebraically;
-the slowest decay seen there is d_m ~ m^-2 (error ~ 1/N). An increment d_n
+w = 4 increments, SAFETY = 1.5, and a floor of 1e-9 |Omega_N| (the solver
+tolerance). Why: the true error is the sum of the increments still to come,
+sum_{m>N} d_m. On a shaft with point forces (bearings, disks) the mode shapes
+have slope kinks that global smooth series resolve only algebraically; the
+slowest decay seen there is d_m ~ m^-2 (error ~ 1/N). An increment d_n
 observed at size n, continued at that rate, adds up to sum_{m>N} d_n n^2/m^2
 ~ d_n n^2 / N beyond N; the estimate takes the largest such tail over the
-window. The window of four sizes spans the periodic
-stalls of a family (added functions that do not couple to the mode, e.g. of
-the other symmetry, or a piecewise family adding a bubble on another
-element), and SAFETY covers the scatter the rezoning data show beyond that.
-It is conservative for exponentially converging series (the piecewise
-family), there by orders of magnitude: it never assumes a rate it has not
-seen proved.
+window. The window of four sizes spans the periodic stalls of a family (added
+functions that do not couple to the mode, e.g. of the other symmetry, or a
+piecewise family adding a bubble on another element), and SAFETY covers the
+scatter seen beyond that. The rule was calibrated on rezoning data (three
+rotors, five families, N = 6..14; tests/test_estimate.py checks it): the
+estimate exceeds the true error by a factor of about 2.5 to 250 for the global
+families (typically 5 to 40 at N >= 10). It is very conservative for
+exponentially converging series (the piecewise family, factors 1e3 to 1e6):
+it never assumes a faster rate than 1/N, because the global families show
+stalls that would make an observed fast rate a false promise.
 
 The generalized coordinates are the second, independent indicator (the
 paper's Fig. 5): ``tail`` is the largest of the last two relative coordinate
 magnitudes of the mode (worst field, :mod:`ritzedu.analysis.coordinates`).
-A mode whose last coordinates are not below TAIL_UNRESOLVED of its largest is
-not resolved by the series, and so is a mode the smaller series lose (no
-continuation): its estimate is infinite (reported as unresolved), never a
-number that could mislead.
+The estimate is infinite (reported as unresolved, never a number that could
+mislead) when the last coordinates are not below TAIL_UNRESOLVED = 0.1 of the
+largest (the series does not resolve the mode), or when a smaller series of
+the window has lost the mode (no continuation), as happens at N = 6 or 8.
 
-Non-hierarchical families have no leading blocks; asking for an estimate
-raises :class:`~ritzedu.errors.AnalysisError` naming the family.
+Eigenvalues at one speed (:func:`eigenvalues_with_errors`) use the same rule
+on |lambda_n - lambda_{n-1}|. Non-hierarchical families have no leading
+blocks; asking for an estimate raises :class:`~ritzedu.errors.AnalysisError`
+naming the family (assemble each size separately and compare instead).
 """
 
 from __future__ import annotations
