@@ -1,7 +1,7 @@
 """The full rezoning study N = 2..20 for one family on lee2002 (target: within 2 s).
 
 Run: ``python benchmarks/bench_convergence.py``. For each built-in family it
-prints the time of :func:`ritzedu.analysis.rezoning.rezoning_study` (one
+prints the best of three timings of :func:`ritzedu.analysis.rezoning.rezoning_study` (one
 assembly at N = 20; a Campbell scan, 101 speeds on [0, 50], of the leading
 block at N = 13; every critical speed continued up to 20 and down to 2 by
 Newton's method on leading blocks) next to the per-N study
