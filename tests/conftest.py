@@ -64,3 +64,16 @@ def rigid_closed_form(rotor, speed):
         "backward": (-ip * speed + disc) / (2.0 * it),
         "I_t": it, "I_p": ip, "k_theta": kt, "m": m, "k": k,
     }
+
+
+@pytest.fixture(scope="module")
+def single_blas_thread():
+    """Kept for the tests that ask for it: the environment above already pins BLAS to one thread
+    (threadpoolctl, when installed, also pins a BLAS loaded before this file)."""
+    try:
+        from threadpoolctl import threadpool_limits
+    except ImportError:
+        yield
+        return
+    with threadpool_limits(1):
+        yield
