@@ -1,0 +1,166 @@
+"""The shared base of ritzedu's explorers (ipywidgets 8 + matplotlib, Agg, no pyplot).
+
+An :class:`Explorer` owns its state (controls, model, figure, artists) as
+attributes, not notebook globals. Subclasses provide three hooks:
+
+* :meth:`Explorer.make_controls` -> ``{name: widget}`` (built once);
+* :meth:`Explorer.make_figure` -- create the axes and the artists once, on
+  ``self.figure`` (a :class:`matplotlib.figure.Figure` with an Agg canvas);
+* :meth:`Explorer.compute` and :meth:`Explorer.draw` -- recompute the results
+  from ``self.values()`` and push them into the existing artists
+  (``Line2D.set_data``, ``Text.set_text``, ``HTML.value``), never rebuilding
+  the figure.
+
+Every control change runs :meth:`Explorer.refresh`: compute, draw, then render
+the figure to PNG into an :class:`ipywidgets.Image`. An exception in a callback
+is shown in the explorer's output area (``self.output``) and kept in
+``self.error``; the last good picture stays. ``self.timings`` holds the seconds
+spent in the last refresh (``compute``, ``draw``, ``render``, ``total``).
+
+Small dense eigenproblems run fastest on one BLAS thread (and much faster
+when other processes share the cores), so a refresh limits BLAS to one thread
+when ``threadpoolctl`` is installed.
+"""
+
+from __future__ import annotations
+
+import io
+import time
+import traceback
+from contextlib import nullcontext
+
+import ipywidgets as W
+
+__all__ = ["Explorer"]
+
+
+def _one_blas_thread():
+    try:
+        from threadpoolctl import threadpool_limits
+    except ImportError:
+        return nullcontext()
+    return threadpool_limits(limits=1, user_api="blas")
+
+
+class Explorer:
+    """Base class: controls on the left/top, picture and tables below, an error area.
+
+    Parameters
+    ----------
+    figsize : (float, float) inches; dpi : int
+        Size of the rendered picture.
+    """
+
+    title = "explorer"
+
+    def __init__(self, figsize=(8.0, 4.5), dpi=80):
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+        from matplotlib.figure import Figure
+
+        self.error = None
+        self.timings = {}
+        self.figure = Figure(figsize=figsize, dpi=dpi)
+        FigureCanvasAgg(self.figure)
+        self.output = W.Output(layout=W.Layout(max_height="12em", overflow="auto"))
+        self.image = W.Image(format="png", layout=W.Layout(width=f"{figsize[0] * dpi:.0f}px"))
+        self.controls = self.make_controls()
+        self.make_figure()
+        for control in self.controls.values():
+            control.observe(self._changed, names="value")
+        self.widget = self.layout()
+        self.refresh()
+
+    # -- hooks for subclasses ---------------------------------------------------------
+    def make_controls(self) -> dict:
+        raise NotImplementedError
+
+    def make_figure(self) -> None:
+        raise NotImplementedError
+
+    def compute(self, values: dict) -> None:
+        raise NotImplementedError
+
+    def draw(self) -> None:
+        raise NotImplementedError
+
+    def extra_views(self) -> list:
+        """Widgets shown under the picture (tables); none by default."""
+        return []
+
+    def layout(self):
+        controls = W.VBox(list(self.controls.values()))
+        return W.VBox([W.HTML(f"<b>{self.title}</b>"), controls, self.image, *self.extra_views(),
+                       self.output])
+
+    # -- machinery ------------------------------------------------------------------------
+    def values(self) -> dict:
+        """Current control values, ``{name: value}``."""
+        return {name: control.value for name, control in self.controls.items()}
+
+    def _changed(self, change):
+        self.refresh()
+
+    def refresh(self) -> bool:
+        """Recompute and redraw from the controls; False (and the error shown) on failure."""
+        t0 = time.perf_counter()
+        try:
+            with _one_blas_thread():
+                self.compute(self.values())
+                t1 = time.perf_counter()
+                self.draw()
+            t2 = time.perf_counter()
+            self.image.value = self.render()
+            t3 = time.perf_counter()
+        except Exception as exc:  # shown to the student, not raised into the event loop
+            self.error = exc
+            self.output.outputs = ()
+            self.output.append_stderr(f"{type(exc).__name__}: {exc}\n")
+            self.output.append_stderr("".join(traceback.format_exception(exc)[-3:]))
+            return False
+        self.error = None
+        self.output.outputs = ()
+        self.timings = {"compute": t1 - t0, "draw": t2 - t1, "render": t3 - t2, "total": t3 - t0}
+        return True
+
+    def dynamic_artists(self) -> list:
+        """Artists that change on a refresh; the rest of the figure is drawn once and blitted."""
+        return []
+
+    def render(self) -> bytes:
+        """The figure as PNG bytes; the figure object is kept and reused.
+
+        The static part (axes, ticks, labels, legend) is rasterised once; each
+        refresh restores it and draws only :meth:`dynamic_artists` on top.
+        """
+        from PIL import Image
+
+        canvas = self.figure.canvas
+        dynamic = self.dynamic_artists()
+        if getattr(self, "_background", None) is None:
+            for artist in dynamic:
+                artist.set_animated(True)
+            canvas.draw()
+            self._background = canvas.copy_from_bbox(self.figure.bbox)
+        canvas.restore_region(self._background)
+        for artist in dynamic:
+            self.figure.draw_artist(artist)
+        buffer = io.BytesIO()
+        Image.frombuffer("RGBA", canvas.get_width_height(), canvas.buffer_rgba()).save(
+            buffer, format="png", compress_level=1)
+        return buffer.getvalue()
+
+    def set(self, **values) -> bool:
+        """Set several controls with one refresh (e.g. ``set(kyy=500, terms=8)``)."""
+        unknown = set(values) - set(self.controls)
+        if unknown:
+            raise KeyError(f"unknown control {sorted(unknown)[0]!r}; controls: {', '.join(self.controls)}")
+        for name, value in values.items():
+            self.controls[name].unobserve(self._changed, names="value")
+            try:
+                self.controls[name].value = value
+            finally:
+                self.controls[name].observe(self._changed, names="value")
+        return self.refresh()
+
+    def _repr_mimebundle_(self, **kwargs):
+        return self.widget._repr_mimebundle_(**kwargs)

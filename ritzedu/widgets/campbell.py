@@ -1,0 +1,165 @@
+"""The Campbell explorer: bearings, number of terms and basis family against the Fig. 3 map.
+
+Sliders for the direct stiffness and damping coefficients the rotor's bearing
+model declares (for ``linear``: k_yy, k_zz, c_yy, c_zz; dimensionless, SPEC
+section 1), the number of terms N (Eq. 7) and a basis-family dropdown filled
+from the ``ritzedu.bases`` registry. On every change the branches, the 1X line,
+the critical-speed markers and the critical-speed table are updated in place.
+The curves come from a modal reduction, the table from the full Ritz model
+(see :mod:`ritzedu.widgets.fast_campbell`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import ipywidgets as W
+
+from .base import Explorer
+from .fast_campbell import sweep
+
+__all__ = ["CampbellExplorer", "campbell_explorer"]
+
+
+def _slider(param, value):
+    """A slider for a declared bearing parameter: log scale for stiffness, linear for damping."""
+    label = f"{param.name[0]}_{param.name[1:]}" if len(param.name) == 3 else param.name
+    style = {"description_width": "4em"}
+    common = dict(description=label, continuous_update=False, readout_format=".4g", style=style,
+                  layout=W.Layout(width="30em"))
+    if param.kind == "stiffness":
+        top = max(4.0, np.ceil(np.log10(max(value, 1.0))) + 1.0)
+        return W.FloatLogSlider(value=max(value, 1.0), base=10, min=0.0, max=top, step=0.01, **common)
+    top = float(max(20.0, 4.0 * value))
+    return W.FloatSlider(value=value, min=0.0, max=top, step=top / 400, **common)
+
+
+class CampbellExplorer(Explorer):
+    """Interactive critical speed map (Fig. 3) and Table 1 of a rotor.
+
+    Parameters
+    ----------
+    rotor : Rotor or example name, default ``"lee2002"``
+    basis : registered basis-family name; terms : N
+    max_speed, count : the speed grid ``linspace(0, max_speed, count)`` (dimensionless)
+    bearings : indices of the bearings the sliders act on (default: every bearing
+        with the first bearing's model). A slider at its starting value leaves each
+        bearing's own value untouched.
+
+    Attributes
+    ----------
+    rotor, system : the current model; result : :class:`~ritzedu.widgets.fast_campbell.CampbellSweep`
+    critical : the current :class:`~ritzedu.analysis.CriticalSpeeds`
+    lines : branch ``Line2D`` s; line_1x; markers (critical speeds); table : ``ipywidgets.HTML``
+    """
+
+    title = "Campbell explorer: critical speed map (Fig. 3) and critical speeds (Table 1)"
+
+    def __init__(self, rotor="lee2002", basis="free-free-eb", terms=10, max_speed=50.0, count=100,
+                 bearings=None, **kwargs):
+        from ..model import Rotor, load
+
+        self.base_rotor = rotor if isinstance(rotor, Rotor) else load(rotor)
+        self.speeds = np.linspace(0.0, float(max_speed), int(count))
+        self.top = 1.1 * float(max_speed)
+        self._basis, self._terms = basis, int(terms)
+        chosen = range(len(self.base_rotor.bearings)) if bearings is None else bearings
+        self.bearing_indices = [i for i in chosen
+                                if self.base_rotor.bearings[i].model == self.base_rotor.bearings[chosen[0]].model]
+        self.table = W.HTML()
+        super().__init__(**kwargs)
+
+    # -- controls ------------------------------------------------------------------------
+    def _bearing_parameters(self):
+        if not self.bearing_indices:
+            return []
+        first = self.base_rotor.bearings[self.bearing_indices[0]]
+        return [p for p in first.model_class().parameters
+                if p.kind in ("stiffness", "damping") and p.minimum is not None]
+
+    def make_controls(self):
+        from ..bases import available
+
+        controls = {}
+        first = self.base_rotor.bearings[self.bearing_indices[0]] if self.bearing_indices else None
+        self.initial = {}
+        for p in self._bearing_parameters():
+            controls[p.name] = _slider(p, first.params[p.name])
+            self.initial[p.name] = controls[p.name].value
+        controls["terms"] = W.IntSlider(value=self._terms, min=3, max=max(20, self._terms), description="N",
+                                        continuous_update=False, style={"description_width": "4em"})
+        controls["basis"] = W.Dropdown(options=available(), value=self._basis, description="basis",
+                                       style={"description_width": "4em"})
+        return controls
+
+    def extra_views(self):
+        return [self.table]
+
+    def dynamic_artists(self):
+        return [*self.lines, self.line_1x, self.markers, self.heading]
+
+    # -- figure -----------------------------------------------------------------------------
+    def make_figure(self):
+        from matplotlib.lines import Line2D
+
+        from ..plotting.campbell import WHIRL_COLORS
+
+        self.colors = WHIRL_COLORS
+        ax = self.ax = self.figure.add_subplot()
+        self.lines = []
+        (self.line_1x,) = ax.plot(self.speeds, self.speeds, "k--", lw=1)
+        (self.markers,) = ax.plot([], [], "ko", mfc="none", ms=7)
+        ax.set_xlim(self.speeds[0], self.speeds[-1])
+        ax.set_ylim(0.0, self.top)
+        ax.set_xlabel(r"spin speed $\Omega$ (dimensionless)")
+        ax.set_ylabel("whirl frequency (dimensionless)")
+        ax.grid(alpha=0.3)
+        handles = [Line2D([], [], color=c, label=w) for w, c in WHIRL_COLORS.items()]
+        handles += [Line2D([], [], color="k", ls="--", label="1X"),
+                    Line2D([], [], color="k", marker="o", mfc="none", ls="", label="critical speeds")]
+        ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize="small")
+        self.heading = ax.set_title("placeholder for the layout", fontsize="medium")
+        self.figure.tight_layout()
+
+    # -- update ----------------------------------------------------------------------------------
+    def current_rotor(self, values):
+        """The base rotor with every slider that left its starting value applied."""
+        rotor = self.base_rotor
+        changed = {p: values[p] for p in self.initial if values[p] != self.initial[p]}
+        if changed:
+            for i in self.bearing_indices:
+                rotor = rotor.with_bearing(i, **changed)
+        return rotor
+
+    def compute(self, values):
+        from ..assembly import assemble
+
+        self.rotor = self.current_rotor(values)
+        self.system = assemble(self.rotor, values["basis"], values["terms"])
+        self.result = sweep(self.system, self.speeds, self.top)
+
+    @property
+    def critical(self):
+        return self.result.critical
+
+    def draw(self):
+        res = self.result
+        while len(self.lines) < len(res.plotted):
+            (line,) = self.ax.plot([], [], lw=1.5, animated=True)
+            self.lines.append(line)
+        for line, k in zip(self.lines, res.plotted):
+            line.set_data(res.speeds, res.frequencies[:, k])
+            line.set_color(self.colors[res.whirl[k]])
+            line.set_visible(True)
+        for line in self.lines[len(res.plotted):]:
+            line.set_data([], [])
+            line.set_visible(False)
+        self.line_1x.set_data(res.speeds, res.speeds)
+        self.markers.set_data(res.critical.speeds, [c.frequency for c in res.critical])
+        self.heading.set_text(f"{self.rotor.name}: {self.system.label} "
+                              f"(curves from {res.reduced.m} reduced modes)")
+        self.table.value = res.critical._repr_html_()
+
+
+def campbell_explorer(rotor="lee2002", **kwargs) -> CampbellExplorer:
+    """A :class:`CampbellExplorer` for ``rotor`` (display it as the last expression of a cell)."""
+    return CampbellExplorer(rotor, **kwargs)
