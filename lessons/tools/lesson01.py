@@ -52,7 +52,9 @@ CELLS = [
     $$T_\text{shaft} = \frac12 \int_0^1 \Big[ \dot v^2 + \dot w^2 + \frac{r^2}{4}\big(\dot\alpha^2 + \dot\beta^2\big)
       - r^2\,\Omega\,\dot\alpha\,\beta \Big]\,dx \tag{1}$$
 
-    **Eq. (2)**: the system's kinetic energy is the shaft's plus each disk's, $T = T_\text{shaft} + \sum_d T_d$. $\tag{2}$
+    **Eq. (2)**: the system's kinetic energy is the shaft's plus each disk's,
+
+    $$T = T_\text{shaft} + \sum_d T_d \tag{2}$$
 
     **Eq. (3)**, disk $d$ at $x_d$ with mass ratio $\mu_d = m_d/(\rho A L)$ and radii of gyration $r_T$, $r_L$:
 
