@@ -14,6 +14,7 @@ import numpy as np
 
 from ..bases import get_family
 from ..errors import BasisError
+from . import dissipation
 from . import integrands as ig
 from .quadrature import composite_rule
 
@@ -36,8 +37,12 @@ class RitzSystem:
     slices : dict field -> slice into q
     M : (n, n) inertia matrix (Eqs. 9, 10, 18), symmetric positive definite.
     K_shaft : (n, n) shaft stiffness (Eqs. 13, 20 without bearings), symmetric.
-    C_shaft : (n, n) shaft dissipation (zero unless a shaft damping model is given).
+    C_shaft : (n, n) shaft dissipation: external c_e Int psi psi^T plus internal eta K_shaft
+        (zero unless the Shaft has external_damping or internal_damping; see
+        :mod:`ritzedu.assembly.dissipation`).
     G1 : (n, n) gyroscopic matrix per unit speed (Eq. 19), skew-symmetric; G = Omega G1.
+    K_circ1 : (n, n) circulatory stiffness per unit speed from internal damping,
+        skew-symmetric (zero without internal damping); K(Omega) includes Omega K_circ1.
     nodes, weights : the quadrature rule used, shapes ``(m,)``.
     """
 
@@ -53,6 +58,11 @@ class RitzSystem:
     bearing_values: list  # per bearing: (psi_y(x_b), psi_z(x_b)) over the full q
     _bearing_models: list = field(repr=False, default_factory=list)
     _cache: dict = field(repr=False, default_factory=dict)
+    K_circ1: np.ndarray | None = None
+
+    def __post_init__(self):
+        if self.K_circ1 is None:
+            self.K_circ1 = np.zeros_like(self.K_shaft)
 
     # -- sizes ---------------------------------------------------------------
     @property
@@ -87,7 +97,7 @@ class RitzSystem:
         Kb_ij = sum_b k_ij psi_i(x_b) psi_j(x_b)^T, with i the force plane (rows, the v
         or w equations) and j the motion plane (columns).
         """
-        key = ("bearings", float(speed) if self.speed_dependent else None)
+        key = ("bearings", float(speed) if self._bearings_vary else None)
         if key in self._cache:
             return self._cache[key]
         n = self.n
@@ -103,18 +113,26 @@ class RitzSystem:
                         Kb += k[i, j] * outer
                     if c[i, j]:
                         Cb += c[i, j] * outer
-        if len(self._cache) > 256:
-            self._cache.clear()
+        if len(self._cache) > 256:  # forget per-speed entries only, keep the factorisation of M
+            for stale in [k for k in self._cache if isinstance(k, tuple)]:
+                del self._cache[stale]
         self._cache[key] = (Kb, Cb)
         return Kb, Cb
 
     @property
     def speed_dependent(self) -> bool:
+        """True when K or C change with speed besides G = Omega G1: a speed-dependent bearing,
+        or internal shaft damping (Omega K_circ1 in K)."""
+        return self._bearings_vary or bool(np.any(self.K_circ1))
+
+    @property
+    def _bearings_vary(self) -> bool:
         return any(m.speed_dependent for m in self._bearing_models)
 
     def K(self, speed: float = 0.0) -> np.ndarray:
-        """Stiffness K (Eq. 20) at ``speed``: shaft plus bearings."""
-        return self.K_shaft + self.bearing_matrices(speed)[0]
+        """Stiffness K (Eq. 20) at ``speed``: shaft, bearings and the circulatory
+        Omega K_circ1 of internal damping (nonsymmetric when either is nonconservative)."""
+        return self.K_shaft + self.bearing_matrices(speed)[0] + float(speed) * self.K_circ1
 
     def C(self, speed: float = 0.0) -> np.ndarray:
         """Damping C (Eq. 21) at ``speed``: shaft dissipation plus bearings."""
@@ -132,9 +150,11 @@ class RitzSystem:
     def has_rigid_body_freedom(self, speed: float = 0.0, rcond: float = 1e-10) -> bool:
         """True when K is singular (too few supports): the paper's S = [[-K, 0], [0, M]]
         cannot be used."""
-        K = self.K(speed)
-        s = np.linalg.svd(K, compute_uv=False)
-        return bool(s[-1] <= rcond * s[0]) if s[0] > 0 else True
+        key = ("rigid", float(speed) if self.speed_dependent else None, rcond)
+        if key not in self._cache:
+            s = np.linalg.svd(self.K(speed), compute_uv=False)
+            self._cache[key] = bool(s[-1] <= rcond * s[0]) if s[0] > 0 else True
+        return self._cache[key]
 
     def state_matrices(self, speed: float = 0.0, form: str = "auto"):
         """``(S, R)`` of S X_t - R X = F, X = [q; q_t] (Eqs. 23-26).
@@ -180,6 +200,50 @@ class RitzSystem:
         A[n:, n:] = -(minv_c + float(speed) * minv_g1)
         return A
 
+    def modal_scaling(self):
+        """The similarity that makes A skew-symmetric plus damping: ``(Phi0, omega0)`` or None.
+
+        Phi0, omega0^2 solve the symmetric-definite problem sym(K(0)) Phi0 = M Phi0 omega0^2
+        (Phi0^T M Phi0 = I). In the state X' = [omega0 Phi0^{-1} q; Phi0^{-1} q_t] the
+        state matrix is B = [[0, omega0], [-Phi0^T K Phi0 / omega0, -Phi0^T (C + G) Phi0]]:
+        for symmetric K and no damping, [[0, omega0], [-omega0, -G~]] is skew-symmetric, so
+        its eigenvalues are computed with round-off of order eps * max|lambda| (A itself,
+        with ||A|| ~ max|lambda|^2, loses far more digits for stiff Ritz models). None when
+        sym(K) is not positive definite (rigid-body freedom, strong cross-coupling).
+        """
+        if "modal_scaling" not in self._cache:
+            from scipy.linalg import LinAlgError, eigh
+
+            K0 = self.K(0.0)
+            result = None
+            try:
+                w2, phi = eigh(0.5 * (K0 + K0.T), self.M)
+                if w2[0] > 1e-12 * w2[-1]:
+                    result = (phi, np.sqrt(w2))
+            except (LinAlgError, ValueError):
+                result = None
+            self._cache["modal_scaling"] = result
+        return self._cache["modal_scaling"]
+
+    def eigen_matrix(self, speed: float = 0.0):
+        """The matrix handed to the eigensolver and the map back: ``(B, scaling)``.
+
+        ``B`` is similar to A (same eigenvalues); ``scaling`` is the ``(Phi0, omega0)`` of
+        :meth:`modal_scaling`, with right eigenvectors X = blockdiag(Phi0 / omega0, Phi0) X'
+        and left ones y = blockdiag(M Phi0 omega0, M Phi0) y'; None when B is A itself.
+        """
+        scaling = None if self.has_rigid_body_freedom(speed) else self.modal_scaling()
+        if scaling is None:
+            return self.state_matrix(speed), None
+        phi, omega = scaling
+        M, C, G, K = self.matrices(speed)
+        n = self.n
+        B = np.zeros((2 * n, 2 * n))
+        B[:n, n:] = np.diag(omega)
+        B[n:, :n] = -(phi.T @ K @ phi) / omega[None, :]
+        B[n:, n:] = -(phi.T @ (C + G) @ phi)
+        return B, scaling
+
     def _minv(self, speed):
         if "chol" not in self._cache:
             from scipy.linalg import cho_factor, cho_solve
@@ -188,7 +252,8 @@ class RitzSystem:
             self._cache["chol"] = factor
             self._cache["minv_g1"] = cho_solve(factor, self.G1)
             self._cache["minv_shaft"] = (cho_solve(factor, self.K_shaft), cho_solve(factor, self.C_shaft))
-        key = ("minv_bearings", float(speed) if self.speed_dependent else None)
+            self._cache["minv_circ1"] = cho_solve(factor, self.K_circ1)
+        key = ("minv_bearings", float(speed) if self._bearings_vary else None)
         if key not in self._cache:
             from scipy.linalg import cho_solve
 
@@ -197,6 +262,8 @@ class RitzSystem:
             both = cho_solve(self._cache["chol"], np.hstack([Kb, Cb]))
             self._cache[key] = (mk + both[:, : self.n], mc + both[:, self.n:])
         minv_k, minv_c = self._cache[key]
+        if speed:
+            minv_k = minv_k + float(speed) * self._cache["minv_circ1"]
         return minv_k, minv_c, self._cache["minv_g1"]
 
     # -- fields ------------------------------------------------------------------------
@@ -309,10 +376,20 @@ def assemble(rotor, basis="free-free-eb", terms: int = 10, rotation_basis=None, 
         py[sl["v"]] = bases["v"].values(np.array([b.x]))[0]
         pz[sl["w"]] = bases["w"].values(np.array([b.x]))[0]
         bearing_values.append((py, pz))
-        models.append(b.model_instance())
+        models.append(b.model_instance(f"bearings[{i}] (model {b.model!r})"))
 
-    C_shaft = np.zeros((n, n))
     # M and the shaft K are symmetric by construction; remove the round-off of the products
     M = 0.5 * (M + M.T)
     K = 0.5 * (K + K.T)
-    return RitzSystem(rotor, bases, names, M, K, C_shaft, G1, x, w, bearing_values, models)
+
+    # shaft dissipation (SPEC section 2; assembly/dissipation.py)
+    shaft = rotor.shaft
+    C_shaft = np.zeros((n, n))
+    K_circ1 = np.zeros((n, n))
+    if shaft.external_damping:
+        C_shaft += dissipation.external_damping(vals, w, sl, n, shaft.external_damping)
+    if shaft.internal_damping:
+        C_shaft += shaft.internal_damping * K
+        ops = dissipation.strain_operators(vals, sl, n)
+        K_circ1 = dissipation.internal_circulatory(ops, w, kappa, shaft.internal_damping)
+    return RitzSystem(rotor, bases, names, M, K, C_shaft, G1, x, w, bearing_values, models, K_circ1=K_circ1)
