@@ -86,7 +86,12 @@ class ReducedModel:
 
     def all_modes(self, speeds):
         """:meth:`modes` at every speed, one batched eigen-solve: (s, m) and (s, m, m)."""
-        stack = np.stack([self.state_matrix(speed) for speed in speeds])
+        if self.system.speed_dependent:
+            stack = np.stack([self.state_matrix(speed) for speed in speeds])
+        else:  # A_r(Omega) = A_r(0) + Omega dA, dA holding -G_r
+            base, step = self.state_matrix(0.0), self.state_matrix(1.0)
+            step -= base
+            stack = base[None] + np.asarray(speeds, dtype=float)[:, None, None] * step[None]
         lam, vec = np.linalg.eig(stack)
         out_lam = np.empty((len(speeds), self.m), dtype=complex)
         out_vec = np.empty((len(speeds), self.m, self.m), dtype=complex)
@@ -164,25 +169,31 @@ class CampbellSweep:
         k = int(np.argmax(_mac(ref[:, None], vec)[0]))
         return lam[k], vec[:, k]
 
-    def _full_eigenvalue(self, speed, shift):
-        """Eigenvalue of the full A(speed) nearest ``shift`` (shifted inverse iteration)."""
+    def _full_eigenvalue(self, speed, shift, x):
+        """Eigenvalue of the full A(speed) nearest ``shift`` and its vector, from the guess ``x`` (2n,).
+
+        Shifted inverse iteration with the shift updated each step (Rayleigh-quotient
+        style, on the inverse); falls back to the nearest of the full spectrum.
+        """
         A = self.system.state_matrix(speed).astype(complex)
         eye = np.eye(A.shape[0])
-        x = np.ones(A.shape[0], dtype=complex)
         lam = complex(shift)
         for _ in range(8):
             y = lu_solve(lu_factor(A - lam * eye, check_finite=False), x, check_finite=False)
             new = lam + (x.conj() @ x) / (x.conj() @ y)
             x = y / np.linalg.norm(y)
             if abs(new - lam) <= 1e-13 * max(abs(new), 1.0):
-                return new
+                return new, x
             lam = new
-        all_lam = np.linalg.eigvals(A)  # did not settle: take the nearest of the full spectrum
-        return complex(all_lam[np.argmin(np.abs(all_lam - shift))])
+        all_lam, all_vec = np.linalg.eig(A)  # did not settle: the nearest of the full spectrum
+        k = int(np.argmin(np.abs(all_lam - shift)))
+        return complex(all_lam[k]), all_vec[:, k]
 
     def _gap(self, speed, ref):
-        """Full-model eigenvalue at ``speed`` of the branch ``ref``, seeded by the reduced model."""
-        return self._full_eigenvalue(speed, self._predict(speed, ref)[0])
+        """Full-model eigenvalue and vector at ``speed`` of the branch ``ref``, seeded by the reduced model."""
+        lam_r, vec_r = self._predict(speed, ref)
+        q = self.reduced.basis @ vec_r
+        return self._full_eigenvalue(speed, lam_r, np.concatenate([q, lam_r * q]))
 
     def _critical(self):
         found = []
@@ -195,10 +206,10 @@ class CampbellSweep:
                     found.append(root)
         return found
 
-    def _secant(self, a, b, x0, lam0):
+    def _secant(self, a, b, x0, lam0, vec):
         """Secant on Im(lambda) - Omega from x0, each shift extrapolated from the last two."""
         x1 = x0 + 1e-4 * (b - a)
-        lam1 = self._full_eigenvalue(x1, lam0)
+        lam1, vec = self._full_eigenvalue(x1, lam0, vec)
         for _ in range(12):
             f0, f1 = lam0.imag - x0, lam1.imag - x1
             if f1 == f0:
@@ -206,7 +217,7 @@ class CampbellSweep:
             x2 = x1 - f1 * (x1 - x0) / (f1 - f0)
             if not (a - (b - a) <= x2 <= b + (b - a)):
                 return None
-            lam2 = self._full_eigenvalue(x2, lam1 + (lam1 - lam0) * (x2 - x1) / (x1 - x0))
+            lam2, vec = self._full_eigenvalue(x2, lam1 + (lam1 - lam0) * (x2 - x1) / (x1 - x0), vec)
             x0, lam0, x1, lam1 = x1, lam1, x2, lam2
             if abs(x1 - x0) <= self._xtol * max(1.0, abs(x1)):
                 return x1, lam1
@@ -216,7 +227,7 @@ class CampbellSweep:
         a, b = self.speeds[i], self.speeds[i + 1]
         ref = self.vectors[i, :, k]
         x0 = a + (b - a) * g[i] / (g[i] - g[i + 1])
-        found = self._secant(a, b, x0, self._gap(x0, ref))
+        found = self._secant(a, b, x0, *self._gap(x0, ref))
         if found is not None:
             root, lam = found
             lam_r, vec_r = self.reduced.modes(root)
@@ -225,12 +236,12 @@ class CampbellSweep:
                 found = None  # the iteration slid onto a neighbouring branch
         if found is None:  # fall back to a bracketed solve, re-identifying the branch each time
             def f(speed):
-                return self._gap(speed, ref).imag - speed
+                return self._gap(speed, ref)[0].imag - speed
 
             if np.sign(f(a)) == np.sign(f(b)):
                 return None
             root = brentq(f, a, b, xtol=self._xtol)
-            lam = self._gap(root, ref)
+            lam = self._gap(root, ref)[0]
             lam_r, vec_r = self.reduced.modes(root)
             mine = int(np.argmax(_mac(ref[:, None], vec_r)[0]))
         ratio, label = classify_modes(self.system, (self.reduced.basis @ vec_r[:, mine])[:, None])
