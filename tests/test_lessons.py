@@ -137,3 +137,28 @@ def test_index_claims_are_in_the_notebook(name, equations, figures):
     for kind, n in figures:
         assert re.search(rf"{kind}\. {n}\b" if kind == "Fig" else rf"Table {n}\b", text), \
             f"{name} does not mention {kind} {n}"
+
+
+def _still_to_come():
+    """(equations, figures) claimed by the README's "Still to come" list."""
+    text = (LESSONS / "README.md").read_text()
+    section = text.split("## Still to come", 1)[1].split("\n## ", 1)[0]
+    equations, figures = set(), set()
+    for line in section.splitlines():
+        if line.startswith("- "):
+            for group in re.findall(r"Eqs?\.\s*([\d\s,-]+)", line):
+                equations.update(_expand(group))
+            for kind, numbers in re.findall(r"(Figs?|Table)\.?\s*([\d\s,-]+)", line):
+                figures.update((kind.rstrip("s"), n) for n in _expand(numbers))
+    return equations, figures
+
+
+def test_every_equation_and_figure_is_taught_or_planned():
+    """Eqs. 1-38, Figs. 3-9 and Table 1: each in a lesson of the index or in the planned ones."""
+    equations, figures = _still_to_come()
+    for _, eqs, figs in _index_rows():
+        equations.update(eqs)
+        figures.update((kind, int(n)) for kind, n in figs)
+    assert set(range(1, 39)) <= equations, f"equations neither taught nor planned: {sorted(set(range(1, 39)) - equations)}"
+    wanted = {("Fig", n) for n in range(3, 10)} | {("Table", 1)}
+    assert wanted <= figures, f"figures/tables neither taught nor planned: {sorted(wanted - figures)}"

@@ -93,7 +93,8 @@ def test_damping_terms_and_basis_controls(explorer):
     assert_matches(explorer, full)
     assert_curves_follow(explorer, full)
     assert "legendre N=8" in explorer.heading.get_text()
-    assert explorer.controls["basis"].options == tuple(rz.bases.available())
+    options = explorer.controls["basis"].options
+    assert {"free-free-eb", "legendre"} <= set(options) <= set(rz.bases.available())
 
 
 def test_callback_error_shows_in_the_output_area(explorer, monkeypatch):
@@ -113,6 +114,11 @@ def test_callback_error_shows_in_the_output_area(explorer, monkeypatch):
     monkeypatch.undo()
     explorer.controls["cyy"].value = 3.0
     assert explorer.error is None and explorer.output.outputs == ()
+
+
+def test_unknown_basis_is_a_clear_error():
+    with pytest.raises(ValueError, match="basis = 'no-such-family'.*free-free-eb"):
+        CampbellExplorer("lee2002", basis="no-such-family")
 
 
 def test_explorer_base_is_shared():

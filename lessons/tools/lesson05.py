@@ -77,7 +77,7 @@ CELLS = [
     Move the sliders: the bearing stiffnesses $k_{yy}, k_{zz}$ and damping $c_{yy}, c_{zz}$ (applied to
     both bearings), the number of terms $N$ and the basis family. The branches, the 1X line and the table
     update in place. The curves come from a modal reduction of the Ritz model (so that a change redraws in
-    well under a second); the table is always solved on the full Ritz model — the same numbers as
+    about a tenth of a second); the table is always solved on the full Ritz model — the same numbers as
     `rz.campbell(...).critical_speeds()`. Errors appear in the box under the table.
     """),
     code(r"""

@@ -1,7 +1,7 @@
 """The shared base of ritzedu's explorers (ipywidgets 8 + matplotlib, Agg, no pyplot).
 
 An :class:`Explorer` owns its state (controls, model, figure, artists) as
-attributes, not notebook globals. Subclasses provide three hooks:
+attributes, not notebook globals. Subclasses provide four hooks:
 
 * :meth:`Explorer.make_controls` -> ``{name: widget}`` (built once);
 * :meth:`Explorer.make_figure` -- create the axes and the artists once, on
@@ -9,7 +9,12 @@ attributes, not notebook globals. Subclasses provide three hooks:
 * :meth:`Explorer.compute` and :meth:`Explorer.draw` -- recompute the results
   from ``self.values()`` and push them into the existing artists
   (``Line2D.set_data``, ``Text.set_text``, ``HTML.value``), never rebuilding
-  the figure.
+  the figure;
+
+and may override :meth:`Explorer.dynamic_artists` (what is redrawn on each
+refresh; the rest is rasterised once and blitted) and :meth:`Explorer.extra_views`
+(tables under the picture). A new explorer (mode and whirl viewer, unbalance,
+convergence) is one such subclass in its own module of ``ritzedu.widgets``.
 
 Every control change runs :meth:`Explorer.refresh`: compute, draw, then render
 the figure to PNG into an :class:`ipywidgets.Image`. An exception in a callback
@@ -43,7 +48,10 @@ def _one_blas_thread():
 
 
 class Explorer:
-    """Base class: controls on the left/top, picture and tables below, an error area.
+    """Base class: controls on top, the picture and any tables below, then an error area.
+
+    The first refresh runs in the constructor; if it fails, the error is raised
+    (bad arguments), while later failures only show in the output area.
 
     Parameters
     ----------
@@ -68,7 +76,8 @@ class Explorer:
         for control in self.controls.values():
             control.observe(self._changed, names="value")
         self.widget = self.layout()
-        self.refresh()
+        if not self.refresh():
+            raise self.error
 
     # -- hooks for subclasses ---------------------------------------------------------
     def make_controls(self) -> dict:

@@ -76,9 +76,23 @@ class CampbellExplorer(Explorer):
         return [p for p in first.model_class().parameters
                 if p.kind in ("stiffness", "damping") and p.minimum is not None]
 
-    def make_controls(self):
-        from ..bases import available
+    def families(self):
+        """Registered basis families that can serve this rotor's end conditions (broken plugins skipped)."""
+        from ..bases import available, get_family
+        from ..errors import RegistryError
 
+        names = []
+        planes = [self.base_rotor.supports.plane(p) for p in ("y", "z")]
+        for name in available():
+            try:
+                family = get_family(name)
+            except RegistryError:
+                continue
+            if all(family.supports(f, left, right) for f in ("displacement", "rotation") for left, right in planes):
+                names.append(name)
+        return names
+
+    def make_controls(self):
         controls = {}
         first = self.base_rotor.bearings[self.bearing_indices[0]] if self.bearing_indices else None
         self.initial = {}
@@ -87,7 +101,11 @@ class CampbellExplorer(Explorer):
             self.initial[p.name] = controls[p.name].value
         controls["terms"] = W.IntSlider(value=self._terms, min=3, max=max(20, self._terms), description="N",
                                         continuous_update=False, style={"description_width": "4em"})
-        controls["basis"] = W.Dropdown(options=available(), value=self._basis, description="basis",
+        families = self.families()
+        if self._basis not in families:
+            raise ValueError(f"basis = {self._basis!r}: expected a registered family that serves this rotor's "
+                             f"end conditions: {', '.join(families) or 'none'}")
+        controls["basis"] = W.Dropdown(options=families, value=self._basis, description="basis",
                                        style={"description_width": "4em"})
         return controls
 
