@@ -9,15 +9,17 @@ CELLS = [
     # Lesson 02 — The Ritz series and its basis functions (Eq. 7)
 
     **What this lesson covers.** How the four fields $v, \alpha, w, \beta$ are written as finite sums of
-    chosen functions (Eq. (7)); the two built-in basis families — the free-free Euler–Bernoulli beam modes
-    the paper uses, and orthonormal shifted Legendre polynomials; their orthonormality; and why the
+    chosen functions (Eq. (7)); two of the registered basis families — the free-free Euler–Bernoulli beam
+    modes the paper uses, and orthonormal shifted Legendre polynomials; their orthonormality; and why the
     textbook $\cosh/\sinh$ formula for the beam modes silently loses every digit beyond $N \approx 12$.
     """),
     md(r"""
     ## 1. The Ritz series — Eq. (7)
 
-    $$v = \sum_{j=1}^N \psi_j(x)\, q_j^{(v)}(t),\quad w = \sum_{j=1}^N \psi_j(x)\, q_j^{(w)}(t),\quad
-      \alpha = \sum_{j=1}^N \phi_j(x)\, q_j^{(\alpha)}(t),\quad \beta = \sum_{j=1}^N \phi_j(x)\, q_j^{(\beta)}(t) \tag{7}$$
+    $$\begin{aligned}
+    v &= \sum_{j=1}^N \psi_j(x)\, q_j^{(v)}(t), & w &= \sum_{j=1}^N \psi_j(x)\, q_j^{(w)}(t),\\
+    \alpha &= \sum_{j=1}^N \phi_j(x)\, q_j^{(\alpha)}(t), & \beta &= \sum_{j=1}^N \phi_j(x)\, q_j^{(\beta)}(t)
+    \end{aligned} \tag{7}$$
 
     *Meaning:* the unknown functions of $x$ and $t$ become $4N$ unknown functions of $t$ only, the
     generalized coordinates $q$. The $\psi_j$ (displacement) and $\phi_j$ (rotation) must satisfy the

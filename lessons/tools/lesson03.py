@@ -29,9 +29,11 @@ CELLS = [
     md(r"""
     ## 1. Kinetic energy and inertia — Eqs. (8)–(11), (18)
 
-    $$T^{(\mathrm{disp})} = \frac12\sum_{j,n}\Big[M^{(v)}_{jn}\dot q^{(v)}_j\dot q^{(v)}_n + M^{(w)}_{jn}\dot q^{(w)}_j\dot q^{(w)}_n\Big],\quad
-      T^{(\mathrm{rot})} = \frac12\sum_{j,n}\Big[M^{(\alpha)}_{jn}\dot q^{(\alpha)}_j\dot q^{(\alpha)}_n + M^{(\beta)}_{jn}\dot q^{(\beta)}_j\dot q^{(\beta)}_n\Big]
-      - \Omega\sum_{j,n}\bar B_{jn}\,\dot q^{(\alpha)}_j q^{(\beta)}_n \tag{8}$$
+    $$\begin{aligned}
+    T^{(\mathrm{disp})} &= \frac12\sum_{j,n}\Big[M^{(v)}_{jn}\dot q^{(v)}_j\dot q^{(v)}_n + M^{(w)}_{jn}\dot q^{(w)}_j\dot q^{(w)}_n\Big],\\
+    T^{(\mathrm{rot})} &= \frac12\sum_{j,n}\Big[M^{(\alpha)}_{jn}\dot q^{(\alpha)}_j\dot q^{(\alpha)}_n + M^{(\beta)}_{jn}\dot q^{(\beta)}_j\dot q^{(\beta)}_n\Big]
+      - \Omega\sum_{j,n}\bar B_{jn}\,\dot q^{(\alpha)}_j q^{(\beta)}_n
+    \end{aligned} \tag{8}$$
 
     $$M^{(v)}_{jn} = M^{(w)}_{jn} = \int_0^1\psi_j\psi_n\,dx + \sum_d \mu_d\,\psi_j(x_d)\psi_n(x_d) \tag{9}$$
 
@@ -56,12 +58,16 @@ CELLS = [
     md(r"""
     ## 2. Strain energy and shaft stiffness — Eqs. (12), (13)
 
-    $$V = \frac12\sum_{j,n}\Big[K^{(vv)}_{jn} q^{(v)}_j q^{(v)}_n + K^{(\alpha\alpha)}_{jn} q^{(\alpha)}_j q^{(\alpha)}_n + 2K^{(v\alpha)}_{jn} q^{(v)}_j q^{(\alpha)}_n
-      + (\text{same for } w, \beta)\Big] \tag{12}$$
+    $$\begin{aligned}
+    V = \frac12\sum_{j,n}\Big[&K^{(vv)}_{jn} q^{(v)}_j q^{(v)}_n + K^{(\alpha\alpha)}_{jn} q^{(\alpha)}_j q^{(\alpha)}_n + 2K^{(v\alpha)}_{jn} q^{(v)}_j q^{(\alpha)}_n\\
+      &+ K^{(ww)}_{jn} q^{(w)}_j q^{(w)}_n + K^{(\beta\beta)}_{jn} q^{(\beta)}_j q^{(\beta)}_n + 2K^{(w\beta)}_{jn} q^{(w)}_j q^{(\beta)}_n\Big]
+    \end{aligned} \tag{12}$$
 
-    $$K^{(vv)}_{jn} = K^{(ww)}_{jn} = \kappa'\int_0^1\psi_j'\psi_n'\,dx,\quad
-      K^{(\alpha\alpha)}_{jn} = K^{(\beta\beta)}_{jn} = \int_0^1\big[\phi_j'\phi_n' + \kappa'\phi_j\phi_n\big]dx,\quad
-      K^{(v\alpha)}_{jn} = -K^{(w\beta)}_{jn} = -\kappa'\int_0^1\psi_j'\phi_n\,dx \tag{13}$$
+    $$\begin{aligned}
+    K^{(vv)}_{jn} = K^{(ww)}_{jn} &= \kappa'\int_0^1\psi_j'\psi_n'\,dx,\\
+    K^{(\alpha\alpha)}_{jn} = K^{(\beta\beta)}_{jn} &= \int_0^1\big[\phi_j'\phi_n' + \kappa'\phi_j\phi_n\big]dx,\\
+    K^{(v\alpha)}_{jn} = -K^{(w\beta)}_{jn} &= -\kappa'\int_0^1\psi_j'\phi_n\,dx
+    \end{aligned} \tag{13}$$
 
     *Meaning:* shear stiffness of the displacements, bending plus shear stiffness of the rotations, and the
     shear coupling between them, whose sign flips between the planes because the shear strains are
@@ -77,8 +83,10 @@ CELLS = [
     md(r"""
     ## 3. Bearings: virtual work and generalized forces — Eqs. (14), (15)
 
-    $$\delta W = \sum_n\Big[Q^{(v)}_n - \sum_j\big(\hat K^{(vv)}_{jn}q^{(v)}_j + \hat K^{(vw)}_{jn}q^{(w)}_j + \hat C^{(vv)}_{jn}\dot q^{(v)}_j + \hat C^{(vw)}_{jn}\dot q^{(w)}_j\big)\Big]\delta q^{(v)}_n
-      + (\text{same for } w) \tag{14}$$
+    $$\begin{aligned}
+    \delta W = \sum_n\Big[&Q^{(v)}_n - \sum_j\big(\hat K^{(vv)}_{jn}q^{(v)}_j + \hat K^{(vw)}_{jn}q^{(w)}_j + \hat C^{(vv)}_{jn}\dot q^{(v)}_j + \hat C^{(vw)}_{jn}\dot q^{(w)}_j\big)\Big]\delta q^{(v)}_n\\
+      + \sum_n\Big[&Q^{(w)}_n - \sum_j\big(\hat K^{(ww)}_{jn}q^{(w)}_j + \hat K^{(wv)}_{jn}q^{(v)}_j + \hat C^{(ww)}_{jn}\dot q^{(w)}_j + \hat C^{(wv)}_{jn}\dot q^{(v)}_j\big)\Big]\delta q^{(w)}_n
+    \end{aligned} \tag{14}$$
 
     $$\hat K^{(vv)}_{jn} = \sum_b k_{yy,b}\,\psi_j(x_b)\psi_n(x_b),\qquad \hat K^{(vw)}_{jn} = \sum_b k_{yz,b}\,\psi_j(x_b)\psi_n(x_b),\ \dots \tag{15}$$
 
