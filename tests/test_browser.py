@@ -5,6 +5,9 @@ JupyterLab is served by the test on a free localhost port from a temporary root
 ``playwright`` package (no browser download). Skips when chromium, playwright or
 jupyterlab is missing — unless ``RITZEDU_REQUIRE_BROWSER=1`` (CI), which turns a
 missing piece into a failure. ``.ci/browser-deps`` installs chromium.
+``RITZEDU_CHROMIUM`` overrides the browser path; ``RITZEDU_BROWSER_TIMEOUT``
+(seconds, default 120) bounds each browser step. On failure a screenshot and
+the server log are left in the test's temporary Jupyter folder (path printed).
 """
 
 import importlib.util
@@ -19,7 +22,7 @@ from pathlib import Path
 
 import pytest
 
-CHROMIUM = "/usr/bin/chromium"
+CHROMIUM = os.environ.get("RITZEDU_CHROMIUM", "/usr/bin/chromium")
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
                  "--disable-component-update", "--disable-sync"]
 LESSON = Path(__file__).resolve().parent.parent / "lessons" / "05_critical_speeds_and_campbell.ipynb"
