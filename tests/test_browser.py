@@ -56,6 +56,7 @@ def lab(tmp_path_factory):
     log = open(home / "jupyterlab.log", "w")
     # keep the user's Jupyter settings and runtime files out of it
     env = dict(os.environ, JUPYTER_CONFIG_DIR=str(home / "config"), JUPYTER_RUNTIME_DIR=str(home / "runtime"))
+    env.pop("MPLBACKEND", None)  # the kernel should draw inline, as for a student
     # a venv with system site packages: the widget labextension lives under the base prefix
     shared = [os.path.join(prefix, "share", "jupyter") for prefix in (sys.prefix, sys.base_prefix)]
     env["JUPYTER_PATH"] = os.pathsep.join(filter(None, [env.get("JUPYTER_PATH", "")] + shared))
