@@ -116,6 +116,14 @@ def test_callback_error_shows_in_the_output_area(explorer, monkeypatch):
     assert explorer.error is None and explorer.output.outputs == ()
 
 
+def test_sliders_can_act_on_one_bearing_only():
+    one = CampbellExplorer("lee2002", bearings=[1], count=40)
+    one.set(kyy=800.0)
+    assert [b.params["kyy"] for b in one.rotor.bearings] == [407.4, 800.0]
+    changed = rz.load("lee2002").with_bearing(1, kyy=800.0)
+    assert_matches(one, reference(changed, one.speeds))
+
+
 def test_unknown_basis_is_a_clear_error():
     with pytest.raises(ValueError, match="basis = 'no-such-family'.*free-free-eb"):
         CampbellExplorer("lee2002", basis="no-such-family")

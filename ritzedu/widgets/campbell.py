@@ -62,9 +62,9 @@ class CampbellExplorer(Explorer):
         self.speeds = np.linspace(0.0, float(max_speed), int(count))
         self.top = 1.1 * float(max_speed)
         self._basis, self._terms = basis, int(terms)
-        chosen = range(len(self.base_rotor.bearings)) if bearings is None else bearings
-        self.bearing_indices = [i for i in chosen
-                                if self.base_rotor.bearings[i].model == self.base_rotor.bearings[chosen[0]].model]
+        chosen = list(range(len(self.base_rotor.bearings)) if bearings is None else bearings)
+        models = [self.base_rotor.bearings[i].model for i in chosen]
+        self.bearing_indices = [i for i, model in zip(chosen, models) if model == models[0]]
         self.table = W.HTML()
         super().__init__(**kwargs)
 
