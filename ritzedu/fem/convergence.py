@@ -1,0 +1,198 @@
+"""Mesh refinement of the finite-element model: critical speeds against elements and dof.
+
+A discretisation shows its convergence only by solving again on finer meshes
+(the paper's Section 6 contrasts this with the Ritz series). :func:`fem_convergence`
+does that: for each number of elements it assembles :func:`~ritzedu.fem.assemble_fem`,
+finds the critical speeds (1X crossings, SPEC section 5) and aligns them in
+columns, one per reference critical speed. Errors are relative,
+|Omega_E - Omega_ref| / Omega_ref; the observed order p in the element length h
+comes from three successive meshes with the same refinement ratio q:
+p = ln(|S_1 - S_2| / |S_2 - S_3|) / ln q (no reference needed).
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from ..errors import AnalysisError
+from ..tables import html_table, text_table
+
+__all__ = ["FEMConvergence", "fem_convergence", "match_speeds"]
+
+
+def match_speeds(found, columns, tolerance: float = 0.05):
+    """Index into ``found`` for each of ``columns`` (or -1): one-to-one, nearest in relative distance,
+    pairs further apart than ``tolerance`` left unmatched. Shapes ``(k,)``, ``(c,)`` -> ``(c,)``."""
+    from scipy.optimize import linear_sum_assignment
+
+    found = np.asarray(found, dtype=float)
+    columns = np.asarray(columns, dtype=float)
+    out = np.full(columns.size, -1)
+    if found.size == 0 or columns.size == 0:
+        return out
+    dist = np.abs(found[None, :] - columns[:, None]) / np.abs(columns[:, None])
+    rows, picks = linear_sum_assignment(np.minimum(dist, 1e6))
+    keep = dist[rows, picks] <= tolerance
+    out[rows[keep]] = picks[keep]
+    return out
+
+
+def _aligned(values, found_speeds, columns, tolerance):
+    """``values`` (per found speed) placed in ``columns``; NaN where nothing matched."""
+    index = match_speeds(found_speeds, columns, tolerance)
+    values = np.asarray(values, dtype=float)
+    return np.where(index >= 0, values[np.maximum(index, 0)] if values.size else np.nan, np.nan)
+
+
+class FEMConvergence:
+    """Critical speeds of the FE model against mesh size.
+
+    Attributes
+    ----------
+    rotor : Rotor
+    elements, dofs : (t,) int, numbers of elements and of degrees of freedom (system.n)
+    speeds, log_decrements : (t, c) arrays (NaN where a mesh has no crossing in a column)
+    columns : (c,) the speeds that define the columns (the reference, or the finest mesh)
+    reference : (c,) reference critical speeds, or None (errors are then against the finest mesh)
+    seconds : (t,) wall time of assembly plus critical-speed search per mesh
+    """
+
+    def __init__(self, rotor, elements, dofs, speeds, log_decrements, columns, reference, seconds,
+                 reference_label="", tolerance=0.05):
+        self.rotor = rotor
+        self.elements = np.asarray(elements)
+        self.dofs = np.asarray(dofs)
+        self.speeds = speeds
+        self.log_decrements = log_decrements
+        self.columns = np.asarray(columns, dtype=float)
+        self.reference = None if reference is None else np.asarray(reference, dtype=float)
+        self.reference_label = reference_label or (f"{self.elements[-1]} elements" if reference is None else "")
+        self.seconds = np.asarray(seconds)
+        self.tolerance = tolerance
+
+    @property
+    def n_critical(self) -> int:
+        return self.columns.size
+
+    def errors(self, reference=None):
+        """Relative errors, shape (t, c'), against ``reference`` speeds (c',) if given, else
+        against the study's reference (the finest mesh when it has none)."""
+        if reference is None:
+            ref = self.reference if self.reference is not None else self.speeds[-1]
+            return np.abs(self.speeds - ref) / np.abs(ref)
+        ref = np.asarray(getattr(reference, "speeds", reference), dtype=float)
+        out = np.full((self.elements.size, ref.size), np.nan)
+        for i, row in enumerate(self.speeds):
+            ok = np.isfinite(row)
+            out[i] = np.abs(_aligned(row[ok], row[ok], ref, self.tolerance) - ref) / np.abs(ref)
+        return out
+
+    def log_decrement_errors(self):
+        """|delta_E - delta_finest| / |delta_finest|, shape (t, c)."""
+        ref = self.log_decrements[-1]
+        return np.abs(self.log_decrements - ref) / np.abs(ref)
+
+    def observed_order(self):
+        """Order p in h from successive meshes, shape (t - 2, c): row k uses meshes k, k+1, k+2.
+
+        Needs the same refinement ratio E_{k+1}/E_k = E_{k+2}/E_{k+1} (NaN otherwise).
+        """
+        s, e = self.speeds, self.elements.astype(float)
+        out = np.full((max(s.shape[0] - 2, 0), s.shape[1]), np.nan)
+        for k in range(out.shape[0]):
+            q1, q2 = e[k + 1] / e[k], e[k + 2] / e[k + 1]
+            if abs(q1 - q2) > 1e-9 * q1:
+                continue
+            with np.errstate(divide="ignore", invalid="ignore"):
+                out[k] = np.log(np.abs(s[k] - s[k + 1]) / np.abs(s[k + 1] - s[k + 2])) / np.log(q1)
+        return out
+
+    # -- presentation ---------------------------------------------------------------
+    def _head(self):
+        return (["elements", "dof"] + [f"speed {j + 1}" for j in range(self.n_critical)]
+                + ["max rel. error", "seconds"])
+
+    def _rows(self):
+        err = self.errors()
+        rows = []
+        if self.reference is not None:
+            rows.append([f"reference {self.reference_label}".strip(), ""] + list(map(float, self.reference))
+                        + ["", ""])
+        for i, e in enumerate(self.elements):
+            finite = err[i][np.isfinite(err[i])]
+            rows.append([int(e), int(self.dofs[i])] + [float(v) for v in self.speeds[i]]
+                        + [float(finite.max()) if finite.size else float("nan"), float(self.seconds[i])])
+        return rows
+
+    def table(self) -> str:
+        return text_table(self._head(), self._rows())
+
+    def __str__(self):
+        return (f"Finite-element mesh refinement of {self.rotor.name!r}: critical speeds (dimensionless), "
+                f"errors against {self.reference_label}\n" + self.table())
+
+    def __repr__(self):
+        return f"<FEMConvergence {self.elements.size} meshes, {self.n_critical} critical speeds>"
+
+    def _repr_html_(self):
+        return html_table(self._head(), self._rows(), caption=f"FE mesh refinement ({self.rotor.name})")
+
+    def to_dict(self):
+        def clean(a):
+            return [[None if not np.isfinite(v) else float(v) for v in row] for row in np.atleast_2d(a)]
+
+        return {"model": self.rotor.name, "elements": self.elements.tolist(), "dofs": self.dofs.tolist(),
+                "columns": self.columns.tolist(),
+                "reference": None if self.reference is None else self.reference.tolist(),
+                "reference_label": self.reference_label, "critical_speeds": clean(self.speeds),
+                "log_decrements": clean(self.log_decrements), "relative_errors": clean(self.errors()),
+                "seconds": self.seconds.tolist()}
+
+    def plot(self, ax=None, **kwargs):
+        """Error (or speed) against dof; see :func:`ritzedu.plotting.fem.plot_fem_convergence`."""
+        from ..plotting.fem import plot_fem_convergence
+
+        return plot_fem_convergence(self, ax=ax, **kwargs)
+
+
+def fem_convergence(model, elements=(5, 10, 20, 40), max_speed=50.0, count=101, reference=None,
+                    tolerance=0.05) -> FEMConvergence:
+    """Critical speeds and log decrements of the FE model for each number of ``elements``.
+
+    Parameters
+    ----------
+    model : Rotor, TOML path or example name
+    elements : increasing numbers of elements (doubling ones give the observed order)
+    max_speed, count : the speed grid searched for 1X crossings (dimensionless)
+    reference : None (errors against the finest mesh), or critical speeds (numbers or a
+        :class:`~ritzedu.analysis.CriticalSpeeds`) that define the columns
+    tolerance : relative distance within which a crossing is attributed to a column
+    """
+    from ..analysis.campbell import campbell
+    from ..model import Rotor, load
+    from .system import assemble_fem
+
+    rotor = model if isinstance(model, Rotor) else load(model)
+    counts = [int(e) for e in np.atleast_1d(elements)]
+    if not counts or any(b <= a for a, b in zip(counts, counts[1:])):
+        raise AnalysisError(f"elements = {elements!r}: expected an increasing sequence of whole numbers")
+    runs, dofs, seconds = [], [], []
+    for e in counts:
+        start = time.perf_counter()
+        system = assemble_fem(rotor, e)
+        runs.append(campbell(system, max_speed=max_speed, count=count).critical_speeds())
+        seconds.append(time.perf_counter() - start)
+        dofs.append(system.n)
+    ref = None
+    if reference is not None:
+        ref = np.asarray([getattr(c, "speed", c) for c in reference], dtype=float)
+        if ref.ndim != 1 or ref.size == 0 or not np.all(np.isfinite(ref)):
+            raise AnalysisError("reference: expected critical speeds (a non-empty sequence of numbers)")
+    columns = ref if ref is not None else runs[-1].speeds
+    speeds = np.array([_aligned(r.speeds, r.speeds, columns, tolerance) for r in runs])
+    decs = np.array([_aligned([c.log_decrement for c in r], r.speeds, columns, tolerance) for r in runs])
+    label = "given" if ref is not None else ""
+    return FEMConvergence(rotor, counts, dofs, speeds.reshape(len(runs), -1), decs.reshape(len(runs), -1),
+                          columns, ref, seconds, label, tolerance)

@@ -1,0 +1,150 @@
+"""Assembly of the reference finite-element model: a :class:`~ritzedu.assembly.RitzSystem`.
+
+:func:`assemble_fem` builds the rotor's M, K_shaft, C_shaft and G1 from the
+Timoshenko elements of :mod:`ritzedu.fem.element` on a mesh with a node at each
+end, disk and bearing (:mod:`ritzedu.fem.mesh`), in the variables and sign
+conventions of SPEC sections 1-4. The result is a :class:`FEMSystem`, a
+:class:`~ritzedu.assembly.RitzSystem` whose generalized coordinates are nodal
+values, so ``ritzedu.modal``, ``ritzedu.campbell(...).critical_speeds()`` and
+``ritzedu.response.unbalance_response`` run on it unchanged.
+
+Coordinates: q = [v_0..v_E; alpha_0..alpha_E; w_0..w_E; beta_0..beta_E] (the
+field order of Eq. 17) over the nodes 0..E, less the dofs held by the geometric
+end conditions of each plane (pinned: displacement; clamped: displacement and
+rotation; guided: rotation; free: none), which are eliminated.
+
+Disks are point inertias at their nodes (Eqs. 9-11): mu_d on v and w, mu_d r_T^2
+on alpha and beta, mu_d r_L^2 in Bbar. Bearings act through the unit vectors of
+their nodes' v and w dofs (Eqs. 15, 20-21). The gyroscopic matrix is
+G1 = A^T - A with A = (r^2/2) Int alpha beta dx + disks (SPEC section 4), from
+T = ... - (r^2/2) Omega Int alpha_t beta dx; because the element's rotation
+depends on its nodal displacements too, G1 also couples v and w dofs.
+
+``bases`` are hat functions of the nodal values (piecewise-linear interpolation,
+:mod:`ritzedu.fem.hats`): exact at the nodes, linear between them, used for
+mode plots, the response at a station and the whirl classification only; the
+quadrature ``nodes``/``weights`` (2 Gauss points per element) weight the whirl.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..assembly.quadrature import composite_rule
+from ..assembly.system import FIELDS, RitzSystem
+from ..bases.base import holds_displacement, holds_rotation
+from .element import element_matrices
+from .hats import hat_basis
+from .mesh import Mesh, build_mesh
+
+__all__ = ["FEMSystem", "assemble_fem", "DEFAULT_ELEMENTS"]
+
+#: default number of elements
+DEFAULT_ELEMENTS = 20
+NAME = "timoshenko-fe"
+
+
+@dataclass(eq=False)
+class FEMSystem(RitzSystem):
+    """A :class:`~ritzedu.assembly.RitzSystem` from finite elements; ``mesh`` is its :class:`Mesh`."""
+
+    mesh: Mesh | None = None
+
+    @property
+    def elements(self) -> int:
+        return self.mesh.elements
+
+    @property
+    def label(self) -> str:
+        return f"Timoshenko FE, {self.elements} elements, {self.n} dof"
+
+    def __repr__(self):
+        return f"<FEMSystem {self.rotor.name!r}: {self.label}>"
+
+
+def _held(rotor, nn):
+    """Full-numbering indices of the dofs held by the end conditions (field k at node i: k nn + i)."""
+    held = []
+    for plane, (disp, rot) in (("y", (0, 1)), ("z", (2, 3))):
+        for node, end in zip((0, nn - 1), rotor.supports.plane(plane)):
+            if holds_displacement(end):
+                held.append(disp * nn + node)
+            if holds_rotation(end):
+                held.append(rot * nn + node)
+    return held
+
+
+def _shaft_matrices(mesh, kappa, radius):
+    """Full (4 nn, 4 nn) M, K and A of the shaft, all nodes free."""
+    nn = mesh.x.size
+    size = 4 * nn
+    M = np.zeros((size, size))
+    K = np.zeros((size, size))
+    A = np.zeros((size, size))
+    for i, h in enumerate(mesh.lengths):
+        e = element_matrices(float(h), kappa, radius)
+        y = np.array([i, nn + i, i + 1, nn + i + 1])
+        z = y + 2 * nn
+        for dofs, plane in ((y, "y"), (z, "z")):
+            M[np.ix_(dofs, dofs)] += e[f"mass_{plane}"]
+            K[np.ix_(dofs, dofs)] += e[f"stiffness_{plane}"]
+        A[np.ix_(y, z)] += e["polar"]
+    return M, K, A
+
+
+def assemble_fem(rotor, elements: int = DEFAULT_ELEMENTS) -> FEMSystem:
+    """The finite-element model of ``rotor`` with ``elements`` Timoshenko elements.
+
+    Parameters
+    ----------
+    rotor : Rotor
+    elements : int
+        Total number of elements (at least one per segment between the ends,
+        disks and bearings); they are shared among the segments by length.
+
+    Returns a :class:`FEMSystem` with ``n = 4 (elements + 1)`` coordinates less
+    the held end dofs; all matrices are dimensionless (SPEC section 4).
+    """
+    from ..model import Rotor
+
+    if not isinstance(rotor, Rotor):
+        raise TypeError(f"rotor = {rotor!r}: expected a ritzedu Rotor (see ritzedu.load)")
+    mesh = build_mesh(rotor, elements)
+    nn = mesh.x.size
+    M, K, A = _shaft_matrices(mesh, rotor.shaft.kappa_prime, rotor.shaft.radius)
+    for d in rotor.disks:
+        i = mesh.node_at(d.x)
+        for k in (0, 2):  # v, w
+            M[k * nn + i, k * nn + i] += d.mass_ratio
+        for k in (1, 3):  # alpha, beta
+            M[k * nn + i, k * nn + i] += d.mass_ratio * d.transverse_gyration ** 2
+        A[nn + i, 3 * nn + i] += d.mass_ratio * d.polar_gyration ** 2
+
+    held = set(_held(rotor, nn))
+    keep = np.array([j for j in range(4 * nn) if j not in held])
+    position = {int(j): p for p, j in enumerate(keep)}
+    n = keep.size
+    sub = np.ix_(keep, keep)
+    M, K, G1 = M[sub], K[sub], (A.T - A)[sub]
+
+    bearing_values, models = [], []
+    for b in rotor.bearings:
+        i = mesh.node_at(b.x)
+        pair = []
+        for k in (0, 2):  # the force planes y (v rows) and z (w rows)
+            unit = np.zeros(n)
+            if k * nn + i in position:  # a bearing at a pinned end acts on a held dof: no effect
+                unit[position[k * nn + i]] = 1.0
+            pair.append(unit)
+        bearing_values.append(tuple(pair))
+        models.append(b.model_instance())
+
+    bases = {}
+    for k, f in enumerate(FIELDS):
+        kept_nodes = [i for i in range(nn) if k * nn + i not in held]
+        bases[f] = hat_basis(mesh.x, kept_nodes, f"{NAME} hats ({f}, {len(kept_nodes)} nodes)")
+    x, w = composite_rule(2, mesh.x[1:-1])
+    return FEMSystem(rotor, bases, {f: NAME for f in FIELDS}, 0.5 * (M + M.T), 0.5 * (K + K.T),
+                     np.zeros((n, n)), 0.5 * (G1 - G1.T), x, w, bearing_values, models, mesh=mesh)
