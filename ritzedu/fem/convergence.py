@@ -123,7 +123,7 @@ class FEMConvergence:
         for i, e in enumerate(self.elements):
             finite = err[i][np.isfinite(err[i])]
             rows.append([int(e), int(self.dofs[i])] + [float(v) for v in self.speeds[i]]
-                        + [float(finite.max()) if finite.size else float("nan"), float(self.seconds[i])])
+                        + [float(finite.max()) if finite.size else float("nan"), round(float(self.seconds[i]), 3)])
         return rows
 
     def table(self) -> str:

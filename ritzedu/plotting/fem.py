@@ -17,7 +17,17 @@ def _largest(err, critical):
     return np.where(y < 0, np.nan, np.maximum(y, 1e-16))
 
 
+def _plain_log_ticks(axis):
+    """Plain numbers (20, 30, 100), not 2x10^1, on a logarithmic axis."""
+    from matplotlib.ticker import FuncFormatter
+
+    plain = FuncFormatter(lambda value, _: f"{value:g}")
+    axis.set_major_formatter(plain)
+    axis.set_minor_formatter(plain)
+
+
 def _finish(ax, title, critical):
+    _plain_log_ticks(ax.xaxis)
     which = "all critical speeds (largest error)" if critical is None else f"critical speed {critical}"
     ax.set_xlabel("degrees of freedom (size of q)")
     ax.set_ylabel(f"relative error, {which}")
@@ -47,6 +57,7 @@ def plot_fem_convergence(result, ax=None, critical=None, kind="error"):
         for j in range(result.n_critical):
             ax.plot(result.dofs, result.speeds[:, j], marker="o", label=f"critical speed {j + 1}")
         ax.set_xscale("log")
+        _plain_log_ticks(ax.xaxis)
         ax.set_xlabel("degrees of freedom (size of q)")
         ax.set_ylabel("critical speed (dimensionless)")
         ax.set_title(f"FE mesh refinement: {result.rotor.name}")
