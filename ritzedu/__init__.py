@@ -52,11 +52,12 @@ _LAZY = {
     "run_up_response": "ritzedu.response",
     "BasisFamily": "ritzedu.bases",
     "Basis": "ritzedu.bases",
+    "assemble_fem": "ritzedu.fem",
     "BearingModel": "ritzedu.bearings",
     "Parameter": "ritzedu.bearings",
 }
 _SUBMODULES = {"model", "bases", "bearings", "assembly", "analysis", "response", "plotting", "registry",
-               "errors", "cli", "tables", "testing", "widgets"}
+               "errors", "cli", "tables", "testing", "widgets", "fem"}
 
 __all__ = sorted(_LAZY) + ["__version__"]
 

@@ -2,7 +2,7 @@
 
 Reference values: closed forms derived here from the field equations (pinned and
 guided Timoshenko beams, spinning or not), the published stiffness matrix of the
-element (Przemieniecki; Friswell et al., *Dynamics of Rotating Machines*, Eq. 5.x),
+element (Przemieniecki 1968; Friswell et al., *Dynamics of Rotating Machines*, 2010, ch. 5),
 the Euler-Bernoulli cantilever root 1.8751, and lee2002's critical speeds from an
 independent, converged Ritz model (see LEE2002_RITZ).
 """

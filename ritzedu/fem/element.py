@@ -3,7 +3,7 @@
 One element of dimensionless length h, local coordinate xi = s/h in [0, 1],
 nodal degrees of freedom in the y plane ``(v_1, alpha_1, v_2, alpha_2)``.
 Displacement and rotation are interpolated by the static solution of the
-Timoshenko beam (Friswell et al., *Dynamics of Rotating Machines*, sec. 5.4):
+Timoshenko beam (Nelson & McVaugh, J. Eng. Ind. 98, 1976; Friswell et al., *Dynamics of Rotating Machines*, 2010, ch. 5):
 
     v(xi) = N_v(xi) . d,   alpha(xi) = N_alpha(xi) . d,
 
