@@ -279,3 +279,13 @@ def test_fem_and_ritz_errors_on_one_plot(lee2002):
     labels = [line.get_label() for line in ax.lines]
     assert labels == ["Ritz: free-free-eb", "Timoshenko FE"]
     assert list(ax.lines[0].get_xdata()) == [16, 24] and list(ax.lines[1].get_xdata()) == [24, 44]
+
+
+def test_refinement_study_reference_from_a_ritz_model_and_errors_named(lee2002):
+    study = fem_convergence(lee2002, elements=(5, 10), max_speed=45.0, count=10, reference="free-free-eb:6")
+    assert study.reference_label == "free-free-eb N=6" and study.reference.size == study.n_critical
+    assert np.all(np.isfinite(study.errors(LEE2002_RITZ["speeds"])))
+    with pytest.raises(rz.errors.AnalysisError, match="expected FAMILY:N"):
+        fem_convergence(lee2002, elements=(5,), reference="free-free-eb")
+    with pytest.raises(rz.errors.AnalysisError, match="increasing sequence"):
+        fem_convergence(lee2002, elements=(10, 5))

@@ -57,10 +57,11 @@ class FEMConvergence:
     columns : (c,) the speeds that define the columns (the reference, or the finest mesh)
     reference : (c,) reference critical speeds, or None (errors are then against the finest mesh)
     seconds : (t,) wall time of assembly plus critical-speed search per mesh
+    found : per mesh, all the critical speeds it found, (k,) arrays (before alignment)
     """
 
     def __init__(self, rotor, elements, dofs, speeds, log_decrements, columns, reference, seconds,
-                 reference_label="", tolerance=0.05):
+                 reference_label="", tolerance=0.05, found=None):
         self.rotor = rotor
         self.elements = np.asarray(elements)
         self.dofs = np.asarray(dofs)
@@ -71,6 +72,7 @@ class FEMConvergence:
         self.reference_label = reference_label or (f"{self.elements[-1]} elements" if reference is None else "")
         self.seconds = np.asarray(seconds)
         self.tolerance = tolerance
+        self.found = [row[np.isfinite(row)] for row in speeds] if found is None else list(found)
 
     @property
     def n_critical(self) -> int:
@@ -84,9 +86,8 @@ class FEMConvergence:
             return np.abs(self.speeds - ref) / np.abs(ref)
         ref = np.asarray(getattr(reference, "speeds", reference), dtype=float)
         out = np.full((self.elements.size, ref.size), np.nan)
-        for i, row in enumerate(self.speeds):
-            ok = np.isfinite(row)
-            out[i] = np.abs(_aligned(row[ok], row[ok], ref, self.tolerance) - ref) / np.abs(ref)
+        for i, row in enumerate(self.found):
+            out[i] = np.abs(_aligned(row, row, ref, self.tolerance) - ref) / np.abs(ref)
         return out
 
     def log_decrement_errors(self):
@@ -157,6 +158,25 @@ class FEMConvergence:
         return plot_fem_convergence(self, ax=ax, **kwargs)
 
 
+def _reference(rotor, reference, max_speed, count):
+    """Reference speeds and label from None, speeds / CriticalSpeeds, or a Ritz model "family:N"."""
+    if reference is None:
+        return None, ""
+    if isinstance(reference, str):
+        name, _, n = reference.rpartition(":")
+        if not name or not n.isdigit():
+            raise AnalysisError(f"reference = {reference!r}: expected FAMILY:N, e.g. legendre:30")
+        from ..analysis.campbell import campbell
+        from ..assembly import assemble
+
+        found = campbell(assemble(rotor, name, int(n)), max_speed=max_speed, count=count).critical_speeds()
+        return found.speeds, f"{name} N={int(n)}"
+    ref = np.asarray([getattr(c, "speed", c) for c in reference], dtype=float)
+    if ref.ndim != 1 or ref.size == 0 or not np.all(np.isfinite(ref)):
+        raise AnalysisError("reference: expected critical speeds (a non-empty sequence of numbers)")
+    return ref, "given"
+
+
 def fem_convergence(model, elements=(5, 10, 20, 40), max_speed=50.0, count=101, reference=None,
                     tolerance=0.05) -> FEMConvergence:
     """Critical speeds and log decrements of the FE model for each number of ``elements``.
@@ -166,8 +186,9 @@ def fem_convergence(model, elements=(5, 10, 20, 40), max_speed=50.0, count=101, 
     model : Rotor, TOML path or example name
     elements : increasing numbers of elements (doubling ones give the observed order)
     max_speed, count : the speed grid searched for 1X crossings (dimensionless)
-    reference : None (errors against the finest mesh), or critical speeds (numbers or a
-        :class:`~ritzedu.analysis.CriticalSpeeds`) that define the columns
+    reference : None (errors against the finest mesh); critical speeds (numbers or a
+        :class:`~ritzedu.analysis.CriticalSpeeds`) that define the columns; or ``"family:N"``,
+        a Ritz model whose critical speeds are computed
     tolerance : relative distance within which a crossing is attributed to a column
     """
     from ..analysis.campbell import campbell
@@ -185,14 +206,9 @@ def fem_convergence(model, elements=(5, 10, 20, 40), max_speed=50.0, count=101, 
         runs.append(campbell(system, max_speed=max_speed, count=count).critical_speeds())
         seconds.append(time.perf_counter() - start)
         dofs.append(system.n)
-    ref = None
-    if reference is not None:
-        ref = np.asarray([getattr(c, "speed", c) for c in reference], dtype=float)
-        if ref.ndim != 1 or ref.size == 0 or not np.all(np.isfinite(ref)):
-            raise AnalysisError("reference: expected critical speeds (a non-empty sequence of numbers)")
+    ref, label = _reference(rotor, reference, max_speed, count)
     columns = ref if ref is not None else runs[-1].speeds
     speeds = np.array([_aligned(r.speeds, r.speeds, columns, tolerance) for r in runs])
     decs = np.array([_aligned([c.log_decrement for c in r], r.speeds, columns, tolerance) for r in runs])
-    label = "given" if ref is not None else ""
     return FEMConvergence(rotor, counts, dofs, speeds.reshape(len(runs), -1), decs.reshape(len(runs), -1),
-                          columns, ref, seconds, label, tolerance)
+                          columns, ref, seconds, label, tolerance, [r.speeds for r in runs])

@@ -3,7 +3,8 @@
 One element of dimensionless length h, local coordinate xi = s/h in [0, 1],
 nodal degrees of freedom in the y plane ``(v_1, alpha_1, v_2, alpha_2)``.
 Displacement and rotation are interpolated by the static solution of the
-Timoshenko beam (Nelson & McVaugh, J. Eng. Ind. 98, 1976; Friswell et al., *Dynamics of Rotating Machines*, 2010, ch. 5):
+Timoshenko beam (Nelson & McVaugh, J. Eng. Ind. 98, 1976; Friswell et al., *Dynamics of
+Rotating Machines*, 2010, ch. 5):
 
     v(xi) = N_v(xi) . d,   alpha(xi) = N_alpha(xi) . d,
 
@@ -26,6 +27,11 @@ degree-6 products), using the integrands of :mod:`ritzedu.assembly.integrands`:
 The z plane (w, beta) has the shear strain w' + beta (SPEC section 2), so beta ~ -w':
 with D = diag(1, -1, 1, -1), N_w = N_v D and N_beta = -N_alpha D on the dofs
 ``(w_1, beta_1, w_2, beta_2)``, and its mass and stiffness are D M D and D K D.
+
+Convergence: the shear strain is constant on an element, so with shear the
+frequencies converge as O(h^2); in the Euler-Bernoulli limit (kappa' -> infinity)
+the element is the Hermite cubic, O(h^4), and that bending part dominates on
+coarse meshes of slender shafts (tests/test_fem.py).
 """
 
 from __future__ import annotations
