@@ -235,6 +235,19 @@ def test_lee2002_fem_agrees_with_a_converged_ritz_model_to_1e4(lee_fem_critical,
     assert [c.whirl for c in cs] == [c.whirl for c in ritz]
 
 
+def test_lee2002_fem_agrees_with_a_live_split_ritz_model(lee2002, lee_fem_critical):
+    """Live, once the piecewise-legendre family (split at the stations) is installed: N = 16 is
+    converged to about 1e-6 on lee2002, far below the FE model's own error."""
+    from ritzedu.registry import bases
+
+    if "piecewise-legendre" not in bases.names():
+        pytest.skip("the piecewise-legendre basis family is not installed")
+    ritz = rz.campbell(rz.assemble(lee2002, "piecewise-legendre", 16), max_speed=45.0, count=10).critical_speeds()
+    assert np.allclose(lee_fem_critical.speeds, ritz.speeds, rtol=1e-4, atol=0)
+    assert np.allclose([c.log_decrement for c in lee_fem_critical], [c.log_decrement for c in ritz], rtol=1e-4, atol=0)
+    assert [c.whirl for c in lee_fem_critical] == [c.whirl for c in ritz]
+
+
 def test_lee2002_paper_ritz_model_is_within_one_percent_of_fe_except_one(lee_fem_critical, lee_campbell):
     """The paper (Sec. 5): its N = 10 critical speeds agree with Lee's FE model within 1 %, except one at 2.5 %."""
     ritz = lee_campbell.critical_speeds().speeds
