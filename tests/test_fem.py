@@ -170,6 +170,14 @@ def test_end_conditions_eliminate_the_held_dofs(supports, held):
     assert sum(system.sizes.values()) == system.n
 
 
+def test_a_bearing_at_a_pinned_end_acts_on_a_held_dof_and_changes_nothing():
+    shaft = rz.Shaft(1e3, 0.02)
+    bare = assemble_fem(rz.Rotor(shaft, supports="pinned"), 6)
+    beared = assemble_fem(rz.Rotor(shaft, bearings=(rz.Bearing(0.0, "isotropic", {"k": 50.0}),), supports="pinned"), 6)
+    assert np.array_equal(bare.K(0.0), beared.K(0.0))
+    assert rz.assemble_fem is assemble_fem
+
+
 @pytest.mark.parametrize("supports, wavenumber", [
     ("pinned", lambda n: n * np.pi),  # v = sin(n pi x), alpha = A cos(n pi x)
     (rz.Supports("guided", "pinned"), lambda n: (n - 0.5) * np.pi),  # v = cos(kx), alpha = A sin(kx)
