@@ -14,6 +14,7 @@ import numpy as np
 
 from ..bases import get_family
 from ..errors import BasisError
+from . import dissipation
 from . import integrands as ig
 from .quadrature import composite_rule
 
@@ -36,8 +37,12 @@ class RitzSystem:
     slices : dict field -> slice into q
     M : (n, n) inertia matrix (Eqs. 9, 10, 18), symmetric positive definite.
     K_shaft : (n, n) shaft stiffness (Eqs. 13, 20 without bearings), symmetric.
-    C_shaft : (n, n) shaft dissipation (zero unless a shaft damping model is given).
+    C_shaft : (n, n) shaft dissipation: external c_e Int psi psi^T plus internal eta K_shaft
+        (zero unless the Shaft has external_damping or internal_damping; see
+        :mod:`ritzedu.assembly.dissipation`).
     G1 : (n, n) gyroscopic matrix per unit speed (Eq. 19), skew-symmetric; G = Omega G1.
+    K_circ1 : (n, n) circulatory stiffness per unit speed from internal damping,
+        skew-symmetric (zero without internal damping); K(Omega) includes Omega K_circ1.
     nodes, weights : the quadrature rule used, shapes ``(m,)``.
     """
 
@@ -53,6 +58,11 @@ class RitzSystem:
     bearing_values: list  # per bearing: (psi_y(x_b), psi_z(x_b)) over the full q
     _bearing_models: list = field(repr=False, default_factory=list)
     _cache: dict = field(repr=False, default_factory=dict)
+    K_circ1: np.ndarray | None = None
+
+    def __post_init__(self):
+        if self.K_circ1 is None:
+            self.K_circ1 = np.zeros_like(self.K_shaft)
 
     # -- sizes ---------------------------------------------------------------
     @property
@@ -87,7 +97,7 @@ class RitzSystem:
         Kb_ij = sum_b k_ij psi_i(x_b) psi_j(x_b)^T, with i the force plane (rows, the v
         or w equations) and j the motion plane (columns).
         """
-        key = ("bearings", float(speed) if self.speed_dependent else None)
+        key = ("bearings", float(speed) if self._bearings_vary else None)
         if key in self._cache:
             return self._cache[key]
         n = self.n
@@ -103,22 +113,42 @@ class RitzSystem:
                         Kb += k[i, j] * outer
                     if c[i, j]:
                         Cb += c[i, j] * outer
-        if len(self._cache) > 256:
-            self._cache.clear()
+        if len(self._cache) > 256:  # forget per-speed entries only, keep the factorisation of M
+            for stale in [k for k in self._cache if isinstance(k, tuple)]:
+                del self._cache[stale]
         self._cache[key] = (Kb, Cb)
         return Kb, Cb
 
     @property
     def speed_dependent(self) -> bool:
+        """True when K or C change with speed besides G = Omega G1: a speed-dependent bearing,
+        or internal shaft damping (Omega K_circ1 in K)."""
+        return self._bearings_vary or bool(np.any(self.K_circ1))
+
+    @property
+    def _bearings_vary(self) -> bool:
         return any(m.speed_dependent for m in self._bearing_models)
 
     def K(self, speed: float = 0.0) -> np.ndarray:
-        """Stiffness K (Eq. 20) at ``speed``: shaft plus bearings."""
-        return self.K_shaft + self.bearing_matrices(speed)[0]
+        """Stiffness K (Eq. 20) at ``speed``: shaft, bearings and the circulatory
+        Omega K_circ1 of internal damping (nonsymmetric when either is nonconservative)."""
+        return self.K_shaft + self.bearing_matrices(speed)[0] + float(speed) * self.K_circ1
 
     def C(self, speed: float = 0.0) -> np.ndarray:
         """Damping C (Eq. 21) at ``speed``: shaft dissipation plus bearings."""
         return self.C_shaft + self.bearing_matrices(speed)[1]
+
+    def with_damping_scale(self, factor: float) -> "RitzSystem":
+        """A copy whose whole damping is ``factor`` times this one's: the shaft dissipation
+        C_shaft, the circulatory Omega K_circ1 that internal damping brings, and every
+        bearing's damping coefficients (the paper's 1 % case is ``factor = 0.01``)."""
+        from dataclasses import replace
+
+        factor = float(factor)
+        if factor == 1.0:
+            return self
+        return replace(self, C_shaft=factor * self.C_shaft, K_circ1=factor * self.K_circ1,
+                       _bearing_models=[_ScaledDamping(m, factor) for m in self._bearing_models], _cache={})
 
     def G(self, speed: float) -> np.ndarray:
         """Gyroscopic matrix G = Omega G1 (Eq. 19)."""
@@ -234,7 +264,8 @@ class RitzSystem:
             self._cache["chol"] = factor
             self._cache["minv_g1"] = cho_solve(factor, self.G1)
             self._cache["minv_shaft"] = (cho_solve(factor, self.K_shaft), cho_solve(factor, self.C_shaft))
-        key = ("minv_bearings", float(speed) if self.speed_dependent else None)
+            self._cache["minv_circ1"] = cho_solve(factor, self.K_circ1)
+        key = ("minv_bearings", float(speed) if self._bearings_vary else None)
         if key not in self._cache:
             from scipy.linalg import cho_solve
 
@@ -243,6 +274,8 @@ class RitzSystem:
             both = cho_solve(self._cache["chol"], np.hstack([Kb, Cb]))
             self._cache[key] = (mk + both[:, : self.n], mc + both[:, self.n:])
         minv_k, minv_c = self._cache[key]
+        if speed:
+            minv_k = minv_k + float(speed) * self._cache["minv_circ1"]
         return minv_k, minv_c, self._cache["minv_g1"]
 
     # -- fields ------------------------------------------------------------------------
@@ -252,6 +285,19 @@ class RitzSystem:
 
     def __repr__(self):
         return f"<RitzSystem {self.rotor.name!r}: {self.label}, {self.n} coordinates>"
+
+
+class _ScaledDamping:
+    """A bearing model whose damping is ``factor`` times that of ``model``."""
+
+    def __init__(self, model, factor):
+        self.model = model
+        self.factor = factor
+        self.speed_dependent = model.speed_dependent
+
+    def coefficients(self, speed):
+        k, c = self.model.coefficients(speed)
+        return k, self.factor * np.asarray(c)
 
 
 def _bases(rotor, basis, terms, rotation_basis, rotation_terms):
@@ -355,10 +401,20 @@ def assemble(rotor, basis="free-free-eb", terms: int = 10, rotation_basis=None, 
         py[sl["v"]] = bases["v"].values(np.array([b.x]))[0]
         pz[sl["w"]] = bases["w"].values(np.array([b.x]))[0]
         bearing_values.append((py, pz))
-        models.append(b.model_instance())
+        models.append(b.model_instance(f"bearings[{i}] (model {b.model!r})"))
 
-    C_shaft = np.zeros((n, n))
     # M and the shaft K are symmetric by construction; remove the round-off of the products
     M = 0.5 * (M + M.T)
     K = 0.5 * (K + K.T)
-    return RitzSystem(rotor, bases, names, M, K, C_shaft, G1, x, w, bearing_values, models)
+
+    # shaft dissipation (SPEC section 2; assembly/dissipation.py)
+    shaft = rotor.shaft
+    C_shaft = np.zeros((n, n))
+    K_circ1 = np.zeros((n, n))
+    if shaft.external_damping:
+        C_shaft += dissipation.external_damping(vals, w, sl, n, shaft.external_damping)
+    if shaft.internal_damping:
+        C_shaft += shaft.internal_damping * K
+        ops = dissipation.strain_operators(vals, sl, n)
+        K_circ1 = dissipation.internal_circulatory(ops, w, kappa, shaft.internal_damping)
+    return RitzSystem(rotor, bases, names, M, K, C_shaft, G1, x, w, bearing_values, models, K_circ1=K_circ1)
