@@ -16,20 +16,6 @@ from ritzedu.fem import assemble_fem, build_mesh, element_matrices, shape_functi
 from ritzedu.fem.convergence import fem_convergence
 from ritzedu.fem.element import Z_FLIP
 
-try:  # eigensolves of a few hundred dof run faster single-threaded on a shared machine
-    from threadpoolctl import threadpool_limits
-except ImportError:  # pragma: no cover
-    threadpool_limits = None
-
-
-@pytest.fixture(scope="module", autouse=True)
-def _one_blas_thread():
-    if threadpool_limits is None:
-        yield
-        return
-    with threadpool_limits(1):
-        yield
-
 
 # lee2002's six critical speeds and log decrements from the piecewise-legendre Ritz family
 # (C0 p-version split at the bearing and disk, branch ``bases``) at N = 24 and N = 32: the two
@@ -221,6 +207,21 @@ def test_mesh_refinement_converges_at_second_order_and_fourth_in_the_slender_lim
         assert np.all(np.diff(errors, axis=0) < 0)
         observed = np.log2(errors[-2] / errors[-1])
         assert observed == pytest.approx([order, order], abs=0.1)
+
+
+@pytest.mark.parametrize("c_e, eta", [(0.5, 0.01), (0.0, 0.01)])
+def test_internal_damping_destabilises_forward_whirl_at_the_closed_form_speed(c_e, eta):
+    """Slender pinned shaft, omega_1 = pi^2: lambda^2 + (c_e + eta omega^2) lambda + omega^2 (1 - i eta Omega) = 0
+    has lambda = i omega_1 at Omega = omega_1 + c_e / (eta omega_1) (see tests/test_shaft_damping.py)."""
+    shaft = rz.Shaft(1e6, 1e-3, external_damping=c_e, internal_damping=eta)
+    system = assemble_fem(rz.Rotor(shaft, supports="pinned"), elements=16)
+    np.testing.assert_allclose(system.K_circ1, -system.K_circ1.T, atol=0)
+    assert np.abs(system.K_circ1).max() > 0
+    np.testing.assert_allclose(system.C_shaft - eta * system.K_shaft, (system.C_shaft - eta * system.K_shaft).T, atol=0)
+    omega_1 = np.pi**2
+    result = rz.stability(system, max_speed=30.0, count=31)
+    assert result.onset_speed == pytest.approx(omega_1 + c_e / (eta * omega_1), rel=1e-4)
+    assert result.whirl == "forward"
 
 
 # -- lee2002: the finite-element model against the Ritz series -------------------------------------

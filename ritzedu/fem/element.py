@@ -22,7 +22,11 @@ degree-6 products), using the integrands of :mod:`ritzedu.assembly.integrands`:
 * stiffness (Eq. 13): Int N_alpha'^T N_alpha' + kappa' gamma^T gamma ds,
   gamma = N_v' - N_alpha the shear strain,
 * polar (Eq. 11): (r^2/2) Int N_alpha^T N_beta ds, from the y-plane dofs (rows) to the
-  z-plane dofs (columns).
+  z-plane dofs (columns);
+* shaft dissipation (SPEC section 2, :mod:`ritzedu.assembly.dissipation`): the
+  translational gram Int N_v^T N_v ds (external damping c_e) and the strain cross
+  term Int kappa_y^T kappa_z + kappa' gamma_y^T gamma_z ds (internal damping), with the
+  fixed-frame strain vectors curvature (alpha', -beta') and shear (v' - alpha, w' + beta).
 
 The z plane (w, beta) has the shear strain w' + beta (SPEC section 2), so beta ~ -w':
 with D = diag(1, -1, 1, -1), N_w = N_v D and N_beta = -N_alpha D on the dofs
@@ -106,14 +110,21 @@ def element_matrices(h: float, kappa: float, radius: float):
     ``"mass_z"``, ``"stiffness_z"`` over ``(w_1, beta_1, w_2, beta_2)``;
     ``"polar"`` = (r^2/2) Int N_alpha^T N_beta ds, rows y-plane dofs, columns z-plane
     dofs (the element's part of Bbar; G1 = A^T - A over the full q, SPEC Eq. 19).
+    ``"translation_y"``, ``"translation_z"`` = Int N^T N ds of the displacement alone;
+    ``"strain_cross"`` = Int kappa_y^T kappa_z + kappa' gamma_y^T gamma_z ds, rows y-plane,
+    columns z-plane dofs (K_circ1 = eta (X - X^T) over the full q).
     """
     s, w = gauss_legendre(_GAUSS_POINTS, 0.0, h)
-    out = {}
+    out, strains = {}, {}
     for plane, shapes in (("y", shape_functions), ("z", z_plane_shapes)):
         N, dN, R, dR = shapes(s / h, h, kappa)
         strain = dN + R if plane == "z" else dN - R  # w' + beta, v' - alpha (Eq. 4)
-        out[f"mass_{plane}"] = ig.translational_inertia(N, w) + ig.rotary_inertia(R, w, radius)
+        out[f"translation_{plane}"] = ig.translational_inertia(N, w)
+        out[f"mass_{plane}"] = out[f"translation_{plane}"] + ig.rotary_inertia(R, w, radius)
         out[f"stiffness_{plane}"] = ig.bending(dR, w) + ig.shear_displacement(strain, w, kappa)
-        out[f"rotation_{plane}"] = R
-    out["polar"] = ig.polar_inertia(out.pop("rotation_y"), out.pop("rotation_z"), w, radius)
+        # fixed-frame curvature component (alpha' or -beta'), rotation and shear strain
+        strains[plane] = (dR if plane == "y" else -dR, R, strain)
+    (ky, ry, gy), (kz, rz, gz) = strains["y"], strains["z"]
+    out["polar"] = ig.polar_inertia(ry, rz, w, radius)
+    out["strain_cross"] = ig.gram(ky, kz, w) + kappa * ig.gram(gy, gz, w)
     return out

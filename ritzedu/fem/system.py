@@ -19,6 +19,9 @@ their nodes' v and w dofs (Eqs. 15, 20-21). The gyroscopic matrix is
 G1 = A^T - A with A = (r^2/2) Int alpha beta dx + disks (SPEC section 4), from
 T = ... - (r^2/2) Omega Int alpha_t beta dx; because the element's rotation
 depends on its nodal displacements too, G1 also couples v and w dofs.
+Shaft dissipation follows :mod:`ritzedu.assembly.dissipation`: C_shaft =
+c_e Int N_v^T N_v + eta K_shaft, K_circ1 = eta (X - X^T) from the elements' strain
+cross terms (so K(Omega) = K_shaft + Omega K_circ1 + bearings).
 
 ``bases`` are hat functions of the nodal values (piecewise-linear interpolation,
 :mod:`ritzedu.fem.hats`): exact at the nodes, linear between them, used for
@@ -77,21 +80,24 @@ def _held(rotor, nn):
 
 
 def _shaft_matrices(mesh, kappa, radius):
-    """Full (4 nn, 4 nn) M, K and A of the shaft, all nodes free."""
+    """Full (4 nn, 4 nn) matrices of the shaft, all nodes free: a dict with M, K, A (polar, for
+    G1 = A^T - A), T (translational gram, for external damping) and X (strain cross term,
+    for K_circ1 = eta (X - X^T))."""
     nn = mesh.x.size
     size = 4 * nn
-    M = np.zeros((size, size))
-    K = np.zeros((size, size))
-    A = np.zeros((size, size))
+    out = {k: np.zeros((size, size)) for k in ("M", "K", "A", "T", "X")}
     for i, h in enumerate(mesh.lengths):
         e = element_matrices(float(h), kappa, radius)
         y = np.array([i, nn + i, i + 1, nn + i + 1])
         z = y + 2 * nn
         for dofs, plane in ((y, "y"), (z, "z")):
-            M[np.ix_(dofs, dofs)] += e[f"mass_{plane}"]
-            K[np.ix_(dofs, dofs)] += e[f"stiffness_{plane}"]
-        A[np.ix_(y, z)] += e["polar"]
-    return M, K, A
+            block = np.ix_(dofs, dofs)
+            out["M"][block] += e[f"mass_{plane}"]
+            out["K"][block] += e[f"stiffness_{plane}"]
+            out["T"][block] += e[f"translation_{plane}"]
+        out["A"][np.ix_(y, z)] += e["polar"]
+        out["X"][np.ix_(y, z)] += e["strain_cross"]
+    return out
 
 
 def assemble_fem(rotor, elements: int = DEFAULT_ELEMENTS) -> FEMSystem:
@@ -113,7 +119,9 @@ def assemble_fem(rotor, elements: int = DEFAULT_ELEMENTS) -> FEMSystem:
         raise TypeError(f"rotor = {rotor!r}: expected a ritzedu Rotor (see ritzedu.load)")
     mesh = build_mesh(rotor, elements)
     nn = mesh.x.size
-    M, K, A = _shaft_matrices(mesh, rotor.shaft.kappa_prime, rotor.shaft.radius)
+    shaft = rotor.shaft
+    full = _shaft_matrices(mesh, shaft.kappa_prime, shaft.radius)
+    M, K, A = full["M"], full["K"], full["A"]
     for d in rotor.disks:
         i = mesh.node_at(d.x)
         for k in (0, 2):  # v, w
@@ -128,6 +136,9 @@ def assemble_fem(rotor, elements: int = DEFAULT_ELEMENTS) -> FEMSystem:
     n = keep.size
     sub = np.ix_(keep, keep)
     M, K, G1 = M[sub], K[sub], (A.T - A)[sub]
+    # shaft dissipation (SPEC section 2, as in ritzedu.assembly.dissipation)
+    C_shaft = shaft.external_damping * full["T"][sub] + shaft.internal_damping * K
+    K_circ1 = shaft.internal_damping * (full["X"] - full["X"].T)[sub]
 
     bearing_values, models = [], []
     for b in rotor.bearings:
@@ -139,7 +150,7 @@ def assemble_fem(rotor, elements: int = DEFAULT_ELEMENTS) -> FEMSystem:
                 unit[position[k * nn + i]] = 1.0
             pair.append(unit)
         bearing_values.append(tuple(pair))
-        models.append(b.model_instance())
+        models.append(b.model_instance(f"bearings[{len(models)}] (model {b.model!r})"))
 
     bases = {}
     for k, f in enumerate(FIELDS):
@@ -147,4 +158,5 @@ def assemble_fem(rotor, elements: int = DEFAULT_ELEMENTS) -> FEMSystem:
         bases[f] = hat_basis(mesh.x, kept_nodes, f"{NAME} hats ({f}, {len(kept_nodes)} nodes)")
     x, w = composite_rule(2, mesh.x[1:-1])
     return FEMSystem(rotor, bases, {f: NAME for f in FIELDS}, 0.5 * (M + M.T), 0.5 * (K + K.T),
-                     np.zeros((n, n)), 0.5 * (G1 - G1.T), x, w, bearing_values, models, mesh=mesh)
+                     0.5 * (C_shaft + C_shaft.T), 0.5 * (G1 - G1.T), x, w, bearing_values, models,
+                     K_circ1=0.5 * (K_circ1 - K_circ1.T), mesh=mesh)
