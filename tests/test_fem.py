@@ -18,7 +18,7 @@ from ritzedu.fem.element import Z_FLIP
 
 
 # lee2002's six critical speeds and log decrements from the piecewise-legendre Ritz family
-# (C0 p-version split at the bearing and disk, branch ``bases``) at N = 24 and N = 32: the two
+# (C0 p-version split at the bearing and disk) at N = 24 and N = 32: the two
 # agree to all ten digits shown, so these are converged (an independent method: global Ritz
 # functions, not nodal elements).
 LEE2002_RITZ = {
@@ -245,7 +245,7 @@ def test_lee2002_fem_agrees_with_a_converged_ritz_model_to_1e4(lee_fem_critical,
 
 
 def test_lee2002_fem_agrees_with_a_live_split_ritz_model(lee2002, lee_fem_critical):
-    """Live, once the piecewise-legendre family (split at the stations) is installed: N = 16 is
+    """Live, with the piecewise-legendre family (split at the stations): N = 16 is
     converged to about 1e-6 on lee2002, far below the FE model's own error."""
     from ritzedu.registry import bases
 
