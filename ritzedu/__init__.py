@@ -58,11 +58,12 @@ _LAZY = {
     "ConvergenceResult": "ritzedu.analysis.convergence",
     "BasisFamily": "ritzedu.bases",
     "Basis": "ritzedu.bases",
+    "assemble_fem": "ritzedu.fem",
     "BearingModel": "ritzedu.bearings",
     "Parameter": "ritzedu.bearings",
 }
 _SUBMODULES = {"model", "bases", "bearings", "assembly", "analysis", "response", "plotting", "registry",
-               "errors", "cli", "tables", "testing", "widgets"}
+               "errors", "cli", "tables", "testing", "widgets", "fem"}
 
 __all__ = sorted(_LAZY) + ["__version__"]
 
