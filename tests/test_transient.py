@@ -104,3 +104,15 @@ def test_plot_draws(lee):
     axes = result.plot(steady=unbalance_response(lee, np.linspace(3, 5, 41)))
     assert len(axes[0].lines) == 2
     plt.close("all")
+
+
+def test_spin_acceleration_term_is_consistent_with_g1():
+    """T_g = -Omega q_t^T A q gives G1 = A^T - A and the Omega' term -A q: so G1 = K_acc - K_acc^T,
+    for the Ritz model and for the finite-element model (where A also couples displacements)."""
+    from ritzedu.fem import assemble_fem
+
+    rotor = rz.load("lee2002")
+    for system in (rz.assemble(rotor, "free-free-eb", 8), assemble_fem(rotor, elements=8)):
+        k_acc = system.spin_acceleration_stiffness()
+        assert np.abs(k_acc).max() > 0
+        assert np.allclose(system.G1, k_acc - k_acc.T, atol=1e-14)

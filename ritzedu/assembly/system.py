@@ -150,6 +150,18 @@ class RitzSystem:
         return replace(self, C_shaft=factor * self.C_shaft, K_circ1=factor * self.K_circ1,
                        _bearing_models=[_ScaledDamping(m, factor) for m in self._bearing_models], _cache={})
 
+    def spin_acceleration_stiffness(self) -> np.ndarray:
+        """K_acc with which a changing spin enters the equations: + Omega' K_acc q.
+
+        With the gyroscopic kinetic energy T_g = -Omega q_t^T A q (A = Bbar in the alpha
+        rows, beta columns: SPEC section 2), Lagrange's equations give G = Omega (A^T - A)
+        and the extra term -Omega' A q; so K_acc = -A, here the (alpha, beta) block of G1.
+        """
+        out = np.zeros_like(self.G1)
+        a, b = self.slices["alpha"], self.slices["beta"]
+        out[a, b] = self.G1[a, b]
+        return out
+
     def G(self, speed: float) -> np.ndarray:
         """Gyroscopic matrix G = Omega G1 (Eq. 19)."""
         return float(speed) * self.G1

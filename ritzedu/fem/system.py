@@ -54,6 +54,13 @@ class FEMSystem(RitzSystem):
     """A :class:`~ritzedu.assembly.RitzSystem` from finite elements; ``mesh`` is its :class:`Mesh`."""
 
     mesh: Mesh | None = None
+    #: A of the gyroscopic energy T_g = -Omega q_t^T A q (G1 = A^T - A); it couples displacement
+    #: dofs too, because an element's rotation depends on its nodal displacements
+    gyro_A: np.ndarray | None = None
+
+    def spin_acceleration_stiffness(self) -> np.ndarray:
+        """K_acc = -A (see :meth:`RitzSystem.spin_acceleration_stiffness`)."""
+        return -self.gyro_A
 
     @property
     def elements(self) -> int:
@@ -159,4 +166,4 @@ def assemble_fem(rotor, elements: int = DEFAULT_ELEMENTS) -> FEMSystem:
     x, w = composite_rule(2, mesh.x[1:-1])
     return FEMSystem(rotor, bases, {f: NAME for f in FIELDS}, 0.5 * (M + M.T), 0.5 * (K + K.T),
                      0.5 * (C_shaft + C_shaft.T), 0.5 * (G1 - G1.T), x, w, bearing_values, models,
-                     K_circ1=0.5 * (K_circ1 - K_circ1.T), mesh=mesh)
+                     K_circ1=0.5 * (K_circ1 - K_circ1.T), mesh=mesh, gyro_A=A[sub])

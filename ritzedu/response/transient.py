@@ -74,13 +74,6 @@ def _profile(speed):
     return speed if isinstance(speed, SpeedProfile) else constant_speed(speed)
 
 
-def _acceleration_matrix(system):
-    K_acc = np.zeros_like(system.G1)
-    a, b = system.slices["alpha"], system.slices["beta"]
-    K_acc[a, b] = system.G1[a, b]
-    return K_acc
-
-
 def integrate(system, duration, dt, force=None, speed=0.0, q0=None, qdot0=None, acceleration_terms=True,
               every=1):
     """Newmark integration over [0, duration] with step ``dt``: a :class:`TransientResult`.
@@ -109,7 +102,7 @@ def integrate(system, duration, dt, force=None, speed=0.0, q0=None, qdot0=None, 
         if forces.shape != (steps + 1, n):
             raise AnalysisError(f"force: expected an array of shape {(steps + 1, n)} (one row per time step)")
     omega, rate = profile.speed(t), profile.rate(t) * (1.0 if acceleration_terms else 0.0)
-    M, K_acc = system.M, _acceleration_matrix(system)
+    M, K_acc = system.M, system.spin_acceleration_stiffness()
     q = np.zeros(n) if q0 is None else np.asarray(q0, float).copy()
     qd = np.zeros(n) if qdot0 is None else np.asarray(qdot0, float).copy()
 
