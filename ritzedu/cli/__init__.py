@@ -86,6 +86,12 @@ def _parser():
 
 
 def main(argv=None) -> int:
+    import os
+
+    # ritzedu's matrices are small: threaded BLAS only fights over the cores (several times slower
+    # on a 2-core machine). Set before numpy loads; a user's own setting wins.
+    for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS"):
+        os.environ.setdefault(var, "1")
     from ..errors import RitzeduError
 
     try:

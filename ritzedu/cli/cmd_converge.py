@@ -15,7 +15,12 @@ def register(sub):
     p.add_argument("--count", type=int, default=101, help="speeds on the search grid (default: 101)")
     p.add_argument("--reference", metavar="FAMILY:N",
                    help="compute reference critical speeds with this family and size, e.g. piecewise-legendre:30")
-    p.add_argument("--plot", metavar="FILE.png", help="write the error (or speed) against N plot to a PNG")
+    p.add_argument("--fem", metavar="E1,E2,...",
+                   help="also the reference finite-element model with these numbers of elements, e.g. 5,10,20,40")
+    p.add_argument("--estimate", action="store_true",
+                   help="error estimates of each family's critical speeds at its largest N, from one assembly")
+    p.add_argument("--plot", metavar="FILE.png", help="write the error (or speed) against N plot to a PNG "
+                   "(with --fem: error against degrees of freedom, Ritz families and FE on one plot)")
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
     p.set_defaults(func=run)
 
@@ -28,16 +33,51 @@ def run(args):
         raise CLIError(f"--basis {args.basis!r}: expected one or more family names, e.g. legendre,eb-modes")
     if args.count < 2:
         raise CLIError(f"--count {args.count}: expected at least 2 speeds")
-    result = convergence_study(args.model, bases, parse_terms(args.terms), max_speed=args.max_speed,
+    terms = parse_terms(args.terms)
+    result = convergence_study(args.model, bases, terms, max_speed=args.max_speed,
                                count=args.count, reference=args.reference)
+    fem = _fem(args, result) if args.fem else None
+    estimates = {}
+    if args.estimate:
+        from ..analysis.estimate import critical_speeds_with_errors
+
+        for basis in bases:
+            estimates[basis] = critical_speeds_with_errors(args.model, basis, max(terms), max_speed=args.max_speed)
     if args.plot:
         from ..plotting.figures import save_figure
 
-        save_figure(lambda ax: result.plot(ax=ax), args.plot)
+        if fem is not None:
+            from ..plotting.fem import plot_error_against_dofs
+
+            save_figure(lambda ax: plot_error_against_dofs(result, fem, ax=ax), args.plot)
+        else:
+            save_figure(lambda ax: result.plot(ax=ax), args.plot)
     if args.json:
-        emit_json(result.to_dict())
+        data = result.to_dict()
+        if fem is not None:
+            data["fem"] = fem.to_dict()
+        if estimates:
+            data["estimates"] = {basis: e.to_dict() for basis, e in estimates.items()}
+        emit_json(data)
     else:
         print(result)
+        if fem is not None:
+            print()
+            print(fem)
+        for basis, e in estimates.items():
+            print()
+            print(e)
         if args.plot:
             print(f"wrote {args.plot}")
     return 0
+
+
+def _fem(args, result):
+    from ..fem.convergence import fem_convergence
+
+    try:
+        elements = tuple(int(t) for t in args.fem.split(","))
+    except ValueError:
+        raise CLIError(f"--fem {args.fem!r}: expected whole numbers of elements, e.g. 5,10,20") from None
+    reference = args.reference if args.reference else None
+    return fem_convergence(args.model, elements, max_speed=args.max_speed, count=args.count, reference=reference)
