@@ -21,15 +21,9 @@ GRID = dict(max_speed=45.0, count=31)
 
 
 @pytest.fixture(autouse=True, scope="module")
-def one_blas_thread():
+def one_blas_thread(single_blas_thread):
     # many small eigenproblems: threads only fight each other on a shared machine
-    try:
-        from threadpoolctl import threadpool_limits
-    except ImportError:
-        yield
-        return
-    with threadpool_limits(1):
-        yield
+    yield
 
 
 @pytest.fixture(scope="module")

@@ -49,6 +49,7 @@ import numpy as np
 
 from ..errors import AnalysisError
 from ..tables import html_table, text_table
+from .critical import CriticalSpeeds
 
 __all__ = ["SAFETY", "TAIL_UNRESOLVED", "window", "increment_bound", "format_with_error",
            "CriticalSpeedEstimate", "CriticalSpeedEstimates", "estimate_critical_speeds",
@@ -128,23 +129,18 @@ class CriticalSpeedEstimate:
         return format(str(self), spec)
 
 
-class CriticalSpeedEstimates(tuple):
-    """Tuple of :class:`CriticalSpeedEstimate` in ascending speed, with tables and JSON."""
-
-    def __new__(cls, items, system):
-        obj = super().__new__(cls, sorted(items, key=lambda e: e.speed))
-        obj.system = system
-        return obj
-
-    @property
-    def speeds(self):
-        return np.array([e.speed for e in self])
+class CriticalSpeedEstimates(CriticalSpeeds):
+    """Tuple of :class:`CriticalSpeedEstimate` in ascending speed, with tables and JSON
+    (``speeds``, ``speeds_in`` and ``scales`` as for :class:`CriticalSpeeds`)."""
 
     @property
     def errors(self):
         return np.array([e.error for e in self])
 
     _HEAD = ["#", "critical speed +/- error", "rel. error", "log dec.", "whirl", "last coords"]
+
+    def _head(self):
+        return self._HEAD
 
     def _rows(self):
         return [[i + 1, str(e), e.relative_error, e.critical.log_decrement, e.critical.whirl, f"{e.tail:.1e}"]
