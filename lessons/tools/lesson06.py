@@ -20,6 +20,8 @@ CELLS = [
     import matplotlib.pyplot as plt
     import ritzedu as rz
     from ritzedu.model.edit import with_parameter   # change one model field by its path
+    from threadpoolctl import threadpool_limits
+    threadpool_limits(1)   # small dense eigenproblems: one BLAS thread is fastest (and steady on a shared machine)
 
     rotor = rz.load("lee2002")
     system = rz.assemble(rotor, "free-free-eb", 10)
