@@ -72,7 +72,7 @@ CELLS = [
     critical
     """),
     md(r"""
-    Every curve stays positive: Lee's rotor is stable over the whole range, because its bearings only
+    (Red: forward branches, blue: backward, grey: mixed.) Every curve stays positive: Lee's rotor is stable over the whole range, because its bearings only
     *dissipate* (direct damping $c_{yy}, c_{zz}$) and the gyroscopic matrix does no work. The first two
     modes have small decrements (the bearings barely move in them), the last four large ones — up to
     $\zeta \approx 0.122$, which is why they hardly show in the unbalance response (lesson 09).
@@ -117,7 +117,7 @@ CELLS = [
     stability boundary; dots mark the onset speeds.
     """),
     code(r"""
-    q_values = np.linspace(0.0, 100.0, 6)
+    q_values = np.linspace(0.0, 50.0, 11)
     smap = rz.stability_map(rotor, {"bearings[*].kyz": 1.0, "bearings[*].kzy": -1.0}, q_values,
                             max_speed=50.0, count=26, terms=8)
     smap.plot()
@@ -125,8 +125,11 @@ CELLS = [
     smap
     """),
     md(r"""
-    Small $q$ is absorbed by the bearing damping; above a threshold the first forward mode goes unstable,
-    and the larger $q$, the lower the onset speed.
+    Small $q$ is absorbed by the bearing damping. The threshold is close to the estimate of section 3,
+    $q \approx c\,\omega = 5.093 \times 4.17 \approx 21$ for the first forward mode; above it the rotor goes
+    unstable at a low speed — as soon as the gyroscopic effect has turned the first modes into forward
+    and backward whirls (at rest the unequal bearing stiffnesses keep the orbits nearly flat) — and the
+    larger $q$, the lower the onset speed. Compare the `crosscoupled` example, whose $q$ grows with speed.
 
     **Try changing** the sign: $k_{yz} = -q$, $k_{zy} = +q$ (factors $-1$ and $+1$). Which whirl direction
     goes unstable now?
@@ -174,27 +177,27 @@ CELLS = [
     ),
     exercise(
         2,
-        r"""Give both bearings of Lee's rotor the constant cross-coupling $q = 60$ ($k_{yz} = 60$,
-        $k_{zy} = -60$), run `rz.stability` up to speed 50 with `terms=8`, and store the onset speed in
-        `onset_60`. The check compares it with the stability map of section 4.""",
+        r"""Give both bearings of Lee's rotor the constant cross-coupling $q = 40$ ($k_{yz} = 40$,
+        $k_{zy} = -40$), run `rz.stability` up to speed 50 with `terms=8`, and store the onset speed in
+        `onset_40`. The check compares it with the stability map of section 4.""",
         r"""
-        onset_60 = ...  # your code here
+        onset_40 = ...  # your code here
         """,
         r"""
-        if onset_60 is ...:
+        if onset_40 is ...:
             print("Exercise 2: not answered yet.")
         else:
-            i = int(np.argmin(np.abs(smap.values - 60.0)))
-            assert onset_60 is not None, "the rotor should be unstable below speed 50 with q = 60"
-            assert np.isclose(onset_60, smap.onset_speeds[i], rtol=1e-3), \
-                f"onset_60 = {onset_60}, the map says {smap.onset_speeds[i]}"
-            print(f"Exercise 2: correct! Unstable above speed {onset_60:.4f}.")
+            i = int(np.argmin(np.abs(smap.values - 40.0)))
+            assert onset_40 is not None, "the rotor should be unstable below speed 50 with q = 40"
+            assert np.isclose(onset_40, smap.onset_speeds[i], rtol=1e-3), \
+                f"onset_40 = {onset_40}, the map says {smap.onset_speeds[i]}"
+            print(f"Exercise 2: correct! Unstable above speed {onset_40:.4f}.")
         """,
         r"""
         coupled = rotor
         for i in range(2):
-            coupled = coupled.with_bearing(i, kyz=60.0, kzy=-60.0)
-        onset_60 = rz.stability(coupled, max_speed=50.0, count=51, terms=8).onset_speed
+            coupled = coupled.with_bearing(i, kyz=40.0, kzy=-40.0)
+        onset_40 = rz.stability(coupled, max_speed=50.0, count=51, terms=8).onset_speed
         """,
     ),
     exercise(
