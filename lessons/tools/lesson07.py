@@ -48,13 +48,14 @@ CELLS = [
         ax2.plot(study.terms, study.log_decrements["free-free-eb"][:, j], marker=markers[j], label=f"{j + 1}")
     ax1.set(xlabel="terms N", ylabel="critical speed", title="Fig. 4: critical speeds")
     ax2.set(xlabel="terms N", ylabel="log decrement (Eq. 29)", title="Fig. 4: log decrements")
-    ax1.legend(title="critical speed", fontsize="small", ncol=2); ax1.grid(alpha=0.3); ax2.grid(alpha=0.3)
+    ax1.legend(title="critical speed", fontsize="small", ncol=3, loc="center right"); ax1.grid(alpha=0.3); ax2.grid(alpha=0.3)
     plt.show()
     """),
     md(r"""
     A `nan` means that run had no crossing near that column (at small $N$ some modes are missing or far
-    off). From about $N = 8$ the first two critical speeds and the decrements change little — the paper's
-    conclusion that the results "have obviously converged by $N = 10$". But look at the relative change of
+    off). From about $N = 8$ the critical speeds change little and the log decrements, which converge more
+    slowly, settle too — the paper's conclusion: "although their convergence rates differ, the two
+    quantities have obviously converged by $N = 10$". But look at the relative change of
     critical speed 4 between the last two runs: rezoning says how much the answer *moves*, not how far it
     is from the truth. A better family tells us more.
     """),
