@@ -142,8 +142,10 @@ def test_index_claims_are_in_the_notebook(name, equations, figures):
 def _still_to_come():
     """(equations, figures) claimed by the README's "Still to come" list."""
     text = (LESSONS / "README.md").read_text()
-    section = text.split("## Still to come", 1)[1].split("\n## ", 1)[0]
     equations, figures = set(), set()
+    if "## Still to come" not in text:  # everything taught
+        return equations, figures
+    section = text.split("## Still to come", 1)[1].split("\n## ", 1)[0]
     for line in section.splitlines():
         if line.startswith("- "):
             for group in re.findall(r"Eqs?\.\s*([\d\s,-]+)", line):

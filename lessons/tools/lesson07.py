@@ -14,9 +14,9 @@ CELLS = [
     basis families ritzedu ships on Lee's rotor, see why the piecewise family wins (the slope of the
     displacement jumps at a bearing), and how families adapt to geometric end conditions.
 
-    *Still to come in this lesson:* the paper's second view of convergence — the size of the generalized
-    coordinates $q_j$ at one $N$ (Fig. 5) — and a-posteriori error estimates. They will be added here when
-    that capability lands in ritzedu.
+    Then the paper's second view of convergence — the size of the generalized coordinates $q_j$ at one
+    $N$ (Fig. 5) — which ritzedu turns into an error estimate from a single run, and a check against an
+    independent finite-element model.
     """),
     code(r"""
     import numpy as np
@@ -145,7 +145,61 @@ CELLS = [
     print("frequencies / pi^2:", np.round(pinned.frequencies[::2][:3] / np.pi**2, 4), "(Euler-Bernoulli: 1, 4, 9)")
     """),
     md(r"""
-    ## 6. The convergence explorer
+    ## 6. Convergence from one run — Fig. 5
+
+    The paper's claim (its Section 6): a Ritz series shows its own convergence from **one** evaluation.
+    At a critical speed, the mode's right eigenvector holds the generalized coordinates $q_j$ of Eq. (7)
+    for each field. If the last ones are far below the first ones, more functions would change little.
+    `rz.analysis.coordinate_study` collects $|q_j| / \max_j |q_j|$ per field (v, α, w, β) at every
+    critical speed.
+    """),
+    code(r"""
+    coords = rz.analysis.coordinate_study(rotor, basis="free-free-eb", terms=10, max_speed=50.0, count=51)
+    coords.plot()
+    plt.show()
+    print("decades between the largest and the last coordinates, per critical speed:",
+          np.round(coords.orders_of_magnitude(), 1))
+    """),
+    md(r"""
+    The paper: "the higher generalized coordinates are two orders of magnitude lower than those for the
+    first part of the series". ritzedu goes one step further. For a *hierarchical* family (the first
+    $n$ functions of the size-$N$ set are the size-$n$ set) the smaller series are leading blocks of the
+    same matrices, so one assembly also gives the answers at $N-1, N-2, \dots$ The estimate extends
+    those increments at the slowest rate seen on the test rotors (error falling like $1/N$) and refuses
+    (`?`) when the last coordinates are not small. It is honest — on the test rotors the true error never
+    exceeded it — but cautious: typically 10 to 100 times the true error.
+    """),
+    code(r"""
+    estimates = rz.analysis.critical_speeds_with_errors(rotor, "free-free-eb", 10, max_speed=50.0, count=51)
+    estimates
+    """),
+    code(r"""
+    # the true errors, against the converged reference of section 3
+    true_error = np.abs(estimates.speeds - reference.speeds)
+    for e, t in zip(estimates, true_error):
+        print(f"{str(e):>16s}   true error {t:.3g}   bounded: {t <= e.error}")
+    """),
+    md(r"""
+    ## 7. An independent check: finite elements
+
+    Lee's own results came from a finite-element model. `ritzedu.fem` builds one from the same rotor
+    (Nelson–McVaugh Timoshenko elements with rotary inertia, shear and gyroscopics; nodes at every disk and
+    bearing), and the same analyses run on it. Refining the mesh converges on the Ritz reference —
+    the two methods agree.
+    """),
+    code(r"""
+    from ritzedu.fem import assemble_fem
+    fe = rz.campbell(assemble_fem(rotor, elements=20), max_speed=50.0, count=51).critical_speeds()
+    print("FE, 20 elements:", np.round(fe.speeds, 4))
+    print("Ritz reference: ", np.round(reference.speeds, 4))
+    print("largest relative difference:", f"{np.max(np.abs(fe.speeds / reference.speeds - 1)):.1e}")
+    """),
+    md(r"""
+    **Try changing** `elements` to 5 and 40: the FE error falls roughly like $h^2$ (the element's shear
+    strain is constant), while the piecewise Ritz family of section 3 converges exponentially in $N$.
+    """),
+    md(r"""
+    ## 8. The convergence explorer
 
     Choose families (ctrl/shift-click) and the range of $N$; switch the view to *relative difference* for
     the log plot. Runs are cached, so going back is instant. The dashed lines are the reference above.
@@ -159,7 +213,7 @@ CELLS = [
     **Try changing** the families to `legendre` and `timoshenko`: which converges faster, global polynomials
     or beam modes? The state lives in the object: `explorer.study`, `explorer.reference_speeds`.
     """),
-    md("## 7. Exercises"),
+    md("## 9. Exercises"),
     exercise(
         1,
         r"""From `families` (section 3), find the smallest $N$ at which the piecewise family's largest
@@ -226,7 +280,9 @@ CELLS = [
     md(r"""
     ## References
     * Zirkelback & Ginsberg (2002), Section 6: Eq. (7), the rezoning study of Fig. 4 (convergence by
-      $N = 10$). Fig. 5 (generalized coordinates at one $N$) comes with a later version of this lesson.
+      $N = 10$) and the generalized coordinates at one $N$ (Fig. 5).
+    * H. D. Nelson, J. M. McVaugh, "The dynamics of rotor-bearing systems using finite elements",
+      J. Eng. Ind. 98 (1976) 593-600: the reference finite-element model of section 7.
     * B. Szabó, I. Babuška, *Finite Element Analysis* (Wiley, 1991): the p-version and why breakpoints
       belong where the solution is not smooth.
     * `SPEC.md` §3; `help(rz.convergence_study)`; `ritzedu bases` on the command line; lesson 11 (writing a family).
