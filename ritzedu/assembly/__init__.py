@@ -1,5 +1,6 @@
 """Assembly of the Ritz matrices (SPEC section 4)."""
 
-from .system import FIELDS, RitzSystem, assemble
+from .assemble import assemble
+from .system import FIELDS, RitzSystem
 
 __all__ = ["FIELDS", "RitzSystem", "assemble"]

@@ -1,4 +1,5 @@
-"""Assembly of M, K, C and G = Omega G1 (SPEC section 4, Eqs. 8-21).
+"""The assembled Ritz model: M, K(Omega), C(Omega), G = Omega G1 and its state-space forms
+(SPEC sections 4-5, Eqs. 8-26); built by :func:`ritzedu.assembly.assemble`.
 
 Coordinate order (Eq. 17): q = [q_v; q_alpha; q_w; q_beta], blocks of sizes
 (n_v, n_alpha, n_w, n_beta). Row = equation (virtual displacement), column =
@@ -12,17 +13,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..bases import get_family
-from ..errors import BasisError
-from . import dissipation
-from . import integrands as ig
-from .quadrature import composite_rule
-
-__all__ = ["FIELDS", "RitzSystem", "assemble"]
+__all__ = ["FIELDS", "RitzSystem"]
 
 #: the four Ritz fields in the order of Eq. 17
 FIELDS = ("v", "alpha", "w", "beta")
-_PLANE = {"v": "y", "alpha": "y", "w": "z", "beta": "z"}
 
 
 @dataclass(eq=False)
@@ -310,123 +304,3 @@ class _ScaledDamping:
     def coefficients(self, speed):
         k, c = self.model.coefficients(speed)
         return k, self.factor * np.asarray(c)
-
-
-def _bases(rotor, basis, terms, rotation_basis, rotation_terms):
-    disp_family = get_family(basis)
-    rot_family = get_family(rotation_basis if rotation_basis is not None else basis)
-    n_rot = terms if rotation_terms is None else rotation_terms
-    out, names = {}, {}
-    for plane, (dfield, rfield) in (("y", ("v", "alpha")), ("z", ("w", "beta"))):
-        left, right = rotor.supports.plane(plane)
-        if disp_family is rot_family or type(disp_family) is type(rot_family):
-            d, r = disp_family.build_plane(terms, n_rot, left, right, rotor)
-        else:
-            d = disp_family.build(terms, "displacement", left, right, rotor)
-            r = rot_family.build(n_rot, "rotation", left, right, rotor)
-        out[dfield], out[rfield] = d, r
-        names[dfield], names[rfield] = disp_family.name, rot_family.name
-    return out, names
-
-
-def assemble(rotor, basis="free-free-eb", terms: int = 10, rotation_basis=None, rotation_terms=None,
-             points=None) -> RitzSystem:
-    """Assemble the Ritz model of ``rotor`` (SPEC section 4).
-
-    Parameters
-    ----------
-    rotor : Rotor
-    basis : str or BasisFamily
-        Family for the displacements v, w (and the rotations unless ``rotation_basis``).
-    terms : int
-        N, the number of functions in each displacement series (Eq. 7).
-    rotation_basis, rotation_terms : optional family and size for alpha and beta.
-    points : int, optional
-        Gauss points per segment; default: what the bases say is exact.
-
-    The quadrature is split at every disk, bearing and basis breakpoint, with
-    enough points per segment to integrate every product exactly (polynomials)
-    or to round-off (transcendental functions).
-    """
-    from ..model import Rotor
-
-    if not isinstance(rotor, Rotor):
-        raise TypeError(f"rotor = {rotor!r}: expected a ritzedu Rotor (see ritzedu.load)")
-    for name, value in (("terms", terms), ("rotation_terms", rotation_terms)):
-        if value is None and name == "rotation_terms":
-            continue
-        if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
-            raise BasisError(f"{name} = {value!r}: expected a whole number >= 1")
-    bases, names = _bases(rotor, basis, int(terms), rotation_basis,
-                          None if rotation_terms is None else int(rotation_terms))
-    breaks = set(rotor.stations)
-    for b in bases.values():
-        breaks.update(b.breakpoints)
-    m = points or max(b.quadrature_points for b in bases.values())
-    x, w = composite_rule(m, sorted(breaks))
-    vals = {f: bases[f](x) for f in FIELDS}  # (values, slopes), each (m, n_f)
-
-    r = rotor.shaft.radius
-    kappa = rotor.shaft.kappa_prime
-    sizes = [bases[f].n for f in FIELDS]
-    offsets = np.concatenate(([0], np.cumsum(sizes)))
-    sl = {f: slice(offsets[i], offsets[i + 1]) for i, f in enumerate(FIELDS)}
-    n = int(offsets[-1])
-    M = np.zeros((n, n))
-    K = np.zeros((n, n))
-    G1 = np.zeros((n, n))
-
-    # shaft integrals (Eqs. 9-13)
-    for disp, rot, sign in (("v", "alpha", -1.0), ("w", "beta", 1.0)):
-        psi, dpsi = vals[disp]
-        phi, dphi = vals[rot]
-        M[sl[disp], sl[disp]] = ig.translational_inertia(psi, w)
-        M[sl[rot], sl[rot]] = ig.rotary_inertia(phi, w, r)
-        K[sl[disp], sl[disp]] = ig.shear_displacement(dpsi, w, kappa)
-        K[sl[rot], sl[rot]] = ig.bending(dphi, w) + ig.shear_rotation(phi, w, kappa)
-        coupling = sign * ig.shear_coupling(dpsi, phi, w, kappa)
-        K[sl[disp], sl[rot]] = coupling
-        K[sl[rot], sl[disp]] = coupling.T
-    Bbar = ig.polar_inertia(vals["alpha"][0], vals["beta"][0], w, r)
-
-    # disks (Eqs. 9-11): evaluate every basis at all disk stations at once
-    if rotor.disks:
-        xd = np.array([d.x for d in rotor.disks])
-        mu = np.array([d.mass_ratio for d in rotor.disks])
-        rt2 = np.array([d.transverse_gyration for d in rotor.disks]) ** 2
-        rl2 = np.array([d.polar_gyration for d in rotor.disks]) ** 2
-        at = {f: bases[f].values(xd) for f in FIELDS}  # (n_disks, n_f)
-        for disp, rot in (("v", "alpha"), ("w", "beta")):
-            M[sl[disp], sl[disp]] += at[disp].T @ (mu[:, None] * at[disp])
-            M[sl[rot], sl[rot]] += at[rot].T @ ((mu * rt2)[:, None] * at[rot])
-        Bbar = Bbar + at["alpha"].T @ ((mu * rl2)[:, None] * at["beta"])
-
-    # gyroscopic coupling (Eq. 19): alpha rows / beta columns get -Bbar, beta rows / alpha columns +Bbar^T
-    G1[sl["alpha"], sl["beta"]] = -Bbar
-    G1[sl["beta"], sl["alpha"]] = Bbar.T
-
-    # bearings: displacement basis values at each bearing, embedded in full-length vectors
-    bearing_values, models = [], []
-    for i, b in enumerate(rotor.bearings):
-        py = np.zeros(n)
-        pz = np.zeros(n)
-        py[sl["v"]] = bases["v"].values(np.array([b.x]))[0]
-        pz[sl["w"]] = bases["w"].values(np.array([b.x]))[0]
-        bearing_values.append((py, pz))
-        models.append(b.model_instance(f"bearings[{i}] (model {b.model!r})"))
-
-    # M and the shaft K are symmetric by construction; remove the round-off of the products
-    M = 0.5 * (M + M.T)
-    K = 0.5 * (K + K.T)
-
-    # shaft dissipation (SPEC section 2; assembly/dissipation.py)
-    shaft = rotor.shaft
-    C_shaft = np.zeros((n, n))
-    K_circ1 = np.zeros((n, n))
-    if shaft.external_damping:
-        C_shaft += dissipation.external_damping(vals, w, sl, n, shaft.external_damping)
-    if shaft.internal_damping:
-        C_shaft += shaft.internal_damping * K
-        ops = dissipation.strain_operators(vals, sl, n)
-        K_circ1 = dissipation.internal_circulatory(ops, w, kappa, shaft.internal_damping)
-    return RitzSystem(rotor, bases, names, M, K, C_shaft, G1, x, w, bearing_values, models, K_circ1=K_circ1)

@@ -144,7 +144,7 @@ class ConvergenceExplorer(Explorer):
             relative = self._view == VIEWS[1]
             self.ax.set_yscale("log" if relative else "linear")
             self.ax.set_ylim(*((1e-7, 1.0) if relative else (0.0, 1.05 * self.max_speed)))
-            self.ax.set_ylabel(f"|speed - reference| / reference" if relative else "critical speed (dimensionless)")
+            self.ax.set_ylabel("|speed - reference| / reference" if relative else "critical speed (dimensionless)")
             for line in self.reference_lines:
                 line.set_visible(not relative)
             self._background = None
