@@ -50,7 +50,7 @@ from importlib import resources
 from pathlib import Path
 
 from ..errors import ModelError, ModelFileError
-from .rotor import Bearing, Disk, EndSupport, Rotor, Scales, Shaft, Supports
+from .rotor import Bearing, Disk, EndSupport, Rotor, Scales, Shaft, Supports, located
 
 __all__ = ["load", "loads", "save", "dumps", "examples"]
 
@@ -168,7 +168,7 @@ def _from_dict(data: dict) -> Rotor:
     for i, d in enumerate(disks):
         where = f"disks[{i}]"
         _check_keys(where, d, _DISK)
-        disk_objs.append(_with_where(where, Disk, _require(where, d, "x"), _require(where, d, "mass_ratio"),
+        disk_objs.append(located(where, Disk, _require(where, d, "x"), _require(where, d, "mass_ratio"),
                                      d.get("polar_gyration", 0.0), d.get("transverse_gyration", 0.0),
                                      d.get("name", "")))
     bearing_objs = []
@@ -181,7 +181,7 @@ def _from_dict(data: dict) -> Rotor:
         b.pop("x")
         model = b.pop("model", "linear")
         bname = b.pop("name", "")
-        bearing_objs.append(_with_where(where, Bearing, x, model, b, bname))
+        bearing_objs.append(located(where, Bearing, x, model, b, bname))
     return Rotor(shaft_obj, tuple(disk_objs), tuple(bearing_objs), supports, name, scales)
 
 
@@ -194,16 +194,6 @@ def _from_si(name, shaft, disks, bearings, supports, data):
     for i, d in enumerate(disks):
         _check_keys(f"disks[{i}]", d, _DISK_SI)
     return rotor_from_si(disks=disks, bearings=bearings, supports=supports, name=name, **shaft)
-
-
-def _with_where(where, cls, *args):
-    try:
-        return cls(*args)
-    except ModelError as exc:
-        msg = str(exc)
-        prefix = cls.__name__.lower()
-        raise ModelFileError(msg.replace(prefix, where, 1) if msg.startswith(prefix) else f"{where}: {msg}") \
-            from None
 
 
 def _supports(table) -> Supports:

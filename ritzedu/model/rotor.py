@@ -19,7 +19,7 @@ from dataclasses import dataclass, field, replace
 from .._validate import nonnegative, positive, unit_interval
 from ..errors import ModelError
 
-__all__ = ["Shaft", "Disk", "Bearing", "EndSupport", "Supports", "Scales", "Rotor", "END_CONDITIONS"]
+__all__ = ["Shaft", "Disk", "Bearing", "EndSupport", "Supports", "Scales", "Rotor", "END_CONDITIONS", "located"]
 
 END_CONDITIONS = ("free", "pinned", "clamped", "guided")
 
@@ -268,3 +268,14 @@ class Rotor:
         from .si import rotor_from_si
 
         return rotor_from_si(**kwargs)
+
+
+def located(where: str, cls, *args):
+    """``cls(*args)``, with a :class:`ModelError` re-worded to name the item's place, e.g. a
+    "disk.x = 1.5: ..." raised for the second disk of a file becomes "disks[1].x = 1.5: ..."."""
+    try:
+        return cls(*args)
+    except ModelError as exc:
+        msg = str(exc)
+        prefix = cls.__name__.lower()
+        raise ModelError(msg.replace(prefix, where, 1) if msg.startswith(prefix) else f"{where}: {msg}") from None

@@ -6,7 +6,7 @@ import math
 
 from .._validate import finite, nonnegative, positive
 from ..errors import ModelError
-from .rotor import Bearing, Disk, Rotor, Scales, Shaft, Supports
+from .rotor import Bearing, Disk, Rotor, Scales, Shaft, Supports, located
 
 __all__ = ["rotor_from_si", "section_properties"]
 
@@ -95,7 +95,7 @@ def rotor_from_si(
         ip = nonnegative(f"{where}.polar_inertia", spec.get("polar_inertia", 0.0))
         it = nonnegative(f"{where}.transverse_inertia", spec.get("transverse_inertia", 0.0))
         disk_objs.append(
-            _at(where, Disk, x / L, m / mass_scale, math.sqrt(ip / m) / L, math.sqrt(it / m) / L,
+            located(where, Disk, x / L, m / mass_scale, math.sqrt(ip / m) / L, math.sqrt(it / m) / L,
                 spec.get("name", ""))
         )
 
@@ -109,7 +109,7 @@ def rotor_from_si(
         model = spec.pop("model", "linear")
         bname = spec.pop("name", "")
         params = registry.get(model).from_si(spec, scales)
-        bearing_objs.append(_at(where, Bearing, x / L, model, params, bname))
+        bearing_objs.append(located(where, Bearing, x / L, model, params, bname))
 
     sup = Supports() if supports is None else _supports(supports)
     return Rotor(shaft, tuple(disk_objs), tuple(bearing_objs), sup, name, scales)
@@ -125,15 +125,6 @@ def _check_keys(where, spec, allowed):
     for key in spec:
         if key not in allowed:
             raise ModelError(f"{where}: unknown field {key!r}; expected {', '.join(sorted(allowed))}")
-
-
-def _at(where, cls, *args):
-    try:
-        return cls(*args)
-    except ModelError as exc:
-        msg = str(exc)
-        prefix = cls.__name__.lower()
-        raise ModelError(msg.replace(prefix, where, 1) if msg.startswith(prefix) else f"{where}: {msg}") from None
 
 
 def _supports(value):
