@@ -1,0 +1,111 @@
+"""One protocol for every result object: ``table()``, ``to_dict()``, ``_repr_html_()``, ``plot(ax=)``.
+
+A result class derives from :class:`Result` and supplies three small hooks:
+
+``_columns()``  -> list of column headings (str)
+``_rows()``     -> list of row sequences (one per table line)
+``_data()``     -> a plain dict of the result's values (numpy arrays, numbers, str, None allowed)
+
+and optionally ``_title()`` (first line of ``str(result)`` and the HTML caption) and
+``_plot(ax, **kwargs)`` (drawing, delegated to :mod:`ritzedu.plotting`). Everything else is
+derived here, once: the text table, ``__str__``, the notebook HTML table, a strictly JSON-safe
+``to_dict()`` (non-finite numbers become ``None``, arrays become lists) and ``plot(ax=None)``.
+Arrays a result holds are made read-only with :func:`freeze`.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .tables import html_table, text_table
+
+__all__ = ["Result", "jsonable", "freeze", "DEFAULT_BASIS", "DEFAULT_TERMS"]
+
+#: the basis family used when none is named (the paper's choice)
+DEFAULT_BASIS = "free-free-eb"
+#: the number of terms per series used when none is given (the paper's N = 10)
+DEFAULT_TERMS = 10
+
+
+def jsonable(value):
+    """``value`` as strict JSON data: dicts, lists, str, bool, finite numbers and ``None``.
+
+    NaN and +-inf become ``None`` (JSON has no such numbers); numpy scalars and arrays
+    become Python numbers and (nested) lists; complex numbers become ``{"re", "im"}``.
+    """
+    if value is None or isinstance(value, (str, bool)):
+        return value
+    if isinstance(value, dict):
+        return {str(k): jsonable(v) for k, v in value.items()}
+    if isinstance(value, np.ndarray):
+        return jsonable(value.tolist())
+    if isinstance(value, (list, tuple)):
+        return [jsonable(v) for v in value]
+    if isinstance(value, (np.bool_,)):
+        return bool(value)
+    if isinstance(value, (int, np.integer)):
+        return int(value)
+    if isinstance(value, (complex, np.complexfloating)):
+        return {"re": jsonable(float(value.real)), "im": jsonable(float(value.imag))}
+    if isinstance(value, (float, np.floating)):
+        value = float(value)
+        return value if math.isfinite(value) else None
+    if hasattr(value, "to_dict"):
+        return jsonable(value.to_dict())
+    return str(value)
+
+
+def freeze(*arrays):
+    """Mark numpy arrays read-only (in place) and return them; ``None`` passes through."""
+    for a in arrays:
+        if isinstance(a, np.ndarray):
+            a.flags.writeable = False
+    return arrays[0] if len(arrays) == 1 else arrays
+
+
+class Result:
+    """Mixin deriving the shared result protocol from ``_columns``, ``_rows`` and ``_data``."""
+
+    #: rows shown by ``str()`` and ``_repr_html_()`` (``table()`` shows all)
+    _display_rows = 40
+
+    # -- hooks ---------------------------------------------------------------
+    def _columns(self) -> list:
+        raise NotImplementedError
+
+    def _rows(self) -> list:
+        raise NotImplementedError
+
+    def _data(self) -> dict:
+        raise NotImplementedError
+
+    def _title(self) -> str:
+        return type(self).__name__
+
+    def _plot(self, ax, **kwargs):
+        raise NotImplementedError(f"{type(self).__name__} has no plot")
+
+    # -- derived ---------------------------------------------------------------
+    def table(self, rows: int | None = None) -> str:
+        """The result as a plain-text table (all rows, or the first ``rows``)."""
+        body = self._rows()
+        return text_table(self._columns(), body if rows is None else body[:rows])
+
+    def to_dict(self) -> dict:
+        """The result as strict JSON data (``json.dumps(result.to_dict())`` always works)."""
+        return jsonable(self._data())
+
+    def plot(self, ax=None, **kwargs):
+        """Draw the result on ``ax`` (a new figure when ``None``); returns the axes."""
+        return self._plot(ax, **kwargs)
+
+    def __str__(self):
+        body = self._rows()
+        more = len(body) - self._display_rows
+        text = self._title() + "\n" + text_table(self._columns(), body[: self._display_rows])
+        return text + (f"\n... {more} more rows (table() shows all)" if more > 0 else "")
+
+    def _repr_html_(self):
+        return html_table(self._columns(), self._rows()[: self._display_rows], caption=self._title())
