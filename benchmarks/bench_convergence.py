@@ -5,7 +5,7 @@ prints the best of three timings of :func:`ritzedu.analysis.rezoning.rezoning_st
 assembly at N = 20; a Campbell scan, 101 speeds on [0, 50], of the leading
 block at N = 13; every critical speed continued up to 20 and down to 2 by
 Newton's method on leading blocks) next to the per-N study
-:func:`ritzedu.analysis.convergence.convergence_study` for comparison (one
+:func:`ritzedu.convergence.study.convergence_study` for comparison (one
 family only, it takes tens of seconds), and the largest difference between
 the two at N = 10, 15, 20. BLAS runs on one thread (many small dense
 problems: more threads only fight each other on a shared machine).
@@ -17,7 +17,7 @@ import time
 
 import numpy as np
 
-from ritzedu.analysis.convergence import convergence_study
+from ritzedu.convergence.study import convergence_study
 from ritzedu.analysis.rezoning import rezoning_study
 
 TARGET_S = 2.0

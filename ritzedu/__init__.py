@@ -54,8 +54,10 @@ _LAZY = {
     "StabilityResult": "ritzedu.analysis",
     "stability_map": "ritzedu.analysis",
     "StabilityMap": "ritzedu.analysis",
-    "convergence_study": "ritzedu.analysis.convergence",
-    "ConvergenceResult": "ritzedu.analysis.convergence",
+    "convergence_study": "ritzedu.convergence",
+    "ConvergenceResult": "ritzedu.convergence",
+    "critical_speeds_with_errors": "ritzedu.convergence",
+    "coordinate_study": "ritzedu.convergence",
     "BasisFamily": "ritzedu.bases",
     "Basis": "ritzedu.bases",
     "assemble_fem": "ritzedu.fem",
@@ -63,7 +65,7 @@ _LAZY = {
     "Parameter": "ritzedu.bearings",
 }
 _SUBMODULES = {"model", "bases", "bearings", "assembly", "analysis", "response", "plotting", "registry",
-               "errors", "cli", "tables", "testing", "widgets", "fem"}
+               "errors", "cli", "tables", "testing", "widgets", "fem", "convergence"}
 
 __all__ = sorted(_LAZY) + ["__version__"]
 

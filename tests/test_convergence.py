@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 import ritzedu as rz
-from ritzedu.analysis.convergence import convergence_study, parse_terms
+from ritzedu.convergence.study import convergence_study, parse_terms
 from ritzedu.cli import main
 from ritzedu.errors import AnalysisError
 
@@ -121,7 +121,8 @@ def test_columns_are_matched_one_to_one():
     # one crossing near two close reference speeds fills only the nearer column
     from types import SimpleNamespace
 
-    from ritzedu.analysis.convergence import _align
+    from ritzedu.convergence.reference import match_speeds
 
     found = [SimpleNamespace(speed=4.15), SimpleNamespace(speed=30.0)]
-    assert list(_align(found, [4.03, 4.17, 26.8], 0.05)) == [-1, 0, -1]
+    assert list(match_speeds(found, [4.03, 4.17, 26.8], 0.05)) == [-1, 0, -1]
+    assert list(match_speeds([4.15, 30.0], [4.03, 4.17, 26.8], 0.05)) == [-1, 0, -1]  # plain numbers too

@@ -10,7 +10,7 @@ import json
 import numpy as np
 import pytest
 
-from ritzedu.analysis.coordinates import FIELDS, coordinate_study, mode_coordinates
+from ritzedu.convergence.coordinates import FIELDS, coordinate_study, mode_coordinates
 from ritzedu.errors import AnalysisError
 
 GRID = dict(max_speed=45.0, count=46)
@@ -21,7 +21,7 @@ def study():
     return coordinate_study("lee2002", "free-free-eb", 10, **GRID)
 
 
-def test_six_critical_speeds_and_normalised_magnitudes(study):
+def test_six_critical_speeds_and_normalized_magnitudes(study):
     assert len(study.critical) == 6
     for f in FIELDS:
         m = study.magnitudes[f]
@@ -41,7 +41,7 @@ def test_with_too_few_terms_the_last_coordinates_are_not_small():
     assert np.nanmin(few.orders_of_magnitude(last=1)) < 1.0
 
 
-def test_mode_normalisation_compares_fields():
+def test_mode_normalization_compares_fields():
     from ritzedu import assemble, load
 
     system = assemble(load("lee2002"), "legendre", 4)
@@ -54,7 +54,7 @@ def test_mode_normalisation_compares_fields():
     np.testing.assert_allclose(by_field["beta"], [0.0, 1.0, 0.0, 0.5])
     np.testing.assert_allclose(by_mode["beta"], [0.0, 0.25, 0.0, 0.125])
     assert np.all(np.isnan(by_field["alpha"]))  # no motion in that field
-    with pytest.raises(AnalysisError, match="normalise"):
+    with pytest.raises(AnalysisError, match="normalize"):
         mode_coordinates(system, q, "largest")
 
 

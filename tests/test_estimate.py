@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 import ritzedu as rz
-from ritzedu.analysis.estimate import (CriticalSpeedEstimate, critical_speeds_with_errors,
+from ritzedu.convergence.estimate import (CriticalSpeedEstimate, critical_speeds_with_errors,
                                        eigenvalues_with_errors, estimate_critical_speeds,
                                        format_with_error, increment_bound)
 from ritzedu.analysis.leading import follow_critical_speeds, leading_block

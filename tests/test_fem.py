@@ -291,13 +291,13 @@ def test_lee2002_mesh_refinement_study(lee2002):
 
 
 def test_fem_and_ritz_errors_on_one_plot(lee2002):
-    convergence = pytest.importorskip("ritzedu.analysis.convergence")
-    from ritzedu.plotting.fem import plot_error_against_dofs
+    from ritzedu import convergence
 
     ritz = convergence.convergence_study(lee2002, ("free-free-eb",), (4, 6), max_speed=45.0, count=10,
                                          reference=LEE2002_RITZ["speeds"])
     fem = fem_convergence(lee2002, elements=(5, 10), max_speed=45.0, count=10, reference=LEE2002_RITZ["speeds"])
-    ax = plot_error_against_dofs(ritz, fem)
+    comparison = convergence.compare_with_fem(ritz, fem)
+    ax = comparison.plot()
     labels = [line.get_label() for line in ax.lines]
     assert labels == ["Ritz: free-free-eb", "Timoshenko FE"]
     assert list(ax.lines[0].get_xdata()) == [16, 24] and list(ax.lines[1].get_xdata()) == [24, 44]

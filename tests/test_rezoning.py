@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from ritzedu.analysis.convergence import ConvergenceResult, convergence_study
+from ritzedu.convergence.study import ConvergenceResult, convergence_study
 from ritzedu.analysis.rezoning import rezoning_study
 from ritzedu.bases.legendre import Legendre
 

@@ -1,6 +1,6 @@
 """The rezoning study from one assembly per family (Fig. 4, fast).
 
-:func:`~ritzedu.analysis.convergence.convergence_study` assembles and scans a
+:func:`~ritzedu.convergence.study.convergence_study` assembles and scans a
 Campbell diagram at every N. For a hierarchical family the size-n models are
 leading blocks of the size-N one (:mod:`ritzedu.analysis.leading`), so
 :func:`rezoning_study` assembles once at the largest N, finds the critical
@@ -12,7 +12,7 @@ critical speeds, continued to the largest N. Columns are the critical speeds of 
 (or the reference's, aligned one to one as in ``convergence_study``); a
 column is NaN from the size at which the smaller series no longer has that
 mode. Whirl labels are those of the tracked mode at the largest N. The result
-is a :class:`~ritzedu.analysis.convergence.ConvergenceResult` (table, plot,
+is a :class:`~ritzedu.convergence.study.ConvergenceResult` (table, plot,
 JSON). Non-hierarchical families fall back to ``convergence_study``.
 """
 
@@ -99,11 +99,12 @@ def rezoning_study(model, bases=("free-free-eb",), terms=range(2, 21), max_speed
                    reference=None, match=0.05, **kwargs):
     """Critical speeds and log decrements against N, one assembly per family.
 
-    Same parameters and result as :func:`~ritzedu.analysis.convergence.convergence_study`.
+    Same parameters and result as :func:`~ritzedu.convergence.study.convergence_study`.
     """
     from ..bases import get_family
     from ..model import Rotor, load
-    from .convergence import ConvergenceResult, _align, _reference, convergence_study, parse_terms
+    from ..convergence.reference import match_speeds, resolve_reference
+    from ..convergence.study import ConvergenceResult, convergence_study, parse_terms
 
     rotor = model if isinstance(model, Rotor) else load(model)
     families = [get_family(b) for b in bases]
@@ -112,7 +113,7 @@ def rezoning_study(model, bases=("free-free-eb",), terms=range(2, 21), max_speed
     if not all(f.hierarchical for f in families):
         return convergence_study(rotor, bases, terms, max_speed, count, reference, match, **kwargs)
     ns = parse_terms(terms) if isinstance(terms, str) else parse_terms(list(terms))
-    ref, ref_label = _reference(rotor, reference, max_speed, count, kwargs)
+    ref, ref_label = resolve_reference(rotor, reference, max_speed, count, **kwargs)
     names = [f.name for f in families]
     runs, failures = {}, {}
     for family in families:
@@ -132,7 +133,7 @@ def rezoning_study(model, bases=("free-free-eb",), terms=range(2, 21), max_speed
     whirl = {n: np.full(shape, "", dtype=object) for n in names}
     for name, (top, sp, dec, wh) in runs.items():
         found = [SimpleNamespace(speed=s) for s in top]
-        for j, k in enumerate(_align(found, columns, match)):
+        for j, k in enumerate(match_speeds(found, columns, match)):
             if k >= 0:
                 speeds[name][:, j], decs[name][:, j], whirl[name][:, j] = sp[:, k], dec[:, k], wh[:, k]
     return ConvergenceResult(rotor, names, ns, speeds, decs, whirl, columns, ref, failures, ref_label)

@@ -53,7 +53,7 @@ def run_critical(args):
     result = campbell(system, max_speed=args.max_speed, count=_grid_count(args.max_speed * max(orders)))
     cs = result.critical_speeds(orders=orders)
     if args.estimate:
-        from ..analysis.estimate import estimate_critical_speeds
+        from ..convergence.estimate import estimate_critical_speeds
 
         cs = estimate_critical_speeds(system, cs)
     if args.json:

@@ -26,7 +26,7 @@ def register(sub):
 
 
 def run(args):
-    from ..analysis.convergence import convergence_study, parse_terms
+    from ..convergence.study import convergence_study, parse_terms
 
     bases = [b.strip() for b in args.basis.split(",") if b.strip()]
     if not bases:
@@ -39,7 +39,7 @@ def run(args):
     fem = _fem(args, result) if args.fem else None
     estimates = {}
     if args.estimate:
-        from ..analysis.estimate import critical_speeds_with_errors
+        from ..convergence.estimate import critical_speeds_with_errors
 
         for basis in bases:
             estimates[basis] = critical_speeds_with_errors(args.model, basis, max(terms), max_speed=args.max_speed)
@@ -47,9 +47,10 @@ def run(args):
         from ..plotting.figures import save_figure
 
         if fem is not None:
-            from ..plotting.fem import plot_error_against_dofs
+            from ..convergence.compare import compare_with_fem
 
-            save_figure(lambda ax: plot_error_against_dofs(result, fem, ax=ax), args.plot)
+            comparison = compare_with_fem(result, fem)
+            save_figure(lambda ax: comparison.plot(ax=ax), args.plot)
         else:
             save_figure(lambda ax: result.plot(ax=ax), args.plot)
     if args.json:

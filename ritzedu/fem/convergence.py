@@ -3,8 +3,9 @@
 A discretisation shows its convergence only by solving again on finer meshes
 (the paper's Section 6 contrasts this with the Ritz series). :func:`fem_convergence`
 does that: for each number of elements it assembles :func:`~ritzedu.fem.assemble_fem`,
-finds the critical speeds (1X crossings, SPEC section 5) and aligns them in
-columns, one per reference critical speed. Errors are relative,
+finds the critical speeds (1X crossings; theory: docs/theory/state_space.md) and aligns them in
+columns, one per reference critical speed, by the alignment the Ritz rezoning study
+uses (:func:`ritzedu.convergence.reference.match_speeds`). Errors are relative,
 |Omega_E - Omega_ref| / Omega_ref; the observed order p in the element length h
 comes from three successive meshes with the same refinement ratio q:
 p = ln(|S_1 - S_2| / |S_2 - S_3|) / ln q (no reference needed).
@@ -17,39 +18,16 @@ import time
 import numpy as np
 
 from ..errors import AnalysisError
-from ..tables import html_table, text_table
+from ..convergence.reference import aligned, resolve_reference
+from ..results import Result, freeze
 
-__all__ = ["FEMConvergence", "fem_convergence", "match_speeds"]
-
-
-def match_speeds(found, columns, tolerance: float = 0.05):
-    """Index into ``found`` for each of ``columns`` (or -1): one-to-one, nearest in relative distance,
-    pairs further apart than ``tolerance`` left unmatched. Shapes ``(k,)``, ``(c,)`` -> ``(c,)``."""
-    from scipy.optimize import linear_sum_assignment
-
-    found = np.asarray(found, dtype=float)
-    columns = np.asarray(columns, dtype=float)
-    out = np.full(columns.size, -1)
-    if found.size == 0 or columns.size == 0:
-        return out
-    dist = np.abs(found[None, :] - columns[:, None]) / np.abs(columns[:, None])
-    rows, picks = linear_sum_assignment(np.minimum(dist, 1e6))
-    keep = dist[rows, picks] <= tolerance
-    out[rows[keep]] = picks[keep]
-    return out
+__all__ = ["FEMConvergence", "fem_convergence"]
 
 
-def _aligned(values, found_speeds, columns, tolerance):
-    """``values`` (per found speed) placed in ``columns``; NaN where nothing matched."""
-    index = match_speeds(found_speeds, columns, tolerance)
-    values = np.asarray(values, dtype=float)
-    return np.where(index >= 0, values[np.maximum(index, 0)] if values.size else np.nan, np.nan)
-
-
-class FEMConvergence:
+class FEMConvergence(Result):
     """Critical speeds of the FE model against mesh size.
 
-    Attributes
+    Attributes (arrays read-only)
     ----------
     rotor : Rotor
     elements, dofs : (t,) int, numbers of elements and of degrees of freedom (system.n)
@@ -63,16 +41,17 @@ class FEMConvergence:
     def __init__(self, rotor, elements, dofs, speeds, log_decrements, columns, reference, seconds,
                  reference_label="", tolerance=0.05, found=None):
         self.rotor = rotor
-        self.elements = np.asarray(elements)
-        self.dofs = np.asarray(dofs)
-        self.speeds = speeds
-        self.log_decrements = log_decrements
-        self.columns = np.asarray(columns, dtype=float)
-        self.reference = None if reference is None else np.asarray(reference, dtype=float)
+        self.elements = freeze(np.array(elements))
+        self.dofs = freeze(np.array(dofs))
+        self.speeds = freeze(np.array(speeds, dtype=float))
+        self.log_decrements = freeze(np.array(log_decrements, dtype=float))
+        self.columns = freeze(np.array(columns, dtype=float))
+        self.reference = None if reference is None else freeze(np.array(reference, dtype=float))
         self.reference_label = reference_label or (f"{self.elements[-1]} elements" if reference is None else "")
-        self.seconds = np.asarray(seconds)
+        self.seconds = freeze(np.array(seconds, dtype=float))
         self.tolerance = tolerance
-        self.found = [row[np.isfinite(row)] for row in speeds] if found is None else list(found)
+        rows = [row[np.isfinite(row)] for row in self.speeds] if found is None else found
+        self.found = [freeze(np.array(row, dtype=float)) for row in rows]
 
     @property
     def n_critical(self) -> int:
@@ -87,7 +66,7 @@ class FEMConvergence:
         ref = np.asarray(getattr(reference, "speeds", reference), dtype=float)
         out = np.full((self.elements.size, ref.size), np.nan)
         for i, row in enumerate(self.found):
-            out[i] = np.abs(_aligned(row, row, ref, self.tolerance) - ref) / np.abs(ref)
+            out[i] = np.abs(aligned(row, row, ref, self.tolerance) - ref) / np.abs(ref)
         return out
 
     def log_decrement_errors(self):
@@ -110,8 +89,12 @@ class FEMConvergence:
                 out[k] = np.log(np.abs(s[k] - s[k + 1]) / np.abs(s[k + 1] - s[k + 2])) / np.log(q1)
         return out
 
-    # -- presentation ---------------------------------------------------------------
-    def _head(self):
+    # -- the result protocol ----------------------------------------------------------
+    def _title(self):
+        return (f"Finite-element mesh refinement of {self.rotor.name!r}: critical speeds (dimensionless), "
+                f"errors against {self.reference_label}")
+
+    def _columns(self):
         return (["elements", "dof"] + [f"speed {j + 1}" for j in range(self.n_critical)]
                 + ["max rel. error", "seconds"])
 
@@ -127,54 +110,21 @@ class FEMConvergence:
                         + [float(finite.max()) if finite.size else float("nan"), round(float(self.seconds[i]), 3)])
         return rows
 
-    def table(self) -> str:
-        return text_table(self._head(), self._rows())
-
-    def __str__(self):
-        return (f"Finite-element mesh refinement of {self.rotor.name!r}: critical speeds (dimensionless), "
-                f"errors against {self.reference_label}\n" + self.table())
-
     def __repr__(self):
         return f"<FEMConvergence {self.elements.size} meshes, {self.n_critical} critical speeds>"
 
-    def _repr_html_(self):
-        return html_table(self._head(), self._rows(), caption=f"FE mesh refinement ({self.rotor.name})")
+    def _data(self):
+        return {"model": self.rotor.name, "elements": self.elements, "dofs": self.dofs,
+                "columns": self.columns, "reference": self.reference,
+                "reference_label": self.reference_label, "critical_speeds": np.atleast_2d(self.speeds),
+                "log_decrements": np.atleast_2d(self.log_decrements),
+                "relative_errors": np.atleast_2d(self.errors()), "seconds": self.seconds}
 
-    def to_dict(self):
-        def clean(a):
-            return [[None if not np.isfinite(v) else float(v) for v in row] for row in np.atleast_2d(a)]
-
-        return {"model": self.rotor.name, "elements": self.elements.tolist(), "dofs": self.dofs.tolist(),
-                "columns": self.columns.tolist(),
-                "reference": None if self.reference is None else self.reference.tolist(),
-                "reference_label": self.reference_label, "critical_speeds": clean(self.speeds),
-                "log_decrements": clean(self.log_decrements), "relative_errors": clean(self.errors()),
-                "seconds": self.seconds.tolist()}
-
-    def plot(self, ax=None, **kwargs):
+    def _plot(self, ax, **kwargs):
         """Error (or speed) against dof; see :func:`ritzedu.plotting.fem.plot_fem_convergence`."""
         from ..plotting.fem import plot_fem_convergence
 
         return plot_fem_convergence(self, ax=ax, **kwargs)
-
-
-def _reference(rotor, reference, max_speed, count):
-    """Reference speeds and label from None, speeds / CriticalSpeeds, or a Ritz model "family:N"."""
-    if reference is None:
-        return None, ""
-    if isinstance(reference, str):
-        name, _, n = reference.rpartition(":")
-        if not name or not n.isdigit():
-            raise AnalysisError(f"reference = {reference!r}: expected FAMILY:N, e.g. legendre:30")
-        from ..analysis.campbell import campbell
-        from ..assembly import assemble
-
-        found = campbell(assemble(rotor, name, int(n)), max_speed=max_speed, count=count).critical_speeds()
-        return found.speeds, f"{name} N={int(n)}"
-    ref = np.asarray([getattr(c, "speed", c) for c in reference], dtype=float)
-    if ref.ndim != 1 or ref.size == 0 or not np.all(np.isfinite(ref)):
-        raise AnalysisError("reference: expected critical speeds (a non-empty sequence of numbers)")
-    return ref, "given"
 
 
 def fem_convergence(model, elements=(5, 10, 20, 40), max_speed=50.0, count=101, reference=None,
@@ -206,9 +156,9 @@ def fem_convergence(model, elements=(5, 10, 20, 40), max_speed=50.0, count=101, 
         runs.append(campbell(system, max_speed=max_speed, count=count).critical_speeds())
         seconds.append(time.perf_counter() - start)
         dofs.append(system.n)
-    ref, label = _reference(rotor, reference, max_speed, count)
+    ref, label = resolve_reference(rotor, reference, max_speed, count)
     columns = ref if ref is not None else runs[-1].speeds
-    speeds = np.array([_aligned(r.speeds, r.speeds, columns, tolerance) for r in runs])
-    decs = np.array([_aligned([c.log_decrement for c in r], r.speeds, columns, tolerance) for r in runs])
+    speeds = np.array([aligned(r.speeds, r.speeds, columns, tolerance) for r in runs])
+    decs = np.array([aligned([c.log_decrement for c in r], r.speeds, columns, tolerance) for r in runs])
     return FEMConvergence(rotor, counts, dofs, speeds.reshape(len(runs), -1), decs.reshape(len(runs), -1),
                           columns, ref, seconds, label, tolerance, [r.speeds for r in runs])

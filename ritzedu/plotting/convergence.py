@@ -10,7 +10,7 @@ _MARKERS = "osd^v<>ph*"
 
 
 def plot_convergence(result, ax=None, critical=None, kind=None):
-    """Draw a :class:`~ritzedu.analysis.convergence.ConvergenceResult` on ``ax``; returns ``ax``.
+    """Draw a :class:`~ritzedu.convergence.study.ConvergenceResult` on ``ax``; returns ``ax``.
 
     ``kind="error"`` (default when the study has a reference): relative error
     |Omega_N - Omega_ref| / Omega_ref against N on log-log axes, one line per

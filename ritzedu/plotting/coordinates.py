@@ -9,18 +9,18 @@ __all__ = ["plot_coordinates"]
 _LABELS = {"v": "v", "alpha": r"$\alpha$", "w": "w", "beta": r"$\beta$"}
 
 
-def plot_coordinates(study, axes=None, floor=1e-16):
-    """Draw a :class:`~ritzedu.analysis.coordinates.CoordinateStudy`: one panel per field
+def plot_coordinates(study, ax=None, floor=1e-16):
+    """Draw a :class:`~ritzedu.convergence.coordinates.CoordinateStudy`: one panel per field
     (v, alpha, w, beta), |q_j| relative against j on a log scale, one line per critical
-    speed. ``axes``: four matplotlib axes (default: a new 2 x 2 figure). Returns the axes."""
+    speed. ``ax``: four matplotlib axes (default: a new 2 x 2 figure). Returns the axes."""
     import matplotlib.pyplot as plt
 
-    if axes is None:
+    if ax is None:
         _, grid = plt.subplots(2, 2, figsize=(9, 7), sharex=True, sharey=True)
-        axes = grid.ravel()
-    axes = list(np.ravel(axes))
+        ax = grid.ravel()
+    axes = list(np.ravel(ax))
     if len(axes) != 4:
-        raise ValueError(f"axes: expected 4 axes (v, alpha, w, beta), got {len(axes)}")
+        raise ValueError(f"ax: expected 4 axes (v, alpha, w, beta), got {len(axes)}")
     for ax, f in zip(axes, ("v", "alpha", "w", "beta")):
         m = study.magnitudes[f]
         j = np.arange(1, m.shape[1] + 1)
@@ -30,8 +30,8 @@ def plot_coordinates(study, axes=None, floor=1e-16):
         ax.set_title(f"field {_LABELS[f]}")
         ax.set_xlabel("coordinate j")
         ax.grid(alpha=0.3, which="both")
-    axes[0].set_ylabel(f"|q_j| / max |q| ({study.normalise})")
-    axes[2].set_ylabel(f"|q_j| / max |q| ({study.normalise})")
+    axes[0].set_ylabel(f"|q_j| / max |q| ({study.normalize})")
+    axes[2].set_ylabel(f"|q_j| / max |q| ({study.normalize})")
     axes[0].legend(fontsize="x-small", title="critical speed")
     axes[0].figure.suptitle(f"Generalized coordinates at the critical speeds ({study.system.label})")
     return axes

@@ -71,35 +71,14 @@ def plot_fem_convergence(result, ax=None, critical=None, kind="error"):
     return _finish(ax, f"FE mesh refinement: {result.rotor.name} against {result.reference_label}", critical)
 
 
-def plot_error_against_dofs(convergence, fem, ax=None, critical=None, dofs_per_term=4):
-    """Ritz families (a rezoning ``ConvergenceResult``) and the FE model on one error-vs-dof plot.
-
-    ``convergence`` is the result of :func:`ritzedu.analysis.convergence.convergence_study`
-    (with a reference: its errors are used as they are); ``fem`` a
-    :class:`~ritzedu.fem.convergence.FEMConvergence`, whose errors are taken against the
-    same reference speeds. A Ritz run with N terms per series has ``dofs_per_term * N``
-    coordinates (4N: v, alpha, w, beta). Without a reference in ``convergence`` both are
-    measured against the FE model's finest mesh.
-    """
+def plot_error_against_dofs(comparison, ax=None, critical=None):
+    """Draw an :class:`~ritzedu.convergence.compare.ErrorComparison` (from
+    :func:`ritzedu.convergence.compare_with_fem`): each Ritz family and the FE model,
+    relative error against degrees of freedom on log-log axes; returns ``ax``."""
     ax = _axes(ax)
     markers = "osd^v<>ph*"
-    if convergence.reference is not None:
-        ref, label = convergence.reference, convergence.reference_label or "reference"
-        ritz_errors = {b: convergence.errors(b) for b in convergence.bases}
-    else:  # align the Ritz columns to the finest FE mesh
-        from ..fem.convergence import match_speeds
-
-        ref, label = fem.speeds[-1], f"FE, {fem.elements[-1]} elements"
-        cols = match_speeds(convergence.columns, ref, fem.tolerance)
-        ritz_errors = {}
-        for b in convergence.bases:
-            s = np.where(cols >= 0, convergence.speeds[b][:, np.maximum(cols, 0)], np.nan)
-            ritz_errors[b] = np.abs(s - ref) / np.abs(ref)
-    for i, b in enumerate(convergence.bases):
-        ax.loglog(dofs_per_term * np.asarray(convergence.terms), _largest(ritz_errors[b], critical),
-                  marker=markers[i % len(markers)], label=f"Ritz: {b}")
-    fe_err = fem.errors(ref)
-    rows = slice(None) if convergence.reference is not None else slice(None, -1)
-    ax.loglog(fem.dofs[rows], _largest(fe_err[rows], critical), marker="s", color="k", ls="--",
-              label="Timoshenko FE")
-    return _finish(ax, f"Ritz series and finite elements: {convergence.rotor.name} against {label}", critical)
+    for i, (b, (dofs, err)) in enumerate(comparison.ritz.items()):
+        ax.loglog(dofs, _largest(err, critical), marker=markers[i % len(markers)], label=f"Ritz: {b}")
+    dofs, err = comparison.fem
+    ax.loglog(dofs, _largest(err, critical), marker="s", color="k", ls="--", label="Timoshenko FE")
+    return _finish(ax, comparison._title(), critical)

@@ -37,7 +37,7 @@ class ConvergenceExplorer(Explorer):
 
     Attributes
     ----------
-    study : dict family -> current :class:`~ritzedu.analysis.convergence.ConvergenceResult`
+    study : dict family -> current :class:`~ritzedu.convergence.study.ConvergenceResult`
     reference_speeds : (c,) critical speeds of the reference
     lines : list of Line2D, one per (family, critical speed), in that order: the critical speeds
         against N, or (``view`` = "relative difference") |Omega_N - Omega_ref| / Omega_ref
@@ -48,7 +48,7 @@ class ConvergenceExplorer(Explorer):
 
     def __init__(self, rotor="lee2002", bases=("free-free-eb", "piecewise-legendre"), options=None, terms=(4, 10),
                  step=2, max_terms=20, max_speed=50.0, count=51, reference=("piecewise-legendre", 12), **kwargs):
-        from ..analysis.convergence import convergence_study
+        from ..convergence.study import convergence_study
         from ..bases import available
         from ..model import Rotor, load
 
@@ -104,7 +104,7 @@ class ConvergenceExplorer(Explorer):
         return tuple(range(int(lo), int(hi) + 1, self.step)) or (int(lo),)
 
     def compute(self, values):
-        from ..analysis.convergence import convergence_study
+        from ..convergence.study import convergence_study
 
         if not values["bases"]:
             raise ValueError("choose at least one basis family")

@@ -1,7 +1,7 @@
 """Generalized-coordinate study (the paper's Section 6, Fig. 5).
 
 At a critical speed the eigenvector's displacement part q = [q_v; q_alpha;
-q_w; q_beta] (Eq. 17) says how much each Ritz function contributes to the
+q_w; q_beta] (Eq. 17; theory: docs/theory/ritz_series.md) says how much each Ritz function contributes to the
 mode. A series that has converged shows it in the coordinates themselves:
 the last ones are small compared with the first. This module reports, for each
 critical speed and each field f in (v, alpha, w, beta),
@@ -9,14 +9,14 @@ critical speed and each field f in (v, alpha, w, beta),
     m_j^f = |q_j^f| / max_k |q_k^f|,   j = 1..N_f,
 
 the magnitude of coordinate j relative to the largest one of the same field
-(``normalise="field"``, the paper's presentation), or relative to the largest
-coordinate of the whole mode (``normalise="mode"``), which also shows how the
+(``normalize="field"``, the paper's presentation), or relative to the largest
+coordinate of the whole mode (``normalize="mode"``), which also shows how the
 fields compare. Magnitudes are dimensionless; a field that carries no motion
 in a mode (max |q^f| below 1e-10 of the mode's largest) is NaN.
 
 The eigenvectors are the right eigenvectors of the state-space problem (Eq. 27)
-at each critical speed, q part, normalised q^H M q = 1 (see
-:mod:`ritzedu.analysis.eigen`).
+at each critical speed, q part, normalized q^H M q = 1 (see
+:mod:`ritzedu.analysis.eigen`; theory: docs/theory/state_space.md).
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import AnalysisError
-from ..tables import html_table, text_table
+from ..results import DEFAULT_BASIS, DEFAULT_TERMS, Result, freeze
 
 __all__ = ["CoordinateStudy", "coordinate_study", "mode_coordinates"]
 
@@ -32,10 +32,10 @@ FIELDS = ("v", "alpha", "w", "beta")
 _QUIET = 1e-10
 
 
-def mode_coordinates(system, q, normalise="field"):
+def mode_coordinates(system, q, normalize="field"):
     """Relative magnitudes of the displacement vector ``q`` (n,) by field: dict f -> (n_f,)."""
-    if normalise not in ("field", "mode"):
-        raise AnalysisError(f"normalise = {normalise!r}: expected 'field' or 'mode'")
+    if normalize not in ("field", "mode"):
+        raise AnalysisError(f"normalize = {normalize!r}: expected 'field' or 'mode'")
     mag = np.abs(np.asarray(q)[: system.n])
     top = mag.max() if mag.size else 0.0
     out = {}
@@ -45,26 +45,26 @@ def mode_coordinates(system, q, normalise="field"):
         if top == 0.0 or big <= _QUIET * top:
             out[f] = np.full(part.shape, np.nan)
         else:
-            out[f] = part / (big if normalise == "field" else top)
+            out[f] = part / (big if normalize == "field" else top)
     return out
 
 
-class CoordinateStudy:
+class CoordinateStudy(Result):
     """Relative magnitudes of the generalized coordinates at each critical speed.
 
-    Attributes
+    Attributes (arrays read-only)
     ----------
     system : the RitzSystem (size N)
     critical : CriticalSpeeds analysed
-    normalise : ``"field"`` or ``"mode"``
+    normalize : ``"field"`` or ``"mode"``
     magnitudes : dict field -> (c, N_f) array, row k for critical speed k
     """
 
-    def __init__(self, system, critical, magnitudes, normalise):
+    def __init__(self, system, critical, magnitudes, normalize):
         self.system = system
         self.critical = critical
-        self.magnitudes = magnitudes
-        self.normalise = normalise
+        self.magnitudes = {f: freeze(np.array(m, dtype=float)) for f, m in magnitudes.items()}
+        self.normalize = normalize
 
     @property
     def speeds(self):
@@ -73,7 +73,7 @@ class CoordinateStudy:
     def last_ratio(self, last=2):
         """(c, 4) array: the largest of the last ``last`` magnitudes of each field (order of FIELDS).
 
-        With ``normalise="field"`` this is how far below the field's largest
+        With ``normalize="field"`` this is how far below the field's largest
         coordinate its last ones sit; NaN for a field without motion.
         """
         out = np.full((len(self.critical), len(FIELDS)), np.nan)
@@ -88,8 +88,12 @@ class CoordinateStudy:
         (worst field, -log10 of :meth:`last_ratio` maximised over the fields)."""
         return -np.log10(np.nanmax(self.last_ratio(last), axis=1))
 
-    # -- presentation -----------------------------------------------------------
-    def _head(self):
+    # -- the result protocol ------------------------------------------------------
+    def _title(self):
+        return (f"Generalized coordinates at the critical speeds of {self.system.rotor.name!r} "
+                f"({self.system.label}), |q_j| / max |q| per {self.normalize}")
+
+    def _columns(self):
         width = max(m.shape[1] for m in self.magnitudes.values())
         return ["#", "speed", "field"] + [f"q{j + 1}" for j in range(width)]
 
@@ -103,58 +107,45 @@ class CoordinateStudy:
                             + [f"{v:.1e}" if np.isfinite(v) else "nan" for v in m] + [""] * (width - len(m)))
         return rows
 
-    def table(self) -> str:
-        return text_table(self._head(), self._rows())
-
-    def __str__(self):
-        return (f"Generalized coordinates at the critical speeds of {self.system.rotor.name!r} "
-                f"({self.system.label}), |q_j| / max |q| per {self.normalise}\n" + self.table())
-
     def __repr__(self):
         return f"<CoordinateStudy {len(self.critical)} critical speeds, {self.system.label}>"
 
-    def _repr_html_(self):
-        return html_table(self._head(), self._rows(),
-                          caption=f"Generalized coordinates, |q_j| / max |q| per {self.normalise} ({self.system.label})")
-
-    def to_dict(self):
-        def clean(a):
-            return [None if not np.isfinite(v) else float(v) for v in a]
-
-        return {"model": self.system.rotor.name, "system": self.system.label, "normalise": self.normalise,
+    def _data(self):
+        return {"model": self.system.rotor.name, "system": self.system.label, "normalize": self.normalize,
                 "critical_speeds": [
                     {"speed": c.speed, "whirl": c.whirl,
-                     "magnitudes": {f: clean(self.magnitudes[f][k]) for f in FIELDS}}
+                     "magnitudes": {f: self.magnitudes[f][k] for f in FIELDS}}
                     for k, c in enumerate(self.critical)]}
 
-    def plot(self, axes=None, **kwargs):
-        """Fig. 5: log magnitudes against j; see :func:`ritzedu.plotting.coordinates.plot_coordinates`."""
+    def _plot(self, ax, **kwargs):
+        """Fig. 5: log magnitudes against j on four axes ``ax`` (v, alpha, w, beta);
+        see :func:`ritzedu.plotting.coordinates.plot_coordinates`."""
         from ..plotting.coordinates import plot_coordinates
 
-        return plot_coordinates(self, axes=axes, **kwargs)
+        return plot_coordinates(self, ax=ax, **kwargs)
 
 
-def coordinate_study(model, basis="free-free-eb", terms=10, critical=None, max_speed=50.0, count=201,
-                     normalise="field", **kwargs) -> CoordinateStudy:
+def coordinate_study(model, basis=DEFAULT_BASIS, terms=DEFAULT_TERMS, critical=None, max_speed=50.0, count=201,
+                     normalize="field", **kwargs) -> CoordinateStudy:
     """Relative generalized-coordinate magnitudes at the critical speeds of ``model``.
 
     ``model`` is a RitzSystem, Rotor, TOML path or example name (assembled with
     ``basis``, ``terms``); ``critical`` are its CriticalSpeeds (found on
     ``linspace(0, max_speed, count)`` when not given).
     """
-    from .campbell import campbell
-    from .leading import mode_at
-    from .modal import as_system
+    from ..analysis.campbell import campbell
+    from ..analysis.leading import mode_at
+    from ..analysis.modal import as_system
 
     system = as_system(model, basis, terms, **kwargs)
     if critical is None:
         critical = campbell(system, max_speed=max_speed, count=count).critical_speeds()
-    mode_coordinates(system, np.zeros(system.n), normalise)  # checks ``normalise`` early
+    mode_coordinates(system, np.zeros(system.n), normalize)  # checks ``normalize`` early
     rows = {f: [] for f in FIELDS}
     for c in critical:
         _, vec, _ = mode_at(system, c.speed, eigenvalue=c.eigenvalue)
-        for f, m in mode_coordinates(system, vec[: system.n], normalise).items():
+        for f, m in mode_coordinates(system, vec[: system.n], normalize).items():
             rows[f].append(m)
     sizes = system.sizes
     magnitudes = {f: np.array(rows[f]).reshape(len(critical), sizes[f]) for f in FIELDS}
-    return CoordinateStudy(system, critical, magnitudes, normalise)
+    return CoordinateStudy(system, critical, magnitudes, normalize)

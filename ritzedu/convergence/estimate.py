@@ -28,7 +28,7 @@ stalls that would make an observed fast rate a false promise.
 
 The generalized coordinates are the second, independent indicator (the
 paper's Fig. 5): ``tail`` is the largest of the last two relative coordinate
-magnitudes of the mode (worst field, :mod:`ritzedu.analysis.coordinates`).
+magnitudes of the mode (worst field, :mod:`ritzedu.convergence.coordinates`).
 The estimate is infinite (reported as unresolved, never a number that could
 mislead) when the last coordinates are not below TAIL_UNRESOLVED = 0.1 of the
 largest (the series does not resolve the mode), or when a smaller series of
@@ -49,7 +49,7 @@ import numpy as np
 
 from ..errors import AnalysisError
 from ..tables import html_table, text_table
-from .critical import CriticalSpeeds
+from ..analysis.critical import CriticalSpeeds
 
 __all__ = ["SAFETY", "TAIL_UNRESOLVED", "window", "increment_bound", "format_with_error",
            "CriticalSpeedEstimate", "CriticalSpeedEstimates", "estimate_critical_speeds",
@@ -170,7 +170,7 @@ class CriticalSpeedEstimates(CriticalSpeeds):
 
 def _tails(system, critical):
     from .coordinates import FIELDS, mode_coordinates
-    from .leading import mode_at
+    from ..analysis.leading import mode_at
 
     out = []
     for c in critical:
@@ -182,7 +182,7 @@ def _tails(system, critical):
 
 def estimate_critical_speeds(system, critical) -> CriticalSpeedEstimates:
     """Error estimates for the critical speeds ``critical`` of ``system`` (one assembly)."""
-    from .leading import check_hierarchical, follow_critical_speeds
+    from ..analysis.leading import check_hierarchical, follow_critical_speeds
 
     check_hierarchical(system)
     n = system.sizes["v"]
@@ -206,9 +206,9 @@ def critical_speeds_with_errors(model, basis="free-free-eb", terms=10, max_speed
     ``model`` is a RitzSystem, Rotor, TOML path or example name; one assembly
     with ``basis`` and ``terms`` (a hierarchical family) serves all sizes.
     """
-    from .campbell import campbell
-    from .leading import check_hierarchical
-    from .modal import as_system
+    from ..analysis.campbell import campbell
+    from ..analysis.leading import check_hierarchical
+    from ..analysis.modal import as_system
 
     system = as_system(model, basis, terms, **kwargs)
     check_hierarchical(system)
@@ -223,8 +223,8 @@ def eigenvalues_with_errors(model, speed, basis="free-free-eb", terms=10, modes=
     followed down the leading-block models; errors bound |lambda_N - lambda_exact|.
     ``modes`` are indices into the half spectrum (ascending frequency), default all.
     """
-    from .leading import follow_eigenvalues
-    from .modal import as_system
+    from ..analysis.leading import follow_eigenvalues
+    from ..analysis.modal import as_system
 
     system = as_system(model, basis, terms, **kwargs)
     n = system.sizes["v"]

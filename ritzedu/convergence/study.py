@@ -7,7 +7,7 @@ compared; with a reference (known critical speeds, or a family at a large N)
 it also reports relative errors |Omega_N - Omega_ref| / Omega_ref.
 
 Critical speeds are the crossings of the tracked whirl branches with the 1X
-line (SPEC section 5), found on a speed grid up to ``max_speed`` and refined.
+line (theory: docs/theory/state_space.md), found on a speed grid up to ``max_speed`` and refined.
 Columns are aligned by speed: each column is one reference critical speed and
 every run contributes its nearest crossing within a relative ``match``
 tolerance (NaN when it has none there).
@@ -18,7 +18,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import AnalysisError, BasisError
-from ..tables import html_table, text_table
+from ..results import DEFAULT_BASIS, Result, freeze
+from .reference import critical_speeds_of, match_speeds, resolve_reference
 
 __all__ = ["ConvergenceResult", "convergence_study", "parse_terms"]
 
@@ -43,36 +44,10 @@ def parse_terms(spec):
     return terms
 
 
-def _critical(rotor, basis, n, max_speed, count, kwargs):
-    from ..assembly import assemble
-    from .campbell import campbell
-
-    system = assemble(rotor, basis, n, **kwargs)
-    return campbell(system, max_speed=max_speed, count=count).critical_speeds()
-
-
-def _align(found, columns, match):
-    """For each column speed, the index of its found speed (or -1): a one-to-one assignment
-    minimising the total relative distance, pairs further apart than ``match`` dropped."""
-    from scipy.optimize import linear_sum_assignment
-
-    out = np.full(len(columns), -1)
-    speeds = np.array([c.speed for c in found])
-    if speeds.size == 0 or len(columns) == 0:
-        return out
-    cols = np.asarray(columns, dtype=float)
-    dist = np.abs(speeds[None, :] - cols[:, None]) / np.abs(cols)[:, None]
-    rows, picks = linear_sum_assignment(np.where(dist <= match, dist, 1e6))
-    for j, k in zip(rows, picks):
-        if dist[j, k] <= match:
-            out[j] = k
-    return out
-
-
-class ConvergenceResult:
+class ConvergenceResult(Result):
     """Critical speeds and log decrements of several families against N.
 
-    Attributes
+    Attributes (arrays read-only)
     ----------
     rotor : Rotor
     bases : tuple of family names
@@ -89,14 +64,14 @@ class ConvergenceResult:
                  reference_label=""):
         self.rotor = rotor
         self.bases = tuple(bases)
-        self.terms = np.asarray(terms)
-        self.speeds = speeds
-        self.log_decrements = log_decrements
-        self.whirl = whirl
-        self.columns = np.asarray(columns)
-        self.reference = None if reference is None else np.asarray(reference, dtype=float)
+        self.terms = freeze(np.array(terms))
+        self.speeds = {b: freeze(np.array(v, dtype=float)) for b, v in speeds.items()}
+        self.log_decrements = {b: freeze(np.array(v, dtype=float)) for b, v in log_decrements.items()}
+        self.whirl = {b: freeze(np.array(v, dtype=object)) for b, v in whirl.items()}
+        self.columns = freeze(np.array(columns, dtype=float))
+        self.reference = None if reference is None else freeze(np.array(reference, dtype=float))
         self.reference_label = reference_label
-        self.failures = failures
+        self.failures = dict(failures)
 
     @property
     def n_critical(self) -> int:
@@ -117,8 +92,11 @@ class ConvergenceResult:
                 return int(self.terms[i])
         return None
 
-    # -- presentation -----------------------------------------------------------
-    def _head(self):
+    # -- the result protocol ------------------------------------------------------
+    def _title(self):
+        return f"Rezoning study of {self.rotor.name!r}: critical speeds against N (dimensionless)"
+
+    def _columns(self):
         head = ["basis", "N"] + [f"speed {j + 1}" for j in range(self.n_critical)]
         if self.reference is not None:
             head.append("max rel. error")
@@ -139,12 +117,8 @@ class ConvergenceResult:
                 rows.append(row)
         return rows
 
-    def table(self) -> str:
-        return text_table(self._head(), self._rows())
-
     def __str__(self):
-        out = [f"Rezoning study of {self.rotor.name!r}: critical speeds against N (dimensionless)",
-               self.table()]
+        out = [self._title(), self.table()]
         for (b, n), msg in self.failures.items():
             out.append(f"{b} N={n}: {msg}")
         return "\n".join(out)
@@ -152,51 +126,26 @@ class ConvergenceResult:
     def __repr__(self):
         return f"<ConvergenceResult {len(self.bases)} families x {self.terms.size} sizes, {self.n_critical} critical speeds>"
 
-    def _repr_html_(self):
-        return html_table(self._head(), self._rows(), caption=f"Rezoning study ({self.rotor.name})")
-
-    def to_dict(self):
-        def clean(a):
-            return [[None if not np.isfinite(v) else float(v) for v in row] for row in a]
-
-        out = {"model": self.rotor.name, "terms": self.terms.tolist(), "columns": self.columns.tolist(),
-               "reference": None if self.reference is None else self.reference.tolist(),
-               "reference_label": self.reference_label, "families": {}}
+    def _data(self):
+        out = {"model": self.rotor.name, "terms": self.terms, "columns": self.columns,
+               "reference": self.reference, "reference_label": self.reference_label, "families": {}}
         for b in self.bases:
-            fam = {"critical_speeds": clean(self.speeds[b]), "log_decrements": clean(self.log_decrements[b]),
+            fam = {"critical_speeds": self.speeds[b], "log_decrements": self.log_decrements[b],
                    "whirl": [[str(w) for w in row] for row in self.whirl[b]]}
             if self.reference is not None:
-                fam["relative_errors"] = clean(self.errors(b))
+                fam["relative_errors"] = self.errors(b)
             out["families"][b] = fam
         out["failures"] = [{"basis": b, "terms": int(n), "error": m} for (b, n), m in self.failures.items()]
         return out
 
-    def plot(self, ax=None, **kwargs):
+    def _plot(self, ax, **kwargs):
         """Error (or critical speed) against N; see :func:`ritzedu.plotting.convergence.plot_convergence`."""
         from ..plotting.convergence import plot_convergence
 
         return plot_convergence(self, ax=ax, **kwargs)
 
 
-def _reference(rotor, reference, max_speed, count, kwargs):
-    """Reference speeds and a label from None, speeds, CriticalSpeeds, or (family, N) / "family:N"."""
-    if reference is None:
-        return None, ""
-    if isinstance(reference, str):
-        name, _, n = reference.rpartition(":")
-        if not name or not n.isdigit():
-            raise AnalysisError(f"reference = {reference!r}: expected FAMILY:N, e.g. piecewise-legendre:30")
-        reference = (name, int(n))
-    if isinstance(reference, tuple) and len(reference) == 2 and isinstance(reference[0], str):
-        cs = _critical(rotor, reference[0], int(reference[1]), max_speed, count, kwargs)
-        return np.array([c.speed for c in cs]), f"{reference[0]} N={int(reference[1])}"
-    speeds = np.array([getattr(c, "speed", c) for c in reference], dtype=float)
-    if speeds.ndim != 1 or speeds.size == 0 or not np.all(np.isfinite(speeds)):
-        raise AnalysisError("reference: expected critical speeds (a non-empty sequence of numbers)")
-    return speeds, "given"
-
-
-def convergence_study(model, bases=("free-free-eb",), terms=range(4, 21), max_speed=50.0, count=101,
+def convergence_study(model, bases=(DEFAULT_BASIS,), terms=range(4, 21), max_speed=50.0, count=101,
                       reference=None, match=0.05, **kwargs) -> ConvergenceResult:
     """Critical speeds and log decrements against N for each family in ``bases``.
 
@@ -221,12 +170,12 @@ def convergence_study(model, bases=("free-free-eb",), terms=range(4, 21), max_sp
     if not names:
         raise AnalysisError("bases: give at least one basis family")
     ns = parse_terms(terms) if isinstance(terms, str) else parse_terms(list(terms))
-    ref, ref_label = _reference(rotor, reference, max_speed, count, kwargs)
+    ref, ref_label = resolve_reference(rotor, reference, max_speed, count, **kwargs)
     runs, failures = {}, {}
     for b, name in zip(bases, names):
         for n in ns:
             try:
-                runs[name, n] = _critical(rotor, b, n, max_speed, count, kwargs)
+                runs[name, n] = critical_speeds_of(rotor, b, n, max_speed, count, **kwargs)
             except BasisError as exc:
                 runs[name, n] = ()
                 failures[name, n] = str(exc)
@@ -242,7 +191,7 @@ def convergence_study(model, bases=("free-free-eb",), terms=range(4, 21), max_sp
     for name in names:
         for i, n in enumerate(ns):
             found = runs[name, n]
-            for j, k in enumerate(_align(found, columns, match)):
+            for j, k in enumerate(match_speeds(found, columns, match)):
                 if k >= 0:
                     speeds[name][i, j] = found[k].speed
                     decs[name][i, j] = found[k].log_decrement
