@@ -115,6 +115,11 @@ class BasisFamily(ABC):
     #: True when the first n functions of a size-N basis are the size-n basis,
     #: so smaller series are leading blocks of larger matrices.
     hierarchical: bool = True
+    #: how critical speeds converge as N grows, which the error estimates assume
+    #: (:mod:`ritzedu.convergence.tail`): "algebraic" (a global smooth series at the
+    #: kinks point forces and moments make, the safe default) or "geometric" (a
+    #: series whose element boundaries sit at those points).
+    convergence: str = "algebraic"
     #: True when the family serves every combination of end conditions; otherwise
     #: free ends only, unless :meth:`supports` is overridden.
     any_end_conditions: bool = False

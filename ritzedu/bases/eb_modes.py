@@ -151,7 +151,7 @@ class _Modes:
         self.betas = eb_roots(k, left, right) if k > 0 else np.empty(0)
         self.coef = _coefficients(self.betas, left, right) if k > 0 else np.empty((0, 4))
         self.quadrature_points = int(np.ceil(0.6 * (self.betas[-1] if k else 0.0))) + 24
-        from ..assembly.quadrature import gauss_legendre
+        from ..quadrature import gauss_legendre
 
         xq, wq = gauss_legendre(self.quadrature_points)
         w0, w1 = _mode_derivatives(xq, self.betas, self.coef, (0, 1))

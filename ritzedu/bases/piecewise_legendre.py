@@ -104,6 +104,7 @@ class PiecewiseLegendre(BasisFamily):
     description = "C0 piecewise Legendre (p-version), breakpoints at the rotor's bearings and disks"
     max_terms = 400
     hierarchical = True
+    convergence = "geometric"  # breakpoints at the stations: exponential in N
     any_end_conditions = True
 
     def functions(self, n, field, left, right, rotor=None):

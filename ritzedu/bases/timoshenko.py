@@ -159,7 +159,7 @@ class TimoshenkoModes:
         self.omegas = roots[:need]
         self.coef = self._null_vectors(self.omegas)
         self.quadrature_points = int(np.ceil(0.6 * self._wavenumber())) + 24
-        from ..assembly.quadrature import gauss_legendre
+        from ..quadrature import gauss_legendre
 
         xq, wq = gauss_legendre(self.quadrature_points)
         V, _, A, _ = self._flexible(xq)

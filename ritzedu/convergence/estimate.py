@@ -3,39 +3,32 @@
 The paper's Section 6 claim: a Ritz series shows its own convergence. For a
 hierarchical family the size-n models, n < N, are leading blocks of the size-N
 matrices (:mod:`ritzedu.analysis.leading`), so one assembly gives the whole
-sequence Omega_n, n = N - w, ..., N, of a critical speed (each continued from
-the size-N mode by its eigenvector). The estimate of the error of Omega_N is
+sequence Omega_n, n = 4, ..., N, of a critical speed (each continued from the
+size-N mode by its eigenvector). The error of Omega_N is the sum of the
+increments still to come; :func:`ritzedu.convergence.tail.tail_estimate`
+fits how the observed increments decay - algebraically (global families) or
+geometrically (piecewise families), as the basis family declares
+(``BasisFamily.convergence``) - and extrapolates that decay beyond N, with a
+safety factor (theory: docs/theory/convergence.md). When the fields use
+different families, the slower law (algebraic) is assumed.
 
-    error = SAFETY * max_{N-w < n <= N} d_n n^2 / N,   d_n = |Omega_n - Omega_{n-1}|,
-
-w = 4 increments, SAFETY = 1.5, and a floor of 1e-9 |Omega_N| (the solver
-tolerance). Why: the true error is the sum of the increments still to come,
-sum_{m>N} d_m. On a shaft with point forces (bearings, disks) the mode shapes
-have slope kinks that global smooth series resolve only algebraically; the
-slowest decay seen there is d_m ~ m^-2 (error ~ 1/N). An increment d_n
-observed at size n, continued at that rate, adds up to sum_{m>N} d_n n^2/m^2
-~ d_n n^2 / N beyond N; the estimate takes the largest such tail over the
-window. The window of four sizes spans the periodic stalls of a family (added
-functions that do not couple to the mode, e.g. of the other symmetry, or a
-piecewise family adding a bubble on another element), and SAFETY covers the
-scatter seen beyond that. The rule was calibrated on rezoning data (three
-rotors, five families, N = 6..14; tests/test_estimate.py checks it): the
-estimate exceeds the true error by a factor of about 2.5 to 250 for the global
-families (typically 5 to 40 at N >= 10). It is very conservative for
-exponentially converging series (the piecewise family, factors 1e3 to 1e6):
-it never assumes a faster rate than 1/N, because the global families show
-stalls that would make an observed fast rate a false promise.
+On the rotors and families it was checked on (tests/test_estimate.py,
+benchmarks/bench_estimates.py) the estimate is never below the true error and
+is a few times larger in the median; the earlier rule (the largest increment
+times n^2/N, i.e. assuming the slowest rate 1/N everywhere) overestimated by 25
+times in the median and by up to 10^6 for the piecewise family.
 
 The generalized coordinates are the second, independent indicator (the
 paper's Fig. 5): ``tail`` is the largest of the last two relative coordinate
 magnitudes of the mode (worst field, :mod:`ritzedu.convergence.coordinates`).
 The estimate is infinite (reported as unresolved, never a number that could
 mislead) when the last coordinates are not below TAIL_UNRESOLVED = 0.1 of the
-largest (the series does not resolve the mode), or when a smaller series of
-the window has lost the mode (no continuation), as happens at N = 6 or 8.
+largest (the series does not resolve the mode), when too few sizes remain once
+the smaller series have lost the mode, or for N < 7 (see
+:mod:`ritzedu.convergence.tail`).
 
 Eigenvalues at one speed (:func:`eigenvalues_with_errors`) use the same rule
-on |lambda_n - lambda_{n-1}|. Non-hierarchical families have no leading
+on the complex sequence lambda_n. Non-hierarchical families have no leading
 blocks; asking for an estimate raises :class:`~ritzedu.errors.AnalysisError`
 naming the family (assemble each size separately and compare instead).
 """
@@ -43,46 +36,20 @@ naming the family (assemble each size separately and compare instead).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..errors import AnalysisError
-from ..tables import html_table, text_table
-from ..analysis.critical import CriticalSpeeds
+from ..results import DEFAULT_BASIS, DEFAULT_TERMS, Result
+from .tail import FIRST_SIZE, convergence_of, tail_estimate
 
-__all__ = ["SAFETY", "TAIL_UNRESOLVED", "window", "increment_bound", "format_with_error",
-           "CriticalSpeedEstimate", "CriticalSpeedEstimates", "estimate_critical_speeds",
-           "critical_speeds_with_errors", "eigenvalues_with_errors"]
+__all__ = ["TAIL_UNRESOLVED", "format_with_error", "convergence_law", "CriticalSpeedEstimate",
+           "CriticalSpeedEstimates", "estimate_critical_speeds", "critical_speeds_with_errors",
+           "eigenvalues_with_errors"]
 
-SAFETY = 1.5
-WINDOW = 4
-FLOOR = 1e-9
 TAIL_UNRESOLVED = 0.1
-
-
-def window(terms: int) -> int:
-    """Number of increments used at size N: WINDOW (4), at most N - 1."""
-    return max(1, min(WINDOW, int(terms) - 1))
-
-
-def increment_bound(values, terms: int) -> float:
-    """The estimate from a sequence: ``values[-1]`` is the size-``terms`` result,
-    the entries before it the sizes terms - 1, terms - 2, ... (increasing n; complex or real).
-
-    Returns SAFETY * max d_n n^2 / N over the last ``window(N)`` increments, at least
-    FLOOR * |value|; inf when an entry of the window is missing (NaN: the mode was lost)
-    or there is no increment at all.
-    """
-    v = np.asarray(values)
-    n_top = int(terms)
-    w = window(n_top)
-    last = v[-(w + 1):]
-    if last.size < 2 or not np.all(np.isfinite(last)):
-        return math.inf
-    ns = np.arange(n_top - last.size + 2, n_top + 1)  # the n of each increment v_n - v_{n-1}
-    tail = float(np.max(np.abs(np.diff(last)) * ns ** 2)) / n_top
-    return max(SAFETY * tail, FLOOR * abs(v[-1]))
 
 
 def format_with_error(value: float, error: float) -> str:
@@ -99,13 +66,24 @@ def format_with_error(value: float, error: float) -> str:
     return f"{value:.{decimals}f} +/- {digit * 10.0 ** exponent:.{decimals}f}"
 
 
+def convergence_law(system) -> str:
+    """The convergence law of ``system``'s series: ``"geometric"`` only when every field's family
+    declares it, else ``"algebraic"`` (the slower law governs)."""
+    from ..bases import get_family
+
+    laws = {convergence_of(get_family(name)) for name in system.basis_names.values()}
+    return "geometric" if laws == {"geometric"} else "algebraic"
+
+
 @dataclass(frozen=True)
 class CriticalSpeedEstimate:
     """A critical speed (dimensionless) with an error estimate of the same units.
 
     ``critical`` is the :class:`~ritzedu.analysis.critical.CriticalSpeed`;
     ``history`` the (terms, speed) pairs of the smaller series used; ``tail``
-    the largest relative magnitude of the mode's last generalized coordinates.
+    the largest relative magnitude of the mode's last generalized coordinates;
+    ``law`` and ``rate`` the convergence law assumed and its fitted rate (p of
+    N^-p, or rho of rho^N; NaN when unresolved).
     """
 
     speed: float
@@ -113,6 +91,8 @@ class CriticalSpeedEstimate:
     critical: object
     history: tuple
     tail: float
+    law: str = "algebraic"
+    rate: float = math.nan
 
     @property
     def relative_error(self) -> float:
@@ -129,48 +109,67 @@ class CriticalSpeedEstimate:
         return format(str(self), spec)
 
 
-class CriticalSpeedEstimates(CriticalSpeeds):
-    """Tuple of :class:`CriticalSpeedEstimate` in ascending speed, with tables and JSON
-    (``speeds``, ``speeds_in`` and ``scales`` as for :class:`CriticalSpeeds`)."""
+class CriticalSpeedEstimates(Result, Sequence):
+    """The :class:`CriticalSpeedEstimate` of one system, in ascending speed (a read-only sequence).
+
+    ``speeds`` and ``errors`` are (c,) arrays (dimensionless); ``speeds_in(unit)`` and
+    ``scales`` as for :class:`~ritzedu.analysis.critical.CriticalSpeeds`.
+    """
+
+    def __init__(self, estimates, system):
+        self._items = tuple(sorted(estimates, key=lambda e: e.speed))
+        self.system = system
+
+    def __len__(self):
+        return len(self._items)
+
+    def __getitem__(self, index):
+        return self._items[index]
+
+    @property
+    def speeds(self):
+        return np.array([e.speed for e in self._items], dtype=float)
 
     @property
     def errors(self):
-        return np.array([e.error for e in self])
+        return np.array([e.error for e in self._items], dtype=float)
 
-    _HEAD = ["#", "critical speed +/- error", "rel. error", "log dec.", "whirl", "last coords"]
+    @property
+    def scales(self):
+        return self.system.rotor.scales
 
-    def _head(self):
-        return self._HEAD
+    def speeds_in(self, unit: str):
+        """Critical speeds in ``"rad/s"``, ``"Hz"`` or ``"rpm"`` (needs the rotor's scales)."""
+        from ..analysis.modal import convert
+
+        return convert(self.speeds, self.scales, unit)
+
+    # -- the result protocol ------------------------------------------------------
+    def _title(self):
+        return f"Critical speeds of {self.system.rotor.name!r} with error estimates ({self.system.label})"
+
+    def _columns(self):
+        return ["#", "critical speed +/- error", "rel. error", "log dec.", "whirl", "last coords", "law"]
 
     def _rows(self):
-        return [[i + 1, str(e), e.relative_error, e.critical.log_decrement, e.critical.whirl, f"{e.tail:.1e}"]
-                for i, e in enumerate(self)]
-
-    def table(self) -> str:
-        return text_table(self._HEAD, self._rows(), digits=2)
-
-    def __str__(self):
-        return (f"Critical speeds of {self.system.rotor.name!r} with error estimates ({self.system.label})\n"
-                + self.table())
+        return [[i + 1, str(e), f"{e.relative_error:.1e}" if e.resolved else "?",
+                 f"{e.critical.log_decrement:.3g}", e.critical.whirl, f"{e.tail:.1e}", e.law]
+                for i, e in enumerate(self._items)]
 
     def __repr__(self):
-        return f"<CriticalSpeedEstimates {[str(e) for e in self]}>"
+        return f"<CriticalSpeedEstimates {[str(e) for e in self._items]}>"
 
-    def _repr_html_(self):
-        return html_table(self._HEAD, self._rows(), caption=f"Critical speeds +/- error ({self.system.label})",
-                          digits=2)
-
-    def to_dict(self):
-        return [{"speed": e.speed, "error": e.error if e.resolved else None,
-                 "relative_error": e.relative_error if e.resolved else None,
+    def _data(self):
+        return [{"speed": e.speed, "error": e.error, "relative_error": e.relative_error,
                  "log_decrement": e.critical.log_decrement, "whirl": e.critical.whirl, "tail": e.tail,
+                 "law": e.law, "rate": e.rate,
                  "history": [{"terms": int(n), "speed": float(s)} for n, s in e.history]}
-                for e in self]
+                for e in self._items]
 
 
 def _tails(system, critical):
-    from .coordinates import FIELDS, mode_coordinates
     from ..analysis.leading import mode_at
+    from .coordinates import FIELDS, mode_coordinates
 
     out = []
     for c in critical:
@@ -185,21 +184,23 @@ def estimate_critical_speeds(system, critical) -> CriticalSpeedEstimates:
     from ..analysis.leading import check_hierarchical, follow_critical_speeds
 
     check_hierarchical(system)
+    law = convergence_law(system)
     n = system.sizes["v"]
-    w = window(n)
-    smaller = range(max(1, n - w), n)
+    smaller = range(min(FIRST_SIZE, n), n)
     ns, speeds, _ = follow_critical_speeds(system, critical, smaller)
     ns, speeds = ns[::-1], speeds[::-1]  # increasing n
     out = []
     for j, (c, tail) in enumerate(zip(critical, _tails(system, critical))):
         seq = np.append(speeds[:, j], c.speed)
-        error = increment_bound(seq, n) if tail <= TAIL_UNRESOLVED else math.inf
+        fit = tail_estimate(seq, n, law)
+        error = fit.error if tail <= TAIL_UNRESOLVED else math.inf
+        rate = fit.rate if math.isfinite(error) else math.nan
         history = tuple((int(k), float(s)) for k, s in zip(ns, speeds[:, j]) if np.isfinite(s))
-        out.append(CriticalSpeedEstimate(c.speed, error, c, history, tail))
+        out.append(CriticalSpeedEstimate(c.speed, error, c, history, tail, law, rate))
     return CriticalSpeedEstimates(out, system)
 
 
-def critical_speeds_with_errors(model, basis="free-free-eb", terms=10, max_speed=50.0, count=201,
+def critical_speeds_with_errors(model, basis=DEFAULT_BASIS, terms=DEFAULT_TERMS, max_speed=50.0, count=201,
                                 orders=(1,), **kwargs) -> CriticalSpeedEstimates:
     """Critical speeds of ``model`` up to ``max_speed``, each with an error estimate.
 
@@ -216,21 +217,23 @@ def critical_speeds_with_errors(model, basis="free-free-eb", terms=10, max_speed
     return estimate_critical_speeds(system, critical)
 
 
-def eigenvalues_with_errors(model, speed, basis="free-free-eb", terms=10, modes=None, **kwargs):
+def eigenvalues_with_errors(model, speed, basis=DEFAULT_BASIS, terms=DEFAULT_TERMS, modes=None, **kwargs):
     """Eigenvalues at ``speed`` with error estimates: ``(eigenvalues (k,), errors (k,))``.
 
-    The same rule as for critical speeds, on |lambda_n - lambda_{n-1}| of each mode
-    followed down the leading-block models; errors bound |lambda_N - lambda_exact|.
-    ``modes`` are indices into the half spectrum (ascending frequency), default all.
+    The same rule as for critical speeds, on the complex lambda_n of each mode
+    followed down the leading-block models; errors bound |lambda_N - lambda_exact|
+    (inf where unresolved). ``modes`` are indices into the half spectrum (ascending
+    frequency), default all.
     """
     from ..analysis.leading import follow_eigenvalues
     from ..analysis.modal import as_system
 
     system = as_system(model, basis, terms, **kwargs)
+    law = convergence_law(system)
     n = system.sizes["v"]
-    ns, lams = follow_eigenvalues(system, speed, range(max(1, n - window(n)), n + 1), modes)
+    ns, lams = follow_eigenvalues(system, speed, range(min(FIRST_SIZE, n), n + 1), modes)
     lams = lams[::-1]  # increasing n, last row = size N
-    errors = np.array([increment_bound(lams[:, j], n) for j in range(lams.shape[1])])
     if not np.all(np.isfinite(lams[-1])):
         raise AnalysisError("eigenvalues_with_errors: a mode of the full model was not found")
+    errors = np.array([tail_estimate(lams[:, j], n, law).error for j in range(lams.shape[1])])
     return lams[-1], errors

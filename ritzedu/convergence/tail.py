@@ -1,0 +1,156 @@
+"""The error still to come: extrapolating the tail of a converging Ritz sequence.
+
+Given the values ``v_n`` of one quantity (a critical speed, an eigenvalue) for the
+series sizes ``n = n0, ..., N`` (leading blocks of one assembly), the error of the
+size-N value is the sum of the increments still to come,
+
+    |v_N - v_inf| <= sum_{m > N} d_m,     d_m = |v_m - v_{m-1}|.
+
+:func:`tail_estimate` fits how the observed increments decay and sums that decay
+beyond N (theory: docs/theory/convergence.md). Two laws, declared per basis family
+(:attr:`ritzedu.bases.BasisFamily.convergence`):
+
+``"algebraic"`` (global families: beam modes, global polynomials). A disk or
+    bearing acts on the shaft at a point, so the exact mode has a kink in a
+    derivative there; a smooth global series resolves it only algebraically,
+    |v_N - v_inf| ~ C N^-p. A point force (jump in the shear force) gives p = 3
+    for the eigenvalue, a point moment (the disk's rotary inertia and gyroscopic
+    moment: a jump in the bending moment) p = 1 asymptotically. The rate p is
+    fitted to the upper envelope of the increments, log d_n against log n,
+    (d_n ~ n^-(p+1)), and kept in [P_MIN, P_MAX] = [1, 2]: never slower than the
+    point-moment rate, and never faster than 2, because the fitted rate over a
+    short window of sizes overstates the asymptotic one. The tail is then
+    Richardson's extrapolation of the last block of BLOCK = 4 sizes,
+
+        tail = |v_N - v_{N-4}| / ((N / (N - 4))^p - 1),
+
+    which is exact for v_n = v_inf + C n^-p. A block of four sizes spans the
+    periodic stalls of these families (functions of the other symmetry, or of a
+    field that does not couple to the mode, add nothing for one to three sizes).
+
+``"geometric"`` (families that can follow the kinks: piecewise polynomials with
+    breakpoints at the disks and bearings). |v_N - v_inf| ~ C rho^N: the rate
+    rho and the magnitude are taken from the upper envelope of log d_n against n
+    over the sizes n >= 0.4 N (and >= 4; the decay speeds up with N), rho kept <= RHO_MAX,
+    and the tail is the geometric sum rho env(N) / (1 - rho).
+
+The upper envelope (the line above every point with the least area under it,
+a small linear program) follows the increments that do add and passes over the
+stalls, which is what a least-squares fit of log d_n would not do.
+
+Safety factors and limits were chosen on rezoning data where the exact answer
+is known (five rotors - lee2002, crosscoupled, a pinned-pinned shaft with a
+disk, a clamped-free shaft with a disk, a three-bearing rotor - five families,
+N = 6, 8, 10, 14; tests/test_estimate.py checks them and
+benchmarks/bench_estimates.py prints the ratios): the estimate is never below
+the true error there. Assumptions, and where the estimate says "unresolved"
+(infinite) rather than guess:
+
+- sizes n < FIRST_SIZE = 4 are pre-asymptotic (their increments say nothing of
+  the rate) and are not used; at least MIN_INCREMENTS = 3 increments must
+  remain, so a 6-term series is always unresolved;
+- every size of the window has the mode (the caller marks a lost mode NaN);
+- a fitted rate that does not decay at all (p <= 0, rho >= 1) is unresolved.
+
+The result is never below FLOOR = 1e-9 of |v_N| (the tolerance the critical
+speeds are solved to).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import AnalysisError
+
+__all__ = ["CONVERGENCE_LAWS", "DEFAULT_CONVERGENCE", "TailEstimate", "tail_estimate", "upper_envelope",
+           "convergence_of"]
+
+CONVERGENCE_LAWS = ("algebraic", "geometric")
+#: the law assumed for a family that does not declare one: the slower, safer one
+DEFAULT_CONVERGENCE = "algebraic"
+FIRST_SIZE = 4
+MIN_INCREMENTS = 3
+BLOCK = 4
+P_MIN, P_MAX = 1.0, 2.0
+RHO_MAX = 0.9
+GEOMETRIC_WINDOW = 0.4
+SAFETY = {"algebraic": 2.5, "geometric": 20.0}
+FLOOR = 1e-9
+
+
+@dataclass(frozen=True)
+class TailEstimate:
+    """``error`` (same units as the values; inf when unresolved), the ``law`` used and
+    the fitted ``rate`` (p for algebraic, rho for geometric; NaN when unresolved)."""
+
+    error: float
+    law: str
+    rate: float
+
+    @property
+    def resolved(self) -> bool:
+        return math.isfinite(self.error)
+
+
+def convergence_of(family) -> str:
+    """The convergence law a basis family declares (``family.convergence``), checked."""
+    law = getattr(family, "convergence", DEFAULT_CONVERGENCE) or DEFAULT_CONVERGENCE
+    if law not in CONVERGENCE_LAWS:
+        raise AnalysisError(f"basis family {getattr(family, 'name', family)!r}: convergence = {law!r}; "
+                            f"expected one of {', '.join(CONVERGENCE_LAWS)}")
+    return law
+
+
+def upper_envelope(x, y):
+    """``(a, b)`` of the line y = a + b x lying on or above every point (x_i, y_i) with the
+    least total height sum_i (a + b x_i): a line through two points of the upper hull."""
+    from scipy.optimize import linprog
+
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    found = linprog([x.size, x.sum()], A_ub=-np.column_stack([np.ones_like(x), x]), b_ub=-y,
+                    bounds=[(None, None), (None, None)], method="highs")
+    if not found.success:  # cannot happen for finite points: any steep enough line is feasible
+        raise AnalysisError(f"upper envelope of {x.size} points: {found.message}")
+    return float(found.x[0]), float(found.x[1])
+
+
+def _unresolved(law):
+    return TailEstimate(math.inf, law, math.nan)
+
+
+def tail_estimate(values, terms: int, law: str = DEFAULT_CONVERGENCE) -> TailEstimate:
+    """The error of ``values[-1]``, the size-``terms`` value of a converging sequence.
+
+    ``values`` (k,) are the values for sizes ``terms - k + 1, ..., terms`` (increasing
+    size, real or complex; NaN where the mode was lost); ``law`` is ``"algebraic"`` or
+    ``"geometric"`` (see the module docstring). Returns a :class:`TailEstimate`.
+    """
+    if law not in CONVERGENCE_LAWS:
+        raise AnalysisError(f"law = {law!r}: expected one of {', '.join(CONVERGENCE_LAWS)}")
+    v = np.asarray(values)
+    n_top = int(terms)
+    sizes = np.arange(n_top - v.size + 1, n_top + 1)
+    lost = np.nonzero(~np.isfinite(v))[0]
+    first = max(FIRST_SIZE, sizes[lost[-1] + 1] if lost.size else sizes[0])
+    if law == "geometric":  # the decay speeds up with N: fit the recent sizes only
+        first = max(first, int(GEOMETRIC_WINDOW * n_top))
+    v = v[sizes >= first]
+    if v.size < MIN_INCREMENTS + 1:
+        return _unresolved(law)
+    scale = abs(v[-1])
+    ns = np.arange(n_top - v.size + 1, n_top + 1)
+    d = np.maximum(np.abs(np.diff(v)), 1e-16 * max(scale, 1e-300))
+    floor = FLOOR * scale
+    if law == "algebraic":
+        _, slope = upper_envelope(np.log(ns[1:]), np.log(d))
+        p = min(max(-slope - 1.0, P_MIN), P_MAX)
+        block = min(BLOCK, v.size - 1)
+        tail = abs(v[-1] - v[-1 - block]) / ((n_top / (n_top - block)) ** p - 1.0)
+        return TailEstimate(max(SAFETY[law] * tail, floor), law, p)
+    a, b = upper_envelope(ns[1:], np.log(d))
+    rho = min(math.exp(b), RHO_MAX)
+    tail = math.exp(a + b * n_top) * rho / (1.0 - rho)
+    return TailEstimate(max(SAFETY[law] * tail, floor), law, rho)
