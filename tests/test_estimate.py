@@ -1,7 +1,8 @@
-"""Error estimates from one assembly (the paper's Section 6): leading blocks and honest bounds.
+"""Error estimates from one assembly (the paper's Section 6): leading blocks, honest and tight bounds.
 
 Reference values: the piecewise-legendre family at N = 30 (exponentially convergent
-on these rotors, see tests/test_convergence.py), refined by Newton's method. The
+on these rotors; N = 30 and N = 40 agree to 1e-12), refined by Newton's method, and
+cross-checked against the finite-element model (an independent discretisation). The
 size-N models for N = 6, 8, 10, 14 are leading blocks of one size-14 assembly per
 family; that they equal separate assemblies is itself tested here.
 """
@@ -12,9 +13,10 @@ import numpy as np
 import pytest
 
 import ritzedu as rz
-from ritzedu.convergence.estimate import (CriticalSpeedEstimate, critical_speeds_with_errors,
-                                       eigenvalues_with_errors, estimate_critical_speeds,
-                                       format_with_error, increment_bound)
+from ritzedu.convergence.estimate import (CriticalSpeedEstimate, convergence_law, critical_speeds_with_errors,
+                                          eigenvalues_with_errors, estimate_critical_speeds, format_with_error)
+from ritzedu.convergence.reference import match_speeds
+from ritzedu.convergence.tail import SAFETY, tail_estimate
 from ritzedu.analysis.leading import follow_critical_speeds, leading_block
 from ritzedu.analysis.rezoning import newton_crossings
 from ritzedu.bases.legendre import Legendre
@@ -45,7 +47,18 @@ def three_bearings():
                  name="three-bearings")
 
 
-ROTORS = {"lee2002": lambda: rz.load("lee2002"), "pinned-disk": pinned_disk, "three-bearings": three_bearings}
+def clamped_free():
+    """Clamped-free (overhung) shaft with a disk near the free end."""
+    return Rotor(Shaft(2738.0, 0.02499), disks=(Disk(0.7, 0.5, 0.1, 0.07),),
+                 supports=Supports("clamped", "free"), name="clamped-free")
+
+
+ROTORS = {"lee2002": lambda: rz.load("lee2002"), "crosscoupled": lambda: rz.load("crosscoupled"),
+          "pinned-disk": pinned_disk, "clamped-free": clamped_free, "three-bearings": three_bearings}
+#: the rotors the estimate is checked on: both examples, held ends (pinned, clamped-free), three bearings
+CHECKED = tuple(ROTORS)
+#: true errors below this fraction of the speed are not measurable (critical speeds are solved to 1e-10)
+MEASURABLE = 1e-9
 
 
 @pytest.fixture(scope="module")
@@ -91,39 +104,53 @@ def test_continuation_in_n_agrees_with_direct_critical_speeds(assemblies):
     np.testing.assert_allclose(speeds[0], direct, rtol=1e-9)
 
 
-def _pairs(found, reference):
-    """One-to-one nearest pairing of found critical speeds with reference ones."""
-    from scipy.optimize import linear_sum_assignment
+@pytest.fixture(scope="module")
+def checked_cases(assemblies, references):
+    """(rotor, family, N, estimate, true error) of every critical speed that pairs with a reference one."""
+    out = []
+    for rotor in CHECKED:
+        ref = references[rotor]
+        for fam in FAMILIES:
+            if (rotor, fam) not in assemblies:
+                continue  # e.g. free-free-eb cannot build pinned ends (a BasisError, tested in the basis suite)
+            for n in SIZES:
+                system = leading_block(assemblies[rotor, fam], n)
+                found = newton_crossings(rz.campbell(system, **GRID))  # Brent's refinement agrees: test_rezoning
+                est = estimate_critical_speeds(system, found)
+                pick = match_speeds(est.speeds, ref, 0.3)
+                if n >= 10:  # every reference critical speed is found once the series is fair
+                    assert np.all(pick[ref < 0.9 * GRID["max_speed"]] >= 0), f"{rotor} {fam} N={n}"
+                out += [(rotor, fam, n, est[i], abs(est[i].speed - ref[k])) for k, i in enumerate(pick) if i >= 0]
+    return out
 
-    dist = np.abs(found[:, None] - reference[None, :])
-    rows, cols = linear_sum_assignment(dist)
-    return rows, cols
+
+def test_reference_agrees_with_the_finite_element_model(rotors, references):
+    # an independent discretisation: 60 Timoshenko elements are within about 1e-5 of the converged speeds
+    from ritzedu.fem import assemble_fem
+
+    fe = rz.campbell(assemble_fem(rotors["lee2002"], 60), **GRID).critical_speeds().speeds
+    np.testing.assert_allclose(fe, references["lee2002"], rtol=1e-4)
 
 
-@pytest.mark.parametrize("rotor", list(ROTORS))
-def test_estimate_bounds_the_true_error_for_every_family_and_size(rotor, assemblies, references, record_property):
-    ref = references[rotor]
-    ratios = []
-    checked = 0
-    for fam in FAMILIES:
-        if (rotor, fam) not in assemblies:
-            continue  # e.g. free-free-eb cannot build pinned ends (a BasisError, tested in the basis suite)
-        for n in SIZES:
-            system = leading_block(assemblies[rotor, fam], n)
-            found = newton_crossings(rz.campbell(system, **GRID))  # Brent's refinement agrees: test_rezoning
-            est = estimate_critical_speeds(system, found)
-            rows, cols = _pairs(est.speeds, ref)
-            for i, k in zip(rows, cols):
-                true = abs(est[i].speed - ref[k])
-                assert true <= est[i].error, f"{rotor} {fam} N={n}: {est[i]} vs reference {ref[k]:.8g}"
-                if math.isfinite(est[i].error):
-                    ratios.append(est[i].error / max(true, 1e-12 * ref[k]))
-                checked += 1
-            if n >= 10:  # every reference critical speed is found once the series is fair
-                assert len(rows) >= np.sum(ref < 0.9 * GRID["max_speed"])
-    assert checked >= 40
-    record_property("ratios", (min(ratios), float(np.median(ratios))))
-    assert min(ratios) >= 1.0
+def test_estimate_is_never_below_the_true_error(checked_cases):
+    assert len(checked_cases) >= 150
+    below = [(r, f, n, str(e), t) for r, f, n, e, t in checked_cases if not t <= e.error]
+    assert below == []
+
+
+def test_estimate_is_tight_median_overestimate_at_most_five(checked_cases, record_property):
+    ratios = np.array([e.error / t for r, f, n, e, t in checked_cases
+                       if e.resolved and t >= MEASURABLE * e.speed])
+    record_property("ratios", (float(ratios.min()), float(np.median(ratios)), float(ratios.max())))
+    assert ratios.size >= 100  # most estimates are numbers, not "unresolved"
+    assert np.median(ratios) <= 5.0
+
+
+def test_the_law_comes_from_the_family(assemblies):
+    assert convergence_law(assemblies["lee2002", "legendre"]) == "algebraic"
+    assert convergence_law(assemblies["lee2002", "piecewise-legendre"]) == "geometric"
+    est = critical_speeds_with_errors(leading_block(assemblies["lee2002", "piecewise-legendre"], 10), **GRID)
+    assert {e.law for e in est} == {"geometric"} and all(0 < e.rate < 1 for e in est if e.resolved)
 
 
 def test_free_free_eb_at_ten_terms_the_paper_case(assemblies, references):
@@ -138,24 +165,31 @@ def test_free_free_eb_at_ten_terms_the_paper_case(assemblies, references):
 def test_estimate_of_a_converged_series_is_small(assemblies, references):
     est = estimate_critical_speeds(assemblies["lee2002", "piecewise-legendre"],
                                    rz.campbell(assemblies["lee2002", "piecewise-legendre"], **GRID).critical_speeds())
-    # conservative for exponential convergence (it assumes at worst 1/N), yet far below the global families
-    assert np.all(est.errors / est.speeds < 1e-2)
+    # the geometric law: far below the global families (and 10 times below the 1e-2 of the old 1/N rule)
+    assert np.all(est.errors / est.speeds < 1e-3)
     assert np.all(np.abs(est.speeds - references["lee2002"]) <= est.errors)
 
 
-def test_increment_bound_on_an_algebraic_sequence():
-    # Omega_n = 1 + 1/n: error at N is exactly 1/N (closed form); the bound must cover it
-    for N in (6, 10, 20, 40):
+def test_tail_of_an_algebraic_sequence():
+    # Omega_n = 1 + 1/n: the error at N is exactly 1/N (closed form); Richardson with p = 1 recovers it
+    for N in (8, 10, 20, 40):
         seq = 1.0 + 1.0 / np.arange(1, N + 1)
-        assert increment_bound(seq, N) >= 1.0 / N
-        assert increment_bound(seq, N) <= 3.0 / N  # and not absurdly loose
+        fit = tail_estimate(seq, N, "algebraic")
+        assert fit.rate == pytest.approx(1.0)
+        assert 1.0 / N <= fit.error <= 1.01 * SAFETY["algebraic"] / N
 
 
-def test_increment_bound_on_a_geometric_sequence_and_missing_entries():
-    seq = 2.0 + 0.5 ** np.arange(1, 11)
-    assert increment_bound(seq, 10) >= 0.5 ** 10  # the tail sum of 0.5^n beyond n = 10
-    assert increment_bound([1.0, np.nan, 1.1, 1.05, 1.02], 5) == math.inf
-    assert increment_bound([1.0], 1) == math.inf
+def test_tail_of_a_geometric_sequence_and_missing_entries():
+    seq = 2.0 + 0.5 ** np.arange(1, 13)
+    fit = tail_estimate(seq, 12, "geometric")
+    assert fit.rate == pytest.approx(0.5)
+    assert 0.5 ** 12 <= fit.error <= 1.01 * SAFETY["geometric"] * 0.5 ** 12  # the tail sum of 0.5^n beyond 12
+    # a mode lost below size 8 leaves sizes 8..12: enough; lost below 11: unresolved
+    assert tail_estimate(np.r_[np.nan, seq[-5:]], 12, "geometric").resolved
+    assert not tail_estimate(np.r_[np.nan, seq[-2:]], 12, "geometric").resolved
+    assert not tail_estimate([1.0, 1.1, 1.05, 1.02], 6, "algebraic").resolved  # N = 6: too few sizes past 4
+    with pytest.raises(AnalysisError, match="expected one of"):
+        tail_estimate(seq, 12, "exponential")
 
 
 def test_eigenvalue_errors_bound_the_true_error(assemblies):
@@ -168,6 +202,8 @@ def test_eigenvalue_errors_bound_the_true_error(assemblies):
 
 
 def test_format_and_result_objects(assemblies):
+    import json
+
     assert format_with_error(30.7149, 0.043) == "30.71 +/- 0.05"
     assert format_with_error(4.027389, 3.2e-7) == "4.0273890 +/- 0.0000004"
     assert format_with_error(41.7, 12.0) == "42 +/- 20"

@@ -16,23 +16,24 @@ beyond N (theory: docs/theory/convergence.md). Two laws, declared per basis fami
     |v_N - v_inf| ~ C N^-p. A point force (jump in the shear force) gives p = 3
     for the eigenvalue, a point moment (the disk's rotary inertia and gyroscopic
     moment: a jump in the bending moment) p = 1 asymptotically. The rate p is
-    fitted to the upper envelope of the increments, log d_n against log n,
-    (d_n ~ n^-(p+1)), and kept in [P_MIN, P_MAX] = [1, 2]: never slower than the
-    point-moment rate, and never faster than 2, because the fitted rate over a
-    short window of sizes overstates the asymptotic one. The tail is then
-    Richardson's extrapolation of the last block of BLOCK = 4 sizes,
+    fitted to the upper envelope of the increments, log d_n against log n
+    (d_n ~ n^-(p+1)), and kept in [P_MIN, P_MAX] = [1, 1.5]: never slower than
+    the point-moment rate, and not much faster, because a faster rate seen over a
+    few sizes is the point forces' pre-asymptotic one, a false promise for the
+    error still to come (the point moments take over). The tail is then
+    Richardson's extrapolation from the sizes N - k, k = 2 .. BLOCK = 4,
 
-        tail = |v_N - v_{N-4}| / ((N / (N - 4))^p - 1),
+        tail = max_k |v_N - v_{N-k}| / ((N / (N - k))^p - 1),
 
-    which is exact for v_n = v_inf + C n^-p. A block of four sizes spans the
-    periodic stalls of these families (functions of the other symmetry, or of a
-    field that does not couple to the mode, add nothing for one to three sizes).
+    each exact for v_n = v_inf + C n^-p; the largest is kept because a size in a
+    stall (functions of the other symmetry, or of a field that does not couple to
+    the mode, add nothing for one to three sizes) makes its own difference small.
 
 ``"geometric"`` (families that can follow the kinks: piecewise polynomials with
     breakpoints at the disks and bearings). |v_N - v_inf| ~ C rho^N: the rate
     rho and the magnitude are taken from the upper envelope of log d_n against n
-    over the sizes n >= 0.4 N (and >= 4; the decay speeds up with N), rho kept <= RHO_MAX,
-    and the tail is the geometric sum rho env(N) / (1 - rho).
+    over the last GEOMETRIC_WINDOW = 6 increments (the decay speeds up with N),
+    rho kept <= RHO_MAX, and the tail is the geometric sum rho env(N) / (1 - rho).
 
 The upper envelope (the line above every point with the least area under it,
 a small linear program) follows the increments that do add and passes over the
@@ -74,10 +75,10 @@ DEFAULT_CONVERGENCE = "algebraic"
 FIRST_SIZE = 4
 MIN_INCREMENTS = 3
 BLOCK = 4
-P_MIN, P_MAX = 1.0, 2.0
+P_MIN, P_MAX = 1.0, 1.5
 RHO_MAX = 0.9
-GEOMETRIC_WINDOW = 0.4
-SAFETY = {"algebraic": 2.5, "geometric": 20.0}
+GEOMETRIC_WINDOW = 6
+SAFETY = {"algebraic": 1.75, "geometric": 20.0}
 FLOOR = 1e-9
 
 
@@ -135,8 +136,6 @@ def tail_estimate(values, terms: int, law: str = DEFAULT_CONVERGENCE) -> TailEst
     sizes = np.arange(n_top - v.size + 1, n_top + 1)
     lost = np.nonzero(~np.isfinite(v))[0]
     first = max(FIRST_SIZE, sizes[lost[-1] + 1] if lost.size else sizes[0])
-    if law == "geometric":  # the decay speeds up with N: fit the recent sizes only
-        first = max(first, int(GEOMETRIC_WINDOW * n_top))
     v = v[sizes >= first]
     if v.size < MIN_INCREMENTS + 1:
         return _unresolved(law)
@@ -147,10 +146,10 @@ def tail_estimate(values, terms: int, law: str = DEFAULT_CONVERGENCE) -> TailEst
     if law == "algebraic":
         _, slope = upper_envelope(np.log(ns[1:]), np.log(d))
         p = min(max(-slope - 1.0, P_MIN), P_MAX)
-        block = min(BLOCK, v.size - 1)
-        tail = abs(v[-1] - v[-1 - block]) / ((n_top / (n_top - block)) ** p - 1.0)
+        tail = max(abs(v[-1] - v[-1 - k]) / ((n_top / (n_top - k)) ** p - 1.0)
+                   for k in range(2, min(BLOCK, v.size - 1) + 1))
         return TailEstimate(max(SAFETY[law] * tail, floor), law, p)
-    a, b = upper_envelope(ns[1:], np.log(d))
+    a, b = upper_envelope(ns[1:][-GEOMETRIC_WINDOW:], np.log(d[-GEOMETRIC_WINDOW:]))
     rho = min(math.exp(b), RHO_MAX)
     tail = math.exp(a + b * n_top) * rho / (1.0 - rho)
     return TailEstimate(max(SAFETY[law] * tail, floor), law, rho)
