@@ -34,7 +34,8 @@ def test_leading_blocks_of_an_internally_damped_rotor_equal_direct_assembly(lee_
     block = big.leading(8)
     direct = rz.assemble(lee_internal, "legendre", 8)
     for name in ("M", "K_shaft", "C_shaft", "G1", "K_circ1"):
-        assert np.allclose(getattr(block, name), getattr(direct, name), rtol=1e-12, atol=1e-12), name
+        a, b = getattr(block, name), getattr(direct, name)
+        assert np.abs(a - b).max() <= 1e-11 * max(np.abs(b).max(), 1.0), name  # quadrature round-off
     speeds = rz.campbell(block, max_speed=50.0, count=101).critical_speeds().speeds
     expected = rz.campbell(direct, max_speed=50.0, count=101).critical_speeds().speeds
     assert np.allclose(speeds, expected, rtol=1e-8)
@@ -79,3 +80,68 @@ def test_free_shaft_results_are_strict_json():
     system = rz.assemble(free_shaft(), "free-free-eb", 10)
     for result in (rz.campbell(system, max_speed=10.0, count=11), rz.modal(system, 1.0)):
         json.dumps(result.to_dict(), allow_nan=False)
+
+
+def every_dissipation_rotor():
+    """Free ends; a cross-coupled linear bearing, an isotropic one and a tabulated speed-dependent
+    one; external and internal shaft damping; two disks."""
+    tab = {"speeds": [0.0, 20.0, 40.0], "kyy": [400.0, 450.0, 520.0], "kzz": [600.0, 640.0, 700.0],
+           "kyz": [0.0, 40.0, 90.0], "kzy": [0.0, -40.0, -90.0], "cyy": [4.0, 4.5, 5.0], "czz": [4.0, 4.0, 4.0]}
+    bearings = (Bearing(0.0, "linear", {"kyy": 407.4, "kzz": 651.9, "kyz": 30.0, "kzy": -20.0,
+                                        "cyy": 5.0, "czz": 5.0, "cyz": 0.5, "czy": 0.3}),
+                Bearing(0.5, "isotropic", {"k": 500.0, "c": 3.0}),
+                Bearing(1.0, "tabulated", tab))
+    shaft = Shaft(2738.0, 0.02499, external_damping=0.05, internal_damping=0.002)
+    return Rotor(shaft, (Disk(0.3, 0.4, 0.07, 0.05), Disk(0.8, 0.3, 0.06, 0.045)), bearings, name="everything")
+
+
+@pytest.mark.parametrize("family", ["free-free-eb", "eb-modes", "legendre", "piecewise-legendre", "timoshenko"])
+def test_leading_blocks_equal_direct_assembly_for_every_dissipation_and_bearing(family):
+    """Every hierarchical family: the N = 7 block of an N = 10 assembly is the N = 7 model, at
+    speeds where the tabulated bearing changes (its coefficients are evaluated per speed)."""
+    from ritzedu.bases import get_family
+
+    rotor = every_dissipation_rotor()
+    assert get_family(family).hierarchical
+    try:
+        big = rz.assemble(rotor, family, 10)
+        direct = rz.assemble(rotor, family, 7)
+    except rz.errors.BasisError as exc:
+        pytest.skip(str(exc))
+    block = big.leading(7)
+    assert block.sizes == direct.sizes
+    for speed in (0.0, 13.0, 37.0):
+        for a, b in zip(block.matrices(speed), direct.matrices(speed)):
+            assert np.abs(a - b).max() <= 1e-10 * max(np.abs(b).max(), 1.0)
+        lam_block = np.sort_complex(rz.modal(block, speed).eigenvalues)
+        lam_direct = np.sort_complex(rz.modal(direct, speed).eigenvalues)
+        assert np.abs(lam_block - lam_direct).max() <= 1e-8 * np.abs(lam_direct).max()
+
+
+def test_every_field_declares_how_a_restriction_treats_it():
+    """A field added later cannot be dropped: each one has a role, and restrict goes over all."""
+    from dataclasses import fields
+
+    from ritzedu.assembly.system import ROLES
+    from ritzedu.fem.system import FEMSystem
+
+    for cls in (rz.assembly.RitzSystem, FEMSystem):
+        for f in fields(cls):
+            assert not f.init or f.metadata.get("role") in ROLES, f.name
+
+
+def test_damping_scale_scales_every_damping_field():
+    system = rz.assemble(every_dissipation_rotor(), "legendre", 6)
+    scaled = system.with_damping_scale(0.01)
+    assert np.allclose(scaled.C(13.0), 0.01 * system.C(13.0), rtol=1e-13, atol=0)
+    assert np.array_equal(scaled.K_circ1, 0.01 * system.K_circ1) and np.any(system.K_circ1)
+    assert np.array_equal(scaled.bearing_matrices(13.0)[0], system.bearing_matrices(13.0)[0])
+
+
+def test_systems_are_immutable(lee_system):
+    with pytest.raises(ValueError):
+        lee_system.M[0, 0] = 1.0
+    with pytest.raises(AttributeError):
+        lee_system.M = lee_system.M
+    with pytest.raises(TypeError):
+        rz.assembly.RitzSystem(lee_system.rotor, lee_system.bases)  # keyword-only

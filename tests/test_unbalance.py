@@ -217,11 +217,10 @@ class _StiffeningBearing:
 def test_speed_dependent_bearings_are_rebuilt_at_every_speed():
     """Each speed's response equals that of a constant-coefficient rotor with the bearing
     coefficients frozen at that speed (an independent assembly per speed)."""
-    import dataclasses
 
     rotor = isotropic_rotor()
     base = rz.assemble(rotor, "free-free-eb", 6)
-    system = dataclasses.replace(base, _bearing_models=[_StiffeningBearing(500.0, 4.0)] * 2, _cache={})
+    system = base.with_bearing_models([_StiffeningBearing(500.0, 4.0)] * 2)
     speeds = np.array([3.0, 17.0, 35.0])
     for method in ("direct", "modal"):
         r = unbalance_response(system, speeds, method=method)

@@ -34,75 +34,25 @@ LOST_MAC = 0.5
 
 def check_hierarchical(system):
     """Raise :class:`AnalysisError` unless every field's family is hierarchical (nested)."""
-    from ..bases import get_family
-
-    for f, name in system.basis_names.items():
-        family = get_family(name)
-        if not getattr(family, "hierarchical", False):
-            raise AnalysisError(
-                f"basis family {name!r} ({f}) is not hierarchical: its smaller series are not leading "
-                "blocks of the larger matrices, so they cannot be taken from one assembly; assemble "
-                "each size separately")
+    system.check_hierarchical()
 
 
 def leading_sizes(system, terms: int) -> dict:
-    """Field sizes of the model with ``terms`` displacement functions.
-
-    Every field loses the same number of functions, N - terms, so a system
-    assembled with different displacement and rotation sizes keeps their gap.
-    """
-    drop = system.sizes["v"] - int(terms)
-    sizes = {f: n - drop for f, n in system.sizes.items()}
-    if drop < 0 or min(sizes.values()) < 1:
-        raise AnalysisError(
-            f"terms = {terms}: a leading block needs 1 <= terms <= {system.sizes['v']} and at least one "
-            f"function left in every field (sizes {system.sizes})")
-    return sizes
+    """Field sizes of the model with ``terms`` displacement functions (every field loses
+    N - terms functions, so a system with different displacement and rotation sizes keeps their gap)."""
+    return system.leading(terms, check=False).sizes
 
 
 def kept_indices(system, sizes: dict) -> np.ndarray:
     """Indices into q of the first ``sizes[f]`` coordinates of each field, in the order of Eq. 17."""
-    sl = system.slices
-    return np.concatenate([np.arange(sl[f].start, sl[f].start + sizes[f]) for f in sl])
-
-
-def _truncated(basis, n):
-    from ..bases import Basis
-
-    if n == basis.n:
-        return basis
-
-    def evaluate(x):
-        values, slopes = basis.function(x)
-        return values[:, :n], slopes[:, :n]
-
-    return Basis(n, evaluate, basis.quadrature_points, basis.breakpoints,
-                 f"{basis.label} (leading {n})", dict(basis.info))
+    return system.kept_indices(sizes)
 
 
 def leading_block(system, terms: int, check: bool = True):
-    """The size-``terms`` model inside ``system`` (a RitzSystem of a hierarchical family).
-
-    Matrices are the leading blocks by field, shapes (n', n') with
-    n' = sum of the kept sizes; bases are the first functions of each basis.
-    """
-    from ..assembly import RitzSystem
-
-    if check:
-        check_hierarchical(system)
-    sizes = leading_sizes(system, terms)
-    if sizes == system.sizes:
-        return system
-    idx = kept_indices(system, sizes)
-
-    def sub(a):
-        return a[np.ix_(idx, idx)]
-
-    bases = {f: _truncated(b, sizes[f]) for f, b in system.bases.items()}
-    bearings = [(py[idx], pz[idx]) for py, pz in system.bearing_values]
-    return RitzSystem(system.rotor, bases, dict(system.basis_names), sub(system.M), sub(system.K_shaft),
-                      sub(system.C_shaft), sub(system.G1), system.nodes, system.weights, bearings,
-                      list(system._bearing_models))
+    """The size-``terms`` model inside ``system`` (a RitzSystem of a hierarchical family):
+    :meth:`RitzSystem.leading <ritzedu.assembly.RitzSystem.leading>`, which keeps every matrix
+    the system holds (M, K_shaft, C_shaft, G1, K_circ1, ...) by going over its fields."""
+    return system.leading(terms, check=check)
 
 
 def _state_indices(big, small):

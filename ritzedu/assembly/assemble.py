@@ -136,4 +136,5 @@ def assemble(rotor, basis="free-free-eb", terms: int = 10, rotation_basis=None, 
         C_shaft += shaft.internal_damping * K
         ops = dissipation.strain_operators(vals, sl, n)
         K_circ1 = dissipation.internal_circulatory(ops, w, kappa, shaft.internal_damping)
-    return RitzSystem(rotor, bases, names, M, K, C_shaft, G1, x, w, bearing_values, models, K_circ1=K_circ1)
+    return RitzSystem(rotor=rotor, bases=bases, basis_names=names, M=M, K_shaft=K, C_shaft=C_shaft, G1=G1,
+                      K_circ1=K_circ1, nodes=x, weights=w, bearing_values=bearing_values, bearing_models=models)

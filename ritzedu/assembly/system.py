@@ -9,24 +9,46 @@ dependent bearing rebuilds only its own 2x2 coefficient sums.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
 
-__all__ = ["FIELDS", "RitzSystem"]
+__all__ = ["FIELDS", "ROLES", "RitzSystem", "system_field"]
 
 #: the four Ritz fields in the order of Eq. 17
 FIELDS = ("v", "alpha", "w", "beta")
 
 
-@dataclass(eq=False)
+def system_field(role, *, damping=False, **kwargs):
+    """A dataclass field tagged with how a restriction to fewer coordinates treats it.
+
+    Roles: ``"matrix"`` (an (n, n) array over q: keep the rows and columns of the kept
+    coordinates), ``"coordinate vectors"`` (a sequence of tuples of (n,) arrays over q, the
+    bearing basis values: keep the kept entries), ``"bases"`` (dict field -> Basis: keep the
+    leading functions), ``"shared"`` (independent of the coordinates: kept as it is).
+    ``damping=True`` marks a matrix that scales with the rotor's damping
+    (:meth:`RitzSystem.with_damping_scale`).
+    """
+    return field(metadata={"role": role, "damping": damping}, **kwargs)
+
+
+ROLES = ("matrix", "coordinate vectors", "bases", "shared")
+
+
+@dataclass(eq=False, frozen=True, kw_only=True)
 class RitzSystem:
-    """Assembled Ritz model of a rotor. Matrices are dimensionless (SPEC section 4).
+    """Assembled Ritz model of a rotor. Matrices are dimensionless (theory: docs/theory/matrices.md).
+
+    Construction is keyword-only and the system is immutable: its matrices are read-only and
+    attributes cannot be assigned. Derived systems (:meth:`restrict`, :meth:`leading`,
+    :meth:`with_damping_scale`) are built by going over every dataclass field by its declared
+    role (see :func:`system_field`), so a field added later is carried along, never dropped.
 
     Attributes
     ----------
     rotor : Rotor
     bases : dict field -> Basis, for fields ``"v", "alpha", "w", "beta"``.
+    basis_names : dict field -> registered family name.
     sizes : dict field -> int
     slices : dict field -> slice into q
     M : (n, n) inertia matrix (Eqs. 9, 10, 18), symmetric positive definite.
@@ -38,25 +60,139 @@ class RitzSystem:
     K_circ1 : (n, n) circulatory stiffness per unit speed from internal damping,
         skew-symmetric (zero without internal damping); K(Omega) includes Omega K_circ1.
     nodes, weights : the quadrature rule used, shapes ``(m,)``.
+    bearing_values : per bearing, (psi_y(x_b), psi_z(x_b)), each (n,) over the full q.
+    bearing_models : per bearing, the model object giving its coefficients at a speed.
     """
 
-    rotor: object
-    bases: dict
-    basis_names: dict
-    M: np.ndarray
-    K_shaft: np.ndarray
-    C_shaft: np.ndarray
-    G1: np.ndarray
-    nodes: np.ndarray
-    weights: np.ndarray
-    bearing_values: list  # per bearing: (psi_y(x_b), psi_z(x_b)) over the full q
-    _bearing_models: list = field(repr=False, default_factory=list)
-    _cache: dict = field(repr=False, default_factory=dict)
-    K_circ1: np.ndarray | None = None
+    rotor: object = system_field("shared")
+    bases: dict = system_field("bases")
+    basis_names: dict = system_field("shared")
+    M: np.ndarray = system_field("matrix")
+    K_shaft: np.ndarray = system_field("matrix")
+    C_shaft: np.ndarray = system_field("matrix", damping=True)
+    G1: np.ndarray = system_field("matrix")
+    K_circ1: np.ndarray | None = system_field("matrix", damping=True, default=None)
+    nodes: np.ndarray = system_field("shared")
+    weights: np.ndarray = system_field("shared")
+    bearing_values: tuple = system_field("coordinate vectors", default=())
+    bearing_models: tuple = system_field("shared", default=())
+    _cache: dict = field(init=False, repr=False, compare=False, default_factory=dict)
 
     def __post_init__(self):
+        n = np.shape(self.M)[0]
         if self.K_circ1 is None:
-            self.K_circ1 = np.zeros_like(self.K_shaft)
+            object.__setattr__(self, "K_circ1", np.zeros((n, n)))
+        if len(self.bearing_values) != len(self.bearing_models):
+            raise ValueError(f"bearing_values ({len(self.bearing_values)}) and bearing_models "
+                             f"({len(self.bearing_models)}) must have one entry per bearing")
+        for f in fields(self):
+            role = f.metadata.get("role")
+            value = getattr(self, f.name)
+            if role == "matrix" and value is not None:
+                value = np.asarray(value, dtype=float)
+                if value.shape != (n, n):
+                    raise ValueError(f"{f.name}: expected shape {(n, n)}, got {value.shape}")
+                object.__setattr__(self, f.name, _frozen(value))
+            elif role == "coordinate vectors":
+                object.__setattr__(self, f.name, tuple(tuple(_frozen(np.asarray(v, dtype=float)) for v in pair)
+                                                       for pair in value))
+        object.__setattr__(self, "bearing_models", tuple(self.bearing_models))
+
+    # -- derived systems (generic over every field) -------------------------------------
+    def _derived(self, **transforms):
+        """A copy with field ``name`` replaced by ``transforms[role or name](value)``."""
+        changes = {}
+        for f in fields(self):
+            if not f.init:
+                continue
+            role = f.metadata.get("role")
+            if role not in ROLES:
+                raise TypeError(f"{type(self).__name__}.{f.name} declares no role (one of {', '.join(ROLES)}): "
+                                "every field must say how a restriction treats it")
+            fn = transforms.get(f.name, transforms.get(role))
+            if fn is not None:
+                changes[f.name] = fn(f, getattr(self, f.name))
+        return replace(self, **changes)
+
+    def kept_indices(self, sizes: dict) -> np.ndarray:
+        """Indices into q of the first ``sizes[f]`` coordinates of each field, in the order of Eq. 17."""
+        sl = self.slices
+        for f in FIELDS:
+            if f not in sizes or not 1 <= int(sizes[f]) <= self.sizes[f]:
+                raise ValueError(f"sizes[{f!r}] = {sizes.get(f)!r}: expected a whole number from 1 to "
+                                 f"{self.sizes[f]}")
+        return np.concatenate([np.arange(sl[f].start, sl[f].start + int(sizes[f])) for f in FIELDS])
+
+    def restrict(self, sizes: dict) -> "RitzSystem":
+        """The system on the first ``sizes[f]`` coordinates of each field (a Galerkin restriction).
+
+        Every matrix field keeps the rows and columns of the kept coordinates, the bearing
+        values their kept entries, each basis its leading functions; nothing is integrated
+        again. For a hierarchical family this *is* the smaller Ritz model (:meth:`leading`).
+        """
+        sizes = {f: int(sizes[f]) if f in sizes else None for f in FIELDS}
+        if sizes == self.sizes:
+            return self
+        idx = self.kept_indices(sizes)
+        n = self.n
+
+        def matrix(f, a):
+            return None if a is None else a[np.ix_(idx, idx)]
+
+        def vectors(f, pairs):
+            return tuple(tuple(v[idx] for v in pair) for pair in pairs)
+
+        def bases(f, b):
+            return {k: _truncated(basis, sizes[k]) for k, basis in b.items()}
+
+        def shared(f, value):
+            if isinstance(value, np.ndarray) and value.shape[:1] == (n,) and value.ndim == 2:
+                raise TypeError(f"{type(self).__name__}.{f.name} is an ({n}, n) array declared 'shared': "
+                                "declare it a 'matrix' so that restrictions keep it consistent")
+            return value
+
+        return self._derived(matrix=matrix, **{"coordinate vectors": vectors}, bases=bases, shared=shared)
+
+    def leading(self, terms: int, check: bool = True) -> "RitzSystem":
+        """The size-``terms`` model inside this one (every field loses N - ``terms`` functions).
+
+        For a hierarchical family (:attr:`BasisFamily.hierarchical`) the first functions of
+        the size-N basis are the size-n basis, so this equals a direct assembly at
+        ``terms``; ``check`` raises :class:`~ritzedu.errors.AnalysisError` otherwise.
+        """
+        from ..errors import AnalysisError
+
+        if check:
+            self.check_hierarchical()
+        if isinstance(terms, bool) or not isinstance(terms, (int, np.integer)):
+            raise AnalysisError(f"terms = {terms!r}: expected a whole number")
+        drop = self.sizes["v"] - int(terms)
+        sizes = {f: n - drop for f, n in self.sizes.items()}
+        if drop < 0 or min(sizes.values()) < 1:
+            raise AnalysisError(
+                f"terms = {terms}: a leading block needs 1 <= terms <= {self.sizes['v']} and at least one "
+                f"function left in every field (sizes {self.sizes})")
+        return self.restrict(sizes)
+
+    def check_hierarchical(self):
+        """Raise :class:`AnalysisError` unless every field's family is hierarchical (nested)."""
+        from ..bases import get_family
+        from ..errors import AnalysisError, RegistryError
+
+        for f, name in self.basis_names.items():
+            try:
+                family = get_family(name)
+            except RegistryError:
+                family = None
+            if not getattr(family, "hierarchical", False):
+                raise AnalysisError(
+                    f"basis family {name!r} ({f}) is not hierarchical: its smaller series are not leading "
+                    "blocks of the larger matrices, so they cannot be taken from one assembly; assemble "
+                    "each size separately")
+
+    def with_bearing_models(self, models) -> "RitzSystem":
+        """A copy with other bearing models (one per bearing, same stations)."""
+        return replace(self, bearing_models=tuple(models))
 
     # -- sizes ---------------------------------------------------------------
     @property
@@ -97,7 +233,7 @@ class RitzSystem:
         n = self.n
         Kb = np.zeros((n, n))
         Cb = np.zeros((n, n))
-        for model, (py, pz) in zip(self._bearing_models, self.bearing_values):
+        for model, (py, pz) in zip(self.bearing_models, self.bearing_values):
             k, c = model.coefficients(float(speed))
             rows = (py, pz)
             for i in range(2):
@@ -121,7 +257,7 @@ class RitzSystem:
 
     @property
     def _bearings_vary(self) -> bool:
-        return any(m.speed_dependent for m in self._bearing_models)
+        return any(m.speed_dependent for m in self.bearing_models)
 
     def K(self, speed: float = 0.0) -> np.ndarray:
         """Stiffness K (Eq. 20) at ``speed``: shaft, bearings and the circulatory
@@ -133,16 +269,19 @@ class RitzSystem:
         return self.C_shaft + self.bearing_matrices(speed)[1]
 
     def with_damping_scale(self, factor: float) -> "RitzSystem":
-        """A copy whose whole damping is ``factor`` times this one's: the shaft dissipation
-        C_shaft, the circulatory Omega K_circ1 that internal damping brings, and every
-        bearing's damping coefficients (the paper's 1 % case is ``factor = 0.01``)."""
-        from dataclasses import replace
-
+        """A copy whose whole damping is ``factor`` times this one's: every matrix field marked
+        ``damping`` (the shaft dissipation C_shaft, the circulatory K_circ1 that internal
+        damping brings) and every bearing's damping coefficients (the paper's 1 % case is
+        ``factor = 0.01``)."""
         factor = float(factor)
         if factor == 1.0:
             return self
-        return replace(self, C_shaft=factor * self.C_shaft, K_circ1=factor * self.K_circ1,
-                       _bearing_models=[_ScaledDamping(m, factor) for m in self._bearing_models], _cache={})
+
+        def scaled(f, a):
+            return a if not f.metadata["damping"] or a is None else factor * a
+
+        return self._derived(matrix=scaled,
+                             bearing_models=lambda f, ms: tuple(_ScaledDamping(m, factor) for m in ms))
 
     def spin_acceleration_stiffness(self) -> np.ndarray:
         """K_acc with which a changing spin enters the equations: + Omega' K_acc q.
@@ -304,3 +443,26 @@ class _ScaledDamping:
     def coefficients(self, speed):
         k, c = self.model.coefficients(speed)
         return k, self.factor * np.asarray(c)
+
+
+def _frozen(a):
+    """``a`` read-only; a writeable array is copied first, so the caller's array stays writeable."""
+    if a.flags.writeable:
+        a = a.copy()
+        a.flags.writeable = False
+    return a
+
+
+def _truncated(basis, n):
+    """The first ``n`` functions of ``basis`` (itself when it has ``n``)."""
+    from ..bases import Basis
+
+    if n == basis.n:
+        return basis
+
+    def evaluate(x):
+        values, slopes = basis.function(x)
+        return values[:, :n], slopes[:, :n]
+
+    return Basis(n, evaluate, basis.quadrature_points, basis.breakpoints,
+                 f"{basis.label} (leading {n})", dict(basis.info))

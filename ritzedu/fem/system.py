@@ -36,7 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..assembly.quadrature import composite_rule
-from ..assembly.system import FIELDS, RitzSystem
+from ..assembly.system import FIELDS, RitzSystem, system_field
 from ..bases.base import holds_displacement, holds_rotation
 from .element import element_matrices
 from .hats import hat_basis
@@ -49,14 +49,14 @@ DEFAULT_ELEMENTS = 20
 NAME = "timoshenko-fe"
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, frozen=True, kw_only=True)
 class FEMSystem(RitzSystem):
     """A :class:`~ritzedu.assembly.RitzSystem` from finite elements; ``mesh`` is its :class:`Mesh`."""
 
-    mesh: Mesh | None = None
+    mesh: Mesh | None = system_field("shared", default=None)
     #: A of the gyroscopic energy T_g = -Omega q_t^T A q (G1 = A^T - A); it couples displacement
     #: dofs too, because an element's rotation depends on its nodal displacements
-    gyro_A: np.ndarray | None = None
+    gyro_A: np.ndarray | None = system_field("matrix", default=None)
 
     def spin_acceleration_stiffness(self) -> np.ndarray:
         """K_acc = -A (see :meth:`RitzSystem.spin_acceleration_stiffness`)."""
@@ -164,6 +164,7 @@ def assemble_fem(rotor, elements: int = DEFAULT_ELEMENTS) -> FEMSystem:
         kept_nodes = [i for i in range(nn) if k * nn + i not in held]
         bases[f] = hat_basis(mesh.x, kept_nodes, f"{NAME} hats ({f}, {len(kept_nodes)} nodes)")
     x, w = composite_rule(2, mesh.x[1:-1])
-    return FEMSystem(rotor, bases, {f: NAME for f in FIELDS}, 0.5 * (M + M.T), 0.5 * (K + K.T),
-                     0.5 * (C_shaft + C_shaft.T), 0.5 * (G1 - G1.T), x, w, bearing_values, models,
-                     K_circ1=0.5 * (K_circ1 - K_circ1.T), mesh=mesh, gyro_A=A[sub])
+    return FEMSystem(rotor=rotor, bases=bases, basis_names={f: NAME for f in FIELDS}, M=0.5 * (M + M.T),
+                     K_shaft=0.5 * (K + K.T), C_shaft=0.5 * (C_shaft + C_shaft.T), G1=0.5 * (G1 - G1.T),
+                     K_circ1=0.5 * (K_circ1 - K_circ1.T), nodes=x, weights=w, bearing_values=bearing_values,
+                     bearing_models=models, mesh=mesh, gyro_A=A[sub])
