@@ -1,0 +1,170 @@
+"""Crossing refinement: the one place where a speed with a property of a tracked mode is solved.
+
+Two crossings are solved for a mode followed by its eigenvector (:mod:`ritzedu.analysis.tracking`)
+(theory: docs/theory/state_space.md, docs/theory/stability.md):
+
+* a **critical speed** of order m: Im lambda(Omega) = m Omega (m = 1: the 1X line);
+* an **onset of instability**: Re lambda(Omega) = 0.
+
+:func:`critical_crossing` and :func:`onset_crossing` take a bracket [a, b] (from a speed grid)
+and a reference state vector of the mode. A critical speed is first refined by Newton's method
+in the second-order form (:mod:`ritzedu.analysis.newton`, quadratic, one small linear solve per
+step) from the linear interpolation of the bracket; the result is accepted only when it lies in
+the bracket and the mode followed from the reference there has the same eigenvalue. Otherwise,
+and for onsets, the bracketed root is found by :func:`refine_root` (Brent's method), the mode
+being re-identified at every trial speed. :func:`critical_crossing_near` continues a critical
+speed from a nearby guess without a bracket (leading blocks of another size).
+
+Results are ``(speed, eigenvalue, state vector)`` or None when the bracket holds no clean
+crossing of that mode (its identity changed inside the interval).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .tracking import LOST_MAC, follow, mac
+
+__all__ = ["refine_root", "critical_crossing", "critical_crossing_near", "onset_crossing"]
+
+
+def refine_root(f, a, b, xtol=1e-10):
+    """The root of ``f`` in [a, b] by Brent's method, to ``xtol`` absolute (plus 4 eps relative).
+
+    ``f(a)`` and ``f(b)`` must have opposite signs (or one be zero); returns None otherwise.
+    """
+    from scipy.optimize import brentq
+
+    memo = {}
+
+    def g(x):
+        x = float(x)
+        if x not in memo:
+            memo[x] = float(f(x))
+        return memo[x]
+
+    fa, fb = g(a), g(b)
+    if fa == 0.0:
+        return float(a)
+    if fb == 0.0:
+        return float(b)
+    if np.sign(fa) == np.sign(fb) or not (np.isfinite(fa) and np.isfinite(fb)):
+        return None
+    return float(brentq(g, float(a), float(b), xtol=xtol, rtol=4 * np.finfo(float).eps))
+
+
+def _tracked(system, reference_vector, reference_eigenvalue, solver):
+    cache = {}
+
+    def at(speed):
+        speed = float(speed)
+        if speed not in cache:
+            cache[speed] = follow(system, speed, reference_vector, reference_eigenvalue, solver)
+        return cache[speed]
+
+    return at
+
+
+def _newton(system, speed, lam, vector, order, xtol):
+    """Newton's method from ``(speed, lam, vector)``: ``(speed, lambda)`` or None."""
+    from .newton import newton_critical_speed
+
+    found = newton_critical_speed(system, speed, lam, vector[: system.n], order, xtol=0.1 * xtol)
+    if found is None:
+        return None
+    root, lam_n, q = found
+    if mac(system, vector[: system.n], q)[0, 0] < LOST_MAC:
+        return None
+    return root, lam_n
+
+
+def _accept(at, root, lam_newton, order):
+    """The followed mode at ``root`` if it is the one Newton converged to."""
+    lam, vec = at(root)
+    if abs(lam - lam_newton) <= 1e-6 * max(abs(lam_newton), 1.0):
+        return float(root), complex(lam), vec
+    return None
+
+
+def critical_crossing(system, a, b, reference_vector, order=1, xtol=1e-10, reference_eigenvalue=None,
+                      solver=None):
+    """The critical speed of order ``order`` in [a, b] of the mode like ``reference_vector`` (2n,).
+
+    Solves Im lambda(Omega) = order * Omega for the mode followed from the reference (see the
+    module docstring). Returns ``(speed, eigenvalue, vector)`` or None when Im lambda - order
+    Omega of the followed mode does not change sign on [a, b].
+    """
+    at = _tracked(system, reference_vector, reference_eigenvalue, solver)
+
+    def gap(speed):
+        return at(speed)[0].imag - order * speed
+
+    ga, gb = gap(a), gap(b)
+    if np.sign(ga) == np.sign(gb) and ga != 0.0 and gb != 0.0:
+        return None
+    if solver is None:
+        guess = a + (b - a) * ga / (ga - gb) if ga != gb else 0.5 * (a + b)
+        lam, vec = at(guess)
+        found = _newton(system, guess, lam, vec, order, xtol)
+        if found is not None and a <= found[0] <= b:
+            accepted = _accept(at, *found, order)
+            if accepted is not None:
+                return accepted
+    root = refine_root(gap, a, b, xtol)
+    if root is None:
+        return None
+    lam, vec = at(root)
+    return float(root), complex(lam), vec
+
+
+def critical_crossing_near(system, speed, reference_vector, order=1, xtol=1e-10, reference_eigenvalue=None,
+                           max_steps=12):
+    """The critical speed nearest ``speed`` of the mode like ``reference_vector``, without a bracket.
+
+    Newton's method from ``speed`` first; when it fails or lands on another mode, a bracket
+    is searched by steps of growing length (5 % of the speed, doubling) towards the side where
+    Im lambda - order Omega shrinks, then refined by :func:`critical_crossing`. Returns
+    ``(speed, eigenvalue, vector)`` or None.
+    """
+    at = _tracked(system, reference_vector, reference_eigenvalue, None)
+    speed = float(speed)
+    lam, vec = at(speed)
+    found = _newton(system, speed, lam, vec, order, xtol)
+    if found is not None:
+        accepted = _accept(at, *found, order)
+        if accepted is not None:
+            return accepted
+
+    def gap(s):
+        return at(s)[0].imag - order * s
+
+    g0 = gap(speed)
+    h = 0.05 * max(speed, 1.0)
+    direction = 1.0 if gap(speed + 1e-3 * h) * g0 < g0 * g0 else -1.0
+    lo = speed
+    for _ in range(max_steps):
+        hi = max(lo + direction * h, 0.0)
+        if hi == lo:
+            return None
+        if np.sign(gap(hi)) != np.sign(g0):
+            a, b = sorted((lo, hi))
+            return critical_crossing(system, a, b, at(lo)[1], order, xtol, at(lo)[0])
+        lo, h = hi, 2.0 * h
+    return None
+
+
+def onset_crossing(system, a, b, reference_vector, xtol=1e-10, threshold=0.0, reference_eigenvalue=None):
+    """Where Re lambda of the mode like ``reference_vector`` crosses zero in [a, b] (onset or
+    restabilisation): ``(speed, eigenvalue, vector)`` or None.
+
+    When round-off hides the sign change of Re lambda itself, the crossing of Re lambda =
+    ``threshold`` (the level that decides what counts as unstable) is taken instead.
+    """
+    at = _tracked(system, reference_vector, reference_eigenvalue, None)
+    root = refine_root(lambda s: at(s)[0].real, a, b, xtol)
+    if root is None and threshold:
+        root = refine_root(lambda s: at(s)[0].real - threshold, a, b, xtol)
+    if root is None:
+        return None
+    lam, vec = at(root)
+    return float(root), complex(lam), vec
