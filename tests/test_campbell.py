@@ -78,7 +78,7 @@ def test_two_x_line(lee_campbell):
 def test_campbell_json_shape(lee_campbell):
     data = lee_campbell.to_dict(branches=range(3))
     assert len(data["speeds"]) == 201 and len(data["branches"]) == 3
-    assert set(data["branches"][0]) == {"frequency", "log_decrement", "whirl"}
+    assert set(data["branches"][0]) == {"frequency", "log_decrement", "whirl", "rigid_body"}
     assert len(data["branches"][0]["frequency"]) == 201
 
 

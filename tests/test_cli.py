@@ -25,7 +25,9 @@ def test_critical_json_schema(capsys):
     speeds = [c["speed"] for c in data["critical_speeds"]]
     assert speeds == sorted(speeds) and len(speeds) == 6
     for c in data["critical_speeds"]:
-        assert set(c) == {"speed", "log_decrement", "damping_ratio", "whirl", "speed_rpm"}
+        assert set(c) == {"speed", "log_decrement", "damping_ratio", "whirl", "speed_rpm", "amplification_factor",
+                          "amplification_source"}
+        assert c["amplification_factor"] == pytest.approx(1 / (2 * c["damping_ratio"]))
         assert c["whirl"] in ("forward", "backward", "mixed")
         assert c["speed_rpm"] == pytest.approx(c["speed"] / 0.0016 * 60 / (2 * 3.141592653589793))
 
@@ -36,7 +38,8 @@ def test_modal_json_schema(capsys):
     assert code == 0 and data["speed"] == 4.0
     freqs = [m["frequency"] for m in data["modes"]]
     assert freqs == sorted(freqs)
-    assert set(data["modes"][0]) == {"frequency", "log_decrement", "damping_ratio", "whirl"}
+    assert set(data["modes"][0]) == {"frequency", "log_decrement", "damping_ratio", "whirl", "rigid_body"}
+    assert not any(m["rigid_body"] for m in data["modes"])
 
 
 def test_campbell_json_and_plot(capsys, tmp_path):

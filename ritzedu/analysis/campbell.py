@@ -1,52 +1,45 @@
 """Campbell diagram: whirl frequencies against spin speed, branches tracked by mode identity.
 
-Branches are followed from one speed to the next by assigning modes so that the
-summed modal assurance criterion of the eigenvectors is largest (Hungarian
-assignment, ``scipy.optimize.linear_sum_assignment``), not by sorting, so that
-branches that cross or veer keep their labels (SPEC section 5). The MAC uses
-the mass inner product of the displacement parts:
-MAC_ij = |q_i^H M q_j|^2 / ((q_i^H M q_i)(q_j^H M q_j)).
+Branches are followed from one speed to the next by assigning modes so that the summed
+modal assurance criterion of the eigenvectors is largest (Hungarian assignment,
+:func:`ritzedu.analysis.tracking.match`), not by sorting, so that branches that cross or veer
+keep their labels (theory: docs/theory/state_space.md). The MAC uses the mass inner product of
+the displacement parts: MAC_ij = |q_i^H M q_j|^2 / ((q_i^H M q_i)(q_j^H M q_j)).
+
+The sweep is streamed: per speed it keeps the eigenvalues, whirl ratios and labels and a
+rigid-body mask (:func:`~ritzedu.analysis.eigen.rigid_body_mask`); the eigenvectors of every
+speed are kept only with ``keep_vectors=True`` (otherwise :meth:`CampbellResult.vectors_at`
+recomputes one speed's exactly). The cost is estimated and checked against the budget of
+:mod:`ritzedu.analysis.budget` before anything is allocated.
 """
 
 from __future__ import annotations
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
 
-from ..tables import html_table, text_table
-from .eigen import EigenvalueQuantities, classify_modes, eigensolve, half_spectrum, real_matmul
+from ..results import DEFAULT_BASIS, DEFAULT_TERMS, Result, freeze
+from .eigen import (EigenvalueQuantities, check_trust, classify_modes, eigensolve, half_spectrum,
+                    rigid_body_mask)
+from .tracking import mac, match
 
 __all__ = ["mac", "CampbellResult", "campbell", "speed_grid"]
 
 
-def mac(system, a, b):
-    """Mass-weighted modal assurance criterion between state vectors ``a`` (2n, i) and ``b`` (2n, j)."""
-    n = system.n
-    qa, qb = a[:n], b[:n]
-    Mb = real_matmul(system.M, qb)
-    cross = np.abs(qa.conj().T @ Mb) ** 2
-    na = np.sum(qa.conj() * real_matmul(system.M, qa), axis=0).real
-    nb = np.sum(qb.conj() * Mb, axis=0).real
-    return cross / np.outer(na, nb)
+def speed_grid(spec=None, max_speed=50.0, count=201, system=None):
+    """Speeds from ``"START:STOP:COUNT"`` or a sequence; default ``linspace(0, max_speed, count)``.
 
-
-def _match(system, previous, lam_prev, vectors, lam):
-    """Permutation p so that column p[k] of ``vectors`` continues column k of ``previous``."""
-    score = mac(system, previous, vectors)
-    # a small eigenvalue-distance term breaks ties between degenerate modes (e.g. at zero speed)
-    scale = max(np.abs(lam_prev).max(), 1.0)
-    dist = np.abs(lam_prev[:, None] - lam[None, :]) / scale
-    rows, cols = linear_sum_assignment(-(score - 1e-3 * dist))
-    perm = np.empty_like(cols)
-    perm[rows] = cols
-    return perm
-
-
-def speed_grid(spec=None, max_speed=50.0, count=201):
-    """Speeds from ``"START:STOP:COUNT"`` or a sequence; default ``linspace(0, max_speed, count)``."""
+    With ``system``, a sweep of that many speeds is checked against the budget
+    (:func:`ritzedu.analysis.budget.check_sweep`) before the grid is built.
+    """
     from ..errors import AnalysisError
+    from .budget import check_sweep
+
+    def check(num):
+        if system is not None:
+            check_sweep(f"a sweep of {num} speeds on {system.n} coordinates", num, system.n)
 
     if spec is None:
+        check(int(count))
         return np.linspace(0.0, float(max_speed), int(count))
     if isinstance(spec, str):
         parts = spec.split(":")
@@ -60,113 +53,147 @@ def speed_grid(spec=None, max_speed=50.0, count=201):
             raise AnalysisError(
                 f"speeds = {spec!r}: need 0 <= START < STOP and COUNT >= 2"
             )
+        check(num)
         return np.linspace(start, stop, num)
     speeds = np.asarray(spec, dtype=float).ravel()
     if speeds.size < 1 or not np.all(np.isfinite(speeds)) or np.any(speeds < 0):
         raise AnalysisError("speeds: expected finite, non-negative speeds")
     if np.any(np.diff(speeds) <= 0):
         raise AnalysisError("speeds: expected strictly increasing speeds")
+    check(speeds.size)
     return speeds
 
 
-class CampbellResult(EigenvalueQuantities):
+class CampbellResult(Result, EigenvalueQuantities):
     """Tracked eigenvalue branches over a speed grid.
 
     Attributes
     ----------
     speeds : (s,) dimensionless spin speeds
     eigenvalues : (s, b) complex, branch k at speed i (Im >= 0)
-    vectors : (s, 2n, b) complex right eigenvectors (state), when kept
+    vectors : (s, 2n, b) complex right eigenvectors (state), only with ``keep_vectors=True``
+        (else None; :meth:`vectors_at` gives one speed's)
     whirl_ratios : (s, b); whirl : (s, b) labels
+    rigid : (s, b) True for rigid-body modes (no strain energy within round-off)
     frequencies, log_decrements, damping_ratios : (s, b)
+
+    Arrays are read-only.
     """
 
-    def __init__(self, system, speeds, eigenvalues, vectors, whirl_ratios, whirl):
+    def __init__(self, system, speeds, eigenvalues, vectors, whirl_ratios, whirl, rigid=None):
         self.system = system
-        self.speeds = speeds
-        self.eigenvalues = eigenvalues
-        self.vectors = vectors
-        self.whirl_ratios = whirl_ratios
-        self.whirl = whirl
+        self.speeds = freeze(np.asarray(speeds, dtype=float))
+        self.eigenvalues = freeze(eigenvalues)
+        self.vectors = freeze(vectors)
+        self.whirl_ratios = freeze(whirl_ratios)
+        self.whirl = freeze(whirl)
+        self.rigid = freeze(np.zeros(eigenvalues.shape, dtype=bool) if rigid is None else rigid)
 
     @property
     def n_branches(self):
         return self.eigenvalues.shape[1]
+
+    def vectors_at(self, i):
+        """Right eigenvectors (2n, b) of the branches at speed index ``i`` (kept, or recomputed:
+        the same eigensolve gives the same eigenvalues, each branch takes its own)."""
+        if self.vectors is not None:
+            return self.vectors[i]
+        lam, vec = eigensolve(self.system, self.speeds[i])
+        idx = half_spectrum(lam)
+        lam, vec = lam[idx], vec[:, idx]
+        pick = np.argmin(np.abs(self.eigenvalues[i][:, None] - lam[None, :]), axis=1)
+        return vec[:, pick]
 
     def branch_whirl(self, k):
         """Dominant whirl label of branch k over the speed range (majority of speeds > 0)."""
         labels = list(self.whirl[self.speeds > 0, k]) or list(self.whirl[:, k])
         return max(("forward", "backward", "mixed"), key=labels.count)
 
-    def critical_speeds(self, orders=(1,), branches=None, xtol=1e-10):
-        """Crossings of the branches with the lines Im(lambda) = order * Omega (SPEC section 5)."""
+    def critical_speeds(self, orders=(1,), branches=None, xtol=1e-10, all_modes=False):
+        """Crossings of the branches with the lines Im(lambda) = order * Omega (see
+        :func:`ritzedu.analysis.critical.critical_speeds`: overdamped modes only with ``all_modes``)."""
         from .critical import critical_speeds
 
-        return critical_speeds(self, orders=orders, branches=branches, xtol=xtol)
+        return critical_speeds(self, orders=orders, branches=branches, xtol=xtol, all_modes=all_modes)
 
     def to_dict(self, branches=None):
+        """Strict JSON data: speeds and, per branch, frequency, log_decrement (null where
+        infinite: a non-oscillating mode), whirl and rigid_body."""
+        from ..results import jsonable
+
         ks = range(self.n_branches) if branches is None else branches
-        return {
-            "speeds": self.speeds.tolist(),
+        return jsonable({
+            "speeds": self.speeds,
             "branches": [
                 {
-                    "frequency": self.frequencies[:, k].tolist(),
-                    "log_decrement": self.log_decrements[:, k].tolist(),
+                    "frequency": self.frequencies[:, k],
+                    "log_decrement": self.log_decrements[:, k],
                     "whirl": [str(w) for w in self.whirl[:, k]],
+                    "rigid_body": bool(self.rigid[:, k].all()),
                 }
                 for k in ks
             ],
-        }
+        })
 
-    def plot(self, ax=None, **kwargs):
-        """The Campbell diagram (see :func:`ritzedu.plotting.plot_campbell`)."""
+    def _data(self):
+        return self.to_dict()
+
+    def _plot(self, ax, **kwargs):
         from ..plotting import plot_campbell
 
         return plot_campbell(self, ax=ax, **kwargs)
 
-    def _rows(self, count):
-        k = min(count, self.n_branches)
-        return [[j + 1, self.frequencies[0, j], self.frequencies[-1, j], self.branch_whirl(j)] for j in range(k)]
+    def _columns(self):
+        return ["branch", "freq. at first speed", "freq. at last speed", "whirl"]
 
-    _HEAD = ["branch", "freq. at first speed", "freq. at last speed", "whirl"]
+    def _rows(self):
+        return [[j + 1, self.frequencies[0, j], self.frequencies[-1, j], self.branch_whirl(j)]
+                for j in range(self.n_branches)]
 
-    def __str__(self):
+    _display_rows = 12
+
+    def _title(self):
         return (f"Campbell diagram of {self.system.rotor.name!r}, speeds {self.speeds[0]:g} to "
-                f"{self.speeds[-1]:g} ({self.speeds.size} points, {self.system.label})\n"
-                + text_table(self._HEAD, self._rows(12)))
+                f"{self.speeds[-1]:g} ({self.speeds.size} points, {self.system.label})")
 
     def __repr__(self):
         return f"<CampbellResult {self.speeds.size} speeds x {self.n_branches} branches>"
 
-    def _repr_html_(self):
-        return html_table(self._HEAD, self._rows(12), caption=f"Campbell diagram ({self.system.label})")
 
-
-def campbell(model, speeds=None, basis="free-free-eb", terms=10, max_speed=50.0, count=201,
-             keep_vectors=True, **kwargs) -> CampbellResult:
+def campbell(model, speeds=None, basis=DEFAULT_BASIS, terms=DEFAULT_TERMS, max_speed=50.0, count=201,
+             keep_vectors=False, **kwargs) -> CampbellResult:
     """Eigenvalue branches of ``model`` over ``speeds`` (default ``linspace(0, max_speed, count)``).
 
     ``model`` is a RitzSystem, Rotor, TOML path or example name; ``speeds`` is a
-    ``"START:STOP:COUNT"`` string or an increasing sequence.
+    ``"START:STOP:COUNT"`` string or an increasing sequence. Memory is per speed unless
+    ``keep_vectors`` (every eigenvector, (s, 2n, n) complex) is asked for.
     """
+    from .budget import check_sweep
     from .modal import as_system
 
     system = as_system(model, basis, terms, **kwargs)
-    grid = speed_grid(speeds, max_speed, count)
+    grid = speed_grid(speeds, max_speed, count, system=system)
     n = system.n
+    check_sweep(f"a Campbell diagram of {grid.size} speeds on {n} coordinates", grid.size, n, keep_vectors)
     lam_out = np.empty((grid.size, n), dtype=complex)
-    vec_out = np.empty((grid.size, 2 * n, n), dtype=complex)
+    vec_out = np.empty((grid.size, 2 * n, n), dtype=complex) if keep_vectors else None
+    ratios = np.empty((grid.size, n))
+    labels = np.empty((grid.size, n), dtype=object)
+    rigid = np.zeros((grid.size, n), dtype=bool)
     prev_vec = prev_lam = None
     for i, speed in enumerate(grid):
         lam, vec = eigensolve(system, speed)
         idx = half_spectrum(lam)
         lam, vec = lam[idx], vec[:, idx]
-        if prev_vec is not None:
-            perm = _match(system, prev_vec, prev_lam, vec, lam)
+        if prev_vec is None:
+            check_trust(system, speed, lam, vec)
+        else:
+            perm = match(system, prev_vec, prev_lam, vec, lam)
             lam, vec = lam[perm], vec[:, perm]
-        lam_out[i], vec_out[i] = lam, vec
+        lam_out[i] = lam
+        if keep_vectors:
+            vec_out[i] = vec
+        ratios[i], labels[i] = classify_modes(system, vec)
+        rigid[i] = rigid_body_mask(system, speed, lam, vec)
         prev_vec, prev_lam = vec, lam
-    ratios, labels = classify_modes(system, vec_out.transpose(1, 0, 2).reshape(2 * n, -1))
-    ratios = ratios.reshape(grid.size, n)
-    labels = np.asarray(labels, dtype=object).reshape(grid.size, n)
-    return CampbellResult(system, grid, lam_out, vec_out if keep_vectors else None, ratios, labels)
+    return CampbellResult(system, grid, lam_out, vec_out, ratios, labels, rigid)

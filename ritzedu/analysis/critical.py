@@ -1,29 +1,55 @@
-"""Critical speeds: crossings of tracked branches with the order * Omega lines (SPEC section 5).
+"""Critical speeds: crossings of tracked branches with the order * Omega lines
+(theory: docs/theory/state_space.md).
 
-A critical speed of order n is a spin speed Omega at which a branch's whirl
-frequency Im(lambda_j(Omega)) equals n Omega (n = 1: the 1X synchronous line).
-Sign changes of Im(lambda_j) - n Omega on the Campbell grid bracket the roots;
-each is refined by Brent's method to ``xtol`` (default 1e-10) in speed, the
-branch being re-identified at every trial speed by its eigenvector (MAC).
+A critical speed of order n is a spin speed Omega at which a branch's whirl frequency
+Im(lambda_j(Omega)) equals n Omega (n = 1: the 1X synchronous line). Sign changes of
+Im(lambda_j) - n Omega on the Campbell grid bracket the roots; each is refined to ``xtol``
+(default 1e-10) in speed by :func:`~ritzedu.analysis.crossing.critical_crossing`, the branch
+being re-identified at every trial speed by its eigenvector (MAC).
+
+What counts as a critical speed (the rule):
+
+* a mode whose damping ratio zeta = -Re(lambda)/|lambda| is >= ``OVERDAMPED_RATIO`` = 0.9 at
+  the crossing is overdamped or nearly so (e.g. a high series mode made overdamped by
+  internal damping): it has no resonance and is left out unless ``all_modes=True``;
+* a rigid-body mode (no stiffness within round-off, see
+  :func:`~ritzedu.analysis.eigen.rigid_body_mask`) is never a critical speed: its crossings of
+  the 1X line near zero speed are round-off, and their number would depend on the basis.
+
+Each critical speed reports an amplification factor, how strongly an unbalance excites the
+mode there (API 684): ``1/(2 zeta)`` from the damping ratio (``amplification_source =
+"1/(2 zeta)"``), or the value from the half-power points of a resolved unbalance response
+attached with :func:`with_amplification`.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
 
 import numpy as np
-from scipy.optimize import brentq
 
-from ..tables import html_table, text_table
-from .campbell import mac
-from .eigen import classify_modes, damping_ratio, eigensolve, half_spectrum, log_decrement
+from ..results import DEFAULT_BASIS, DEFAULT_TERMS, Result
+from .eigen import classify_modes, damping_ratio, log_decrement
 
-__all__ = ["CriticalSpeed", "CriticalSpeeds", "critical_speeds", "find_critical_speeds"]
+__all__ = ["OVERDAMPED_RATIO", "CriticalSpeed", "CriticalSpeeds", "critical_speed", "critical_speeds",
+           "find_critical_speeds", "with_amplification"]
+
+#: a mode with damping ratio >= this at its crossing is not a critical speed (unless all_modes)
+OVERDAMPED_RATIO = 0.9
+#: the amplification source when only the damping ratio is known
+FROM_DAMPING = "1/(2 zeta)"
 
 
 @dataclass(frozen=True)
 class CriticalSpeed:
-    """One critical speed (dimensionless), with the mode's properties there."""
+    """One critical speed (dimensionless), with the mode's properties there.
+
+    ``branch`` is the 0-based Campbell branch; ``amplification_factor`` is 1/(2 zeta) (inf for
+    an undamped or unstable mode) unless a response-based value was attached, and
+    ``amplification_source`` says which.
+    """
 
     speed: float
     order: int
@@ -33,23 +59,52 @@ class CriticalSpeed:
     damping_ratio: float
     whirl: str
     whirl_ratio: float
+    amplification_factor: float = math.inf
+    amplification_source: str = FROM_DAMPING
 
     @property
     def frequency(self) -> float:
         return self.eigenvalue.imag
 
+    @property
+    def overdamped(self) -> bool:
+        """True when the damping ratio is >= :data:`OVERDAMPED_RATIO` (no resonance)."""
+        return self.damping_ratio >= OVERDAMPED_RATIO
 
-class CriticalSpeeds(tuple):
-    """A tuple of :class:`CriticalSpeed` in ascending speed, with tables and JSON."""
 
-    def __new__(cls, items, system):
-        obj = super().__new__(cls, sorted(items, key=lambda c: c.speed))
-        obj.system = system
-        return obj
+def critical_speed(system, speed, order, branch, eigenvalue, vector) -> CriticalSpeed:
+    """The one builder of a :class:`CriticalSpeed` record from a refined crossing."""
+    lam = complex(eigenvalue)
+    zeta = float(damping_ratio(lam))
+    ratio, label = classify_modes(system, np.asarray(vector)[:, None])
+    return CriticalSpeed(float(speed), int(order), int(branch), lam, float(log_decrement(lam)), zeta,
+                         str(label[0]), float(ratio[0]), 1.0 / (2.0 * zeta) if zeta > 0 else math.inf)
+
+
+class CriticalSpeeds(Result, Sequence):
+    """The :class:`CriticalSpeed` s of a model in ascending speed: a read-only sequence
+    (``len``, iteration, indexing) with the result protocol (table, JSON, HTML)."""
+
+    def __init__(self, items, system):
+        self._items = tuple(sorted(items, key=lambda c: c.speed))
+        self.system = system
+
+    def __len__(self):
+        return len(self._items)
+
+    def __getitem__(self, index):
+        if isinstance(index, slice):
+            return type(self)(self._items[index], self.system)
+        return self._items[index]
+
+    def __eq__(self, other):
+        return tuple(self) == tuple(other) if isinstance(other, Sequence) else NotImplemented
+
+    __hash__ = None
 
     @property
     def speeds(self):
-        return np.array([c.speed for c in self])
+        return np.array([c.speed for c in self], dtype=float)
 
     @property
     def scales(self):
@@ -61,11 +116,12 @@ class CriticalSpeeds(tuple):
 
         return convert(self.speeds, self.scales, unit)
 
-    def to_dict(self):
+    def _data(self):
         out = []
         for c in self:
             row = {"speed": c.speed, "log_decrement": c.log_decrement, "damping_ratio": c.damping_ratio,
-                   "whirl": c.whirl}
+                   "whirl": c.whirl, "amplification_factor": c.amplification_factor,
+                   "amplification_source": c.amplification_source}
             if c.order != 1:
                 row["order"] = c.order
             if self.scales is not None:
@@ -73,8 +129,15 @@ class CriticalSpeeds(tuple):
             out.append(row)
         return out
 
-    def _head(self):
-        head = ["#", "speed", "log dec.", "damping ratio", "whirl"]
+    def to_dict(self):
+        """The rows as strict JSON data: a list of dicts (speed, log_decrement, damping_ratio,
+        whirl, amplification_factor, amplification_source, order when not 1, speed_rpm)."""
+        from ..results import jsonable
+
+        return jsonable(self._data())
+
+    def _columns(self):
+        head = ["#", "speed", "log dec.", "damping ratio", "amplification", "whirl"]
         if self.scales is not None:
             head.insert(2, "rpm")
         if any(c.order != 1 for c in self):
@@ -84,7 +147,7 @@ class CriticalSpeeds(tuple):
     def _rows(self):
         rows = []
         for i, c in enumerate(self):
-            row = [i + 1, c.speed, c.log_decrement, c.damping_ratio, c.whirl]
+            row = [i + 1, c.speed, c.log_decrement, c.damping_ratio, c.amplification_factor, c.whirl]
             if self.scales is not None:
                 row.insert(2, float(self.scales.rpm(c.speed)))
             if any(d.order != 1 for d in self):
@@ -92,37 +155,44 @@ class CriticalSpeeds(tuple):
             rows.append(row)
         return rows
 
-    def table(self) -> str:
-        return text_table(self._head(), self._rows())
-
-    def __str__(self):
-        return f"Critical speeds of {self.system.rotor.name!r} ({self.system.label})\n" + self.table()
+    def _title(self):
+        return f"Critical speeds of {self.system.rotor.name!r} ({self.system.label})"
 
     def __repr__(self):
         return f"<CriticalSpeeds {[round(c.speed, 6) for c in self]}>"
 
-    def _repr_html_(self):
-        return html_table(self._head(), self._rows(), caption=f"Critical speeds ({self.system.label})")
+
+def with_amplification(critical, peaks, source="half-power points", match=0.02) -> CriticalSpeeds:
+    """``critical`` with the amplification factors of resolved response peaks attached.
+
+    ``peaks``: items with ``speed`` and ``amplification_factor`` (attributes or dict keys),
+    e.g. from the half-power points of an unbalance response. Each critical speed takes the
+    factor of the peak nearest in speed within a relative ``match``; the others keep 1/(2 zeta).
+    """
+    def get(p, key):
+        return p[key] if isinstance(p, dict) else getattr(p, key)
+
+    found = [(float(get(p, "speed")), float(get(p, "amplification_factor"))) for p in peaks]
+    out = []
+    for c in critical:
+        near = [(abs(s - c.speed), f) for s, f in found if abs(s - c.speed) <= match * max(c.speed, 1e-300)]
+        if near:
+            c = replace(c, amplification_factor=min(near)[1], amplification_source=source)
+        out.append(c)
+    return type(critical)(out, critical.system)
 
 
-def _tracked(system, speed, reference):
-    """Eigenvalue and vector at ``speed`` of the mode that best matches ``reference`` (2n,)."""
-    lam, vec = eigensolve(system, speed)
-    idx = half_spectrum(lam)
-    lam, vec = lam[idx], vec[:, idx]
-    k = int(np.argmax(mac(system, reference[:, None], vec)[0]))
-    return lam[k], vec[:, k]
+def critical_speeds(result, orders=(1,), branches=None, xtol=1e-10, all_modes=False) -> CriticalSpeeds:
+    """Critical speeds from a :class:`~ritzedu.analysis.campbell.CampbellResult`.
 
-
-def critical_speeds(result, orders=(1,), branches=None, xtol=1e-10) -> CriticalSpeeds:
-    """Critical speeds from a :class:`~ritzedu.analysis.campbell.CampbellResult`."""
+    Overdamped modes (damping ratio >= OVERDAMPED_RATIO) are left out unless ``all_modes``;
+    rigid-body branches are always left out (see the module docstring).
+    """
     from ..errors import AnalysisError
+    from .crossing import critical_crossing
 
-    if result.vectors is None:
-        raise AnalysisError("critical speeds need the eigenvectors: run campbell(..., keep_vectors=True)")
-    system = result.system
-    speeds = result.speeds
-    found = []
+    system, speeds = result.system, result.speeds
+    found, vectors = [], {}
     ks = range(result.n_branches) if branches is None else branches
     for order in orders:
         if isinstance(order, bool) or not isinstance(order, (int, np.integer)) or order < 1:
@@ -131,27 +201,24 @@ def critical_speeds(result, orders=(1,), branches=None, xtol=1e-10) -> CriticalS
         for k in ks:
             g = gap[:, k]
             for i in np.nonzero(np.sign(g[:-1]) * np.sign(g[1:]) < 0)[0]:
-                ref = result.vectors[i, :, k]
-
-                def f(speed, ref=ref, order=order):
-                    return _tracked(system, speed, ref)[0].imag - order * speed
-
-                a, b = speeds[i], speeds[i + 1]
-                if np.sign(f(a)) == np.sign(f(b)):
+                if result.rigid[i, k] or result.rigid[i + 1, k]:
+                    continue
+                if i not in vectors:
+                    vectors[i] = result.vectors_at(i)
+                got = critical_crossing(system, speeds[i], speeds[i + 1], vectors[i][:, k], order, xtol,
+                                        result.eigenvalues[i, k])
+                if got is None:
                     continue  # identity changed inside the interval: not a clean crossing
-                root = brentq(f, a, b, xtol=xtol, rtol=4 * np.finfo(float).eps)
-                lam, vec = _tracked(system, root, ref)
-                ratio, label = classify_modes(system, vec[:, None])
-                found.append(CriticalSpeed(float(root), int(order), int(k), complex(lam),
-                                           float(log_decrement(lam)), float(damping_ratio(lam)),
-                                           str(label[0]), float(ratio[0])))
+                c = critical_speed(system, got[0], order, k, got[1], got[2])
+                if all_modes or not c.overdamped:
+                    found.append(c)
     return CriticalSpeeds(found, system)
 
 
-def find_critical_speeds(model, max_speed=50.0, count=201, orders=(1,), basis="free-free-eb", terms=10,
-                         speeds=None, **kwargs) -> CriticalSpeeds:
+def find_critical_speeds(model, max_speed=50.0, count=201, orders=(1,), basis=DEFAULT_BASIS, terms=DEFAULT_TERMS,
+                         speeds=None, all_modes=False, **kwargs) -> CriticalSpeeds:
     """Critical speeds of ``model`` up to ``max_speed`` (dimensionless)."""
     from .campbell import campbell
 
     return campbell(model, speeds=speeds, basis=basis, terms=terms, max_speed=max_speed, count=count,
-                    **kwargs).critical_speeds(orders=orders)
+                    **kwargs).critical_speeds(orders=orders, all_modes=all_modes)

@@ -23,7 +23,23 @@ import numpy as np
 from ..errors import AnalysisError
 from .whirl import WHIRL_THRESHOLD, classify, whirl_ratio
 
-__all__ = ["eigensolve", "half_spectrum", "log_decrement", "damping_ratio", "mode_whirl_ratio"]
+__all__ = ["eigensolve", "half_spectrum", "log_decrement", "damping_ratio", "mode_whirl_ratio",
+           "eigenvalues", "roundoff_bound", "rigid_body_mask", "check_trust", "TRUST_LIMIT"]
+
+#: largest estimated relative round-off of the lowest mode that is trusted (see check_trust)
+TRUST_LIMIT = 1e-2
+
+
+def roundoff_bound(lam):
+    """The round-off of computed eigenvalues: ``2n eps max|lambda|`` for the 2n eigenvalues ``lam``.
+
+    The solver works on a matrix similar to A whose undamped part is skew-symmetric
+    (:meth:`~ritzedu.assembly.RitzSystem.eigen_matrix`), so each eigenvalue is computed with an
+    error of order eps max|lambda|; the factor 2n (the state dimension) covers the
+    accumulation over the QR sweeps. A real part below this bound is zero within round-off.
+    """
+    lam = np.asarray(lam)
+    return lam.size * np.finfo(float).eps * float(np.abs(lam).max(initial=0.0))
 
 
 def log_decrement(lam):
@@ -91,6 +107,109 @@ def _normalise(system, vectors):
     return vectors / (np.sqrt(mass) * phase)[None, :]
 
 
+def _check_finite(system, speed, B):
+    """Raise AnalysisError naming what is not finite, before LAPACK sees it."""
+    if np.all(np.isfinite(B)):
+        return
+    where = []
+    for name, matrix in (("M", system.M), ("K_shaft", system.K_shaft), ("C_shaft", system.C_shaft),
+                         ("G1", system.G1), ("K_circ1", system.K_circ1)):
+        if not np.all(np.isfinite(matrix)):
+            where.append(f"the shaft matrix {name}")
+    for i, model in enumerate(system.bearing_models):
+        k, c = model.coefficients(float(speed))
+        if not (np.all(np.isfinite(k)) and np.all(np.isfinite(c))):
+            where.append(f"bearings[{i}] coefficients at speed {float(speed):g}")
+    detail = "; ".join(where) or "products of the matrices overflow (values near the floating-point limit)"
+    raise AnalysisError(
+        f"the state matrix at speed {float(speed):g} has infinite or NaN entries ({detail}): the model's "
+        "stiffness or damping values are too large for double precision; give values of a physical size "
+        "(dimensionless, of order 1e-6 to 1e9)")
+
+
+def check_trust(system, speed, lam, vectors, limit=TRUST_LIMIT):
+    """Raise AnalysisError when round-off swamps the lowest modes (stiffness or damping scale).
+
+    A bearing of stiffness k acting on several basis functions at once (a global basis:
+    every function is non-zero at the bearing) mixes k into all of them; round-off then
+    moves the lowest eigenvalue lambda_1 by about eps k |psi(x_b)|^2 / |lambda_1|^2
+    relatively (k = 1e18 turns 4 critical speeds into 62). Likewise a damping matrix C moves
+    it by about eps |C| / |lambda_1|. Either estimate above ``limit`` (TRUST_LIMIT = 1e-2) is
+    refused with the remedy: a family whose functions keep the bearing in one of them
+    (``piecewise-legendre``, bearing at a vertex) or a geometric support instead of a
+    rigid bearing; damping of a physical size. Rigid-body modes are left out of lambda_1.
+    """
+    eps = np.finfo(float).eps
+    lam = np.asarray(lam)
+    live = np.abs(lam[~rigid_body_mask(system, speed, lam, vectors)])
+    live = live[live > 0]
+    low = float(live.min()) if live.size else 0.0
+    worst, why = 0.0, ""
+    for i, (model, (py, pz)) in enumerate(zip(system.bearing_models, system.bearing_values)):
+        spread = max(int(np.sum(np.abs(v) > 1e-12 * max(np.abs(v).max(), 1e-300))) for v in (py, pz))
+        if spread <= 1:
+            continue  # the bearing acts on one function per plane: its stiffness stays apart
+        k, _ = model.coefficients(float(speed))
+        k = float(np.abs(k).max())
+        estimate = eps * k * float(py @ py + pz @ pz) / low ** 2 if low > 0 else (np.inf if k else 0.0)
+        if estimate > worst:
+            worst, why = estimate, f"bearings[{i}] with stiffness {k:.3g} acts on {spread} basis functions"
+    C = system.C(speed)
+    c_norm = float(np.abs(C).sum(axis=0).max(initial=0.0))
+    estimate = eps * c_norm / low if low > 0 else (np.inf if c_norm else 0.0)
+    if estimate > worst:
+        worst, why = estimate, f"the damping matrix has norm {c_norm:.3g}"
+    if worst > limit:
+        raise AnalysisError(
+            f"the eigen-solution at speed {float(speed):g} cannot be trusted: {why}, so round-off moves the "
+            f"lowest modes (|lambda| = {low:.4g}) by about {worst:.1e} relatively (limit {limit:g}). "
+            "For a very stiff bearing use basis 'piecewise-legendre' (it keeps the bearing in one function) "
+            "or a pinned or clamped support instead of the bearing; give damping of a physical size")
+
+
+def rigid_body_mask(system, speed, lam, vectors):
+    """Mask of rigid-body modes among ``lam`` (k,) with right eigenvectors ``vectors`` (2n, k).
+
+    Only a system whose K(speed) is singular (:meth:`RitzSystem.has_rigid_body_freedom`) has
+    them. A mode is rigid-body when it stores no strain energy within round-off, in two parts:
+
+    * the shaft: |q^H K_shaft q| <= 2n eps max|lambda|^2 q^H M q, the quadratic-form analogue
+      of :func:`roundoff_bound` (max|lambda|^2 ~ |M^-1 K|);
+    * the bearings, evaluated bearing by bearing from the displacements at the bearing,
+      sqrt(E_b / q^H M q) <= :func:`roundoff_bound`: a bearing stiffness the mode feels more
+      than the round-off of its eigenvalue makes it a (soft) suspension mode, not a rigid one.
+
+    This holds for the zero-frequency translations and tilts and for the gyroscopic nutation
+    of a free rotor alike, whatever the basis. Such modes are neither critical speeds nor
+    instabilities.
+    """
+    out = np.zeros(np.shape(lam), dtype=bool)
+    if not system.has_rigid_body_freedom(speed):
+        return out
+    n = system.n
+    q = vectors[:n]
+    eps = np.finfo(float).eps
+    mass = np.sum(q.conj() * real_matmul(system.M, q), axis=0).real
+    shaft = np.abs(np.sum(q.conj() * real_matmul(system.K_shaft + float(speed) * system.K_circ1, q), axis=0))
+    top = float(np.abs(lam).max(initial=0.0))
+    bearing = np.zeros(q.shape[1])
+    for model, (py, pz) in zip(system.bearing_models, system.bearing_values):
+        k, _ = model.coefficients(float(speed))
+        d = np.vstack([py @ q.real + 1j * (py @ q.imag), pz @ q.real + 1j * (pz @ q.imag)])  # (2, k)
+        bearing += np.abs(np.sum(d.conj() * (np.asarray(k) @ d), axis=0))
+    bound = 2 * n * eps * top
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return (shaft <= bound * top * mass) & (np.sqrt(bearing / mass) <= bound)
+
+
+def eigenvalues(system, speed: float):
+    """All 2n eigenvalues of A(speed), without vectors (same matrix and checks as :func:`eigensolve`)."""
+    with np.errstate(all="ignore"):
+        B, _ = system.eigen_matrix(speed)
+    _check_finite(system, speed, B)
+    return np.linalg.eigvals(B)
+
+
 def eigensolve(system, speed: float, left: bool = False):
     """Eigenvalues and normalised right eigenvectors of A(speed): ``(lam, Phi)``.
 
@@ -102,7 +221,9 @@ def eigensolve(system, speed: float, left: bool = False):
     (``vl[:, j]^H A = lambda_j vl[:, j]^H``), to be bi-orthonormalised by
     :func:`left_vectors`.
     """
-    B, scaling = system.eigen_matrix(speed)
+    with np.errstate(all="ignore"):  # overflow is reported by name below, not as a RuntimeWarning
+        B, scaling = system.eigen_matrix(speed)
+    _check_finite(system, speed, B)
     if left:
         from scipy.linalg import eig
 

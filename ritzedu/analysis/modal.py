@@ -6,8 +6,9 @@ from functools import cached_property
 
 import numpy as np
 
-from ..tables import html_table, text_table
-from .eigen import EigenvalueQuantities, classify_modes, eigensolve, half_spectrum, left_vectors
+from ..results import DEFAULT_BASIS, DEFAULT_TERMS, Result, freeze
+from .eigen import (EigenvalueQuantities, check_trust, classify_modes, eigensolve, half_spectrum, left_vectors,
+                    rigid_body_mask)
 
 __all__ = ["ModalResult", "modal", "as_system", "convert"]
 
@@ -27,7 +28,7 @@ def convert(values, scales, unit: str):
     return table[unit](np.asarray(values, dtype=float))
 
 
-def as_system(model, basis="free-free-eb", terms=10, **kwargs):
+def as_system(model, basis=DEFAULT_BASIS, terms=DEFAULT_TERMS, **kwargs):
     """A :class:`~ritzedu.assembly.RitzSystem` from a system, a Rotor, a file or an example name."""
     from ..assembly import RitzSystem, assemble
     from ..model import load
@@ -37,7 +38,7 @@ def as_system(model, basis="free-free-eb", terms=10, **kwargs):
     return assemble(load(model), basis=basis, terms=terms, **kwargs)
 
 
-class ModalResult(EigenvalueQuantities):
+class ModalResult(Result, EigenvalueQuantities):
     """Eigen-analysis of a Ritz system at spin speed ``speed`` (dimensionless).
 
     One mode per conjugate pair, ascending whirl frequency. Attributes
@@ -51,6 +52,9 @@ class ModalResult(EigenvalueQuantities):
     vectors : (2n, n) right eigenvectors (state [q; q_t]), q^H M q = 1
     left_vectors : (2n, n) bi-orthonormal left eigenvectors (computed on first use)
     all_eigenvalues, all_vectors, all_left_vectors : the full 2n set
+    rigid_body : (n,) True for rigid-body modes (no strain energy within round-off)
+
+    Arrays are read-only.
     """
 
     def __init__(self, system, speed, form="auto"):
@@ -58,12 +62,12 @@ class ModalResult(EigenvalueQuantities):
         self.speed = float(speed)
         self.form = system.resolve_form(self.speed, form)
         lam, vec, self._vl, self._defective = eigensolve(system, self.speed, left=True)
-        self.all_eigenvalues = lam
-        self.all_vectors = vec
-        self.index = half_spectrum(lam)
-        self.eigenvalues = lam[self.index]
-        self.vectors = vec[:, self.index]
-        self.whirl_ratios, self.whirl = classify_modes(system, self.vectors)
+        self.all_eigenvalues, self.all_vectors = freeze(lam, vec)
+        self.index = freeze(half_spectrum(lam))
+        self.eigenvalues, self.vectors = freeze(lam[self.index], vec[:, self.index])
+        check_trust(system, self.speed, self.eigenvalues, self.vectors)
+        self.whirl_ratios, self.whirl = freeze(*classify_modes(system, self.vectors))
+        self.rigid_body = freeze(rigid_body_mask(system, self.speed, self.eigenvalues, self.vectors))
 
     # -- derived quantities -----------------------------------------------------
     def frequencies_in(self, unit: str):
@@ -72,15 +76,9 @@ class ModalResult(EigenvalueQuantities):
 
     @property
     def stable(self) -> bool:
-        """No eigenvalue with a positive real part (relative tolerance 1e-9)."""
-        lam = self.all_eigenvalues
+        """No (non-rigid) mode with a positive real part (relative tolerance 1e-9)."""
+        lam = self.eigenvalues[~self.rigid_body]
         return bool(np.all(lam.real <= 1e-9 * np.maximum(np.abs(lam), 1.0)))
-
-    @property
-    def rigid_body(self):
-        """Mask of (near-)zero eigenvalues: rigid-body modes of an under-supported rotor."""
-        scale = np.abs(self.all_eigenvalues).max()
-        return np.abs(self.eigenvalues) <= 1e-7 * scale
 
     @property
     def S(self):
@@ -124,36 +122,43 @@ class ModalResult(EigenvalueQuantities):
                 "log_decrement": float(self.log_decrements[j]),
                 "damping_ratio": float(self.damping_ratios[j]),
                 "whirl": str(self.whirl[j]),
+                "rigid_body": bool(self.rigid_body[j]),
             }
             for j in range(k)
         ]
 
     def to_dict(self, count=None):
-        return {"speed": self.speed, "modes": [
-            {k: r[k] for k in ("frequency", "log_decrement", "damping_ratio", "whirl")}
-            for r in self.rows(count)]}
+        """Strict JSON data: speed and per mode frequency, log_decrement (null when infinite:
+        a non-oscillating mode), damping_ratio, whirl, rigid_body; the first ``count`` modes."""
+        from ..results import jsonable
 
-    _HEAD = ["mode", "frequency", "log dec.", "damping ratio", "whirl"]
+        keys = ("frequency", "log_decrement", "damping_ratio", "whirl", "rigid_body")
+        return jsonable({"speed": self.speed, "modes": [{k: r[k] for k in keys} for r in self.rows(count)]})
 
-    def _table_rows(self, count):
-        return [[j + 1, r["frequency"], r["log_decrement"], r["damping_ratio"], r["whirl"]]
-                for j, r in enumerate(self.rows(count))]
+    def _data(self):
+        return self.to_dict()
 
-    def table(self, count=12) -> str:
-        return text_table(self._HEAD, self._table_rows(count))
+    def _columns(self):
+        return ["mode", "frequency", "log dec.", "damping ratio", "whirl"]
 
-    def __str__(self):
-        return f"Modes of {self.system.rotor.name!r} at speed {self.speed:g} ({self.system.label})\n" + self.table()
+    def _rows(self):
+        return [[j + 1, r["frequency"], r["log_decrement"], r["damping_ratio"],
+                 r["whirl"] + (" (rigid body)" if r["rigid_body"] else "")] for j, r in enumerate(self.rows())]
+
+    _display_rows = 12
+
+    def table(self, count=None) -> str:
+        """The modes as a text table (all, or the first ``count``)."""
+        return super().table(count)
+
+    def _title(self):
+        return f"Modes of {self.system.rotor.name!r} at speed {self.speed:g} ({self.system.label})"
 
     def __repr__(self):
         return f"<ModalResult speed={self.speed:g}, {len(self.eigenvalues)} modes>"
 
-    def _repr_html_(self):
-        return html_table(self._HEAD, self._table_rows(12),
-                          caption=f"Modes at speed {self.speed:g} ({self.system.label})")
 
-
-def modal(model, speed, basis="free-free-eb", terms=10, form="auto", **kwargs) -> ModalResult:
+def modal(model, speed, basis=DEFAULT_BASIS, terms=DEFAULT_TERMS, form="auto", **kwargs) -> ModalResult:
     """Eigen-analysis of ``model`` (system, Rotor, file or example name) at ``speed``."""
     from .._validate import nonnegative
     from ..errors import AnalysisError

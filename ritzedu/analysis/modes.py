@@ -16,7 +16,7 @@ theta in (-pi/2, pi/2] (an axis has no direction). theta does not change when
 (V, W) is multiplied by a complex number, so it does not depend on the phase of
 the eigenvector; it is NaN where the orbit is a circle or a point (no major axis).
 
-Normalisation ("peak", the default): each mode is scaled so that the largest
+Normalization ("peak", the default): each mode is scaled so that the largest
 semi-major axis on the shaft is a = 1 (found on a fixed grid of 401 points plus
 the disk and bearing stations, whatever x is asked for), and its phase is turned
 so that at that station the orbit is at the end of its major axis at t = 0 with
@@ -34,7 +34,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..assembly.system import FIELDS
-from ..tables import html_table, text_table
+from ..results import DEFAULT_BASIS, DEFAULT_TERMS, Result, freeze
 from .eigen import classify_modes
 
 __all__ = ["ellipse_parameters", "orbit_points", "mode_functions", "ModeShape", "mode_shape",
@@ -93,8 +93,8 @@ def _reference_x(system):
     return np.union1d(np.linspace(0.0, 1.0, _REFERENCE_POINTS), system.rotor.stations)
 
 
-def _normalising_factor(system, q, normalize):
-    """Complex c such that c q satisfies the stated normalisation (see module docstring)."""
+def _normalizing_factor(system, q, normalize):
+    """Complex c such that c q satisfies the stated normalization (see module docstring)."""
     if normalize not in NORMALIZATIONS:
         raise ValueError(f"normalize = {normalize!r}: expected one of {', '.join(NORMALIZATIONS)}")
     f = mode_functions(system, q, _reference_x(system))
@@ -118,7 +118,7 @@ def _normalising_factor(system, q, normalize):
     return turn / a[k] if a[k] > 0 else turn
 
 
-class ModeShape:
+class ModeShape(Result):
     """One natural mode along the shaft at one spin speed.
 
     Attributes
@@ -127,13 +127,15 @@ class ModeShape:
     speed : spin speed Omega (dimensionless)
     eigenvalue : complex lambda (Im >= 0); frequency = Im(lambda)
     mode : index of the mode in :func:`~ritzedu.analysis.modal` order (ascending frequency)
-    q : (n,) complex generalized coordinates of the normalised mode
+    q : (n,) complex generalized coordinates of the normalized mode
     x : (m,) stations
     fields : dict ``"v", "alpha", "w", "beta"`` -> (m,) complex mode functions (Eq. 30)
     a, b, theta : (m,) whirl ellipse along x (theta in radians)
     whirl_ratio, whirl : dominant whirl of the whole mode (forward/backward/mixed)
     normalize : ``"peak"`` (max a = 1 on the shaft) or ``"mass"`` (q^H M q = 1)
     label : a short legend label
+
+    Arrays are read-only.
     """
 
     def __init__(self, system, speed, eigenvalue, vector, x=None, normalize="peak", mode=None, label=None):
@@ -146,10 +148,10 @@ class ModeShape:
         ratio, whirl = classify_modes(system, vector[:, None])
         self.whirl_ratio, self.whirl = float(ratio[0]), str(whirl[0])
         q = vector[: system.n]
-        self.q = q * _normalising_factor(system, q, normalize)
-        self.x = np.linspace(0.0, 1.0, 101) if x is None else np.atleast_1d(np.asarray(x, dtype=float))
-        self.fields = mode_functions(system, self.q, self.x)
-        self.a, self.b, self.theta = ellipse_parameters(self.fields["v"], self.fields["w"])
+        self.q = freeze(q * _normalizing_factor(system, q, normalize))
+        self.x = freeze(np.linspace(0.0, 1.0, 101) if x is None else np.array(x, dtype=float, ndmin=1))
+        self.fields = {f: freeze(v) for f, v in mode_functions(system, self.q, self.x).items()}
+        self.a, self.b, self.theta = freeze(*ellipse_parameters(self.fields["v"], self.fields["w"]))
         which = "mode" if mode is None else f"mode {mode + 1}"
         self.label = label or f"{which} at speed {self.speed:.4g}"
 
@@ -175,10 +177,10 @@ class ModeShape:
         f = self.at(x)
         return orbit_points(f["v"], f["w"], count)
 
-    def to_dict(self):
+    def _data(self):
         return {"speed": self.speed, "frequency": self.frequency, "whirl": self.whirl,
-                "whirl_ratio": self.whirl_ratio, "normalize": self.normalize, "x": self.x.tolist(),
-                "a": self.a.tolist(), "b": self.b.tolist(), "theta_deg": self.theta_deg.tolist()}
+                "whirl_ratio": self.whirl_ratio, "normalize": self.normalize, "x": self.x,
+                "a": self.a, "b": self.b, "theta_deg": self.theta_deg}
 
     def plot(self, kind="ellipse", ax=None, **kwargs):
         """``kind="ellipse"``: a, b, theta along x (the paper's Figs. 6-8); ``"3d"``: the whirling
@@ -186,36 +188,34 @@ class ModeShape:
         from ..plotting import modes as pm
 
         if kind == "ellipse":
-            return pm.plot_ellipse_parameters([self], axes=ax, **kwargs)
+            return pm.plot_ellipse_parameters([self], ax=ax, **kwargs)
         if kind == "3d":
             return pm.plot_mode_3d(self, ax=ax, **kwargs)
         if kind == "orbits":
             return pm.plot_mode_orbits(self, ax=ax, **kwargs)
         raise ValueError(f"kind = {kind!r}: expected 'ellipse', '3d' or 'orbits'")
 
-    _HEAD = ["x", "a", "b", "theta (deg)"]
+    def _columns(self):
+        return ["x", "a", "b", "theta (deg)"]
 
     def _rows(self, count=11):
         idx = np.unique(np.linspace(0, self.x.size - 1, min(count, self.x.size)).round().astype(int))
         return [[float(self.x[i]), float(self.a[i]), float(self.b[i]), float(self.theta_deg[i])] for i in idx]
 
-    def __str__(self):
+    def _title(self):
         return (f"{self.label}: frequency {self.frequency:.6g}, {self.whirl} whirl "
-                f"(ratio {self.whirl_ratio:+.3f}), normalised {self.normalize!r}\n" + text_table(self._HEAD, self._rows()))
+                f"(ratio {self.whirl_ratio:+.3f}), normalized {self.normalize!r}")
 
     def __repr__(self):
         return f"<ModeShape speed={self.speed:g} frequency={self.frequency:.6g} {self.whirl}>"
 
-    def _repr_html_(self):
-        return html_table(self._HEAD, self._rows(), caption=f"{self.label}: {self.whirl} whirl")
 
-
-def mode_shape(model, speed, mode=0, x=None, normalize="peak", basis="free-free-eb", terms=10, **kwargs):
+def mode_shape(model, speed, mode=0, x=None, normalize="peak", basis=DEFAULT_BASIS, terms=DEFAULT_TERMS, **kwargs):
     """The ``mode``-th mode (0 = lowest frequency) of ``model`` at ``speed`` as a :class:`ModeShape`."""
     return mode_shapes(model, speed, [mode], x, normalize, basis, terms, **kwargs)[0]
 
 
-def mode_shapes(model, speed, modes=(0, 1), x=None, normalize="peak", basis="free-free-eb", terms=10, **kwargs):
+def mode_shapes(model, speed, modes=(0, 1), x=None, normalize="peak", basis=DEFAULT_BASIS, terms=DEFAULT_TERMS, **kwargs):
     """Several modes at one speed: a list of :class:`ModeShape` (``modes`` are 0-based indices)."""
     from ..errors import AnalysisError
     from .modal import modal

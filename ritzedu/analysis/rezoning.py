@@ -5,7 +5,7 @@ Campbell diagram at every N. For a hierarchical family the size-n models are
 leading blocks of the size-N one (:mod:`ritzedu.analysis.leading`), so
 :func:`rezoning_study` assembles once at the largest N, finds the critical
 speeds of a fair leading block (:func:`scan_size`: Campbell grid, crossings
-refined by Newton's method, :mod:`ritzedu.analysis.newton`), and continues
+refined by :func:`ritzedu.analysis.crossing.critical_crossing`), and continues
 each one up and down to every size by its eigenvector. A mode that the scan
 size does not yet have is not followed: the study's columns are the scan's
 critical speeds, continued to the largest N. Columns are the critical speeds of the largest N
@@ -23,46 +23,16 @@ from types import SimpleNamespace
 import numpy as np
 
 from ..errors import AnalysisError, BasisError
+from ..results import DEFAULT_BASIS
 
 __all__ = ["rezoning_study", "newton_crossings", "scan_size"]
 
 
 def newton_crossings(result, orders=(1,)):
-    """Critical speeds from a CampbellResult, each grid crossing refined by Newton's method.
-
-    Returns :class:`~ritzedu.analysis.critical.CriticalSpeeds`. A crossing whose
-    Newton iteration fails, leaves its grid interval or changes mode is refined
-    by the Brent bisection of :func:`~ritzedu.analysis.critical.critical_speeds`.
-    """
-    from .critical import CriticalSpeed, CriticalSpeeds, critical_speeds
-    from .eigen import classify_modes, damping_ratio, log_decrement
-    from .leading import LOST_MAC, solve_critical_speed
-
-    system, speeds = result.system, result.speeds
-    found, retry = [], set()
-    for order in orders:
-        gap = result.frequencies - order * speeds[:, None]
-        for k in range(result.n_branches):
-            g = gap[:, k]
-            for i in np.nonzero(np.sign(g[:-1]) * np.sign(g[1:]) < 0)[0]:
-                a, b = speeds[i], speeds[i + 1]
-                guess = a + (b - a) * g[i] / (g[i] - g[i + 1])
-                near = i if guess - a < b - guess else i + 1
-                got = solve_critical_speed(system, guess, result.eigenvalues[near, k],
-                                           result.vectors[near, :, k], order)
-                h = b - a
-                if got is None or got[3] < LOST_MAC or not (a - 0.5 * h <= got[0] <= b + 0.5 * h):
-                    retry.add((order, k))
-                    continue
-                root, lam, vec, _ = got
-                ratio, label = classify_modes(system, vec[:, None])
-                found.append(CriticalSpeed(float(root), int(order), int(k), complex(lam),
-                                           float(log_decrement(lam)), float(damping_ratio(lam)),
-                                           str(label[0]), float(ratio[0])))
-    for order, k in sorted(retry):
-        found = [c for c in found if not (c.order == order and c.branch == k)]
-        found += list(critical_speeds(result, orders=(order,), branches=[k]))
-    return CriticalSpeeds(found, system)
+    """Critical speeds from a CampbellResult: :meth:`CampbellResult.critical_speeds`, whose
+    crossings are refined by Newton's method first (:func:`~ritzedu.analysis.crossing.critical_crossing`).
+    Kept under this name for callers."""
+    return result.critical_speeds(orders=orders)
 
 
 def scan_size(ns) -> int:
@@ -76,12 +46,12 @@ def _one_family(rotor, basis, ns, max_speed, count, kwargs):
     from ..assembly import assemble
     from .campbell import campbell
     from .eigen import log_decrement
-    from .leading import follow_critical_speeds, leading_block
+    from .leading import follow_critical_speeds
 
     top = max(ns)
     system = assemble(rotor, basis, top, **kwargs)
-    scan = leading_block(system, scan_size(ns), check=False)
-    critical = newton_crossings(campbell(scan, max_speed=max_speed, count=count))
+    scan = system.leading(scan_size(ns), check=False)
+    critical = campbell(scan, max_speed=max_speed, count=count).critical_speeds()
     sizes, speeds, lams = follow_critical_speeds(system, critical, ns, start=scan)
     table = {int(n): (s, l) for n, s, l in zip(sizes, speeds, lams)}
     table[scan.sizes["v"]] = (critical.speeds, np.array([c.eigenvalue for c in critical]))
@@ -95,7 +65,7 @@ def _one_family(rotor, basis, ns, max_speed, count, kwargs):
     return top_speeds, sp, np.where(np.isnan(sp), np.nan, dec), whirl
 
 
-def rezoning_study(model, bases=("free-free-eb",), terms=range(2, 21), max_speed=50.0, count=101,
+def rezoning_study(model, bases=(DEFAULT_BASIS,), terms=range(2, 21), max_speed=50.0, count=101,
                    reference=None, match=0.05, **kwargs):
     """Critical speeds and log decrements against N, one assembly per family.
 

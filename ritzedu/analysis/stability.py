@@ -7,10 +7,12 @@ through zero as the spin speed rises.
 
 * :func:`stability` follows the branches of a Campbell diagram by mode identity
   (MAC), finds where Re(lambda) of a branch changes sign on the grid and refines
-  each crossing with Brent's method (``scipy.optimize.brentq``), the branch
-  being re-identified at every trial speed by its eigenvector. The *onset speed*
-  is the lowest speed at which a branch becomes unstable; its branch and whirl
-  direction (forward/backward) are reported.
+  each crossing with :func:`~ritzedu.analysis.crossing.onset_crossing` (Brent's
+  method, the branch re-identified at every trial speed by its eigenvector). The
+  *onset speed* is the lowest speed at which a branch becomes unstable; the mode is
+  described as a student would look it up: its whirl frequency and direction at the
+  onset and its number among the modes at that speed in ascending frequency
+  (``mode`` 0-based; "mode 3" in tables), besides its Campbell branch.
 * :func:`stability_map` sweeps one model parameter (e.g. a bearing's
   cross-coupled stiffness, given by a path like ``"bearings[*].kyz"``) and the
   speed, and gives the largest real part over all modes on the grid, with the
@@ -18,6 +20,9 @@ through zero as the spin speed rises.
 
 A mode counts as unstable when Re(lambda) > tolerance * max(1, |lambda|)
 (default 1e-9), so that the round-off of an undamped model is not an instability.
+Rigid-body modes of an under-supported rotor (no strain energy within round-off,
+:func:`~ritzedu.analysis.eigen.rigid_body_mask`) are never instabilities: a free shaft is
+neutrally stable, not "unstable at speed 0".
 Everything is dimensionless (speeds and growth rates in units of 1/tau).
 """
 
@@ -26,12 +31,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
 
-from ..tables import html_table, text_table
+from ..results import DEFAULT_BASIS, DEFAULT_TERMS, Result, freeze
 from .campbell import campbell
-from .critical import _tracked
-from .eigen import classify_modes, eigensolve, half_spectrum
+from .crossing import onset_crossing, refine_root
+from .eigen import classify_modes, eigensolve, eigenvalues, rigid_body_mask
+from .tracking import follow, modes
 
 __all__ = ["Crossing", "StabilityResult", "stability", "StabilityMap", "stability_map"]
 
@@ -43,7 +48,9 @@ class Crossing:
     """Where branch ``branch`` (0-based, as in the Campbell result) changes stability.
 
     ``kind`` is ``"onset"`` (becomes unstable), ``"restabilising"`` or
-    ``"unstable at start"`` (already unstable at the first speed of the grid).
+    ``"unstable at start"`` (already unstable at the first speed of the grid). ``mode`` is
+    the 0-based number of the mode among the modes at ``speed`` in ascending whirl frequency
+    (as in :func:`ritzedu.modal`).
     """
 
     speed: float
@@ -52,20 +59,35 @@ class Crossing:
     eigenvalue: complex
     whirl: str
     whirl_ratio: float
+    mode: int = -1
 
     @property
     def frequency(self) -> float:
         """Whirl frequency Im(lambda) at the crossing."""
         return float(self.eigenvalue.imag)
 
+    def describe(self) -> str:
+        """The mode in words: "mode 3 (forward whirl, frequency 12.3)"."""
+        return f"mode {self.mode + 1} ({self.whirl} whirl, frequency {self.frequency:.6g})"
+
 
 def _growth_threshold(lam, tolerance):
     return tolerance * np.maximum(1.0, np.abs(lam))
 
 
+def _nonrigid(system, speed):
+    """All eigenvalues at ``speed`` less the rigid-body ones."""
+    if not system.has_rigid_body_freedom(speed):
+        return eigenvalues(system, speed)
+    lam, vec = eigensolve(system, speed)
+    return lam[~rigid_body_mask(system, speed, lam, vec)]
+
+
 def _growth(system, speed, tolerance):
-    """``(largest Re(lambda), largest Re(lambda) - threshold)`` over all modes at ``speed``."""
-    lam = np.linalg.eigvals(system.state_matrix(speed))
+    """``(largest Re(lambda), largest Re(lambda) - threshold)`` over the (non-rigid) modes at ``speed``."""
+    lam = _nonrigid(system, speed)
+    if lam.size == 0:
+        return -np.inf, -np.inf
     return float(lam.real.max()), float(np.max(lam.real - _growth_threshold(lam, tolerance)))
 
 
@@ -73,40 +95,37 @@ def _max_real(system, speed, tolerance):
     return _growth(system, speed, tolerance)[1]
 
 
+def _mode_number(system, speed, lam):
+    """0-based index of ``lam`` among the modes at ``speed`` in ascending frequency."""
+    all_lam, _ = modes(system, speed)
+    return int(np.argmin(np.abs(all_lam - lam)))
+
+
 def _most_unstable_mode(system, speed):
-    lam, vec = eigensolve(system, speed)
-    idx = half_spectrum(lam)
-    k = idx[int(np.argmax(lam[idx].real))]
+    lam, vec = modes(system, speed)
+    growth = np.where(rigid_body_mask(system, speed, lam, vec), -np.inf, lam.real)
+    k = int(np.argmax(growth))
     ratio, label = classify_modes(system, vec[:, [k]])
     return complex(lam[k]), str(label[0]), float(ratio[0])
 
 
-def _root(f, a, b, fallback, xtol):
-    """Zero of ``f`` (Re(lambda)) in [a, b], or of ``fallback`` (Re(lambda) less the threshold)
-    when round-off hides the sign change of ``f``; ``b`` when neither is bracketed.
-
-    The threshold decides what counts as unstable on the grid; the crossing itself
-    is Re(lambda) = 0 wherever that is bracketed.
-    """
-    for g in (f, fallback):
-        ga, gb = g(a), g(b)
-        if ga <= 0 < gb or gb <= 0 < ga:
-            return brentq(g, a, b, xtol=xtol)
-    return float(b)  # e.g. another mode already unstable at a: the grid point is the estimate
-
-
 def _refine_onset(system, a, b, tolerance, xtol):
-    """Where the largest real part over all modes crosses zero in [a, b] (a stable, b unstable)."""
-    return _root(lambda s: _growth(system, s, tolerance)[0], a, b, lambda s: _max_real(system, s, tolerance),
-                 xtol)
+    """Where the largest real part over all modes crosses zero in [a, b] (a stable, b unstable);
+    of that part less the threshold when round-off hides the sign change; ``b`` when neither
+    is bracketed (e.g. another mode already unstable at a: the grid point is the estimate)."""
+    for k in (0, 1):
+        root = refine_root(lambda s, k=k: _growth(system, s, tolerance)[k], a, b, xtol)
+        if root is not None:
+            return root
+    return float(b)
 
 
 def _of_onset(name, doc):
     return property(lambda self: None if self.onset is None else getattr(self.onset, name), doc=doc)
 
 
-class StabilityResult:
-    """Stability of a model over a speed range: onset speed, its branch and whirl.
+class StabilityResult(Result):
+    """Stability of a model over a speed range: onset speed and the mode that goes unstable.
 
     Attributes
     ----------
@@ -114,8 +133,10 @@ class StabilityResult:
     crossings : tuple of :class:`Crossing`, ascending speed
     onset_speed : lowest speed at which a branch becomes unstable, or None (stable
         on the whole range); equals the first speed when unstable from the start
-    branch, whirl, eigenvalue, frequency : of the onset (None when stable)
-    growth_rates : (s, b) Re(lambda) of the tracked branches
+    mode, whirl, eigenvalue, frequency : of the onset mode (None when stable); ``mode`` is its
+        0-based number among the modes at the onset speed in ascending frequency
+    branch : its 0-based Campbell branch
+    growth_rates : (s, b) Re(lambda) of the tracked branches (read-only)
     """
 
     def __init__(self, campbell_result, crossings, tolerance):
@@ -129,6 +150,7 @@ class StabilityResult:
 
     onset_speed = _of_onset("speed", "Lowest speed at which a branch is unstable (None: stable)")
     branch = _of_onset("branch", "0-based Campbell branch of the onset (None: stable)")
+    mode = _of_onset("mode", "0-based number of the onset mode in ascending frequency at the onset speed")
     whirl = _of_onset("whirl", "'forward' | 'backward' | 'mixed' whirl of the onset mode (None: stable)")
     eigenvalue = _of_onset("eigenvalue", "lambda of the onset mode, Re(lambda) = 0 (None: stable)")
     frequency = _of_onset("frequency", "Whirl frequency Im(lambda) at the onset (None: stable)")
@@ -140,47 +162,51 @@ class StabilityResult:
 
     @property
     def growth_rates(self):
-        return self.campbell.eigenvalues.real
+        return freeze(self.campbell.eigenvalues.real.copy())
 
-    def to_dict(self):
+    def _data(self):
         out = {"model": self.system.rotor.name, "max_speed": float(self.speeds[-1]),
-               "onset_speed": self.onset_speed, "branch": self.branch, "whirl": self.whirl,
+               "onset_speed": self.onset_speed, "mode": self.mode, "branch": self.branch, "whirl": self.whirl,
                "frequency": self.frequency}
         scales = self.system.rotor.scales
         if self.onset is not None:
             out["whirl_frequency_ratio"] = self.frequency / self.onset_speed if self.onset_speed else None
             if scales is not None:
                 out["onset_speed_rpm"] = float(scales.rpm(self.onset_speed))
-        out["crossings"] = [{"speed": c.speed, "branch": c.branch, "kind": c.kind, "whirl": c.whirl,
-                             "frequency": c.frequency} for c in self.crossings]
+        out["crossings"] = [{"speed": c.speed, "mode": c.mode, "branch": c.branch, "kind": c.kind,
+                             "whirl": c.whirl, "frequency": c.frequency} for c in self.crossings]
         return out
 
-    _HEAD = ["speed", "branch", "change", "whirl", "frequency"]
+    def _columns(self):
+        return ["speed", "mode", "change", "whirl", "frequency", "branch"]
 
     def _rows(self):
-        return [[c.speed, c.branch + 1, c.kind, c.whirl, c.frequency] for c in self.crossings]
+        return [[c.speed, c.mode + 1, c.kind, c.whirl, c.frequency, c.branch + 1] for c in self.crossings]
 
     def summary(self) -> str:
         top = self.speeds[-1]
         if self.onset is None:
-            return f"stable up to speed {top:g} (all branches have Re(lambda) <= 0)"
+            return f"stable up to speed {top:g} (all modes have Re(lambda) <= 0)"
         where = "from the start of the range" if self.onset.kind == "unstable at start" else \
             f"at speed {self.onset_speed:.6g}"
-        return (f"unstable {where}: branch {self.branch + 1} ({self.whirl} whirl, frequency "
-                f"{self.frequency:.6g})")
+        return f"unstable {where}: {self.onset.describe()}, Campbell branch {self.branch + 1}"
+
+    def _title(self):
+        return (f"Stability of {self.system.rotor.name!r} ({self.system.label}), speeds 0 to "
+                f"{self.speeds[-1]:g}: {self.summary()}")
 
     def __str__(self):
-        head = f"Stability of {self.system.rotor.name!r} ({self.system.label}), speeds 0 to " \
-               f"{self.speeds[-1]:g}: {self.summary()}"
-        return head + ("\n" + text_table(self._HEAD, self._rows()) if self.crossings else "")
+        return self._title() + ("\n" + self.table() if self.crossings else "")
 
     def __repr__(self):
         return f"<StabilityResult onset_speed={self.onset_speed}>"
 
     def _repr_html_(self):
-        return html_table(self._HEAD, self._rows(), caption=self.summary())
+        from ..tables import html_table
 
-    def plot(self, ax=None, **kwargs):
+        return html_table(self._columns(), self._rows(), caption=self.summary())
+
+    def _plot(self, ax, **kwargs):
         """Re(lambda) of the branches against speed (see :func:`ritzedu.plotting.plot_stability`)."""
         from ..plotting.stability import plot_stability
 
@@ -189,41 +215,48 @@ class StabilityResult:
 
 def _crossing(system, speed, branch, kind, lam, vec):
     ratio, label = classify_modes(system, vec[:, None])
-    return Crossing(float(speed), int(branch), kind, complex(lam), str(label[0]), float(ratio[0]))
+    return Crossing(float(speed), int(branch), kind, complex(lam), str(label[0]), float(ratio[0]),
+                    _mode_number(system, speed, lam))
 
 
-def stability(model, max_speed=50.0, count=201, speeds=None, basis="free-free-eb", terms=10,
+def stability(model, max_speed=50.0, count=201, speeds=None, basis=DEFAULT_BASIS, terms=DEFAULT_TERMS,
               tolerance=TOLERANCE, xtol=1e-10, **kwargs) -> StabilityResult:
     """Onset speed of instability of ``model`` (system, Rotor, file or example name).
 
     Branches are tracked over ``speeds`` (default ``linspace(0, max_speed, count)``);
-    each sign change of Re(lambda) is refined to ``xtol`` by Brent's method.
+    each sign change of Re(lambda) is refined to ``xtol`` by Brent's method
+    (:func:`~ritzedu.analysis.crossing.onset_crossing`). Rigid-body branches are skipped.
     """
     result = campbell(model, speeds=speeds, basis=basis, terms=terms, max_speed=max_speed, count=count,
                       **kwargs)
     system, grid, lam = result.system, result.speeds, result.eigenvalues
-    growth = lam.real - _growth_threshold(lam, tolerance)
-    crossings = []
+    growth = np.where(result.rigid, -np.inf, lam.real - _growth_threshold(lam, tolerance))
+    crossings, vectors = [], {}
+
+    def vectors_at(i):
+        if i not in vectors:
+            vectors[i] = result.vectors_at(i)
+        return vectors[i]
+
     for k in range(result.n_branches):
         g = growth[:, k]
         if g[0] > 0:
-            crossings.append(_crossing(system, grid[0], k, "unstable at start", lam[0, k], result.vectors[0, :, k]))
+            crossings.append(_crossing(system, grid[0], k, "unstable at start", lam[0, k], vectors_at(0)[:, k]))
         for i in np.nonzero((g[:-1] > 0) != (g[1:] > 0))[0]:
-            ref = result.vectors[i + 1, :, k]
+            if result.rigid[i, k] or result.rigid[i + 1, k]:
+                continue
+            ref = vectors_at(i + 1)[:, k]
             level = float(_growth_threshold(lam[i + 1, k], tolerance))
-
-            def f(speed, ref=ref):
-                return _tracked(system, speed, ref)[0].real
-
             a, b = grid[i], grid[i + 1]
             onset = g[i + 1] > 0
-            if (f(a) > level) != (f(b) > level):
-                root = _root(f, a, b, lambda s, f=f, level=level: f(s) - level, xtol)
+            got = onset_crossing(system, a, b, ref, xtol, threshold=level, reference_eigenvalue=lam[i + 1, k])
+            if got is not None:
+                root = got[0]
             elif onset:  # the tracked identity changed inside the interval: use all modes
                 root = _refine_onset(system, a, b, tolerance, xtol)
             else:
                 continue
-            lam_r, vec_r = _tracked(system, root, ref)
+            lam_r, vec_r = follow(system, root, ref, lam[i + 1, k])
             crossings.append(_crossing(system, root, k, "onset" if onset else "restabilising", lam_r, vec_r))
     return StabilityResult(result, crossings, tolerance)
 
@@ -250,14 +283,14 @@ def _setter(parameter):
     return apply, label
 
 
-class StabilityMap:
+class StabilityMap(Result):
     """Stability over a grid of one parameter's ``values`` (p,) and ``speeds`` (s,).
 
-    Attributes
+    Attributes (arrays read-only)
     ----------
     parameter : label of the swept parameter
     values : (p,) parameter values; speeds : (s,) spin speeds
-    max_real : (p, s) largest Re(lambda) over all modes (the growth rate)
+    max_real : (p, s) largest Re(lambda) over the non-rigid modes (the growth rate)
     stable : (p, s) True where no mode grows
     onset_speeds : (p,) onset speed at each value, refined by Brent's method; NaN when
         stable over the whole range (the first speed when unstable from the start)
@@ -266,41 +299,30 @@ class StabilityMap:
 
     def __init__(self, parameter, values, speeds, max_real, stable, onset_speeds, onset_whirl, label):
         self.parameter = parameter
-        self.values = values
-        self.speeds = speeds
-        self.max_real = max_real
-        self.stable = stable
-        self.onset_speeds = onset_speeds
-        self.onset_whirl = onset_whirl
+        self.values, self.speeds, self.max_real, self.stable, self.onset_speeds = freeze(
+            values, speeds, max_real, stable, onset_speeds)
+        self.onset_whirl = list(onset_whirl)
         self.label = label
 
-    def to_dict(self):
-        return {"parameter": self.parameter, "values": self.values.tolist(), "speeds": self.speeds.tolist(),
-                "max_real": self.max_real.tolist(),
-                "onset_speeds": [None if np.isnan(s) else float(s) for s in self.onset_speeds],
+    def _data(self):
+        return {"parameter": self.parameter, "values": self.values, "speeds": self.speeds,
+                "max_real": self.max_real, "onset_speeds": self.onset_speeds,
                 "onset_whirl": [w or None for w in self.onset_whirl]}
 
     def _rows(self):
         return [[float(v), "stable" if np.isnan(s) else float(s), w or "-"]
                 for v, s, w in zip(self.values, self.onset_speeds, self.onset_whirl)]
 
-    def _head(self):
+    def _columns(self):
         return [self.parameter, "onset speed", "whirl"]
 
-    def table(self) -> str:
-        return text_table(self._head(), self._rows())
-
-    def __str__(self):
-        return (f"Stability map of {self.label}: {self.parameter} x speed 0 to {self.speeds[-1]:g}\n"
-                + self.table())
+    def _title(self):
+        return f"Stability map of {self.label}: {self.parameter} x speed 0 to {self.speeds[-1]:g}"
 
     def __repr__(self):
         return f"<StabilityMap {self.parameter}: {self.values.size} values x {self.speeds.size} speeds>"
 
-    def _repr_html_(self):
-        return html_table(self._head(), self._rows(), caption=f"Stability map ({self.label})")
-
-    def plot(self, ax=None, **kwargs):
+    def _plot(self, ax, **kwargs):
         """Growth rate over (speed, parameter) with the stability boundary
         (see :func:`ritzedu.plotting.plot_stability_map`)."""
         from ..plotting.stability import plot_stability_map
@@ -319,8 +341,8 @@ def _assembler(model, basis, terms, kwargs):
     return load(model), lambda rotor: assemble(rotor, basis, terms, **kwargs)
 
 
-def stability_map(model, parameter, values, speeds=None, max_speed=50.0, count=101, basis="free-free-eb",
-                  terms=10, tolerance=TOLERANCE, xtol=1e-8, **kwargs) -> StabilityMap:
+def stability_map(model, parameter, values, speeds=None, max_speed=50.0, count=101, basis=DEFAULT_BASIS,
+                  terms=DEFAULT_TERMS, tolerance=TOLERANCE, xtol=1e-8, **kwargs) -> StabilityMap:
     """Growth rate and onset speed over a grid of ``parameter`` values and speeds.
 
     ``parameter`` is a path (``"bearings[0].kyz"``, ``"bearings[*].kyz"``,

@@ -7,24 +7,24 @@ import numpy as np
 __all__ = ["plot_ellipse_parameters", "plot_mode_3d", "plot_mode_orbits"]
 
 
-def _axes(axes, rows, figsize, **kwargs):
+def _axes(ax, rows, figsize, **kwargs):
     import matplotlib.pyplot as plt
 
-    if axes is None:
-        _, axes = plt.subplots(rows, 1, figsize=figsize, sharex=True, **kwargs)
-    return np.atleast_1d(axes)
+    if ax is None:
+        _, ax = plt.subplots(rows, 1, figsize=figsize, sharex=True, **kwargs)
+    return np.atleast_1d(ax)
 
 
-def plot_ellipse_parameters(shapes, axes=None, degrees=True, x=None):
+def plot_ellipse_parameters(shapes, ax=None, degrees=True, x=None):
     """a, b and theta along x for :class:`~ritzedu.analysis.modes.ModeShape` s (Figs. 6-8).
 
-    ``axes``: three axes (created if None); ``x``: stations (default each shape's own).
+    ``ax``: three axes (created if None); ``x``: stations (default each shape's own).
     b > 0 is forward whirl; theta is the tilt of the major axis from +Y towards +Z.
     Returns the three axes.
     """
     from .campbell import WHIRL_COLORS
 
-    axes = _axes(axes, 3, (6.5, 7.5))
+    axes = _axes(ax, 3, (6.5, 7.5))
     styles = ["-", "--", "-.", ":"]
     for i, shape in enumerate(shapes):
         xs = shape.x if x is None else np.asarray(x, float)
