@@ -1,7 +1,7 @@
 """The full rezoning study N = 2..20 for one family on lee2002 (target: within 2 s).
 
 Run: ``python benchmarks/bench_convergence.py``. For each built-in family it
-prints the best of three timings of :func:`ritzedu.analysis.rezoning.rezoning_study` (one
+prints the best of three timings of :func:`ritzedu.convergence.rezoning.rezoning_study` (one
 assembly at N = 20; a Campbell scan, 101 speeds on [0, 50], of the leading
 block at N = 13; every critical speed continued up to 20 and down to 2 by
 Newton's method on leading blocks) next to the per-N study
@@ -18,7 +18,7 @@ import time
 import numpy as np
 
 from ritzedu.convergence.study import convergence_study
-from ritzedu.analysis.rezoning import rezoning_study
+from ritzedu.convergence.rezoning import rezoning_study
 
 TARGET_S = 2.0
 FAMILIES = ("free-free-eb", "eb-modes", "legendre", "piecewise-legendre", "timoshenko")

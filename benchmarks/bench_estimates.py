@@ -29,8 +29,8 @@ import time
 import numpy as np
 
 import ritzedu as rz
-from ritzedu.analysis.leading import follow_critical_speeds, leading_block
-from ritzedu.analysis.rezoning import newton_crossings
+from ritzedu.convergence.leading import follow_critical_speeds, leading_block
+from ritzedu.convergence.rezoning import newton_crossings
 from ritzedu.convergence import estimate_critical_speeds, match_speeds
 from ritzedu.model import Bearing, Disk, Rotor, Shaft, Supports
 

@@ -56,6 +56,7 @@ _LAZY = {
     "StabilityMap": "ritzedu.analysis",
     "convergence_study": "ritzedu.convergence",
     "ConvergenceResult": "ritzedu.convergence",
+    "rezoning_study": "ritzedu.convergence",
     "critical_speeds_with_errors": "ritzedu.convergence",
     "coordinate_study": "ritzedu.convergence",
     "BasisFamily": "ritzedu.bases",

@@ -17,8 +17,8 @@ from ritzedu.convergence.estimate import (CriticalSpeedEstimate, convergence_law
                                           eigenvalues_with_errors, estimate_critical_speeds, format_with_error)
 from ritzedu.convergence.reference import match_speeds
 from ritzedu.convergence.tail import SAFETY, tail_estimate
-from ritzedu.analysis.leading import follow_critical_speeds, leading_block
-from ritzedu.analysis.rezoning import newton_crossings
+from ritzedu.convergence.leading import follow_critical_speeds, leading_block
+from ritzedu.convergence.rezoning import newton_crossings
 from ritzedu.bases.legendre import Legendre
 from ritzedu.errors import AnalysisError
 from ritzedu.model import Bearing, Disk, Rotor, Shaft, Supports
@@ -187,7 +187,7 @@ def test_tail_of_a_geometric_sequence_and_missing_entries():
     # a mode lost below size 8 leaves sizes 8..12: enough; lost below 11: unresolved
     assert tail_estimate(np.r_[np.nan, seq[-5:]], 12, "geometric").resolved
     assert not tail_estimate(np.r_[np.nan, seq[-2:]], 12, "geometric").resolved
-    assert not tail_estimate([1.0, 1.1, 1.05, 1.02], 6, "algebraic").resolved  # N = 6: too few sizes past 4
+    assert not tail_estimate(1.0 + 1.0 / np.arange(1, 9), 8, "algebraic").resolved  # N = 8: four increments past 4
     with pytest.raises(AnalysisError, match="expected one of"):
         tail_estimate(seq, 12, "exponential")
 
@@ -208,7 +208,7 @@ def test_format_and_result_objects(assemblies):
     assert format_with_error(4.027389, 3.2e-7) == "4.0273890 +/- 0.0000004"
     assert format_with_error(41.7, 12.0) == "42 +/- 20"
     assert "unresolved" in format_with_error(41.7, math.inf)
-    est = critical_speeds_with_errors(leading_block(assemblies["lee2002", "legendre"], 8), **GRID)
+    est = critical_speeds_with_errors(leading_block(assemblies["lee2002", "legendre"], 10), **GRID)
     assert isinstance(est[0], CriticalSpeedEstimate)
     assert f"{est[0]}".startswith("4") and "+/-" in str(est)
     assert est._repr_html_().startswith("<table>")
@@ -228,11 +228,11 @@ def test_cli_critical_estimate(capsys):
 
     from ritzedu.cli import main
 
-    assert main(["critical", "lee2002", "--basis", "legendre", "--terms", "8", "--max-speed", "45",
+    assert main(["critical", "lee2002", "--basis", "legendre", "--terms", "10", "--max-speed", "45",
                  "--estimate"]) == 0
     out = capsys.readouterr().out
     assert "+/-" in out and "with error estimates" in out
-    assert main(["critical", "lee2002", "--basis", "legendre", "--terms", "8", "--max-speed", "45",
+    assert main(["critical", "lee2002", "--basis", "legendre", "--terms", "10", "--max-speed", "45",
                  "--estimate", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert len(data["critical_speeds"]) == 6 and all(c["error"] > 0 for c in data["critical_speeds"])

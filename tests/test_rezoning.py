@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from ritzedu.convergence.study import ConvergenceResult, convergence_study
-from ritzedu.analysis.rezoning import rezoning_study
+from ritzedu.convergence.rezoning import rezoning_study
 from ritzedu.bases.legendre import Legendre
 
 GRID = dict(max_speed=45.0, count=46)

@@ -134,7 +134,7 @@ def coordinate_study(model, basis=DEFAULT_BASIS, terms=DEFAULT_TERMS, critical=N
     ``linspace(0, max_speed, count)`` when not given).
     """
     from ..analysis.campbell import campbell
-    from ..analysis.leading import mode_at
+    from .leading import mode_at
     from ..analysis.modal import as_system
 
     system = as_system(model, basis, terms, **kwargs)

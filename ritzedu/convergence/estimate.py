@@ -2,7 +2,7 @@
 
 The paper's Section 6 claim: a Ritz series shows its own convergence. For a
 hierarchical family the size-n models, n < N, are leading blocks of the size-N
-matrices (:mod:`ritzedu.analysis.leading`), so one assembly gives the whole
+matrices (:mod:`ritzedu.convergence.leading`), so one assembly gives the whole
 sequence Omega_n, n = 4, ..., N, of a critical speed (each continued from the
 size-N mode by its eigenvector). The error of Omega_N is the sum of the
 increments still to come; :func:`ritzedu.convergence.tail.tail_estimate`
@@ -168,7 +168,7 @@ class CriticalSpeedEstimates(Result, Sequence):
 
 
 def _tails(system, critical):
-    from ..analysis.leading import mode_at
+    from .leading import mode_at
     from .coordinates import FIELDS, mode_coordinates
 
     out = []
@@ -181,7 +181,7 @@ def _tails(system, critical):
 
 def estimate_critical_speeds(system, critical) -> CriticalSpeedEstimates:
     """Error estimates for the critical speeds ``critical`` of ``system`` (one assembly)."""
-    from ..analysis.leading import check_hierarchical, follow_critical_speeds
+    from .leading import check_hierarchical, follow_critical_speeds
 
     check_hierarchical(system)
     law = convergence_law(system)
@@ -208,7 +208,7 @@ def critical_speeds_with_errors(model, basis=DEFAULT_BASIS, terms=DEFAULT_TERMS,
     with ``basis`` and ``terms`` (a hierarchical family) serves all sizes.
     """
     from ..analysis.campbell import campbell
-    from ..analysis.leading import check_hierarchical
+    from .leading import check_hierarchical
     from ..analysis.modal import as_system
 
     system = as_system(model, basis, terms, **kwargs)
@@ -225,7 +225,7 @@ def eigenvalues_with_errors(model, speed, basis=DEFAULT_BASIS, terms=DEFAULT_TER
     (inf where unresolved). ``modes`` are indices into the half spectrum (ascending
     frequency), default all.
     """
-    from ..analysis.leading import follow_eigenvalues
+    from .leading import follow_eigenvalues
     from ..analysis.modal import as_system
 
     system = as_system(model, basis, terms, **kwargs)

@@ -17,7 +17,7 @@ beyond N (theory: docs/theory/convergence.md). Two laws, declared per basis fami
     for the eigenvalue, a point moment (the disk's rotary inertia and gyroscopic
     moment: a jump in the bending moment) p = 1 asymptotically. The rate p is
     fitted to the upper envelope of the increments, log d_n against log n
-    (d_n ~ n^-(p+1)), and kept in [P_MIN, P_MAX] = [1, 1.5]: never slower than
+    (d_n ~ n^-(p+1)), and kept in [1, 1.5] (RATES): never slower than
     the point-moment rate, and not much faster, because a faster rate seen over a
     few sizes is the point forces' pre-asymptotic one, a false promise for the
     error still to come (the point moments take over). The tail is then
@@ -30,14 +30,14 @@ beyond N (theory: docs/theory/convergence.md). Two laws, declared per basis fami
     the mode, add nothing for one to three sizes) makes its own difference small.
 
 ``"geometric"`` (families that can follow the kinks: piecewise polynomials with
-    breakpoints at the disks and bearings). |v_N - v_inf| ~ C rho^N: the rate
-    rho and the magnitude are taken from the upper envelope of log d_n against n
-    over the last GEOMETRIC_WINDOW = 6 increments (the decay speeds up with N),
-    rho kept <= RHO_MAX, and the tail is the geometric sum rho env(N) / (1 - rho).
-
-The upper envelope (the line above every point with the least area under it,
-a small linear program) follows the increments that do add and passes over the
-stalls, which is what a least-squares fit of log d_n would not do.
+    breakpoints at the disks and bearings). |v_N - v_inf| ~ C rho^N looks, over
+    the last few sizes, like an algebraic sequence of the large local exponent
+    p = N ln(1/rho); the same Richardson extrapolation is used with p kept in
+    [4, 10] (rho between about 0.5 and 0.1 per term at N = 14). Extrapolating
+    the geometric envelope itself (Aitken, rho^N summed) was tried and is not
+    honest here: a piecewise series adds its bubbles element by element, so its
+    increments come in bursts a few sizes apart, and a rate read between two
+    bursts can promise 10^3 times too much.
 
 Safety factors and limits were chosen on rezoning data where the exact answer
 is known (five rotors - lee2002, crosscoupled, a pinned-pinned shaft with a
@@ -48,10 +48,12 @@ the true error there. Assumptions, and where the estimate says "unresolved"
 (infinite) rather than guess:
 
 - sizes n < FIRST_SIZE = 4 are pre-asymptotic (their increments say nothing of
-  the rate) and are not used; at least MIN_INCREMENTS = 3 increments must
-  remain, so a 6-term series is always unresolved;
-- every size of the window has the mode (the caller marks a lost mode NaN);
-- a fitted rate that does not decay at all (p <= 0, rho >= 1) is unresolved.
+  the rate) and are not used; at least MIN_INCREMENTS = 5 increments must
+  remain, so a series of 8 terms or fewer is unresolved (with 4 increments the
+  spread of the observed rates made every honest estimate at N = 8 loose by
+  10 to 400 times);
+- every size used has the mode (the caller marks a lost mode NaN; only the sizes
+  above the last NaN are used).
 
 The result is never below FLOOR = 1e-9 of |v_N| (the tolerance the critical
 speeds are solved to).
@@ -73,19 +75,18 @@ CONVERGENCE_LAWS = ("algebraic", "geometric")
 #: the law assumed for a family that does not declare one: the slower, safer one
 DEFAULT_CONVERGENCE = "algebraic"
 FIRST_SIZE = 4
-MIN_INCREMENTS = 3
+MIN_INCREMENTS = 5
 BLOCK = 4
-P_MIN, P_MAX = 1.0, 1.5
-RHO_MAX = 0.9
-GEOMETRIC_WINDOW = 6
-SAFETY = {"algebraic": 1.75, "geometric": 20.0}
+#: the exponents p the Richardson extrapolation may use, per law
+RATES = {"algebraic": (1.0, 1.5), "geometric": (4.0, 10.0)}
+SAFETY = {"algebraic": 1.6, "geometric": 2.75}
 FLOOR = 1e-9
 
 
 @dataclass(frozen=True)
 class TailEstimate:
     """``error`` (same units as the values; inf when unresolved), the ``law`` used and
-    the fitted ``rate`` (p for algebraic, rho for geometric; NaN when unresolved)."""
+    the ``rate``: the exponent p used (|v_N - v_inf| ~ N^-p locally; NaN when unresolved)."""
 
     error: float
     law: str
@@ -143,13 +144,9 @@ def tail_estimate(values, terms: int, law: str = DEFAULT_CONVERGENCE) -> TailEst
     ns = np.arange(n_top - v.size + 1, n_top + 1)
     d = np.maximum(np.abs(np.diff(v)), 1e-16 * max(scale, 1e-300))
     floor = FLOOR * scale
-    if law == "algebraic":
-        _, slope = upper_envelope(np.log(ns[1:]), np.log(d))
-        p = min(max(-slope - 1.0, P_MIN), P_MAX)
-        tail = max(abs(v[-1] - v[-1 - k]) / ((n_top / (n_top - k)) ** p - 1.0)
-                   for k in range(2, min(BLOCK, v.size - 1) + 1))
-        return TailEstimate(max(SAFETY[law] * tail, floor), law, p)
-    a, b = upper_envelope(ns[1:][-GEOMETRIC_WINDOW:], np.log(d[-GEOMETRIC_WINDOW:]))
-    rho = min(math.exp(b), RHO_MAX)
-    tail = math.exp(a + b * n_top) * rho / (1.0 - rho)
-    return TailEstimate(max(SAFETY[law] * tail, floor), law, rho)
+    _, slope = upper_envelope(np.log(ns[1:]), np.log(d))
+    low, high = RATES[law]
+    p = min(max(-slope - 1.0, low), high)
+    tail = max(abs(v[-1] - v[-1 - k]) / ((n_top / (n_top - k)) ** p - 1.0)
+               for k in range(2, min(BLOCK, v.size - 1) + 1))
+    return TailEstimate(max(SAFETY[law] * tail, floor), law, p)

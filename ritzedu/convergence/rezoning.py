@@ -2,7 +2,7 @@
 
 :func:`~ritzedu.convergence.study.convergence_study` assembles and scans a
 Campbell diagram at every N. For a hierarchical family the size-n models are
-leading blocks of the size-N one (:mod:`ritzedu.analysis.leading`), so
+leading blocks of the size-N one (:mod:`ritzedu.convergence.leading`), so
 :func:`rezoning_study` assembles once at the largest N, finds the critical
 speeds of a fair leading block (:func:`scan_size`: Campbell grid, crossings
 refined by :func:`ritzedu.analysis.crossing.critical_crossing`), and continues
@@ -44,8 +44,8 @@ def scan_size(ns) -> int:
 
 def _one_family(rotor, basis, ns, max_speed, count, kwargs):
     from ..assembly import assemble
-    from .campbell import campbell
-    from .eigen import log_decrement
+    from ..analysis.campbell import campbell
+    from ..analysis.eigen import log_decrement
     from .leading import follow_critical_speeds
 
     top = max(ns)
@@ -73,8 +73,8 @@ def rezoning_study(model, bases=(DEFAULT_BASIS,), terms=range(2, 21), max_speed=
     """
     from ..bases import get_family
     from ..model import Rotor, load
-    from ..convergence.reference import match_speeds, resolve_reference
-    from ..convergence.study import ConvergenceResult, convergence_study, parse_terms
+    from .reference import match_speeds, resolve_reference
+    from .study import ConvergenceResult, convergence_study, parse_terms
 
     rotor = model if isinstance(model, Rotor) else load(model)
     families = [get_family(b) for b in bases]

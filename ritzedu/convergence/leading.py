@@ -25,8 +25,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .crossing import critical_crossing_near
-from .tracking import LOST_MAC, best_match, mac, modes
+from ..analysis.crossing import critical_crossing_near
+from ..analysis.tracking import LOST_MAC, best_match, mac, modes
 
 __all__ = ["leading_block", "leading_sizes", "kept_indices", "follow_critical_speeds",
            "follow_eigenvalues", "mode_at", "check_hierarchical", "solve_critical_speed"]
@@ -162,7 +162,7 @@ def follow_eigenvalues(system, speed, terms, modes=None):
     eigen-decomposition per size; each mode is matched (:func:`~ritzedu.analysis.tracking.best_match`)
     to the eigenvector most like its larger-model eigenvector restricted to the kept coordinates.
     """
-    from .tracking import modes as half_modes
+    from ..analysis.tracking import modes as half_modes
 
     check_hierarchical(system)
     lam, vec = half_modes(system, speed)
