@@ -124,6 +124,8 @@ class CriticalSpeedEstimates(Result, Sequence):
         return len(self._items)
 
     def __getitem__(self, index):
+        if isinstance(index, slice):
+            return type(self)(self._items[index], self.system)
         return self._items[index]
 
     @property
@@ -160,11 +162,20 @@ class CriticalSpeedEstimates(Result, Sequence):
         return f"<CriticalSpeedEstimates {[str(e) for e in self._items]}>"
 
     def _data(self):
-        return [{"speed": e.speed, "error": e.error, "relative_error": e.relative_error,
-                 "log_decrement": e.critical.log_decrement, "whirl": e.critical.whirl, "tail": e.tail,
-                 "law": e.law, "rate": e.rate,
-                 "history": [{"terms": int(n), "speed": float(s)} for n, s in e.history]}
-                for e in self._items]
+        out = []
+        for e in self._items:
+            c = e.critical
+            row = {"speed": e.speed, "error": e.error, "relative_error": e.relative_error,
+                   "log_decrement": c.log_decrement, "damping_ratio": c.damping_ratio, "whirl": c.whirl,
+                   "amplification_factor": getattr(c, "amplification_factor", None), "tail": e.tail,
+                   "law": e.law, "rate": e.rate,
+                   "history": [{"terms": int(n), "speed": float(s)} for n, s in e.history]}
+            if c.order != 1:
+                row["order"] = c.order
+            if self.scales is not None:
+                row["speed_rpm"] = float(self.scales.rpm(e.speed))
+            out.append(row)
+        return out
 
 
 def _tails(system, critical):
