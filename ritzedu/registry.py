@@ -9,35 +9,80 @@ ritzedu registers its own built-ins the same way, in its ``pyproject.toml``.
 Discovery is cached and lazy: entry points are listed once (``refresh()`` lists
 them again) and a plugin is imported only when it is asked for.
 
-Rules (after xarray's backend plugins, with its pitfalls avoided):
+Names (after xarray's backend plugins, with its pitfalls avoided)
+-----------------------------------------------------------------
+* ``"NAME"`` is the plugin registered as NAME, when exactly one distribution
+  registers it. ``"DISTRIBUTION:NAME"`` picks the one from that distribution,
+  e.g. ``model = "magnetics-real:pd-magnetic"`` in a bearing table,
+  ``--basis ritzedu-chebyshev:chebyshev`` or ``assemble(rotor, "ritzedu:legendre")``.
+  Names and distributions compare case-insensitively, ``_`` and ``-`` alike.
+* A NAME registered by two or more third-party distributions is ambiguous: using
+  it raises a :class:`~ritzedu.errors.RegistryError` that names every distribution
+  and the qualified names to write instead. Listing never raises: the listings
+  show such entries by their qualified names.
+* ritzedu's own names keep priority: when a third-party distribution also
+  registers one of them, NAME is ritzedu's and the other stays reachable as
+  ``"DISTRIBUTION:NAME"``; one :class:`PluginWarning` says so, the first time the
+  name is used (not when it is listed).
+* A plugin that fails to import, or breaks the contract (wrong base class, a
+  smoke call that fails), raises a :class:`~ritzedu.errors.RegistryError` naming
+  the entry point, its distribution and the error when it is asked for; listings
+  report it apart from the usable ones, and "available:" lists leave it out.
+* An unknown name raises a :class:`~ritzedu.errors.RegistryError` listing the
+  usable names and hinting that the plugin providing it may not be installed.
 
-* a name registered by several distributions is resolved the same way every
-  run: ritzedu's own entry wins, otherwise the distribution whose name sorts
-  first; a :class:`PluginWarning` names both distributions;
-* a plugin that fails to import, or breaks the contract (wrong base class, a
-  smoke call that fails), is skipped with a warning naming the entry point, its
-  distribution and the error when everything is listed (``load_all``); asking
-  for it by name raises that error as a :class:`~ritzedu.errors.RegistryError`;
-* an unknown name raises a :class:`~ritzedu.errors.RegistryError` listing the
-  available names.
+Session registrations (:func:`register`)
+----------------------------------------
+A class defined in a notebook or script can be registered for the running
+process only, without packaging: ``register("bearings", "swirl", SwirlBearing)``.
+It passes the same contract checks as an entry point, is listed by
+:func:`ritzedu.bearings.available` / :func:`ritzedu.bases.available` and by
+``ritzedu.cli.main(["bearings"])`` run in the same process (not by a ``ritzedu``
+command in another process), and is found by every name lookup (model files,
+``Bearing(...)``, ``assemble``). The rules:
+
+* registering a NAME again in the session replaces the earlier registration
+  (so a notebook cell can be run again); bearings already built refer to their
+  model by name and use the newest class;
+* ritzedu's own names cannot be registered (choose another name);
+* a NAME that an installed third-party distribution also registers means the
+  session's class, with a :class:`PluginWarning` at registration; the installed
+  one stays reachable as ``"DISTRIBUTION:NAME"``;
+* :func:`unregister` removes a session registration; :func:`registered` is a
+  context manager that registers on entry and restores the previous state on exit.
 """
 
 from __future__ import annotations
 
+import difflib
 import importlib
+import re
 import warnings
-from dataclasses import dataclass
+from contextlib import contextmanager
+from dataclasses import dataclass, field
 from importlib import metadata
 
 from .errors import RegistryError
 
-__all__ = ["PluginWarning", "Entry", "Registry", "bases", "bearings", "refresh"]
+__all__ = ["PluginWarning", "Entry", "Registry", "bases", "bearings", "refresh", "register",
+           "unregister", "registered", "SESSION"]
 
 OWN_DISTRIBUTION = "ritzedu"
+#: the distribution shown for classes registered in the running session
+SESSION = "(session)"
 
 
 class PluginWarning(UserWarning):
-    """A plugin was skipped or a name clash was resolved."""
+    """A plugin was skipped, shadowed, or lost a name clash to ritzedu's own."""
+
+
+def _canonical(name: str) -> str:
+    return str(name).strip().lower().replace("_", "-")
+
+
+def _distribution_key(name: str) -> str:
+    """PEP 503 normalised distribution name: ``Ritzedu_Journal`` -> ``ritzedu-journal``."""
+    return re.sub(r"[-_.]+", "-", str(name).strip()).lower()
 
 
 @dataclass(frozen=True)
@@ -47,8 +92,20 @@ class Entry:
     name: str
     value: str
     distribution: str
+    obj: object = field(default=None, compare=False, repr=False)  # set for session registrations
+
+    @property
+    def qualified(self) -> str:
+        """``"DISTRIBUTION:NAME"``, the name that always means this entry."""
+        return f"{self.distribution}:{self.name}"
+
+    @property
+    def key(self) -> tuple[str, str]:
+        return _distribution_key(self.distribution), self.name
 
     def load(self):
+        if self.obj is not None:
+            return self.obj
         module_name, _, attr = self.value.partition(":")
         obj = importlib.import_module(module_name)
         for part in filter(None, attr.split(".")):
@@ -60,10 +117,6 @@ def _distribution_name(ep) -> str:
     dist = getattr(ep, "dist", None)
     name = getattr(dist, "name", None) if dist is not None else None
     return name or "<unknown distribution>"
-
-
-def _canonical(name: str) -> str:
-    return name.lower().replace("_", "-")
 
 
 class Registry:
@@ -81,29 +134,37 @@ class Registry:
     builtins : dict
         ``name -> "module:attr"`` used only when the ritzedu distribution itself
         registers nothing (running from an uninstalled source tree).
+    command : str
+        The ``ritzedu`` sub-command that lists this registry.
+    qualify : str
+        Where a user writes a qualified name, for messages.
     """
 
-    def __init__(self, group: str, kind: str, base: str, builtins: dict[str, str]):
+    def __init__(self, group: str, kind: str, base: str, builtins: dict[str, str], command: str = "",
+                 qualify: str = ""):
         self.group = group
         self.kind = kind
+        self.command = command
+        self.qualify = qualify
         self._base = base
         self._builtins = dict(builtins)
-        self._entries: dict[str, Entry] | None = None
-        self._loaded: dict[str, object] = {}
-        self._errors: dict[str, Exception] = {}
-        self.clashes: list[tuple[str, Entry, Entry]] = []
+        self._found: dict[str, list[Entry]] | None = None
+        self._session: dict[str, Entry] = {}
+        self._loaded: dict[tuple, object] = {}
+        self._errors: dict[tuple, tuple[RegistryError, Exception]] = {}
+        self._warned: set[str] = set()
 
     # discovery ---------------------------------------------------------------
     def refresh(self) -> None:
-        """Forget the cache: entry points are listed again on next use."""
-        self._entries = None
+        """Forget the cache: entry points are listed again on next use (session registrations stay)."""
+        self._found = None
         self._loaded.clear()
         self._errors.clear()
-        self.clashes = []
+        self._warned.clear()
 
-    def _discover(self) -> dict[str, Entry]:
-        if self._entries is not None:
-            return self._entries
+    def _discover(self) -> dict[str, list[Entry]]:
+        if self._found is not None:
+            return self._found
         found: dict[str, list[Entry]] = {}
         for ep in metadata.entry_points(group=self.group):
             entry = Entry(_canonical(ep.name), ep.value, _distribution_name(ep))
@@ -113,68 +174,132 @@ class Registry:
         if not any(e.distribution == OWN_DISTRIBUTION for b in found.values() for e in b):
             for name, value in self._builtins.items():
                 found.setdefault(name, []).insert(0, Entry(name, value, OWN_DISTRIBUTION))
-        entries = {}
-        for name in sorted(found):
-            ranked = sorted(
-                found[name],
-                key=lambda e: (e.distribution != OWN_DISTRIBUTION, e.distribution.lower(), e.value),
-            )
-            entries[name] = ranked[0]
-            for loser in ranked[1:]:
-                self.clashes.append((name, ranked[0], loser))
-                warnings.warn(
-                    f"{self.kind} {name!r} is registered by both {ranked[0].distribution!r} "
-                    f"({ranked[0].value}) and {loser.distribution!r} ({loser.value}); "
-                    f"using the one from {ranked[0].distribution!r}",
-                    PluginWarning,
-                    stacklevel=3,
-                )
-        self._entries = entries
-        return entries
+        self._found = {name: sorted(found[name], key=lambda e: (not _own(e), e.key, e.value))
+                       for name in sorted(found)}
+        return self._found
 
-    # access --------------------------------------------------------------------
+    @property
+    def clashes(self) -> list[tuple[str, list[Entry]]]:
+        """``(name, entries)`` for every name registered by more than one distribution."""
+        return [(name, list(b)) for name, b in self._discover().items() if len(b) > 1]
+
+    # listing (never raises for clashes) -----------------------------------------
+    def entries(self) -> list[tuple[str, Entry]]:
+        """``(name to write, entry)`` for every registered plugin, sorted; nothing is imported.
+
+        The name to write is NAME when it means that entry, else ``"DISTRIBUTION:NAME"``.
+        """
+        rows = []
+        for name in sorted(set(self._discover()) | set(self._session)):
+            session = self._session.get(name)
+            found = self._discover().get(name, [])
+            plain = session or (found[0] if len(found) == 1 or (found and _own(found[0])) else None)
+            for e in ([session] if session else []) + found:
+                rows.append((name if e is plain else e.qualified, e))
+        return sorted(rows, key=lambda r: (r[1].name, r[0]))
+
     def names(self) -> list[str]:
-        """Registered names, sorted (nothing is imported)."""
-        return list(self._discover())
+        """The names to write, sorted: each means one plugin (nothing is imported, so a
+        plugin that fails to load is listed until it is asked for; see :meth:`usable`)."""
+        return [name for name, _ in self.entries()]
 
+    def usable(self) -> list[str]:
+        """The names of the plugins that load and pass the contract (imports each one)."""
+        out = []
+        for name, entry in self.entries():
+            try:
+                self.load_entry(entry)
+            except RegistryError:
+                continue
+            out.append(name)
+        return out
+
+    def failures(self) -> list[tuple[str, Entry, str]]:
+        """``(name to write, entry, reason)`` for every plugin that fails to load (imports each one)."""
+        out = []
+        for name, entry in self.entries():
+            try:
+                self.load_entry(entry)
+            except RegistryError:
+                out.append((name, entry, self.load_error(entry)))
+        return out
+
+    # resolution ------------------------------------------------------------------
     def entry(self, name: str) -> Entry:
-        entries = self._discover()
-        key = _canonical(str(name))
-        if key not in entries:
-            available = ", ".join(entries) or "none"
-            raise RegistryError(f"unknown {self.kind} {name!r}; available: {available}")
-        return entries[key]
+        """The one entry that ``name`` (``NAME`` or ``DISTRIBUTION:NAME``) means.
+
+        Raises :class:`~ritzedu.errors.RegistryError` for an unknown or ambiguous name.
+        """
+        if not isinstance(name, str) or not name.strip():
+            raise RegistryError(f"{self.kind} name = {name!r}: expected a registered name "
+                                f"(one of {', '.join(self.usable()) or 'none'})")
+        dist, sep, bare = name.rpartition(":")
+        key = _canonical(bare)
+        session = self._session.get(key)
+        found = self._discover().get(key, [])
+        if sep:
+            dkey = _distribution_key(dist)
+            for e in ([session] if session else []) + found:
+                if _distribution_key(e.distribution) == dkey:
+                    return e
+            if session or found:
+                by = ", ".join(repr(e.distribution) for e in ([session] if session else []) + found)
+                raise RegistryError(f"{self.kind} {bare!r} is not registered by distribution {dist!r}; "
+                                    f"it is registered by {by}")
+            raise self._unknown(name)
+        if session:
+            return session
+        if not found:
+            raise self._unknown(name)
+        if len(found) == 1:
+            return found[0]
+        if _own(found[0]):
+            self._warn_priority(key, found)
+            return found[0]
+        listed = " and ".join(f"{e.distribution!r} ({e.value})" for e in found)
+        choices = " or ".join(repr(e.qualified) for e in found)
+        where = f" ({self.qualify})" if self.qualify else ""
+        raise RegistryError(f"{self.kind} {key!r} is registered by {len(found)} distributions, {listed}; "
+                            f"ritzedu will not guess: write {choices}{where}")
 
     def get(self, name: str):
-        """The plugin class registered as ``name``, imported and checked on first use."""
-        entry = self.entry(name)
-        if entry.name in self._loaded:
-            return self._loaded[entry.name]
-        if entry.name in self._errors:
-            raise self._errors[entry.name]
+        """The plugin class that ``name`` means, imported and checked on first use."""
+        return self.load_entry(self.entry(name))
+
+    def load_all(self) -> dict[str, object]:
+        """Every plugin that loads, by name to write; broken ones are skipped with a :class:`PluginWarning`."""
+        out = {}
+        for name, entry in self.entries():
+            try:
+                out[name] = self.load_entry(entry)
+            except RegistryError as exc:
+                warnings.warn(f"skipping {exc}", PluginWarning, stacklevel=2)
+        return out
+
+    def load_error(self, entry: Entry) -> str | None:
+        """Why ``entry`` failed to load (``"ImportError: ..."``), or None if it loads."""
+        try:
+            self.load_entry(entry)
+        except RegistryError:
+            return _reason(self._errors[entry.key][1])
+        return None
+
+    def load_entry(self, entry: Entry):
+        """The class behind ``entry``, imported and checked once (RegistryError if it fails)."""
+        if entry.key in self._loaded:
+            return self._loaded[entry.key]
+        if entry.key in self._errors:
+            raise self._errors[entry.key][0]
         try:
             obj = entry.load()
             self._check(entry, obj)
         except Exception as exc:  # a broken plugin must not break the host
-            err = RegistryError(
-                f"{self.kind} {entry.name!r} ({entry.value}) from distribution "
-                f"{entry.distribution!r} failed to load: {type(exc).__name__}: {exc}"
-            )
-            err.__cause__ = exc
-            self._errors[entry.name] = err
+            err = RegistryError(f"{self.kind} {entry.name!r} ({entry.value}) from distribution "
+                                f"{entry.distribution!r} failed to load: {_reason(exc)}")
+            self._errors[entry.key] = (err, exc)
             raise err from exc
-        self._loaded[entry.name] = obj
+        self._loaded[entry.key] = obj
         return obj
-
-    def load_all(self) -> dict[str, object]:
-        """Every plugin that loads; broken ones are skipped with a :class:`PluginWarning`."""
-        out = {}
-        for name in self.names():
-            try:
-                out[name] = self.get(name)
-            except RegistryError as exc:
-                warnings.warn(f"skipping {exc}", PluginWarning, stacklevel=2)
-        return out
 
     def _check(self, entry: Entry, obj) -> None:
         module_name, _, cls_name = self._base.partition(":")
@@ -184,6 +309,78 @@ class Registry:
         check = getattr(obj, "check_contract", None)
         if check is not None:
             check()
+
+    def _unknown(self, name) -> RegistryError:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            usable, failed = self.usable(), self.failures()
+        close = difflib.get_close_matches(_canonical(name), usable, n=1)
+        hint = f" (did you mean {close[0]!r}?)" if close else ""
+        broken = "; failed to load: " + ", ".join(f"{n} ({e.distribution})" for n, e, _ in failed) if failed else ""
+        listing = f"`ritzedu {self.command}` lists them" if self.command else "see the registry"
+        return RegistryError(f"unknown {self.kind} {name!r}{hint}; available: {', '.join(usable) or 'none'}"
+                             f"{broken} (a plugin that provides {name!r} may not be installed; {listing})")
+
+    def _warn_priority(self, key, found):
+        if key in self._warned:
+            return
+        self._warned.add(key)
+        others = ", ".join(f"{e.distribution!r} ({e.value})" for e in found[1:])
+        write = " or ".join(repr(e.qualified) for e in found[1:])
+        warnings.warn(f"{self.kind} {key!r} is also registered by {others}; using ritzedu's own "
+                      f"(write {write} for the other)", PluginWarning, stacklevel=4)
+
+    # session registrations ----------------------------------------------------------
+    def register(self, name: str, obj) -> Entry | None:
+        """Register class ``obj`` as ``name`` for this session; returns the replaced session entry."""
+        if not isinstance(name, str) or not name.strip() or ":" in name or any(c.isspace() for c in name.strip()):
+            raise RegistryError(f"{self.kind} name = {name!r}: expected a non-empty name without ':' or spaces")
+        key = _canonical(name)
+        found = self._discover().get(key, [])
+        if any(_own(e) for e in found):
+            raise RegistryError(f"{self.kind} {key!r} is one of ritzedu's own; register yours under another name")
+        value = f"{getattr(obj, '__module__', '?')}:{getattr(obj, '__qualname__', repr(obj))}"
+        entry = Entry(key, value, SESSION, obj)
+        try:
+            self._check(entry, obj)
+        except Exception as exc:
+            raise RegistryError(f"cannot register {self.kind} {key!r} ({value}): {_reason(exc)}") from exc
+        previous = self._session.get(key)
+        self._session[key] = entry
+        self._loaded[entry.key] = obj
+        if found and previous is None:
+            shadowed = ", ".join(repr(e.distribution) for e in found)
+            write = " or ".join(repr(e.qualified) for e in found)
+            warnings.warn(f"{self.kind} {key!r} registered in this session shadows the one from {shadowed}; "
+                          f"write {write} for that one", PluginWarning, stacklevel=3)
+        return previous
+
+    def unregister(self, name: str) -> Entry:
+        """Remove the session registration of ``name``; returns it."""
+        key = _canonical(name)
+        if key not in self._session:
+            registered_here = ", ".join(sorted(self._session)) or "none"
+            raise RegistryError(f"{self.kind} {name!r} is not registered in this session "
+                                f"(session registrations: {registered_here})")
+        entry = self._session.pop(key)
+        self._loaded.pop(entry.key, None)
+        return entry
+
+    def _restore(self, name: str, previous: Entry | None) -> None:
+        key = _canonical(name)
+        self._session.pop(key, None)
+        self._loaded.pop((_distribution_key(SESSION), key), None)
+        if previous is not None:
+            self._session[key] = previous
+            self._loaded[previous.key] = previous.obj
+
+
+def _own(entry: Entry) -> bool:
+    return entry.distribution == OWN_DISTRIBUTION
+
+
+def _reason(exc: Exception) -> str:
+    return f"{type(exc).__name__}: {exc}"
 
 
 bases = Registry(
@@ -197,6 +394,8 @@ bases = Registry(
         "timoshenko": "ritzedu.bases.timoshenko:Timoshenko",
         "piecewise-legendre": "ritzedu.bases.piecewise_legendre:PiecewiseLegendre",
     },
+    command="bases",
+    qualify='--basis DISTRIBUTION:NAME, or assemble(rotor, "DISTRIBUTION:NAME")',
 )
 
 bearings = Registry(
@@ -208,10 +407,57 @@ bearings = Registry(
         "isotropic": "ritzedu.bearings.linear:Isotropic",
         "tabulated": "ritzedu.bearings.tabulated:Tabulated",
     },
+    command="bearings",
+    qualify='model = "DISTRIBUTION:NAME" in the bearing\'s table',
 )
+
+_KINDS = {"bases": bases, "bearings": bearings}
+
+
+def _registry(kind) -> Registry:
+    if kind not in _KINDS:
+        raise RegistryError(f"kind = {kind!r}: expected 'bases' (basis families) or 'bearings' (bearing models)")
+    return _KINDS[kind]
 
 
 def refresh() -> None:
     """Re-list the entry points of both registries (after installing a plugin)."""
     bases.refresh()
     bearings.refresh()
+
+
+def register(kind: str, name: str, obj=None):
+    """Register ``obj`` (a BasisFamily or BearingModel subclass) as ``name`` for this session.
+
+    ``kind`` is ``"bases"`` or ``"bearings"``. Returns ``obj``; without ``obj``
+    returns a class decorator. See the module docstring for the rules (a second
+    registration of a name replaces the first; ritzedu's own names are refused)::
+
+        ritzedu.registry.register("bearings", "swirl", SwirlBearing)
+        rotor = rotor.replace(bearings=(ritzedu.Bearing(0.0, "swirl", {"k": 100.0}),))
+    """
+    registry = _registry(kind)
+    if obj is None:
+        def decorate(cls):
+            registry.register(name, cls)
+            return cls
+
+        return decorate
+    registry.register(name, obj)
+    return obj
+
+
+def unregister(kind: str, name: str) -> None:
+    """Remove the session registration of ``name`` (RegistryError if there is none)."""
+    _registry(kind).unregister(name)
+
+
+@contextmanager
+def registered(kind: str, name: str, obj):
+    """Register ``obj`` as ``name`` inside a ``with`` block (for tests); restores what was there before."""
+    registry = _registry(kind)
+    previous = registry.register(name, obj)
+    try:
+        yield obj
+    finally:
+        registry._restore(name, previous)

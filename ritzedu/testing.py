@@ -1,4 +1,4 @@
-"""Contract tests for basis families, shipped for plugin authors.
+"""Contract tests for basis families and bearing models, shipped for plugin authors.
 
 Every built-in family passes these checks; a plugin's own test suite can run
 the same ones::
@@ -18,6 +18,20 @@ the family says it supports (SPEC section 3) and names the failing one. The
 plain functions (``check_shapes(family, field, left, right, n)``, ...) can be
 parametrised directly; ``check_family(family)`` runs everything.
 
+The smoke assembly uses end conditions the family supports (it asks
+:meth:`~ritzedu.bases.BasisFamily.supports`; a family states them with
+``end_conditions = ("pinned",)``, ``any_end_conditions = True`` or its own
+``supports``): a pinned-only family is assembled pinned-pinned.
+
+Bearing models get :class:`BearingModelContract` (from
+:mod:`ritzedu.bearings.contract`): shapes, finiteness, declared parameters,
+speed dependence, SI and TOML round trips, validation errors::
+
+    from ritzedu.testing import BearingModelContract
+
+    class TestMyBearing(BearingModelContract):
+        model = MyBearing
+
 No pytest import here: failures are ``AssertionError`` with a message.
 """
 
@@ -26,6 +40,10 @@ from __future__ import annotations
 import itertools
 
 import numpy as np
+
+from .bearings.contract import (BearingModelContract, check_bearing_model, check_coefficients, contract_scales,
+                                check_declared_parameters, check_si_round_trip, check_speed_dependence,
+                                check_toml_round_trip, check_validation_errors)
 
 __all__ = [
     "contract_rotor",
@@ -39,7 +57,17 @@ __all__ = [
     "check_unsupported_raise",
     "check_smoke_assembly",
     "check_family",
+    "smoke_supports",
     "BasisFamilyContract",
+    "BearingModelContract",
+    "contract_scales",
+    "check_bearing_model",
+    "check_coefficients",
+    "check_declared_parameters",
+    "check_speed_dependence",
+    "check_si_round_trip",
+    "check_toml_round_trip",
+    "check_validation_errors",
 ]
 
 #: Jacobi-scaled Gram condition number above which a set counts as dependent
@@ -191,22 +219,42 @@ def check_unsupported_raise(family, n=4, rotor=None):
         raise AssertionError(f"{_where(fam, field, left, right, n)}: unsupported but no BasisError raised")
 
 
-def check_smoke_assembly(family, n=6, rotor=None):
-    """Assemble a small rotor: M symmetric positive definite, K symmetric, G1 skew, all finite.
+def smoke_supports(family):
+    """End supports for the smoke assembly, chosen among those ``family`` supports for both fields.
 
-    The y and z planes get different end conditions when the family supports
-    two, and the rotation series one term more than the displacement series.
+    The y plane gets two different ends and the z plane another pair when the
+    family allows (free-pinned and free-free for a family that serves free ends);
+    a pinned-only family gets pinned-pinned in both planes.
     """
-    from .assembly import assemble
+    from .bases import END_CONDITIONS, FIELDS
     from .model import EndSupport, Supports
 
     fam = _family(family)
+    pairs = [(a, b) for a in END_CONDITIONS for b in END_CONDITIONS
+             if all(fam.supports(f, a, b) for f in FIELDS)]
+    assert pairs, (f"{fam.name}: supports no end conditions for both displacement and rotation; "
+                   "declare them (end_conditions = (...), any_end_conditions = True or supports())")
+    mixed = [p for p in pairs if p[0] != p[1]]
+    y = next((p for p in mixed if p[0] == "free"), mixed[0] if mixed else pairs[0])
+    z = ("free", "free") if ("free", "free") in pairs else next((p for p in pairs if p != y), y)
+    return Supports(EndSupport(y[0], z[0]), EndSupport(y[1], z[1]))
+
+
+def check_smoke_assembly(family, n=6, rotor=None):
+    """Assemble a small rotor: M symmetric positive definite, K symmetric, G1 skew, all finite.
+
+    The ends are ones the family supports (:func:`smoke_supports`; a given
+    ``rotor`` keeps its own when the family supports them), and the rotation
+    series has one term more than the displacement series.
+    """
+    from .assembly import assemble
+    from .bases import FIELDS
+
+    fam = _family(family)
+    own = rotor is not None and all(fam.supports(f, *rotor.supports.plane(p)) for f in FIELDS for p in "yz")
     rotor = rotor or contract_rotor()
-    ok = [e for e in ("free", "pinned", "clamped", "guided")
-          if all(fam.supports(f, e, "free") and fam.supports(f, "free", e) for f in ("displacement", "rotation"))]
-    other = next((e for e in ok if e != "free"), "free")
-    if ok and "free" in ok:
-        rotor = rotor.replace(supports=Supports(EndSupport("free", other), EndSupport("free", "free")))
+    if not own:
+        rotor = rotor.replace(supports=smoke_supports(fam))
     system = assemble(rotor, fam, n, rotation_terms=n + 1)
     name = f"{fam.name}: smoke assembly of {rotor.name!r}, N={n}"
     for label, m in (("M", system.M), ("K", system.K_shaft), ("G1", system.G1)):

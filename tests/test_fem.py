@@ -137,7 +137,7 @@ def test_fem_system_is_a_ritz_system_with_nodes_at_the_stations(lee2002):
 
 
 def test_mesh_shares_elements_by_length_and_rejects_too_few():
-    rotor = rz.Rotor(rz.Shaft(1e3, 0.02), disks=(rz.Disk(0.3, 0.1),), bearings=(rz.Bearing(0.9),))
+    rotor = rz.Rotor(rz.Shaft(1e3, 0.02), disks=(rz.Disk(0.3, 0.1),), bearings=(rz.Bearing(0.9, "linear"),))
     mesh = build_mesh(rotor, 10)
     assert mesh.elements == 10 and {0.3, 0.9} <= set(np.round(mesh.x, 12))
     assert np.ptp(mesh.lengths) < 0.05  # segments 0.3, 0.6, 0.1 get 3, 6, 1 elements of 0.1

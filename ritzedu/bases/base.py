@@ -115,14 +115,17 @@ class BasisFamily(ABC):
     #: True when the first n functions of a size-N basis are the size-n basis,
     #: so smaller series are leading blocks of larger matrices.
     hierarchical: bool = True
-    #: True when the family serves every combination of end conditions; otherwise
-    #: free ends only, unless :meth:`supports` is overridden.
+    #: True when the family serves every combination of end conditions.
     any_end_conditions: bool = False
+    #: the end conditions the family serves at either end, in any combination, for
+    #: both fields (when ``any_end_conditions`` is False): ``("free",)`` by default,
+    #: ``("pinned",)`` for a family of sines. Finer rules: override :meth:`supports`.
+    end_conditions: tuple[str, ...] = ("free",)
 
     # -- what a family must provide ------------------------------------------
     def supports(self, field: str, left: str, right: str) -> bool:
         """Whether the family can build ``field`` functions for these end conditions."""
-        return self.any_end_conditions or (left == "free" and right == "free")
+        return self.any_end_conditions or (left in self.end_conditions and right in self.end_conditions)
 
     @abstractmethod
     def functions(self, n: int, field: str, left: str, right: str, rotor=None) -> Basis:
@@ -172,7 +175,9 @@ class BasisFamily(ABC):
         """Which end conditions the family supports, in words (used in errors)."""
         if self.any_end_conditions:
             return "it supports every combination of free, pinned, clamped and guided ends"
-        return "it supports free ends only (try a family that admits geometric end conditions)"
+        if tuple(self.end_conditions) == ("free",):
+            return "it supports free ends only (try a family that admits geometric end conditions)"
+        return f"it supports {' and '.join(self.end_conditions)} ends only"
 
     @classmethod
     def check_contract(cls) -> None:
@@ -184,6 +189,12 @@ class BasisFamily(ABC):
                 if family.supports(field, end, end):
                     left = right = end
                     break
+            else:
+                for end in END_CONDITIONS:  # e.g. clamped-free only
+                    other = next((e for e in END_CONDITIONS if family.supports(field, end, e)), None)
+                    if other is not None:
+                        left, right = end, other
+                        break
         basis = family.build(3, field, left, right, None)
         x = np.linspace(0.0, 1.0, 5)
         values, slopes = basis(x)

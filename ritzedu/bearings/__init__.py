@@ -2,18 +2,39 @@
 
 from .base import BearingModel, Parameter
 
-__all__ = ["BearingModel", "Parameter", "get_model", "available"]
+__all__ = ["BearingModel", "Parameter", "get_model", "available", "resolve"]
 
 
 def get_model(name: str):
-    """The registered :class:`BearingModel` subclass called ``name``."""
+    """The registered :class:`BearingModel` subclass called ``name`` (``NAME`` or ``DISTRIBUTION:NAME``)."""
     from ..registry import bearings
 
     return bearings.get(name)
 
 
 def available():
-    """Registered bearing-model names, sorted."""
+    """Registered bearing-model names, sorted (``DISTRIBUTION:NAME`` where a name is registered twice)."""
     from ..registry import bearings
 
     return bearings.names()
+
+
+def resolve(where: str, model):
+    """The model class a bearing's ``model`` names, or a :class:`~ritzedu.errors.ModelError`
+    naming the bearing (``where``, e.g. ``"bearings[2]"``) and the choices.
+
+    ``model`` is required: a bearing never silently becomes ``linear``.
+    """
+    from ..errors import ModelError, RegistryError
+    from ..registry import bearings
+
+    if model is None or (isinstance(model, str) and not model.strip()):
+        raise ModelError(f"{where}: missing required key 'model', the bearing model (one of "
+                         f"{', '.join(bearings.usable())}; e.g. model = \"linear\")")
+    if not isinstance(model, str):
+        raise ModelError(f"{where}.model = {model!r}: expected the name of a bearing model (one of "
+                         f"{', '.join(bearings.usable())})")
+    try:
+        return bearings.get(model)
+    except RegistryError as exc:
+        raise ModelError(f"{where}.model = {model!r}: {exc}") from None

@@ -14,14 +14,20 @@ cross terms is assumed symmetric and any coefficient may depend on Omega.
 
 A model declares its :class:`Parameter` s (name, meaning, kind, default, range)
 so that the TOML loader, the CLI and the widgets can list and validate them,
-and so that SI values convert by kind (:meth:`BearingModel.from_si`).
+and so that SI values convert by kind (:meth:`BearingModel.from_si`). A kind of
+the plugin's own (say a stiffness per speed squared) declares its scale as
+exponents of the built-in kinds' scales, ``si_scale={"stiffness": 1, "speed": -2}``,
+or as a function of the :class:`~ritzedu.model.Scales`, with its ``unit``.
 """
 
 from __future__ import annotations
 
 import difflib
+import inspect
+import math
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
+from typing import Callable, Mapping
 
 import numpy as np
 
@@ -61,8 +67,18 @@ class Parameter:
     ``"damping"`` (c L^3/(tau EI); SI N s/m), ``"speed"`` (Omega tau; SI rad/s),
     ``"length"`` (scaled by L; SI m), ``"force"`` (scaled by EI/L^2; SI N),
     ``"viscosity"`` (scaled by tau EI/L^4; SI Pa s), ``"angle"`` (degrees) or
-    ``"dimensionless"``. ``default`` None means required. ``minimum`` and
-    ``maximum`` are inclusive bounds (None: unbounded), applied to every entry of
+    ``"dimensionless"`` -- or a kind of the plugin's own, which then declares
+
+    * ``si_scale``: the multiplier taking its SI value to the dimensionless one,
+      either as exponents of the built-in kinds' multipliers (a stiffness per speed
+      squared, k = k2 Omega^2: ``{"stiffness": 1, "speed": -2}``, i.e.
+      L^3/(EI tau^2)) or as a function ``si_scale(scales) -> float`` of the
+      :class:`~ritzedu.model.Scales`;
+    * ``unit``: its SI unit for listings (``"N s^2/m"``); with exponents it
+      defaults to the product of the built-in units.
+
+    ``default`` None means required. ``minimum`` and ``maximum`` are inclusive
+    bounds on the dimensionless value (None: unbounded), applied to every entry of
     an array. ``type`` is one of :data:`TYPES` (default ``"number"``); a
     ``"text"`` parameter may list its allowed ``choices``; a ``"path"`` given in a
     model file is read relative to that file's folder.
@@ -76,14 +92,60 @@ class Parameter:
     maximum: float | None = None
     type: str = "number"
     choices: tuple = ()
+    si_scale: Mapping | Callable | None = None
+    unit: str | None = None
 
     def __post_init__(self):
+        where = f"Parameter {self.name!r}"
         if self.type not in TYPES:
-            raise TypeError(f"Parameter {self.name!r}: type = {self.type!r}, expected one of {', '.join(TYPES)}")
+            raise TypeError(f"{where}: type = {self.type!r}, expected one of {', '.join(TYPES)}")
+        if not isinstance(self.kind, str) or not self.kind:
+            raise TypeError(f"{where}: kind = {self.kind!r}, expected a name")
+        scale = self.si_scale
+        if isinstance(scale, tuple):  # the stored form, ((kind, exponent), ...)
+            try:
+                scale = dict(scale)
+            except (TypeError, ValueError):
+                raise TypeError(f"{where}: si_scale = {scale!r}: expected a mapping of exponents") from None
+        if isinstance(scale, Mapping):
+            for kind, power in scale.items():
+                if kind not in SI_UNITS or isinstance(power, bool) or not isinstance(power, (int, float)):
+                    raise TypeError(f"{where}: si_scale = {dict(scale)!r}: expected exponents (numbers) of "
+                                    f"the built-in kinds {', '.join(SI_UNITS)}")
+            object.__setattr__(self, "si_scale", tuple(scale.items()))  # hashable, in the order declared
+        elif scale is not None and not callable(scale):
+            raise TypeError(f"{where}: si_scale = {scale!r}: expected a mapping of exponents or a function "
+                            "of the scales")
+        if self.kind not in SI_UNITS and self.si_scale is None:
+            raise TypeError(f"{where}: kind {self.kind!r} is none of {', '.join(SI_UNITS)}; a kind of your own "
+                            "needs si_scale (e.g. {'stiffness': 1, 'speed': -2}) and unit")
+        if callable(self.si_scale) and self.unit is None and self.kind not in SI_UNITS:
+            raise TypeError(f"{where}: a kind of your own with an si_scale function needs its unit (e.g. unit='N s^2/m')")
 
     @property
     def si_unit(self) -> str:
+        """The SI unit shown in listings and expected in SI model files."""
+        if self.unit is not None:
+            return self.unit
+        if isinstance(self.si_scale, tuple):
+            parts = [SI_UNITS[k] if p == 1 else f"({SI_UNITS[k]})^{p:g}" for k, p in self.si_scale
+                     if SI_UNITS[k] != "-"]
+            return " ".join(parts) or "-"
         return SI_UNITS.get(self.kind, "-")
+
+    def si_factor(self, scales) -> float:
+        """The multiplier taking this parameter's SI value to its dimensionless value."""
+        factors = si_factors(scales)
+        if callable(self.si_scale):
+            return float(self.si_scale(scales))
+        needed = [k for k, _ in self.si_scale] if isinstance(self.si_scale, tuple) else [self.kind]
+        missing = [k for k in needed if k not in factors]
+        if missing:
+            raise ModelError(f"parameter {self.name!r} of kind {self.kind!r} needs the length and flexural "
+                             "rigidity scales")
+        if isinstance(self.si_scale, tuple):
+            return math.prod(factors[k] ** p for k, p in self.si_scale)
+        return factors[self.kind]
 
 
 class BearingModel(ABC):
@@ -159,33 +221,64 @@ class BearingModel(ABC):
         return value
 
     @classmethod
-    def from_si(cls, params: dict, scales) -> dict:
-        """Convert SI parameters to dimensionless ones by their declared kind.
+    def from_si(cls, params: dict, scales, label: str | None = None) -> dict:
+        """Convert SI parameters to dimensionless ones by their declared kind (or ``si_scale``).
 
         ``scales`` is a :class:`~ritzedu.model.Scales` with ``length``, ``tau`` and
         ``flexural_rigidity`` set (see :func:`si_factors`). Numbers and lists of
         numbers are converted; text, and names the model does not declare, are
-        passed through, to be reported by :meth:`validate`.
+        passed through. The result is validated here, so that a rejected value is
+        reported as the user wrote it (in SI units, see :meth:`validate_si`).
         """
-        kinds = {p.name: p.kind for p in cls.parameters}
-        factors = si_factors(scales)
-
-        def number(v):
-            return isinstance(v, (int, float)) and not isinstance(v, bool)
-
+        label = label or f"bearing {cls.name!r}"
         out = {}
         for key, value in params.items():
-            kind = kinds.get(key, "dimensionless")
-            if kind not in factors and (number(value) or isinstance(value, (list, tuple))):
-                raise ModelError(f"bearing model {cls.name!r}: parameter {key!r} of kind {kind!r} "
-                                 "needs the length and flexural rigidity scales")
-            if number(value):
-                out[key] = value * factors[kind]
-            elif isinstance(value, (list, tuple)) and all(number(v) for v in value):
-                out[key] = [v * factors[kind] for v in value]
+            factor = cls._si_factor(key, value, scales, label)
+            if _number(value):
+                out[key] = value * factor
+            elif isinstance(value, (list, tuple)) and value and all(_number(v) for v in value):
+                out[key] = [v * factor for v in value]
             else:
                 out[key] = value
+        try:
+            cls.validate(dict(out), label)
+        except ModelError as exc:
+            try:
+                cls.validate_si(params, scales, label)
+            except ModelError as si_exc:  # the same failure, told with the values the user wrote
+                raise si_exc from None
+            raise exc from None
         return out
+
+    @classmethod
+    def _si_factor(cls, key, value, scales, label):
+        declared = {p.name: p for p in cls.parameters}
+        if key not in declared or not (_number(value) or isinstance(value, (list, tuple))):
+            return 1.0
+        try:
+            return declared[key].si_factor(scales)
+        except ModelError as exc:
+            raise ModelError(f"{label}: {exc}") from None
+
+    @classmethod
+    def validate_si(cls, params: dict, scales, label: str | None = None) -> dict:
+        """:meth:`validate` applied to SI values, with the declared bounds scaled to SI.
+
+        The checks are the model's own (its :meth:`validate`), so a message shows
+        the value the user wrote: ``k = -1000000.0: must be >= 0.0``, not its
+        dimensionless image. Checks that compare parameters of one kind give the
+        same verdict in either unit system; :meth:`from_si` calls this only after
+        the dimensionless validation has failed, and that failure stands.
+        """
+        scaled = []
+        for p in cls.parameters:
+            if p.type in ("number", "array") and (p.minimum is not None or p.maximum is not None):
+                f = p.si_factor(scales)
+                lo, hi = (None if b is None else b / f for b in (p.minimum, p.maximum))
+                p = replace_bounds(p, *((lo, hi) if f > 0 else (hi, lo)))
+            scaled.append(p)
+        si_cls = type(cls.__name__, (cls,), {"parameters": tuple(scaled), "__module__": cls.__module__})
+        return si_cls.validate(dict(params), label)
 
     # -- what the assembler calls -------------------------------------------------
     @abstractmethod
@@ -216,6 +309,12 @@ class BearingModel(ABC):
                 raise TypeError(f"bearing model {cls.__name__}.coefficients returned non-finite values "
                                 f"at speed {speed}")
 
+    @classmethod
+    def accepts_label(cls) -> bool:
+        """Whether this model's :meth:`from_si` takes ``label`` (plugins written before it did not)."""
+        sig = inspect.signature(cls.from_si).parameters
+        return "label" in sig or any(p.kind is inspect.Parameter.VAR_KEYWORD for p in sig.values())
+
     def __repr__(self):
         def show(v):
             if isinstance(v, float):
@@ -226,3 +325,14 @@ class BearingModel(ABC):
 
         args = ", ".join(f"{k}={show(v)}" for k, v in self.params.items())
         return f"{type(self).__name__}({args})"
+
+
+def _number(v) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def replace_bounds(p: Parameter, minimum, maximum) -> Parameter:
+    """``p`` with other bounds (a dataclass copy)."""
+    from dataclasses import replace
+
+    return replace(p, minimum=minimum, maximum=maximum)

@@ -150,17 +150,26 @@ class Tabulated(BearingModel):
 
     # -- validation ------------------------------------------------------------------
     @classmethod
-    def validate(cls, params, label=None):
-        label = label or f"bearing {cls.name!r}"
+    def _read_file(cls, params, label) -> dict:
+        """``params`` with the table of ``file`` (when given) read in and ``file`` emptied."""
         params = dict(params)
-        if params.get("file"):
+        path = params.get("file", "")
+        if not isinstance(path, str):
+            raise ModelError(f"{label}: file = {path!r}: expected a string, the path of a CSV file "
+                             "with the table (relative to the model file)")
+        if path:
             inline = [k for k in ("speeds",) + COLUMNS if params.get(k) not in (None, (), [])]
             if inline:
                 raise ModelError(f"{label}: give the table either in file or inline, not both "
-                                 f"(file = {params['file']!r} and {inline[0]} = ...)")
-            params.update(read_table(params["file"], label))
+                                 f"(file = {path!r} and {inline[0]} = ...)")
+            params.update(read_table(path, label))
             params["file"] = ""  # the table is now part of the model
-        out = super().validate(params, label)
+        return params
+
+    @classmethod
+    def validate(cls, params, label=None):
+        label = label or f"bearing {cls.name!r}"
+        out = super().validate(cls._read_file(params, label), label)
         speeds = out["speeds"]
         if not speeds:
             raise ModelError(f"{label}: missing required parameter 'speeds' (the table's spin speeds), "
@@ -183,15 +192,9 @@ class Tabulated(BearingModel):
         return out
 
     @classmethod
-    def from_si(cls, params, scales):
-        params = dict(params)
-        if params.get("file"):
-            label = f"bearing {cls.name!r}"
-            if any(k in params for k in ("speeds",) + COLUMNS):
-                raise ModelError(f"{label}: give the table either in file or inline, not both")
-            params.update(read_table(params["file"], label))
-            params["file"] = ""
-        return super().from_si(params, scales)
+    def from_si(cls, params, scales, label=None):
+        label = label or f"bearing {cls.name!r}"
+        return super().from_si(cls._read_file(params, label), scales, label)
 
     @classmethod
     def example_parameters(cls):

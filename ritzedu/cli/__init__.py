@@ -93,10 +93,12 @@ def main(argv=None) -> int:
     for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS"):
         os.environ.setdefault(var, "1")
     from ..errors import RitzeduError
+    from ._warnings import one_line_warnings
 
     try:
-        args = _parser().parse_args(argv)
-        return int(args.func(args) or 0)
+        with one_line_warnings():  # a ritzedu warning is one line: "ritzedu: warning: ..."
+            args = _parser().parse_args(argv)
+            return int(args.func(args) or 0)
     except CLIError as exc:
         print(f"ritzedu: error: {exc}", file=sys.stderr)
     except (RitzeduError, ValueError, LookupError, OSError) as exc:

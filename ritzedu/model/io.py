@@ -20,7 +20,8 @@ Dimensionless schema (SPEC section 1 scalings)::
     transverse_gyration = 0.05164
     [[bearings]]
     x = 0.0
-    model = "linear"        # a name registered in the entry-point group ritzedu.bearings
+    model = "linear"        # required: a name registered in the entry-point group ritzedu.bearings
+                            # ("DISTRIBUTION:NAME" picks one registered by several distributions)
     kyy = 407.4
     [[bearings]]            # coefficients against speed (ritzedu.bearings.tabulated)
     x = 0.5
@@ -49,6 +50,7 @@ import tomllib
 from importlib import resources
 from pathlib import Path
 
+from ..bearings import resolve
 from ..errors import ModelError, ModelFileError
 from .rotor import Bearing, Disk, EndSupport, Rotor, Scales, Shaft, Supports, located
 
@@ -111,10 +113,10 @@ def _resolve_paths(bearings, folder):
     from ..registry import bearings as registry
 
     for b in bearings:
-        if not isinstance(b, dict) or not isinstance(b.get("model", "linear"), str):
+        if not isinstance(b, dict) or not isinstance(b.get("model"), str):
             continue
         try:
-            cls = registry.get(b.get("model", "linear"))
+            cls = registry.get(b["model"])
         except LookupError:
             continue  # reported with the bearing's position by _from_dict
         for p in cls.parameters:
@@ -179,7 +181,8 @@ def _from_dict(data: dict) -> Rotor:
         b = dict(b)
         x = _require(where, b, "x")
         b.pop("x")
-        model = b.pop("model", "linear")
+        model = b.pop("model", None)
+        resolve(where, model)  # required; an unknown name says where, what is installed, what may be missing
         bname = b.pop("name", "")
         bearing_objs.append(located(where, Bearing, x, model, b, bname))
     return Rotor(shaft_obj, tuple(disk_objs), tuple(bearing_objs), supports, name, scales)

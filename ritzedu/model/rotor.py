@@ -92,7 +92,7 @@ class Bearing:
     """
 
     x: float
-    model: str = "linear"
+    model: str = None  # required: a registered name (checked below), never silently "linear"
     params: dict = field(default_factory=dict)
     name: str = ""
 
@@ -100,10 +100,10 @@ class Bearing:
         self._check("bearing")
 
     def _check(self, where):
+        from ..bearings import resolve
+
         object.__setattr__(self, "x", unit_interval(f"{where}.x", self.x))
-        if not isinstance(self.model, str) or not self.model:
-            raise ModelError(f"{where}.model = {self.model!r}: expected a registered bearing model name")
-        cls = self.model_class()
+        cls = resolve(where, self.model)
         object.__setattr__(self, "params", cls.validate(dict(self.params), f"{where} (model {self.model!r})"))
 
     def model_class(self):

@@ -100,15 +100,21 @@ def rotor_from_si(
         )
 
     bearing_objs = []
-    from ..registry import bearings as registry
+    from ..bearings import resolve
 
+    if isinstance(bearings, (str, bytes, dict)) or not hasattr(bearings, "__iter__"):
+        raise ModelError(f"bearings = {bearings!r}: expected a list of bearing tables")
     for i, spec in enumerate(bearings):
-        spec = dict(spec)
         where = f"bearings[{i}]"
+        if not isinstance(spec, dict):
+            raise ModelError(f"{where} = {spec!r}: expected a table (x, model and the model's parameters)")
+        spec = dict(spec)
         x = finite(f"{where}.x", _required(where, spec, "x", pop=True))
-        model = spec.pop("model", "linear")
+        model = spec.pop("model", None)
+        cls = resolve(where, model)
         bname = spec.pop("name", "")
-        params = registry.get(model).from_si(spec, scales)
+        label = f"{where} (model {model!r})"  # errors show the SI values as written
+        params = cls.from_si(spec, scales, label) if cls.accepts_label() else cls.from_si(spec, scales)
         bearing_objs.append(located(where, Bearing, x / L, model, params, bname))
 
     sup = Supports() if supports is None else _supports(supports)
