@@ -17,6 +17,7 @@ import ritzedu as rz
 from ritzedu.bearings.tabulated import COLUMNS, Tabulated
 from ritzedu.errors import AnalysisError, ModelError
 from ritzedu.model import Bearing, Rotor
+from ritzedu.model.si import rotor_from_si
 from ritzedu.registry import bearings as registry
 
 BUILTINS = ["linear", "isotropic", "tabulated"]
@@ -257,6 +258,62 @@ def test_constant_bearings_bad_input(model, body, message):
     with pytest.raises(ModelError, match=message) as info:
         rz.loads(_bearing_toml(body, model))
     assert "bearings[0]" in str(info.value) and model in str(info.value)
+
+
+# -- the bearing's model: required, and an unknown one says where and what may be missing ----------------
+NO_MODEL = '[shaft]\nkappa_prime = 1000.0\nradius = 0.02\n[[bearings]]\nx = 0.0\nmodel = "isotropic"\nk = 1.0\n' \
+    '[[bearings]]\nx = 1.0\nkyy = 100.0\n'
+
+
+def test_a_bearing_without_a_model_is_an_error_naming_it_and_the_choices():
+    with pytest.raises(ModelError) as info:
+        rz.loads(NO_MODEL, source="rig.toml")
+    text = str(info.value)
+    assert text.startswith("rig.toml: bearings[1]: missing required key 'model'")
+    assert "isotropic, linear, tabulated" in text
+    with pytest.raises(ModelError, match=r"bearings\[0\]: missing required key 'model'"):
+        rotor_from_si(length=1.0, diameter=0.04, youngs_modulus=2.1e11, poisson_ratio=0.3,
+                      density=7850.0, bearings=[{"x": 0.0, "kyy": 1e6}])
+    with pytest.raises(ModelError, match="bearing: missing required key 'model'"):
+        Bearing(0.5)
+
+
+def test_an_unknown_model_names_the_file_the_bearing_and_a_missing_plugin():
+    with pytest.raises(ModelError) as info:
+        rz.loads(NO_MODEL.replace("kyy = 100.0", 'model = "hydro"'), source="rig.toml")
+    text = str(info.value)
+    assert text.startswith("rig.toml: bearings[1].model = 'hydro': unknown bearing model 'hydro'; available: ")
+    assert "isotropic, linear, tabulated" in text and "may not be installed" in text
+    assert "`ritzedu bearings` lists them" in text
+
+
+@pytest.mark.parametrize("units", ["dimensionless", "SI"])
+def test_a_table_file_that_is_not_a_path_names_the_field(units):
+    shaft = ('[shaft]\nkappa_prime = 1000.0\nradius = 0.02\n' if units == "dimensionless" else
+             'units = "SI"\n[shaft]\nlength = 1.0\ndiameter = 0.04\nyoungs_modulus = 2.1e11\n'
+             'poisson_ratio = 0.3\ndensity = 7850.0\n')
+    with pytest.raises(ModelError) as info:
+        rz.loads(shaft + '[[bearings]]\nx = 0.0\nmodel = "tabulated"\nfile = 5\n', source="rig.toml")
+    assert str(info.value) == ("rig.toml: bearings[0] (model 'tabulated'): file = 5: expected a string, the path "
+                               "of a CSV file with the table (relative to the model file)")
+
+
+SI_SHAFT = ('units = "SI"\n[shaft]\nlength = 1.0\ndiameter = 0.04\nyoungs_modulus = 2.1e11\n'
+            'poisson_ratio = 0.3\ndensity = 7850.0\n[[bearings]]\nx = 0.0\n')
+
+
+@pytest.mark.parametrize("body, shown", [
+    ('model = "isotropic"\nk = -1e6', "bearings[0] (model 'isotropic'): k = -1000000.0: must be >= 0.0"),
+    ('model = "linear"\nkyy = 1e6\nczz = -50.0', "czz = -50.0: must be >= 0.0"),
+    ('model = "tabulated"\nspeeds = [0.0, 200.0, 100.0]\nkyy = [1e6, 1e6, 1e6]\nkzz = [1e6, 1e6, 1e6]',
+     "speeds[2] = 100.0 is below speeds[1] = 200.0"),
+    ('model = "tabulated"\nspeeds = [0.0, 100.0]\nkyy = [1e6, -2e6]\nkzz = [1e6, 1e6]',
+     "kyy[1] = -2000000.0: must be >= 0.0"),
+])
+def test_si_file_errors_show_the_values_written(body, shown):
+    with pytest.raises(ModelError) as info:
+        rz.loads(SI_SHAFT + body, source="rig.toml")
+    assert str(info.value).startswith("rig.toml: bearings[0] (model ") and shown in str(info.value)
 
 
 def test_columns_cover_the_eight_coefficients():

@@ -137,6 +137,13 @@ def test_bad_input(journal, params, message):
         journal.ShortJournal(label="bearing 'front'", **{**base, **params})
 
 
+def test_short_journal_passes_the_bearing_model_contract(journal):
+    from ritzedu.testing import check_bearing_model
+
+    check_bearing_model(journal.ShortJournal, {"diameter": 0.1, "length": 0.04, "clearance": 1e-4,
+                                               "viscosity": 1.0, "load": 1.0, "load_angle": 30.0})
+
+
 # -- installed with pip, used from a subprocess ----------------------------------------------------------
 SI_MODEL = """name = "journal-rotor"
 units = "SI"
@@ -205,3 +212,9 @@ def test_installed_plugin_runs_end_to_end(installed, tmp_path):
     assert 0.45 < out["whirl_frequency_ratio"] < 0.55
     crit = json.loads(_ritzedu(installed, "critical", str(model), "--terms", "6", "--max-speed", "12", "--json"))
     assert crit["critical_speeds"]
+
+
+def test_plugin_own_contract_suite_passes(installed):
+    proc = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", str(PLUGIN / "tests")],
+                          capture_output=True, text=True, env=installed, cwd=PLUGIN.parent, timeout=300)
+    assert proc.returncode == 0 and "passed" in proc.stdout, proc.stdout + proc.stderr

@@ -119,3 +119,121 @@ def test_refresh_lists_again(fake_registry, monkeypatch):
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         assert reg.names() == []  # no fallback built-ins in this test registry
+
+
+# -- session registrations: ritzedu.registry.register ------------------------------------------------
+import numpy as np  # noqa: E402
+
+import ritzedu as rz  # noqa: E402
+from ritzedu.bearings import BearingModel, Parameter  # noqa: E402
+
+
+class Swirl(BearingModel):
+    """Isotropic k, c plus a cross-coupling q = swirl * k (a model defined in a notebook)."""
+
+    name = "swirl"
+    description = "isotropic bearing with swirl cross-coupling"
+    parameters = (Parameter("k", "stiffness", "stiffness", minimum=0.0),
+                  Parameter("swirl", "cross-coupling ratio", default=0.0))
+
+    def coefficients(self, speed):
+        k, q = self.params["k"], self.params["swirl"] * self.params["k"]
+        return np.array([[k, q], [-q, k]]), np.zeros((2, 2))
+
+
+def test_a_session_registration_is_found_listed_and_used(capsys):
+    with registry.registered("bearings", "swirl", Swirl) as cls:
+        assert cls is Swirl and "swirl" in rz.bearings.available()
+        bearing = rz.Bearing(0.0, "swirl", {"k": 100.0, "swirl": 0.25})
+        K, _ = bearing.model_instance().coefficients(1.0)
+        assert K.tolist() == [[100.0, 25.0], [-25.0, 100.0]]
+        rotor = rz.loads('[shaft]\nkappa_prime = 1000.0\nradius = 0.02\n[[bearings]]\nx = 0.0\nmodel = "swirl"\nk = 1.0\n')
+        assert rotor.bearings[0].params == {"k": 1.0, "swirl": 0.0}
+        assert rz.cli.main(["bearings"]) == 0
+        line = next(l for l in capsys.readouterr().out.splitlines() if l.strip().startswith("swirl"))
+        assert "(session)" in line and "isotropic bearing with swirl cross-coupling" in line
+    assert "swirl" not in rz.bearings.available()  # the block's end restores the registry
+    with pytest.raises(RegistryError, match="unknown bearing model 'swirl'"):
+        rz.bearings.get_model("swirl")
+
+
+def test_registering_again_replaces_and_bearings_built_before_use_the_newest():
+    class Stiffer(Swirl):
+        def coefficients(self, speed):
+            K, C = super().coefficients(speed)
+            return 2.0 * K, C
+
+    try:
+        registry.register("bearings", "swirl", Swirl)
+        bearing = rz.Bearing(0.0, "swirl", {"k": 100.0})
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")  # re-running a notebook cell is not worth a warning
+            registry.register("bearings", "swirl", Stiffer)
+        assert bearing.model_instance().coefficients(0.0)[0][0, 0] == 200.0
+    finally:
+        registry.unregister("bearings", "swirl")
+    with pytest.raises(RegistryError, match="not registered in this session"):
+        registry.unregister("bearings", "swirl")
+
+
+def test_session_registrations_pass_the_entry_point_contract():
+    class NotABearing:
+        pass
+
+    class Broken(Swirl):
+        def coefficients(self, speed):
+            return np.zeros(3), np.zeros((2, 2))
+
+    with pytest.raises(RegistryError, match="cannot register bearing model 'x'.*not a subclass"):
+        registry.register("bearings", "x", NotABearing)
+    with pytest.raises(RegistryError, match=r"cannot register bearing model 'x'.*\(2, 2\)"):
+        registry.register("bearings", "x", Broken)
+    with pytest.raises(RegistryError, match="'linear' is one of ritzedu's own"):
+        registry.register("bearings", "linear", Swirl)
+    with pytest.raises(RegistryError, match="kind = 'bearing': expected 'bases'"):
+        registry.register("bearing", "x", Swirl)
+    with pytest.raises(RegistryError, match="without ':'"):
+        registry.register("bearings", "mine:x", Swirl)
+    assert "x" not in rz.bearings.available()
+
+
+def test_a_session_family_is_used_by_assemble_and_the_decorator_form():
+    from ritzedu.bases.legendre import Legendre
+
+    @registry.register("bases", "my-legendre")
+    class MyLegendre(Legendre):
+        name = "my-legendre"
+
+    try:
+        rotor = rz.load("lee2002")
+        mine, ref = rz.assemble(rotor, "my-legendre", 8), rz.assemble(rotor, "legendre", 8)
+        assert np.array_equal(mine.M, ref.M) and "my-legendre" in rz.bases.available()
+    finally:
+        registry.unregister("bases", "my-legendre")
+
+
+def test_a_session_name_shadowing_an_installed_plugin_warns_once_and_keeps_it_reachable(fake_registry):
+    from ritzedu.bases.legendre import Legendre
+
+    reg = fake_registry([_fake("cheb", "ritzedu.bases.legendre:Legendre", "cheb-dist")])
+    with pytest.warns(registry.PluginWarning, match="'cheb' registered in this session shadows .*'cheb-dist:cheb'"):
+        reg.register("cheb", Legendre)
+    assert reg.entry("cheb").distribution == registry.SESSION
+    assert reg.entry("cheb-dist:cheb").distribution == "cheb-dist"
+    assert reg.names() == ["cheb", "cheb-dist:cheb"]
+    reg.refresh()  # re-listing entry points keeps what the session registered
+    assert reg.entry("cheb").distribution == registry.SESSION
+
+
+def test_the_cli_prints_ritzedu_warnings_as_one_line(capsys, monkeypatch):
+    from ritzedu.cli._warnings import one_line_warnings
+
+    others = []
+    with warnings.catch_warnings():
+        warnings.simplefilter("always")
+        monkeypatch.setattr(warnings, "showwarning", lambda message, category, *a, **k: others.append(category))
+        with one_line_warnings():
+            warnings.warn("bearing model 'x' is also registered by 'd'", registry.PluginWarning)
+            warnings.warn("not ours", UserWarning)
+    assert capsys.readouterr().err.splitlines() == ["ritzedu: warning: bearing model 'x' is also registered by 'd'"]
+    assert others == [UserWarning]  # other packages' warnings keep their usual display
