@@ -281,7 +281,13 @@ def check_family(family, n=6, rotor=None):
 
 
 class BasisFamilyContract:
-    """Subclass as ``TestSomething`` with ``family = YourFamily`` to get the contract tests in pytest."""
+    """Subclass as ``TestSomething`` with ``family = YourFamily`` to get the contract tests in pytest.
+
+    ``terms``: the series size checked (default 6). ``rotor``: the rotor the functions are
+    built for (default :func:`contract_rotor`, a bearing at 0.3 and a disk at 0.7); its
+    supports are kept by the smoke assembly when the family supports them, else ends the
+    family supports are chosen (:func:`smoke_supports`), so a pinned-only family needs no rotor.
+    """
 
     family = None
     terms = 6
