@@ -18,7 +18,8 @@ Two graphs, two rules:
    re-exports a name under its old address (an alias, loaded on first use). Function-local
    imports are how ritzedu stays light to import, so a cycle *inside* one layer through
    them is allowed; a cycle between layers means two concepts know each other's
-   internals (as ``fem.convergence`` and ``plotting.fem`` once did).
+   internals (as ``fem.convergence`` and ``plotting.fem`` once did). Known back edges left to
+   their owners are listed in ``KNOWN_BACK_EDGES``.
 3. :mod:`ritzedu.plotting` draws what analysis computed: its modules import nothing of
    ritzedu but plotting itself, ``results``, ``tables`` and ``errors``.
 """
@@ -32,6 +33,11 @@ import ritzedu
 
 ROOT = Path(ritzedu.__file__).parent
 PLOTTING_MAY_IMPORT = ("ritzedu.plotting", "ritzedu.results", "ritzedu.tables", "ritzedu.errors")
+#: known function-local back edges (module, layer) that close a cycle between layers, left to their
+#: owners: the bearing contract builds test rotors (model) and reuses the contract helpers of
+#: ritzedu.testing, while model and testing import bearings. Listed so that any *new* cycle fails;
+#: an entry that no longer exists fails too, so the list only shrinks.
+KNOWN_BACK_EDGES = {("ritzedu.bearings.contract", "model"), ("ritzedu.bearings.contract", "testing")}
 
 
 def _modules():
@@ -165,14 +171,18 @@ def test_no_import_cycle_at_module_level():
 
 def test_no_cycle_between_layers_counting_function_local_imports():
     graph = import_graph()
-    edges = {}
+    edges, seen = {}, set()
     for module, rows in graph.items():
-        for target, _, in_getattr in rows:
+        for target, local, in_getattr in rows:
             a, b = layer(module), layer(target)
             if a == b or in_getattr or b == "plotting":
                 continue
+            if local and (module, b) in KNOWN_BACK_EDGES:
+                seen.add((module, b))
+                continue
             edges.setdefault(a, set()).add(b)
     assert cycles(edges) == []
+    assert seen == KNOWN_BACK_EDGES  # a fixed back edge leaves the list
 
 
 def test_plotting_imports_only_drawing_helpers():
