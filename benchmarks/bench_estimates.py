@@ -122,7 +122,8 @@ def summary(rows):
 
 
 def report(rows):
-    head = f"{'family':<20}{'cases':>6}   before: unres. below    min  median      max   after: unres. below    min  median      max"
+    head = (f"{'family':<20}{'cases':>6}   before: unres. below    min   median      max"
+            f"   after: unres. below    min   median      max")
     print(head)
     groups = {fam: [r for r in rows if r[0] == fam] for fam in FAMILIES}
     groups["all"] = rows
@@ -133,7 +134,7 @@ def report(rows):
         cells = [f"{name:<20}{len(group):>6}"]
         for key in ("before", "after"):
             _, unres, below, lo, med, hi = s[key]
-            cells.append(f"{unres:>15}{below:>6}{lo:>7.2g}{med:>8.3g}{hi:>9.2g}")
+            cells.append(f"{unres:>15}{below:>6}{lo:>7.2g}{med:>9.3g}{hi:>9.2g}")
         print("".join(cells))
 
 
