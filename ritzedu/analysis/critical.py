@@ -205,8 +205,9 @@ def critical_speeds(result, orders=(1,), branches=None, xtol=1e-10, all_modes=Fa
                     continue
                 if i not in vectors:
                     vectors[i] = result.vectors_at(i)
-                got = critical_crossing(system, speeds[i], speeds[i + 1], vectors[i][:, k], order, xtol,
-                                        result.eigenvalues[i, k])
+                a, b = speeds[i], speeds[i + 1]
+                got = critical_crossing(system, a, b, vectors[i][:, k], order, xtol, result.eigenvalues[i, k],
+                                        guess=a + (b - a) * g[i] / (g[i] - g[i + 1]))
                 if got is None:
                     continue  # identity changed inside the interval: not a clean crossing
                 c = critical_speed(system, got[0], order, k, got[1], got[2])

@@ -10,7 +10,7 @@ Two crossings are solved for a mode followed by its eigenvector (:mod:`ritzedu.a
 and a reference state vector of the mode. A critical speed is first refined by Newton's method
 in the second-order form (:mod:`ritzedu.analysis.newton`, quadratic, one small linear solve per
 step) from the linear interpolation of the bracket; the result is accepted only when it lies in
-the bracket and the mode followed from the reference there has the same eigenvalue. Otherwise,
+the bracket and its eigenvector still resembles the starting one (MAC > 0.5). Otherwise,
 and for onsets, the bracketed root is found by :func:`refine_root` (Brent's method), the mode
 being re-identified at every trial speed. :func:`critical_crossing_near` continues a critical
 speed from a nearby guess without a bracket (leading blocks of another size).
@@ -66,32 +66,34 @@ def _tracked(system, reference_vector, reference_eigenvalue, solver):
 
 
 def _newton(system, speed, lam, vector, order, xtol):
-    """Newton's method from ``(speed, lam, vector)``: ``(speed, lambda)`` or None."""
+    """Newton's method from ``(speed, lam, vector)``: ``(speed, lambda, state vector)`` or None.
+
+    The converged pair solves the second-order eigenproblem (to ``xtol``); it is the followed
+    mode when its MAC with the starting vector exceeds LOST_MAC = 0.5 (two different modes,
+    nearly M-orthogonal, cannot both resemble one vector that much).
+    """
+    from .eigen import _normalise
     from .newton import newton_critical_speed
 
-    found = newton_critical_speed(system, speed, lam, vector[: system.n], order, xtol=0.1 * xtol)
+    n = system.n
+    found = newton_critical_speed(system, speed, lam, vector[:n], order, xtol=0.1 * xtol)
     if found is None:
         return None
     root, lam_n, q = found
-    if mac(system, vector[: system.n], q)[0, 0] < LOST_MAC:
+    if mac(system, vector[:n], q)[0, 0] <= LOST_MAC:
         return None
-    return root, lam_n
-
-
-def _accept(at, root, lam_newton, order):
-    """The followed mode at ``root`` if it is the one Newton converged to."""
-    lam, vec = at(root)
-    if abs(lam - lam_newton) <= 1e-6 * max(abs(lam_newton), 1.0):
-        return float(root), complex(lam), vec
-    return None
+    state = _normalise(system, np.concatenate([q, lam_n * q])[:, None])[:, 0]
+    return float(root), complex(lam_n), state
 
 
 def critical_crossing(system, a, b, reference_vector, order=1, xtol=1e-10, reference_eigenvalue=None,
-                      solver=None):
+                      solver=None, guess=None):
     """The critical speed of order ``order`` in [a, b] of the mode like ``reference_vector`` (2n,).
 
     Solves Im lambda(Omega) = order * Omega for the mode followed from the reference (see the
-    module docstring). Returns ``(speed, eigenvalue, vector)`` or None when Im lambda - order
+    module docstring): Newton's method from ``guess`` (default: the linear interpolation of
+    the gaps at a and b), accepted when it lands in [a, b] on the followed mode; else Brent's
+    method on [a, b]. Returns ``(speed, eigenvalue, vector)`` or None when Im lambda - order
     Omega of the followed mode does not change sign on [a, b].
     """
     at = _tracked(system, reference_vector, reference_eigenvalue, solver)
@@ -99,17 +101,14 @@ def critical_crossing(system, a, b, reference_vector, order=1, xtol=1e-10, refer
     def gap(speed):
         return at(speed)[0].imag - order * speed
 
-    ga, gb = gap(a), gap(b)
-    if np.sign(ga) == np.sign(gb) and ga != 0.0 and gb != 0.0:
-        return None
     if solver is None:
-        guess = a + (b - a) * ga / (ga - gb) if ga != gb else 0.5 * (a + b)
+        if guess is None:
+            ga, gb = gap(a), gap(b)
+            guess = a + (b - a) * ga / (ga - gb) if ga != gb else 0.5 * (a + b)
         lam, vec = at(guess)
         found = _newton(system, guess, lam, vec, order, xtol)
         if found is not None and a <= found[0] <= b:
-            accepted = _accept(at, *found, order)
-            if accepted is not None:
-                return accepted
+            return found
     root = refine_root(gap, a, b, xtol)
     if root is None:
         return None
@@ -131,9 +130,7 @@ def critical_crossing_near(system, speed, reference_vector, order=1, xtol=1e-10,
     lam, vec = at(speed)
     found = _newton(system, speed, lam, vec, order, xtol)
     if found is not None:
-        accepted = _accept(at, *found, order)
-        if accepted is not None:
-            return accepted
+        return found
 
     def gap(s):
         return at(s)[0].imag - order * s

@@ -6,7 +6,7 @@ section 1), the number of terms N (Eq. 7) and a basis-family dropdown filled
 from the ``ritzedu.bases`` registry. On every change the branches, the 1X line,
 the critical-speed markers and the critical-speed table are updated in place.
 The curves come from a modal reduction, the table from the full Ritz model
-(see :mod:`ritzedu.widgets.fast_campbell`).
+(see :mod:`ritzedu.analysis.reduced`).
 """
 
 from __future__ import annotations
@@ -47,7 +47,7 @@ class CampbellExplorer(Explorer):
 
     Attributes
     ----------
-    rotor, system : the current model; result : :class:`~ritzedu.widgets.fast_campbell.CampbellSweep`
+    rotor, system : the current model; result : :class:`~ritzedu.analysis.reduced.CampbellSweep`
     critical : the current :class:`~ritzedu.analysis.CriticalSpeeds`
     lines : branch ``Line2D`` s; line_1x; markers (critical speeds); table : ``ipywidgets.HTML``
     """
