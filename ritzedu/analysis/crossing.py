@@ -87,13 +87,14 @@ def _newton(system, speed, lam, vector, order, xtol):
 
 
 def critical_crossing(system, a, b, reference_vector, order=1, xtol=1e-10, reference_eigenvalue=None,
-                      solver=None, guess=None):
+                      solver=None, guess=None, start=None):
     """The critical speed of order ``order`` in [a, b] of the mode like ``reference_vector`` (2n,).
 
     Solves Im lambda(Omega) = order * Omega for the mode followed from the reference (see the
     module docstring): Newton's method from ``guess`` (default: the linear interpolation of
-    the gaps at a and b), accepted when it lands in [a, b] on the followed mode; else Brent's
-    method on [a, b]. Returns ``(speed, eigenvalue, vector)`` or None when Im lambda - order
+    the gaps at a and b) and the followed mode there (or ``start = (lambda, vector)``, an
+    approximation of it, e.g. from a reduced model), accepted when it lands in [a, b] on the
+    same mode; else Brent's method on [a, b]. Returns ``(speed, eigenvalue, vector)`` or None when Im lambda - order
     Omega of the followed mode does not change sign on [a, b].
     """
     at = _tracked(system, reference_vector, reference_eigenvalue, solver)
@@ -105,8 +106,8 @@ def critical_crossing(system, a, b, reference_vector, order=1, xtol=1e-10, refer
         if guess is None:
             ga, gb = gap(a), gap(b)
             guess = a + (b - a) * ga / (ga - gb) if ga != gb else 0.5 * (a + b)
-        lam, vec = at(guess)
-        found = _newton(system, guess, lam, vec, order, xtol)
+        lam, vec = at(guess) if start is None else start
+        found = _newton(system, guess, lam, np.asarray(vec), order, xtol)
         if found is not None and a <= found[0] <= b:
             return found
     root = refine_root(gap, a, b, xtol)

@@ -169,9 +169,11 @@ class CampbellSweep:
         a, b = s[max(i - 1, 0)], s[min(i + 2, s.size - 1)]
         lam_r = self.eigenvalues[i, k]
         q = self.reduced.basis @ self.vectors[i, :, k]
-        guess = s[i] + (s[i + 1] - s[i]) * g[i] / (g[i] - g[i + 1])
-        got = critical_crossing(self.system, a, b, np.concatenate([q, lam_r * q]), 1, self._xtol, lam_r,
-                                guess=guess)
+        t = g[i] / (g[i] - g[i + 1])
+        guess = s[i] + (s[i + 1] - s[i]) * t
+        lam_g = (1 - t) * lam_r + t * self.eigenvalues[i + 1, k]  # the reduced model's prediction
+        ref = np.concatenate([q, lam_r * q])
+        got = critical_crossing(self.system, a, b, ref, 1, self._xtol, lam_r, guess=guess, start=(lam_g, ref))
         if got is None:
             return None
         root, lam, vec = got
