@@ -145,3 +145,134 @@ def test_systems_are_immutable(lee_system):
         lee_system.M = lee_system.M
     with pytest.raises(TypeError):
         rz.assembly.RitzSystem(lee_system.rotor, lee_system.bases)  # keyword-only
+
+
+# -- rigid-body modes (issue 11: a free shaft without bearings) ----------------------------------------
+@pytest.mark.parametrize("family", ["free-free-eb", "legendre", "piecewise-legendre", "eb-modes"])
+def test_a_free_shaft_has_no_rigid_body_critical_speeds_and_is_not_unstable(family):
+    """A free uniform shaft: its only 1X crossings are the first bending pair near 22.2-22.4 (free-free
+    Euler-Bernoulli beta L = 4.730, omega = 22.37 at rest; split by the gyroscopic term), whatever
+    the basis; and it is neutrally stable, not "unstable at speed 0"."""
+    system = rz.assemble(free_shaft(), family, 10)
+    cs = rz.campbell(system, max_speed=50.0, count=101).critical_speeds()
+    assert len(cs) == 2 and np.all((cs.speeds > 21.5) & (cs.speeds < 23.0)), cs.speeds
+    result = rz.stability(system, max_speed=50.0, count=101)
+    assert result.stable and result.crossings == ()
+    modal = rz.modal(system, 20.0)
+    assert modal.rigid_body.sum() == 4 and modal.stable  # 2 translations, tilt, nutation (y and z halves)
+
+
+def test_a_soft_suspension_is_not_a_rigid_body():
+    """Soft bearings hold the rotor: the suspension modes store their energy in the bearings."""
+    from conftest import rigid_closed_form, rigid_rotor
+
+    rotor = rigid_rotor(k=1e-3)
+    modal = rz.modal(rz.assemble(rotor, "free-free-eb", 6), 0.5)
+    assert not modal.rigid_body.any()
+    assert np.min(np.abs(modal.frequencies - rigid_closed_form(rotor, 0.5)["translation"])) < 1e-6
+
+
+# -- trust (issue 11: silently wrong, leaks) --------------------------------------------------------------
+def stiff_bearings(k):
+    lee = rz.load("lee2002")
+    return replace(lee, bearings=tuple(Bearing(b.x, "linear", {**b.params, "kyy": k, "kzz": k}) for b in lee.bearings))
+
+
+def test_stiff_bearings_with_a_global_basis_are_refused_with_the_remedy():
+    """Bearings of 1e18 with a global basis gave 62 critical speeds instead of 4."""
+    with pytest.raises(rz.errors.AnalysisError, match="piecewise-legendre"):
+        rz.campbell(rz.assemble(stiff_bearings(1e18), "free-free-eb", 10), max_speed=50.0, count=101)
+    # the localized family keeps the bearing in one function: four critical speeds, those of a
+    # moderately stiff bearing (1e10, trusted by both families) to 1e-3
+    cs = rz.campbell(rz.assemble(stiff_bearings(1e18), "piecewise-legendre", 10), max_speed=50.0,
+                     count=101).critical_speeds()
+    ref = rz.campbell(rz.assemble(stiff_bearings(1e10), "piecewise-legendre", 10), max_speed=50.0,
+                      count=101).critical_speeds()
+    assert len(cs) == 4 and np.allclose(cs.speeds, ref.speeds, rtol=1e-3)
+
+
+@pytest.mark.parametrize("c_e", [1e200, 1e308])
+def test_absurd_damping_is_refused_not_reported(c_e, capfd):
+    """external_damping = 1e308 gave 690 critical speeds with damping ratio -1, and LAPACK's
+    DLASCL message or numpy's RuntimeWarning on the terminal."""
+    import warnings
+
+    rotor = with_internal_damping(rz.load("lee2002"), eta=0.0, c_e=c_e)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(rz.errors.AnalysisError, match="damping|infinite"):
+            rz.campbell(rz.assemble(rotor, "free-free-eb", 10), max_speed=50.0, count=11)
+    out, err = capfd.readouterr()
+    assert "DLASCL" not in out + err and "RuntimeWarning" not in err
+
+
+def test_non_finite_matrices_are_named_before_lapack(capfd):
+    system = rz.assemble(stiff_bearings(1e308), "free-free-eb", 6)
+    with pytest.raises(rz.errors.AnalysisError, match=r"bearings\[0\]"):
+        rz.modal(system, 1.0)
+    out, err = capfd.readouterr()
+    assert "DLASCL" not in out + err
+
+
+def test_sweeps_beyond_the_budget_are_refused_before_allocating():
+    from ritzedu.analysis.budget import BudgetError
+
+    with pytest.raises(BudgetError, match="RITZEDU_MEMORY_LIMIT"):
+        rz.campbell("lee2002", speeds="0:10:10000000")
+    with pytest.raises(BudgetError, match="limit"):
+        rz.campbell("lee2002", max_speed=1e6, count=2_000_001)
+
+
+def test_campbell_memory_is_per_speed(lee_system):
+    """A 5000-speed Campbell diagram peaked at 1.9 GB: eigenvectors are kept only when asked."""
+    import tracemalloc
+
+    tracemalloc.start()
+    result = rz.campbell(lee_system, max_speed=50.0, count=1000)
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    assert result.vectors is None and peak < 20e6  # kept vectors alone would be 1000*80*40*16 = 51 MB
+    # the reference vectors of a crossing are recomputed exactly
+    i = 10
+    kept = rz.campbell(lee_system, speeds=result.speeds[i:i + 2], keep_vectors=True)
+    assert np.allclose(np.abs(result.vectors_at(i)), np.abs(kept.vectors[0]), atol=1e-12)
+
+
+# -- stability: the onset mode as a student looks it up ---------------------------------------------------
+def test_onset_mode_is_named_by_its_number_at_that_speed():
+    result = rz.stability("crosscoupled", max_speed=20.0, count=21, terms=8)
+    modes = rz.modal(result.system, result.onset_speed)
+    k = result.mode
+    assert modes.eigenvalues[k] == pytest.approx(result.eigenvalue, rel=1e-6)
+    assert modes.whirl[k] == result.whirl == "forward"
+    assert f"mode {k + 1} (forward whirl, frequency" in result.summary()
+    assert result.to_dict()["mode"] == k
+
+
+def test_results_are_read_only(lee_campbell):
+    for array in (lee_campbell.eigenvalues, lee_campbell.speeds, lee_campbell.whirl_ratios):
+        with pytest.raises(ValueError):
+            array[0] = 0
+    modal = rz.modal(lee_campbell.system, 1.0)
+    with pytest.raises(ValueError):
+        modal.eigenvalues[0] = 0
+
+
+def test_critical_speeds_are_a_sequence_not_a_tuple(lee_campbell):
+    from collections.abc import Sequence
+
+    cs = lee_campbell.critical_speeds()
+    assert isinstance(cs, Sequence) and not isinstance(cs, tuple)
+    assert len(cs) == 6 and cs[0] is list(cs)[0] and len(cs[1:3]) == 2
+    assert np.allclose(cs.speeds, [4.0307, 4.1749, 27.007, 31.501, 33.480, 41.967], atol=6e-4)
+    assert [c.whirl[0] for c in cs] == list("bfbbbf")
+
+
+def test_attached_half_power_amplification_replaces_the_damping_estimate(lee_campbell):
+    from ritzedu.analysis.critical import with_amplification
+
+    cs = lee_campbell.critical_speeds()
+    peaks = [{"speed": cs[0].speed * (1 + 1e-4), "amplification_factor": 123.0}]
+    out = with_amplification(cs, peaks)
+    assert out[0].amplification_factor == 123.0 and out[0].amplification_source == "half-power points"
+    assert out[1].amplification_source == "1/(2 zeta)"

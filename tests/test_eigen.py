@@ -77,11 +77,13 @@ def test_rigid_body_freedom_uses_the_identity_form():
     result = rz.modal(system, 0.5)
     assert result.form == "identity"
     assert result.rigid_body.sum() >= 3  # translation (y, z) and rotation: zero eigenvalues
+    rigid = result.frequencies[result.rigid_body]
     moving = result.frequencies[~result.rigid_body]
-    # a free spinning rigid body nutates at Omega I_p / I_t (closed form); then the bending modes
+    # a free spinning rigid body nutates at Omega I_p / I_t (closed form): a rigid-body mode too
+    # (no strain energy); then the bending modes
     ex = rigid_closed_form(rigid_rotor(), 0.5)
-    assert moving[0] == pytest.approx(0.5 * ex["I_p"] / ex["I_t"], rel=1e-3)
-    assert np.all(moving[1:4] > 10.0)
+    assert rigid.max() == pytest.approx(0.5 * ex["I_p"] / ex["I_t"], rel=1e-3)
+    assert np.all(moving[0:3] > 10.0)
     with pytest.raises(AnalysisError, match="rigid-body"):
         result.left_vectors
     with pytest.raises(AnalysisError, match="nonsingular K"):

@@ -24,7 +24,7 @@ from ..errors import AnalysisError
 from .whirl import WHIRL_THRESHOLD, classify, whirl_ratio
 
 __all__ = ["eigensolve", "half_spectrum", "log_decrement", "damping_ratio", "mode_whirl_ratio",
-           "eigenvalues", "roundoff_bound", "rigid_body_mask", "check_trust", "TRUST_LIMIT"]
+           "eigenvalues", "roundoff_bound", "rigid_body_mask", "check_trust", "TRUST_LIMIT", "RIGID_STRAIN_FRACTION"]
 
 #: largest estimated relative round-off of the lowest mode that is trusted (see check_trust)
 TRUST_LIMIT = 1e-2
@@ -109,22 +109,8 @@ def _normalise(system, vectors):
 
 def _check_finite(system, speed, B):
     """Raise AnalysisError naming what is not finite, before LAPACK sees it."""
-    if np.all(np.isfinite(B)):
-        return
-    where = []
-    for name, matrix in (("M", system.M), ("K_shaft", system.K_shaft), ("C_shaft", system.C_shaft),
-                         ("G1", system.G1), ("K_circ1", system.K_circ1)):
-        if not np.all(np.isfinite(matrix)):
-            where.append(f"the shaft matrix {name}")
-    for i, model in enumerate(system.bearing_models):
-        k, c = model.coefficients(float(speed))
-        if not (np.all(np.isfinite(k)) and np.all(np.isfinite(c))):
-            where.append(f"bearings[{i}] coefficients at speed {float(speed):g}")
-    detail = "; ".join(where) or "products of the matrices overflow (values near the floating-point limit)"
-    raise AnalysisError(
-        f"the state matrix at speed {float(speed):g} has infinite or NaN entries ({detail}): the model's "
-        "stiffness or damping values are too large for double precision; give values of a physical size "
-        "(dimensionless, of order 1e-6 to 1e9)")
+    if not np.all(np.isfinite(B)):
+        system.require_finite(speed, force=True)
 
 
 def check_trust(system, speed, lam, vectors, limit=TRUST_LIMIT):
@@ -144,62 +130,91 @@ def check_trust(system, speed, lam, vectors, limit=TRUST_LIMIT):
     live = np.abs(lam[~rigid_body_mask(system, speed, lam, vectors)])
     live = live[live > 0]
     low = float(live.min()) if live.size else 0.0
-    worst, why = 0.0, ""
+    worst, why, remedy = 0.0, "", ""
     for i, (model, (py, pz)) in enumerate(zip(system.bearing_models, system.bearing_values)):
         spread = max(int(np.sum(np.abs(v) > 1e-12 * max(np.abs(v).max(), 1e-300))) for v in (py, pz))
         if spread <= 1:
             continue  # the bearing acts on one function per plane: its stiffness stays apart
         k, _ = model.coefficients(float(speed))
         k = float(np.abs(k).max())
-        estimate = eps * k * float(py @ py + pz @ pz) / low ** 2 if low > 0 else (np.inf if k else 0.0)
+        with np.errstate(all="ignore"):
+            estimate = float(np.float64(eps * k) * (py @ py + pz @ pz) / np.float64(low) ** 2) if low > 0 else \
+                (np.inf if k else 0.0)
         if estimate > worst:
             worst, why = estimate, f"bearings[{i}] with stiffness {k:.3g} acts on {spread} basis functions"
+            remedy = ("for a very stiff bearing use basis 'piecewise-legendre' (it keeps the bearing in one "
+                      "function) or a pinned or clamped support (the model's [supports]) instead of the bearing")
     C = system.C(speed)
     c_norm = float(np.abs(C).sum(axis=0).max(initial=0.0))
-    estimate = eps * c_norm / low if low > 0 else (np.inf if c_norm else 0.0)
+    with np.errstate(all="ignore"):
+        estimate = float(np.float64(eps * c_norm) / np.float64(low)) if low > 0 else (np.inf if c_norm else 0.0)
     if estimate > worst:
         worst, why = estimate, f"the damping matrix has norm {c_norm:.3g}"
+        remedy = ("give damping of a physical size (dimensionless damping coefficients of order 1e-4 to 1e3; "
+                  "the paper's bearings have c = 5.093)")
     if worst > limit:
         raise AnalysisError(
             f"the eigen-solution at speed {float(speed):g} cannot be trusted: {why}, so round-off moves the "
-            f"lowest modes (|lambda| = {low:.4g}) by about {worst:.1e} relatively (limit {limit:g}). "
-            "For a very stiff bearing use basis 'piecewise-legendre' (it keeps the bearing in one function) "
-            "or a pinned or clamped support instead of the bearing; give damping of a physical size")
+            f"lowest modes (|lambda| = {low:.4g}) by about {worst:.1e} relatively (limit {limit:g}); {remedy}")
+
+
+#: a mode whose strain energy (shaft and bearings) is below this fraction of |lambda|^2 q^H M q
+#: is a rigid-body mode (see rigid_body_mask)
+RIGID_STRAIN_FRACTION = 1e-3
 
 
 def rigid_body_mask(system, speed, lam, vectors):
     """Mask of rigid-body modes among ``lam`` (k,) with right eigenvectors ``vectors`` (2n, k).
 
     Only a system whose K(speed) is singular (:meth:`RitzSystem.has_rigid_body_freedom`) has
-    them. A mode is rigid-body when it stores no strain energy within round-off, in two parts:
+    them. A mode is rigid-body when its eigenvalue is zero within round-off,
+    |lambda| <= b = 2n eps max|lambda| (:func:`roundoff_bound`), or when it stores no strain
+    energy: with the shaft's
+    E_s = |q^H (K_shaft + Omega K_circ1) q| and the bearings' E_b, evaluated bearing by bearing
+    from the displacements at the bearing (so a stiff shaft's round-off does not hide them),
+    and f = RIGID_STRAIN_FRACTION |lambda|^2,
 
-    * the shaft: |q^H K_shaft q| <= 2n eps max|lambda|^2 q^H M q, the quadratic-form analogue
-      of :func:`roundoff_bound` (max|lambda|^2 ~ |M^-1 K|);
-    * the bearings, evaluated bearing by bearing from the displacements at the bearing,
-      sqrt(E_b / q^H M q) <= :func:`roundoff_bound`: a bearing stiffness the mode feels more
-      than the round-off of its eigenvalue makes it a (soft) suspension mode, not a rigid one.
+        E_s <= max(2n eps w_s^2, f) q^H M q   and   E_b <= max(b^2, f) q^H M q,
 
-    This holds for the zero-frequency translations and tilts and for the gyroscopic nutation
-    of a free rotor alike, whatever the basis. Such modes are neither critical speeds nor
-    instabilities.
+    (w_s^2 the largest eigenvalue of K_shaft against M, the shaft's own scale, so that a very
+    stiff bearing does not hide real modes), i.e. zero within the round-off of the quadratic
+    forms for the
+    zero-frequency translations and tilts, and less than 0.1 % of the mode's kinetic energy
+    for the gyroscopic
+    nutation of a free rotor, whose frequency grows with the speed. A mode held by a bearing,
+    however soft, stores its energy in the bearing and is not rigid-body. Such modes are
+    neither critical speeds nor instabilities.
     """
     out = np.zeros(np.shape(lam), dtype=bool)
     if not system.has_rigid_body_freedom(speed):
         return out
     n = system.n
     q = vectors[:n]
-    eps = np.finfo(float).eps
     mass = np.sum(q.conj() * real_matmul(system.M, q), axis=0).real
     shaft = np.abs(np.sum(q.conj() * real_matmul(system.K_shaft + float(speed) * system.K_circ1, q), axis=0))
-    top = float(np.abs(lam).max(initial=0.0))
     bearing = np.zeros(q.shape[1])
     for model, (py, pz) in zip(system.bearing_models, system.bearing_values):
         k, _ = model.coefficients(float(speed))
         d = np.vstack([py @ q.real + 1j * (py @ q.imag), pz @ q.real + 1j * (pz @ q.imag)])  # (2, k)
         bearing += np.abs(np.sum(d.conj() * (np.asarray(k) @ d), axis=0))
-    bound = 2 * n * eps * top
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return (shaft <= bound * top * mass) & (np.sqrt(bearing / mass) <= bound)
+    eps = np.finfo(float).eps
+    bound = 2 * n * eps * float(np.abs(lam).max(initial=0.0))
+    fraction = RIGID_STRAIN_FRACTION * np.abs(lam) ** 2
+    zero = np.abs(lam) <= bound  # zero within round-off (its eigenvector may be noise: a Jordan block)
+    return zero | ((shaft <= np.maximum(2 * n * eps * _shaft_scale(system), fraction) * mass)
+                   & (bearing <= np.maximum(bound ** 2, fraction) * mass))
+
+
+def _shaft_scale(system):
+    """Largest eigenvalue of K_shaft q = w^2 M q: the scale of the shaft's quadratic form."""
+    if "shaft_scale" not in system._cache:
+        from scipy.linalg import eigh
+
+        n = system.n
+        top = eigh(0.5 * (system.K_shaft + system.K_shaft.T), system.M, eigvals_only=True,
+                   subset_by_index=[n - 1, n - 1])
+        system._cache["shaft_scale"] = float(abs(top[0]))
+    return system._cache["shaft_scale"]
 
 
 def eigenvalues(system, speed: float):

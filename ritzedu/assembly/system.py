@@ -233,8 +233,17 @@ class RitzSystem:
         n = self.n
         Kb = np.zeros((n, n))
         Cb = np.zeros((n, n))
+        with np.errstate(all="ignore"):  # overflow shows as inf: require_finite names it
+            self._add_bearings(float(speed), Kb, Cb)
+        if len(self._cache) > 256:  # forget per-speed entries only, keep the factorisation of M
+            for stale in [k for k in self._cache if isinstance(k, tuple)]:
+                del self._cache[stale]
+        self._cache[key] = (Kb, Cb)
+        return Kb, Cb
+
+    def _add_bearings(self, speed, Kb, Cb):
         for model, (py, pz) in zip(self.bearing_models, self.bearing_values):
-            k, c = model.coefficients(float(speed))
+            k, c = model.coefficients(speed)
             rows = (py, pz)
             for i in range(2):
                 for j in range(2):
@@ -243,11 +252,6 @@ class RitzSystem:
                         Kb += k[i, j] * outer
                     if c[i, j]:
                         Cb += c[i, j] * outer
-        if len(self._cache) > 256:  # forget per-speed entries only, keep the factorisation of M
-            for stale in [k for k in self._cache if isinstance(k, tuple)]:
-                del self._cache[stale]
-        self._cache[key] = (Kb, Cb)
-        return Kb, Cb
 
     @property
     def speed_dependent(self) -> bool:
@@ -304,9 +308,43 @@ class RitzSystem:
         return self.M, self.C(speed), self.G(speed), self.K(speed)
 
     # -- state space ------------------------------------------------------------------
+    def require_finite(self, speed: float = 0.0, force: bool = False):
+        """Raise :class:`~ritzedu.errors.AnalysisError` naming what is infinite or NaN at ``speed``
+        (a shaft matrix, a bearing's coefficients, or their sums), before LAPACK sees it.
+        With ``force`` it raises even when each part is finite (their products overflowed)."""
+        from ..errors import AnalysisError
+
+        where = []
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if f.metadata.get("role") == "matrix" and value is not None and not np.all(np.isfinite(value)):
+                where.append(f"the shaft matrix {f.name}")
+        for i, model in enumerate(self.bearing_models):
+            k, c = model.coefficients(float(speed))
+            if not (np.all(np.isfinite(k)) and np.all(np.isfinite(c))):
+                where.append(f"bearings[{i}] coefficients at speed {float(speed):g}")
+        if not where:
+            with np.errstate(all="ignore"):
+                K, C = self.K(speed), self.C(speed)
+            if np.all(np.isfinite(K)) and np.all(np.isfinite(C)) and not force:
+                return
+            for i, (model, (py, pz)) in enumerate(zip(self.bearing_models, self.bearing_values)):
+                k, c = model.coefficients(float(speed))
+                with np.errstate(all="ignore"):
+                    size = max(np.abs(k).max(), np.abs(c).max()) * max(np.abs(py).max(), np.abs(pz).max()) ** 2
+                if not size < 1e300:
+                    where.append(f"bearings[{i}] coefficients (up to {max(np.abs(k).max(), np.abs(c).max()):.3g}) "
+                                 "overflow when spread over the basis functions")
+            where = where or ["the sums or products of the matrices overflow (values near the floating-point limit)"]
+        raise AnalysisError(
+            f"the model's matrices at speed {float(speed):g} are infinite or NaN ({'; '.join(where)}): its "
+            "stiffness or damping values are too large for double precision; give values of a physical size "
+            "(dimensionless stiffness and damping of order 1e-6 to 1e12)")
+
     def has_rigid_body_freedom(self, speed: float = 0.0, rcond: float = 1e-10) -> bool:
         """True when K is singular (too few supports): the paper's S = [[-K, 0], [0, M]]
         cannot be used."""
+        self.require_finite(speed)
         key = ("rigid", float(speed) if self.speed_dependent else None, rcond)
         if key not in self._cache:
             s = np.linalg.svd(self.K(speed), compute_uv=False)
@@ -389,6 +427,7 @@ class RitzSystem:
         :meth:`modal_scaling`, with right eigenvectors X = blockdiag(Phi0 / omega0, Phi0) X'
         and left ones y = blockdiag(M Phi0 omega0, M Phi0) y'; None when B is A itself.
         """
+        self.require_finite(speed)
         scaling = None if self.has_rigid_body_freedom(speed) else self.modal_scaling()
         if scaling is None:
             return self.state_matrix(speed), None

@@ -12,6 +12,8 @@ def register(sub):
     p.add_argument("--orders", default="1", help="comma-separated nX orders (default: 1)")
     p.add_argument("--estimate", action="store_true",
                    help="attach an a-posteriori error estimate to each critical speed (hierarchical families)")
+    p.add_argument("--all-modes", action="store_true",
+                   help="also list overdamped modes (damping ratio >= 0.9), which are not critical speeds")
     p.set_defaults(func=run_critical)
 
     p = sub.add_parser("campbell", help="Campbell diagram: tracked whirl-frequency branches against speed")
@@ -51,7 +53,7 @@ def run_critical(args):
     orders = _orders(args.orders)
     system = build_system(args)
     result = campbell(system, max_speed=args.max_speed, count=_grid_count(args.max_speed * max(orders)))
-    cs = result.critical_speeds(orders=orders)
+    cs = result.critical_speeds(orders=orders, all_modes=args.all_modes)
     if args.estimate:
         from ..analysis.estimate import estimate_critical_speeds
 
@@ -89,5 +91,5 @@ def run_modal(args):
     if args.json:
         emit_json(result.to_dict(args.modes))
     else:
-        print(str(result.__str__()) if args.modes == 12 else result.table(args.modes))
+        print(result._title() + "\n" + result.table(args.modes))
     return 0
