@@ -9,6 +9,13 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
 import matplotlib  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
+from hypothesis import settings  # noqa: E402
+
+# CI runs one fixed set of examples (no luck); local runs stay random and find new cases.
+# The per-test settings (max_examples, health checks) stay as each test states them.
+settings.register_profile("ci", derandomize=True, deadline=None, print_blob=True)
+if os.environ.get("CI", "").lower() in ("1", "true", "yes"):
+    settings.load_profile("ci")
 
 matplotlib.use("Agg")
 os.environ.setdefault("MPLBACKEND", "Agg")

@@ -276,3 +276,23 @@ def test_attached_half_power_amplification_replaces_the_damping_estimate(lee_cam
     out = with_amplification(cs, peaks)
     assert out[0].amplification_factor == 123.0 and out[0].amplification_source == "half-power points"
     assert out[1].amplification_source == "1/(2 zeta)"
+
+
+def test_cli_estimate_history_uses_every_matrix(tmp_path, capsys, lee_internal):
+    """Issue 10 item 1 through the CLI: the N = 8 history values of `critical --estimate` from a
+    legendre N = 12 assembly are the direct N = 8 critical speeds (before: 26.990, 30.660, 33.707,
+    41.633 against 26.881, 30.710, 33.836, 41.763)."""
+    from ritzedu.cli import main
+    from ritzedu.model import save
+
+    path = tmp_path / "internal.toml"
+    save(lee_internal, path)
+    assert main(["critical", str(path), "--basis", "legendre", "--terms", "12", "--estimate", "--json"]) == 0
+    rows = json.loads(capsys.readouterr().out)["critical_speeds"]
+    at8 = [h["speed"] for c in rows for h in c["history"] if h["terms"] == 8]
+    direct = rz.campbell(rz.assemble(lee_internal, "legendre", 8), max_speed=50.0, count=101).critical_speeds()
+    assert np.allclose(at8, direct.speeds, rtol=1e-7)
+    assert np.allclose(at8[2:], [26.881, 30.710, 33.836, 41.763], atol=6e-4)
+    assert main(["critical", str(path), "--basis", "legendre", "--terms", "8", "--all-modes", "--json"]) == 0
+    every = json.loads(capsys.readouterr().out)["critical_speeds"]
+    assert len(every) == 9 and sum(c["damping_ratio"] >= 0.9 for c in every) == 3

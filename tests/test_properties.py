@@ -77,7 +77,11 @@ def test_undamped_conservative_rotors_have_imaginary_eigenvalues(rotor, family, 
     s = build(rotor, family, n)
     assume(s is not None)
     lam = rz.modal(s, speed).all_eigenvalues
-    assert np.all(np.abs(lam.real) <= 1e-9 * np.abs(lam))
+    # the documented round-off of the solver: 2n eps max|lambda| (ritzedu.analysis.eigen.roundoff_bound);
+    # a bound per eigenvalue (1e-9 |lambda|) failed for stiff models, whose small eigenvalues carry
+    # the round-off of the largest
+    bound = lam.size * np.finfo(float).eps * np.abs(lam).max()
+    assert np.all(np.abs(lam.real) <= bound)
 
 
 def eigenvalue_condition(A):
@@ -100,8 +104,13 @@ def test_bi_orthonormality_for_any_rotor(rotor, family, n, speed):
         residual = result.biorthogonality_residual()
     except rz.errors.AnalysisError as exc:
         # only a (nearly) defective system may refuse: e.g. equal y and z stiffness with one-sided
-        # cross-coupling k_zy makes K = [[A, 0], [B, A]], a Jordan block
+        # cross-coupling k_zy makes K = [[A, 0], [B, A]], a Jordan block. The solver refuses a
+        # cluster whose unit eigenvectors span less than DEFECT_ANGLE = 1e-4 (smallest singular
+        # value), i.e. eigenvalue condition numbers of at least ~1/(sqrt(2) 1e-4) = 7e3; asserted
+        # here with a margin of 7 (a threshold at the edge, 1e5 against 99292, failed by luck)
+        from ritzedu.analysis.eigen import DEFECT_ANGLE
+
         assert "defective" in str(exc)
-        assert eigenvalue_condition(system.state_matrix(speed)) > 1e5
+        assert eigenvalue_condition(system.state_matrix(speed)) > 0.1 / DEFECT_ANGLE
     else:
         assert residual <= 1e-9

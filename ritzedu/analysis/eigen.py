@@ -26,6 +26,9 @@ from .whirl import WHIRL_THRESHOLD, classify, whirl_ratio
 __all__ = ["eigensolve", "half_spectrum", "log_decrement", "damping_ratio", "mode_whirl_ratio",
            "eigenvalues", "roundoff_bound", "rigid_body_mask", "check_trust", "TRUST_LIMIT", "RIGID_STRAIN_FRACTION"]
 
+#: a cluster of repeated eigenvalues whose unit eigenvectors have a smallest singular value below
+#: this is (nearly) defective: its eigenvalue condition number is at least ~1/(sqrt(2) DEFECT_ANGLE)
+DEFECT_ANGLE = 1e-4
 #: largest estimated relative round-off of the lowest mode that is trusted (see check_trust)
 TRUST_LIMIT = 1e-2
 
@@ -289,7 +292,7 @@ def _repair_clusters(A, lam, vec, vl):
     for group in _clusters(lam):
         k = group.size
         block = vec[:, group] / np.linalg.norm(vec[:, group], axis=0)
-        if np.linalg.svd(block, compute_uv=False)[-1] > 1e-4:
+        if np.linalg.svd(block, compute_uv=False)[-1] > DEFECT_ANGLE:
             continue  # independent enough: LAPACK's vectors serve
         centre = lam[group].mean()
         u, sv, vh = np.linalg.svd(A - centre * np.eye(A.shape[0]))

@@ -11,6 +11,7 @@ import numpy as np
 
 from ..bases import get_family
 from ..errors import BasisError
+from ..results import DEFAULT_BASIS, DEFAULT_TERMS
 from . import dissipation
 from . import integrands as ig
 from .quadrature import composite_rule
@@ -36,7 +37,7 @@ def _bases(rotor, basis, terms, rotation_basis, rotation_terms):
     return out, names
 
 
-def assemble(rotor, basis="free-free-eb", terms: int = 10, rotation_basis=None, rotation_terms=None,
+def assemble(rotor, basis=DEFAULT_BASIS, terms: int = DEFAULT_TERMS, rotation_basis=None, rotation_terms=None,
              points=None) -> RitzSystem:
     """Assemble the Ritz model of ``rotor`` (SPEC section 4).
 

@@ -9,8 +9,10 @@ def register(sub):
     p = sub.add_parser(
         "stability", help="onset speed of instability (a branch's Re(lambda) crossing zero)",
         description="Track the Campbell branches from 0 to --max-speed and report the lowest speed at which "
-                    "a branch's Re(lambda) becomes positive (refined by Brent's method), with the branch and its "
-                    "whirl. JSON: {onset_speed: float|null, branch: 0-based Campbell branch|null, "
+                    "a mode's Re(lambda) becomes positive (refined by Brent's method): the mode's number among "
+                    "the modes at that speed in ascending frequency, its whirl and frequency. Rigid-body modes "
+                    "(an unsupported rotor) are not instabilities. JSON: {onset_speed: float|null, "
+                    "mode: 0-based mode number at the onset|null, branch: 0-based Campbell branch|null, "
                     "whirl: forward|backward|mixed|null, frequency, crossings: [...]}.")
     add_model_options(p)
     p.add_argument("--max-speed", type=positive_float, default=50.0, help="largest spin speed (default: 50)")

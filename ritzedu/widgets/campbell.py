@@ -15,6 +15,7 @@ import numpy as np
 import ipywidgets as W
 
 from .base import Explorer
+from ..results import DEFAULT_BASIS, DEFAULT_TERMS
 from .fast_campbell import sweep
 
 __all__ = ["CampbellExplorer", "campbell_explorer"]
@@ -54,7 +55,7 @@ class CampbellExplorer(Explorer):
 
     title = "Campbell explorer: critical speed map (Fig. 3) and critical speeds (Table 1)"
 
-    def __init__(self, rotor="lee2002", basis="free-free-eb", terms=10, max_speed=50.0, count=100,
+    def __init__(self, rotor="lee2002", basis=DEFAULT_BASIS, terms=DEFAULT_TERMS, max_speed=50.0, count=100,
                  bearings=None, **kwargs):
         from ..model import Rotor, load
 

@@ -15,6 +15,7 @@ import numpy as np
 import ipywidgets as W
 
 from .base import Explorer
+from ..results import DEFAULT_BASIS, DEFAULT_TERMS
 from .common import float_slider, lines_for, parse_stations, slider_style
 
 __all__ = ["ModeExplorer", "mode_explorer"]
@@ -41,7 +42,7 @@ class ModeExplorer(Explorer):
 
     title = "Mode and whirl viewer: whirl ellipses a, b, theta along x (Figs. 6-8) and orbits"
 
-    def __init__(self, rotor="lee2002", basis="free-free-eb", terms=10, speed=4.0, max_speed=50.0, mode=1,
+    def __init__(self, rotor="lee2002", basis=DEFAULT_BASIS, terms=DEFAULT_TERMS, speed=4.0, max_speed=50.0, mode=1,
                  modes=12, stations="0, 0.5, 0.75, 1", points=101, **kwargs):
         from ..analysis.modal import as_system
 
