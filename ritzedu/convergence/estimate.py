@@ -36,13 +36,13 @@ naming the family (assemble each size separately and compare instead).
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..errors import AnalysisError
-from ..results import DEFAULT_BASIS, DEFAULT_TERMS, Result
+from ..analysis.critical import CriticalSpeeds
+from ..results import DEFAULT_BASIS, DEFAULT_TERMS
 from .tail import FIRST_SIZE, convergence_of, tail_estimate
 
 __all__ = ["TAIL_UNRESOLVED", "format_with_error", "convergence_law", "CriticalSpeedEstimate",
@@ -109,42 +109,15 @@ class CriticalSpeedEstimate:
         return format(str(self), spec)
 
 
-class CriticalSpeedEstimates(Result, Sequence):
-    """The :class:`CriticalSpeedEstimate` of one system, in ascending speed (a read-only sequence).
-
-    ``speeds`` and ``errors`` are (c,) arrays (dimensionless); ``speeds_in(unit)`` and
-    ``scales`` as for :class:`~ritzedu.analysis.critical.CriticalSpeeds`.
+class CriticalSpeedEstimates(CriticalSpeeds):
+    """The :class:`CriticalSpeedEstimate` of one system, in ascending speed: a read-only sequence
+    with the result protocol, as :class:`~ritzedu.analysis.critical.CriticalSpeeds` (``speeds``,
+    ``speeds_in(unit)``, ``scales``) plus ``errors``, (c,) dimensionless.
     """
-
-    def __init__(self, estimates, system):
-        self._items = tuple(sorted(estimates, key=lambda e: e.speed))
-        self.system = system
-
-    def __len__(self):
-        return len(self._items)
-
-    def __getitem__(self, index):
-        if isinstance(index, slice):
-            return type(self)(self._items[index], self.system)
-        return self._items[index]
-
-    @property
-    def speeds(self):
-        return np.array([e.speed for e in self._items], dtype=float)
 
     @property
     def errors(self):
-        return np.array([e.error for e in self._items], dtype=float)
-
-    @property
-    def scales(self):
-        return self.system.rotor.scales
-
-    def speeds_in(self, unit: str):
-        """Critical speeds in ``"rad/s"``, ``"Hz"`` or ``"rpm"`` (needs the rotor's scales)."""
-        from ..analysis.modal import convert
-
-        return convert(self.speeds, self.scales, unit)
+        return np.array([e.error for e in self], dtype=float)
 
     # -- the result protocol ------------------------------------------------------
     def _title(self):
@@ -156,14 +129,14 @@ class CriticalSpeedEstimates(Result, Sequence):
     def _rows(self):
         return [[i + 1, str(e), f"{e.relative_error:.1e}" if e.resolved else "?",
                  f"{e.critical.log_decrement:.3g}", e.critical.whirl, f"{e.tail:.1e}", e.law]
-                for i, e in enumerate(self._items)]
+                for i, e in enumerate(self)]
 
     def __repr__(self):
-        return f"<CriticalSpeedEstimates {[str(e) for e in self._items]}>"
+        return f"<CriticalSpeedEstimates {[str(e) for e in self]}>"
 
     def _data(self):
         out = []
-        for e in self._items:
+        for e in self:
             c = e.critical
             row = {"speed": e.speed, "error": e.error, "relative_error": e.relative_error,
                    "log_decrement": c.log_decrement, "damping_ratio": c.damping_ratio, "whirl": c.whirl,
