@@ -8,7 +8,11 @@ from . import CLIError, add_model_options, build_system, emit_json, nonnegative_
 def register(sub):
     p = sub.add_parser("unbalance", help="steady unbalance response (magnitude, phase) at one station")
     add_model_options(p)
-    p.add_argument("--speeds", required=True, help="START:STOP:COUNT, e.g. 0:50:401")
+    p.add_argument("--speeds", required=True,
+                   help="START:STOP (adaptive: speeds chosen to resolve every peak at --at, the refined "
+                        "peaks with half-power points and API 684 amplification factors listed) or "
+                        "START:STOP:COUNT (COUNT uniform speeds, e.g. 0:50:401; peaks are the largest "
+                        "samples, not refined)")
     p.add_argument("--at", type=_station, required=True, metavar="X", help="station x = X/L in [0, 1]")
     p.add_argument("--eccentricity", type=positive_float, default=1e-3,
                    help="eccentricity of every disk, scaled by L (default: 1e-3; phase 0)")
@@ -36,22 +40,26 @@ def run_unbalance(args):
     if not system.rotor.disks:
         raise CLIError(f"model {system.rotor.name!r} has no disks: the default unbalance sits on every disk")
     result = unbalance_response(system, args.speeds, eccentricity=args.eccentricity, method=args.method,
-                                damping_scale=args.scale_damping)
+                                damping_scale=args.scale_damping, at=args.at)
     if args.plot:
-        from ..plotting.response import plot_unbalance_response
         import matplotlib
 
         matplotlib.use("Agg")
-        axes = plot_unbalance_response([result], x=args.at)
+        axes = result.plot(x=args.at)
         fig = axes[0, 0].figure
         fig.tight_layout()
         fig.savefig(args.plot, dpi=120)
     if args.json:
-        emit_json(result.to_dict(args.at))
+        emit_json(result.to_dict())
     else:
         print(f"Unbalance response of {system.rotor.name!r} at x = {args.at:g} ({args.method}, {system.label}, "
-              f"eccentricity {args.eccentricity:g}, damping x{args.scale_damping:g})")
-        print(result.table(args.at))
+              f"eccentricity {args.eccentricity:g}, damping x{args.scale_damping:g}, "
+              f"{result.speeds.size} speeds, {result.sweep})")
+        print(result.table())
+        print()
+        print(result.peaks)
+        if not result.peaks.refined:
+            print("(the largest samples of the given speeds; --speeds START:STOP resolves the peaks)")
         if args.plot:
             print(f"wrote {args.plot}")
     return 0

@@ -12,23 +12,29 @@ def _label(response):
     return "nominal damping" if scale == 1.0 else f"damping x {scale:g}"
 
 
-def plot_unbalance_response(responses, x=1.0, axes=None, labels=None, log=True, critical=None, unwrap=True):
+def plot_unbalance_response(responses, x=1.0, ax=None, labels=None, log=True, critical=None, unwrap=True,
+                            peaks=True):
     """Magnitude and phase of v and w at ``x`` against speed for one or more
     :class:`~ritzedu.response.UnbalanceResponse` (Fig. 9: nominal and 1 % damping).
 
-    ``axes``: a 2x2 array (magnitude row, phase row; v column, w column), created
-    if None. ``critical``: speeds to mark with vertical lines. Returns the axes.
+    ``ax``: a 2x2 array of axes (magnitude row, phase row; v column, w column), created
+    if None. ``critical``: speeds (or critical-speed records) to mark with vertical
+    lines. ``peaks``: mark the refined peaks of an adaptive sweep computed at ``x``.
+    Returns the axes.
     """
     import matplotlib.pyplot as plt
 
-    if axes is None:
-        _, axes = plt.subplots(2, 2, figsize=(10, 6.5), sharex=True)
-    axes = np.asarray(axes).reshape(2, 2)
+    if ax is None:
+        _, ax = plt.subplots(2, 2, figsize=(10, 6.5), sharex=True)
+    axes = np.asarray(ax).reshape(2, 2)
     labels = labels or [_label(r) for r in responses]
     for r, label in zip(responses, labels):
         for col, name in enumerate(("v", "w")):
-            axes[0, col].plot(r.speeds, r.magnitude(x, name), label=label)
-            axes[1, col].plot(r.speeds, r.phase_deg(x, name, unwrap=unwrap), label=label)
+            (line,) = axes[0, col].plot(r.speeds, r.magnitude(x, name), label=label)
+            axes[1, col].plot(r.speeds, r.phase_deg(x, name, unwrap=unwrap), label=label, color=line.get_color())
+            if peaks and r.sweep == "adaptive" and r.at == x and r.peaks[name]:
+                axes[0, col].plot([p.speed for p in r.peaks[name]], [p.magnitude for p in r.peaks[name]], "o",
+                                  ms=3, mfc="none", color=line.get_color())
     for col, name in enumerate(("v", "w")):
         if log:
             axes[0, col].set_yscale("log")
@@ -36,10 +42,10 @@ def plot_unbalance_response(responses, x=1.0, axes=None, labels=None, log=True, 
         axes[1, col].set_ylabel(f"phase of {name} (deg)")
         axes[1, col].set_xlabel("spin speed \u03a9 (dimensionless)")
         axes[0, col].set_title(f"Unbalance response {name} at x = {x:g}")
-        for ax in axes[:, col]:
-            ax.grid(alpha=0.3)
+        for a in axes[:, col]:
+            a.grid(alpha=0.3)
             for c in (critical if critical is not None else []):
-                ax.axvline(getattr(c, "speed", c), color="0.5", lw=0.8, ls=":")
+                a.axvline(getattr(c, "speed", c), color="0.5", lw=0.8, ls=":")
     axes[0, 0].legend(fontsize="small")
     return axes
 
@@ -65,14 +71,16 @@ def plot_response_orbits(response, speed, stations=(0.0, 0.25, 0.5, 0.75, 1.0), 
     return ax
 
 
-def plot_transient(result, x=1.0, axes=None, steady=None):
+def plot_transient(result, x=1.0, ax=None, steady=None):
     """Run-up envelope (largest radius per revolution) against speed and the orbit at ``x``.
 
     ``steady``: an :class:`~ritzedu.response.UnbalanceResponse` whose semi-major
-    axis a at ``x`` is drawn for comparison. Returns the two axes.
+    axis a at ``x`` is drawn for comparison. ``ax``: two axes (created when None).
+    Returns the two axes.
     """
     import matplotlib.pyplot as plt
 
+    axes = ax
     if axes is None:
         _, axes = plt.subplots(1, 2, figsize=(11, 4), gridspec_kw={"width_ratios": [2, 1]})
     speeds, env = result.envelope(x)

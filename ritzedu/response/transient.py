@@ -21,6 +21,7 @@ import numpy as np
 
 from ..analysis.modal import as_system
 from ..errors import AnalysisError
+from ..results import freeze
 from ._fields import SampledFields
 from .forcing import Unbalance, disk_unbalances, scale_damping, unbalance_vector
 
@@ -134,11 +135,13 @@ def integrate(system, duration, dt, force=None, speed=0.0, q0=None, qdot0=None, 
 
 
 class TransientResult(SampledFields):
-    """A time history. Attributes: ``times`` (T,), ``speeds`` (T,) Omega(t), ``angles`` (T,)
-    theta(t), ``q`` and ``qdot`` (T, n) real, ``system``."""
+    """A time history. Attributes (read-only arrays): ``times`` (T,), ``speeds`` (T,) Omega(t),
+    ``angles`` (T,) theta(t), ``q`` and ``qdot`` (T, n) real; ``system``. The table and JSON list
+    v and w at x = 1 against time."""
 
     def __init__(self, system, times, speeds, angles, q, qdot):
-        self.system, self.times, self.speeds, self.angles, self.q, self.qdot = system, times, speeds, angles, q, qdot
+        self.system = system
+        self.times, self.speeds, self.angles, self.q, self.qdot = freeze(times, speeds, angles, q, qdot)
 
     def radius(self, x):
         """Orbit radius sqrt(v^2 + w^2) at ``x``: (T,)."""
@@ -171,11 +174,30 @@ class TransientResult(SampledFields):
         (re, im), *_ = np.linalg.lstsq(basis, self.field(x, name)[sel], rcond=None)
         return complex(re, im)
 
-    def plot(self, x=1.0, axes=None, **kwargs):
-        """Envelope against speed and the orbit at ``x`` (see :func:`ritzedu.plotting.response.plot_transient`)."""
+    def plot(self, x=1.0, ax=None, **kwargs):
+        """Envelope against speed and the orbit at ``x``; ``ax``: two axes (created when None).
+        See :func:`ritzedu.plotting.response.plot_transient`."""
+        return self._plot(ax, x=x, **kwargs)
+
+    def _plot(self, ax, x=1.0, **kwargs):
         from ..plotting.response import plot_transient
 
-        return plot_transient(self, x=x, axes=axes, **kwargs)
+        return plot_transient(self, x=self._station(x), ax=ax, **kwargs)
+
+    def _title(self):
+        return (f"Transient response of {self.system.rotor.name!r} ({self.system.label}): "
+                f"{self.times.size} samples, t = 0 to {self.times[-1]:g}")
+
+    def _columns(self):
+        return ["t", "speed", "v at x = 1", "w at x = 1"]
+
+    def _rows(self):
+        v, w = self.v(1.0), self.w(1.0)
+        return [[float(t), float(s), float(a), float(b)] for t, s, a, b in zip(self.times, self.speeds, v, w)]
+
+    def _data(self):
+        return {"times": self.times, "speeds": self.speeds, "angles": self.angles, "at": 1.0,
+                "v": self.v(1.0), "w": self.w(1.0)}
 
     def __repr__(self):
         return (f"<TransientResult {self.times.size} samples, t = 0 to {self.times[-1]:g}, "

@@ -28,9 +28,12 @@ import numpy as np
 
 from ..analysis.modal import as_system
 from ..analysis.modes import ellipse_parameters, orbit_points
+from .._validate import finite, positive, unit_interval
 from ..errors import AnalysisError
-from ..tables import html_table, text_table
+from ..results import freeze, jsonable
+from ..tables import text_table
 from ._fields import SampledFields
+from .peaks import NAMES, Peak, Peaks, local_maxima
 from .forcing import Unbalance, disk_unbalances, scale_damping, unbalance_vector
 
 __all__ = ["METHODS", "direct_response", "modal_response", "UnbalanceResponse", "unbalance_response"]
@@ -117,24 +120,42 @@ class UnbalanceResponse(SampledFields):
     Attributes
     ----------
     system : the RitzSystem used (damping already scaled)
-    speeds : (s,) spin speeds
-    q : (s, n) complex generalized amplitudes qhat
+    speeds : (s,) spin speeds (read-only)
+    q : (s, n) complex generalized amplitudes qhat (read-only)
     unbalances : tuple of :class:`Unbalance`
     method : ``"direct"`` or ``"modal"``; modes : modes kept (None: all)
     damping_scale : factor applied to C
     truncation_error : (s,) relative mass-norm error of a truncated modal solution (None otherwise)
+    at : the station x whose |v| and |w| the peaks (and table, JSON) refer to
+    sweep : ``"adaptive"`` (speeds chosen to resolve every peak) or ``"given"``
+    peaks : :class:`~ritzedu.response.peaks.Peaks`, {"v": [Peak, ...], "w": [...]} at ``at``:
+        refined maxima with half-power points and amplification factors for an adaptive
+        sweep; for given speeds the largest samples, not refined (no half-power points)
     """
 
     def __init__(self, system, speeds, q, unbalances, method, damping_scale=1.0, modes=None,
-                 truncation_error=None):
+                 truncation_error=None, at=1.0, peaks=None, sweep="given"):
         self.system = system
-        self.speeds = speeds
-        self.q = q
+        self.speeds, self.q, self.truncation_error = freeze(np.asarray(speeds, dtype=float), q, truncation_error)
         self.unbalances = tuple(unbalances)
         self.method = method
         self.damping_scale = damping_scale
         self.modes = modes
-        self.truncation_error = truncation_error
+        self.at = self._station(at)
+        self.sweep = sweep
+        self._peaks = None if peaks is None else Peaks(peaks, self.at, True, self.local_maxima)
+
+    @property
+    def peaks(self):
+        """The resonance peaks of |v| and |w| at ``at`` (see the class docstring)."""
+        if self._peaks is None:
+            found = {}
+            for name in NAMES:
+                m = self.magnitude(self.at, name)
+                found[name] = [Peak(name, self.at, float(self.speeds[i]), float(m[i]), refined=False)
+                               for i in local_maxima(m)]
+            self._peaks = Peaks(found, self.at, False, self.local_maxima)
+        return self._peaks
 
     @property
     def reference_phase(self) -> float:
@@ -160,11 +181,10 @@ class UnbalanceResponse(SampledFields):
         i = int(np.argmin(np.abs(self.speeds - speed)))
         return orbit_points(self.v(x)[i], self.w(x)[i], count)
 
-    def peaks(self, x, name="v", low=None, high=None):
-        """Speeds of the local maxima of the magnitude of ``name`` at ``x`` within [low, high]."""
-        m = self.magnitude(x, name)
-        i = np.nonzero((m[1:-1] > m[:-2]) & (m[1:-1] >= m[2:]))[0] + 1
-        s = self.speeds[i]
+    def local_maxima(self, x, name="v", low=None, high=None):
+        """Speeds of the sampled local maxima of the magnitude of ``name`` at ``x`` within [low, high]
+        (no refinement: for resolved peaks see :attr:`peaks`)."""
+        s = self.speeds[local_maxima(self.magnitude(x, name))]
         keep = np.ones(s.size, bool)
         if low is not None:
             keep &= s >= low
@@ -172,75 +192,123 @@ class UnbalanceResponse(SampledFields):
             keep &= s <= high
         return s[keep]
 
-    def to_dict(self, x):
-        out = {"speeds": self.speeds.tolist(), "at": float(x)}
+    # -- result protocol -----------------------------------------------------------
+    def _title(self):
+        return (f"Unbalance response of {self.system.rotor.name!r} at x = {self.at:g} ({self.method}, "
+                f"{self.system.label}, damping x{self.damping_scale:g}, {self.speeds.size} speeds, {self.sweep})")
+
+    def _columns(self):
+        return ["speed", "|v|", "phase v (deg)", "|w|", "phase w (deg)"]
+
+    def _rows(self, x=None):
+        x = self.at if x is None else x
+        cols = (self.magnitude(x, "v"), self.phase_deg(x, "v"), self.magnitude(x, "w"), self.phase_deg(x, "w"))
+        return [[float(s), *(float(c[i]) for c in cols)] for i, s in enumerate(self.speeds)]
+
+    def _data(self, x=None):
+        x = self.at if x is None else self._station(x)
+        out = {"speeds": self.speeds, "at": x, "sweep": self.sweep}
         for name in ("v", "w"):
-            out[name] = {"magnitude": self.magnitude(x, name).tolist(), "phase_deg": self.phase_deg(x, name).tolist()}
+            out[name] = {"magnitude": self.magnitude(x, name), "phase_deg": self.phase_deg(x, name)}
+        if x == self.at:
+            out["peaks"] = self.peaks.to_dict()
         return out
 
-    def plot(self, x=1.0, axes=None, **kwargs):
-        """Magnitude and phase of v and w at ``x`` against speed (the paper's Fig. 9)."""
+    def table(self, rows=None, x=None) -> str:
+        """All speeds (or the first ``rows``) with |v|, |w| and phases at ``x`` (default ``at``)."""
+        body = self._rows(x)
+        return text_table(self._columns(), body if rows is None else body[:rows])
+
+    def to_dict(self, x=None) -> dict:
+        """Strict JSON data at station ``x`` (default ``at``; the peaks are included at ``at``)."""
+        return jsonable(self._data(x))
+
+    def plot(self, x=None, ax=None, **kwargs):
+        """Magnitude and phase of v and w at ``x`` (default ``at``) against speed (the paper's Fig. 9);
+        ``ax``: a 2x2 array of axes (created when None). Returns the axes."""
+        return self._plot(ax, x=x, **kwargs)
+
+    def _plot(self, ax, x=None, **kwargs):
         from ..plotting.response import plot_unbalance_response
 
-        return plot_unbalance_response([self], x=x, axes=axes, **kwargs)
-
-    _HEAD = ["speed", "|v|", "phase v (deg)", "|w|", "phase w (deg)"]
-
-    def rows(self, x, count=None):
-        idx = range(self.speeds.size) if count is None else np.unique(
-            np.linspace(0, self.speeds.size - 1, min(count, self.speeds.size)).round().astype(int))
-        mv, pv, mw, pw = (self.magnitude(x, "v"), self.phase_deg(x, "v"), self.magnitude(x, "w"),
-                          self.phase_deg(x, "w"))
-        return [[float(self.speeds[i]), float(mv[i]), float(pv[i]), float(mw[i]), float(pw[i])] for i in idx]
-
-    def table(self, x=1.0, count=None) -> str:
-        return text_table(self._HEAD, self.rows(x, count))
-
-    def __str__(self):
-        return (f"Unbalance response of {self.system.rotor.name!r} at x = 1 ({self.method}, "
-                f"{self.system.label}, damping x{self.damping_scale:g})\n" + self.table(1.0, 21))
+        x = self.at if x is None else self._station(x)
+        return plot_unbalance_response([self], x=x, ax=ax, **kwargs)
 
     def __repr__(self):
-        return f"<UnbalanceResponse {self.speeds.size} speeds, {self.method}>"
+        return f"<UnbalanceResponse {self.speeds.size} speeds, {self.method}, {self.sweep}>"
 
-    def _repr_html_(self):
-        return html_table(self._HEAD, self.rows(1.0, 21), caption=f"Unbalance response at x = 1 ({self.method})")
+
+def _adaptive_range(speeds):
+    """(start, stop) for an adaptive sweep, or None when ``speeds`` names explicit speeds."""
+    if isinstance(speeds, str) and speeds.count(":") == 1:
+        try:
+            start, stop = (float(p) for p in speeds.split(":"))
+        except ValueError:
+            raise AnalysisError(f"speeds = {speeds!r}: expected START:STOP (adaptive) or START:STOP:COUNT, "
+                                "e.g. 0:50 or 0:50:101") from None
+    elif isinstance(speeds, tuple) and len(speeds) == 2:
+        start, stop = (finite("speeds", s, AnalysisError) for s in speeds)
+    else:
+        return None
+    if not (0 <= start < stop) or not np.isfinite(stop):
+        raise AnalysisError(f"speeds = {speeds!r}: an adaptive sweep needs 0 <= start < stop")
+    return float(start), float(stop)
 
 
 def unbalance_response(model, speeds, unbalances=None, eccentricity=1e-3, method="direct", modes=None,
-                       damping_scale=1.0, basis="free-free-eb", terms=10, **kwargs) -> UnbalanceResponse:
+                       damping_scale=1.0, basis="free-free-eb", terms=10, at=1.0, rtol=1e-4, coarse=101,
+                       **kwargs) -> UnbalanceResponse:
     """Steady unbalance response of ``model`` (system, Rotor, file or example name).
 
-    ``speeds``: ``"START:STOP:COUNT"`` or an increasing sequence. ``unbalances``:
-    a sequence of :class:`Unbalance` (default: ``eccentricity`` on every disk, phase 0).
+    ``speeds``: ``(start, stop)`` or ``"START:STOP"`` for an adaptive sweep that
+    resolves every resonance peak of |v| and |w| at station ``at`` (to a relative
+    ``rtol`` in magnitude, on top of a ``coarse``-point uniform grid; see
+    :mod:`ritzedu.response.sweep`), or explicit speeds: ``"START:STOP:COUNT"`` or an
+    increasing sequence (list or array). ``unbalances``: a sequence of
+    :class:`Unbalance` (default: ``eccentricity`` on every disk, phase 0).
     ``method``: ``"direct"`` (Eq. 37) or ``"modal"`` (Eq. 34, optionally with
-    ``modes`` = k lowest modes kept). ``damping_scale`` multiplies C (0.01: the
-    paper's 1 % case).
-    """
-    from ..analysis import speed_grid
+    ``modes`` = k lowest modes kept); an adaptive sweep chooses its speeds by the
+    direct route either way. ``damping_scale`` multiplies C (0.01: the paper's 1 % case).
 
+    Example: ``rz.unbalance_response("lee2002", speeds=(1, 45)).plot(x=1.0)`` draws Fig. 9's
+    nominal curve with both peaks near 4 resolved; ``.peaks["w"]`` lists them.
+    """
     if method not in METHODS:
         raise AnalysisError(f"method = {method!r}: expected 'direct' or 'modal'")
+    at = unit_interval("at", at, AnalysisError)
+    rtol = positive("rtol", rtol, AnalysisError)
+    if isinstance(coarse, bool) or not isinstance(coarse, (int, np.integer)) or coarse < 3:
+        raise AnalysisError(f"coarse = {coarse!r}: expected a whole number of speeds >= 3")
     base = as_system(model, basis, terms, **kwargs)
     system = scale_damping(base, damping_scale)
-    grid = speed_grid(speeds)
+    span = _adaptive_range(speeds)
+    if span is None:
+        from ..analysis import speed_grid
+
+        grid = speed_grid(speeds)
     if unbalances is None:
         unbalances = disk_unbalances(system.rotor, eccentricity)
     elif isinstance(unbalances, Unbalance):
         unbalances = (unbalances,)
     Q0 = unbalance_vector(system, unbalances)
+    peaks = None
+    if span is not None:
+        from .sweep import adaptive_sweep
+
+        grid, direct, peaks = adaptive_sweep(system, Q0, *span, at=at, rtol=rtol, coarse=int(coarse))
     error = None
     if method == "direct":
         if modes is not None:
             raise AnalysisError("modes: truncation applies to method='modal' only")
-        q = direct_response(system, grid, Q0)
+        q = direct if span is not None else direct_response(system, grid, Q0)
     else:
         if modes is not None and (isinstance(modes, bool) or not isinstance(modes, (int, np.integer))
                                   or not 1 <= modes <= system.n):
             raise AnalysisError(f"modes = {modes!r}: expected a whole number from 1 to {system.n}, or None for all")
         q = modal_response(system, grid, Q0, modes)
         if modes is not None:
-            exact = direct_response(system, grid, Q0)
+            exact = direct if span is not None else direct_response(system, grid, Q0)
             norm = _mass_norm(system, exact)
             error = np.where(norm > 0, _mass_norm(system, q - exact) / np.where(norm > 0, norm, 1.0), 0.0)
-    return UnbalanceResponse(system, grid, q, unbalances, method, float(damping_scale), modes, error)
+    return UnbalanceResponse(system, grid, q, unbalances, method, float(damping_scale), modes, error, at=at,
+                             peaks=peaks, sweep="adaptive" if span is not None else "given")

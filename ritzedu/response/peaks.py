@@ -1,0 +1,124 @@
+"""Resonance peaks of an unbalance response: the refined maxima, half-power points and the
+API 684 amplification factor.
+
+A peak is an interior local maximum of |v| or |w| at one station against speed.
+Its half-power points N1 < Nc < N2 are the nearest speeds on either side where the
+magnitude has fallen to 1/sqrt(2) of the peak value (without rising again first);
+the half-power bandwidth is N2 - N1 and the amplification factor (API 684)
+
+    AF = Nc / (N2 - N1),
+
+with Nc the speed of the peak. For a lightly damped single mode AF ~ 1/(2 zeta)
+(theory: docs/theory/unbalance.md). When a half-power point is not reached (a
+neighbouring peak or the end of the speed range comes first, or heavy damping),
+bandwidth and AF are undefined (None).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..results import Result
+
+__all__ = ["Peak", "Peaks", "local_maxima", "NAMES"]
+
+#: the fields whose peaks are reported (the two transverse displacements)
+NAMES = ("v", "w")
+#: local maxima below this fraction of the largest response are round-off, not peaks
+NOISE = 1e-9
+
+
+def local_maxima(magnitude, floor=0.0):
+    """Indices i of interior local maxima (m[i-1] < m[i] >= m[i+1]) with m[i] > floor: ``(k,)`` int."""
+    m = np.asarray(magnitude)
+    i = np.nonzero((m[1:-1] > m[:-2]) & (m[1:-1] >= m[2:]))[0] + 1
+    return i[m[i] > floor]
+
+
+@dataclass(frozen=True)
+class Peak:
+    """One resonance peak of |``field``| at station ``at``.
+
+    ``speed`` Nc and ``magnitude``: the maximum (refined to a relative 1e-4 in
+    magnitude when ``refined``; otherwise the largest sample of the given grid);
+    ``lower``, ``upper``: the half-power speeds N1, N2 (None when not reached or not
+    refined). All speeds dimensionless.
+    """
+
+    field: str
+    at: float
+    speed: float
+    magnitude: float
+    lower: float | None = None
+    upper: float | None = None
+    refined: bool = True
+
+    @property
+    def bandwidth(self):
+        """Half-power bandwidth N2 - N1 (None when either point is missing)."""
+        if self.lower is None or self.upper is None:
+            return None
+        return self.upper - self.lower
+
+    @property
+    def amplification_factor(self):
+        """API 684 amplification factor Nc / (N2 - N1) (None without both half-power points)."""
+        bw = self.bandwidth
+        return None if bw is None or bw <= 0 else self.speed / bw
+
+    def to_dict(self):
+        return {"speed": self.speed, "magnitude": self.magnitude, "half_power": [self.lower, self.upper],
+                "bandwidth": self.bandwidth, "amplification_factor": self.amplification_factor,
+                "refined": self.refined}
+
+
+class Peaks(Result, Mapping):
+    """The peaks of an unbalance response: a mapping ``"v"`` / ``"w"`` -> list of :class:`Peak`
+    in ascending speed, with a table (``print(peaks)``) and JSON ``{"v": [...], "w": [...]}``."""
+
+    def __init__(self, peaks, at, refined, local=None):
+        self._peaks = {name: tuple(sorted(peaks.get(name, ()), key=lambda p: p.speed)) for name in NAMES}
+        self.at = float(at)
+        self.refined = bool(refined)
+        self._local = local
+
+    def __getitem__(self, name):
+        return self._peaks[name]
+
+    def __iter__(self):
+        return iter(self._peaks)
+
+    def __len__(self):
+        return len(self._peaks)
+
+    def __call__(self, x, name="v", low=None, high=None):
+        """Deprecated: the old ``response.peaks(x, name, low, high)``; use ``response.local_maxima``."""
+        import warnings
+
+        warnings.warn("response.peaks(x, name) is now response.local_maxima(x, name); response.peaks is "
+                      "the mapping of refined peaks {'v': [...], 'w': [...]}", DeprecationWarning, stacklevel=2)
+        return self._local(x, name, low, high)
+
+    def all(self):
+        """Every peak of both fields, ascending in speed."""
+        return sorted((p for name in NAMES for p in self._peaks[name]), key=lambda p: (p.speed, p.field))
+
+    def _title(self):
+        kind = "refined" if self.refined else "largest samples of the given speeds, not refined"
+        return f"Peaks of |v| and |w| at x = {self.at:g} ({kind})"
+
+    def _columns(self):
+        return ["field", "speed", "magnitude", "N1", "N2", "bandwidth", "AF"]
+
+    def _rows(self):
+        return [[p.field, p.speed, p.magnitude, p.lower, p.upper, p.bandwidth, p.amplification_factor]
+                for p in self.all()]
+
+    def _data(self):
+        return {name: [p.to_dict() for p in self._peaks[name]] for name in NAMES}
+
+    def __repr__(self):
+        return f"<Peaks at x = {self.at:g}: {len(self['v'])} of |v|, {len(self['w'])} of |w|>"

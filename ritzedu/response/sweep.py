@@ -1,0 +1,177 @@
+"""Adaptive speed sweeps that resolve every resonance of the steady unbalance response.
+
+The speeds are chosen in four steps, all solved by the direct route (Eq. 37,
+theory: docs/theory/unbalance.md):
+
+1. a coarse uniform grid of ``coarse`` speeds over [start, stop];
+2. around every pole Omega* of the response (:func:`~ritzedu.response.poles.synchronous_poles`:
+   the damped critical speeds, every mode included), speeds Re Omega* + t |Im Omega*| with
+   t = 0, +-0.5, ..., +-3, then growing geometrically until they meet the coarse spacing
+   (|Im Omega*| is half the half-power bandwidth of a lightly damped mode);
+3. each interior local maximum of |v| and |w| at the station ``at`` is refined by
+   bisection of its bracket (the best of five samples keeps its neighbours) until the
+   best sample exceeds both neighbours by at most ``rtol`` of its value: for a smooth
+   maximum the true peak then lies within about rtol/4 of the reported sample;
+4. the half-power speeds of each peak are found by bracketed root-finding on the same
+   curve, and speeds 0.25 bandwidth apart are added across +-3 bandwidths, so the curve
+   can be drawn through the peak. Steps 3-4 repeat for any local maximum the new
+   speeds reveal.
+
+Every speed solved along the way is part of the returned curve; each refined peak is
+one of its samples. Everything is dimensionless.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .peaks import NAMES, NOISE, Peak, local_maxima
+from .poles import synchronous_poles
+
+__all__ = ["adaptive_sweep", "pole_speeds"]
+
+_INNER = np.arange(0.5, 3.01, 0.5)  # multiples of |Im Omega*| (bandwidth / 2) near a pole
+_DRAW = np.arange(0.25, 3.01, 0.25)  # multiples of the measured bandwidth drawn around a peak
+_ROUNDS = 4
+
+
+def pole_speeds(poles, start, stop, spacing):
+    """Speeds clustered around each pole (step 2 above): ``(k,)`` float, unsorted."""
+    out = []
+    for p in poles:
+        half = abs(p.imag)
+        out.append(p.real)
+        if half <= 0 or half >= spacing:
+            continue
+        t = list(_INNER) + [4.0, 5.0, 6.0, 8.0]
+        while t[-1] * half < spacing:
+            t.append(1.5 * t[-1])
+        t = np.array(t)
+        out.extend(p.real - half * t)
+        out.extend(p.real + half * t)
+    s = np.array(out, dtype=float)
+    return s[(s > start) & (s < stop)]
+
+
+class _Curve:
+    """The direct solution at every speed solved so far, with |v| and |w| at one station."""
+
+    def __init__(self, system, Q0, at):
+        from .unbalance import direct_response
+
+        self._solve = lambda s: direct_response(system, s, Q0)
+        sl = system.slices
+        self._rows = {name: (sl[name], system.field_values(np.array([at]), name)[0]) for name in NAMES}
+        self._speeds, self._q = [], []
+
+    def solve(self, speeds):
+        """Solve at ``speeds`` (s,); returns {name: |field|} each (s,)."""
+        speeds = np.asarray(speeds, dtype=float)
+        q = self._solve(speeds)
+        self._speeds.append(speeds)
+        self._q.append(q)
+        return {name: np.abs(q[:, sl] @ row) for name, (sl, row) in self._rows.items()}
+
+    def magnitude(self, speed, name):
+        return float(self.solve([speed])[name][0])
+
+    def arrays(self):
+        """Sorted unique speeds (s,), q (s, n) and {name: |field| (s,)}."""
+        s = np.concatenate(self._speeds)
+        q = np.concatenate(self._q)
+        s, idx = np.unique(s, return_index=True)
+        q = q[idx]
+        self._speeds, self._q = [s], [q]
+        return s, q, {name: np.abs(q[:, sl] @ row) for name, (sl, row) in self._rows.items()}
+
+
+def _refine(curve, brackets, rtol):
+    """Bisect each bracket [name, a, c, b, fa, fc, fb] (fc >= fa, fb) in place until converged."""
+    active = list(brackets)
+    while active:
+        left = np.array([(br[1] + br[2]) / 2 for br in active])
+        right = np.array([(br[2] + br[3]) / 2 for br in active])
+        values = curve.solve(np.concatenate([left, right]))
+        k = len(active)
+        still = []
+        for j, br in enumerate(active):
+            name, a, c, b, fa, fc, fb = br
+            xs = (a, left[j], c, right[j], b)
+            fs = (fa, values[name][j], fc, values[name][k + j], fb)
+            i = int(np.argmax(fs[1:4])) + 1
+            br[1:] = [xs[i - 1], xs[i], xs[i + 1], fs[i - 1], fs[i], fs[i + 1]]
+            converged = br[5] - min(br[4], br[6]) <= rtol * br[5]
+            if not converged and br[3] - br[1] > 8 * np.spacing(br[2]):
+                still.append(br)
+        active = still
+
+
+def _half_power(curve, speeds, m, i, name, step):
+    """The half-power speed of the peak at index ``i`` on the side ``step`` (+1 or -1), or None."""
+    from scipy.optimize import brentq
+
+    level = m[i] / np.sqrt(2.0)
+    j = i + step
+    while 0 <= j < m.size and m[j] >= level:
+        if m[j] > m[j - step]:
+            return None  # the curve rises again before falling to the half-power level
+        j += step
+    if not 0 <= j < m.size:
+        return None
+    a, b = sorted((speeds[j - step], speeds[j]))
+    xtol = 1e-6 * abs(speeds[i] - speeds[j])
+    return float(brentq(lambda s: curve.magnitude(s, name) - level, a, b, xtol=xtol))
+
+
+def adaptive_sweep(system, Q0, start, stop, at=1.0, rtol=1e-4, coarse=101):
+    """Resolve the unbalance response over [start, stop]: ``(speeds (s,), q (s, n), peaks)``.
+
+    ``peaks``: {"v": [Peak, ...], "w": [...]} of |v| and |w| at station ``at``; ``Q0``
+    the unbalance load per unit Omega^2 (:func:`~ritzedu.response.unbalance_vector`).
+    """
+    curve = _Curve(system, Q0, at)
+    spacing = (stop - start) / (coarse - 1)
+    poles = synchronous_poles(system, start, stop)
+    curve.solve(np.concatenate([np.linspace(start, stop, coarse), pole_speeds(poles, start, stop, spacing)]))
+    found = {name: {} for name in NAMES}  # name -> {speed: Peak}
+    for _ in range(_ROUNDS):
+        s, _q, m = curve.arrays()
+        floor = NOISE * max(float(v.max()) for v in m.values())
+        brackets = [[name, s[i - 1], s[i], s[i + 1], m[name][i - 1], m[name][i], m[name][i + 1]]
+                    for name in NAMES for i in local_maxima(m[name], floor) if s[i] not in found[name]]
+        if not brackets:
+            break
+        _refine(curve, brackets, rtol)
+        s, _q, m = curve.arrays()
+        extra, widths = [], []
+        for name, _a, c, *_ in brackets:
+            i = int(np.searchsorted(s, c))
+            lower, upper = (_half_power(curve, s, m[name], i, name, step) for step in (-1, 1))
+            peak = Peak(name, float(at), float(c), float(m[name][i]), lower, upper, True)
+            found[name][c] = peak
+            if peak.bandwidth:
+                extra.append(c + peak.bandwidth * np.concatenate([-_DRAW, _DRAW]))
+                widths.append(np.full(2 * _DRAW.size, peak.bandwidth))
+        if extra:
+            s, *_ = curve.arrays()
+            extra, widths = np.concatenate(extra), np.concatenate(widths)
+            j = np.clip(np.searchsorted(s, extra), 1, s.size - 1)
+            gap = np.minimum(np.abs(s[j - 1] - extra), np.abs(s[j] - extra))
+            keep = (gap > 0.125 * widths) & (extra > start) & (extra < stop)
+            extra, widths = extra[keep], widths[keep]
+            order = np.argsort(extra)
+            kept, last = [], -np.inf
+            for x, w in zip(extra[order], widths[order]):  # v and w peaks of one mode share speeds
+                if x - last > 0.125 * w:
+                    kept.append(x)
+                    last = x
+            if kept:
+                curve.solve(kept)
+    s, q, m = curve.arrays()
+    # keep only peaks that are still local maxima of the final curve (a neighbour's speeds can
+    # reveal that a maximum belonged to a shoulder)
+    peaks = {}
+    for name in NAMES:
+        maxima = set(s[local_maxima(m[name])])
+        peaks[name] = [p for c, p in found[name].items() if c in maxima]
+    return s, q, peaks
