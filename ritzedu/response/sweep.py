@@ -31,7 +31,7 @@ from .poles import synchronous_poles
 __all__ = ["adaptive_sweep", "pole_speeds"]
 
 _INNER = np.arange(0.5, 3.01, 0.5)  # multiples of |Im Omega*| (bandwidth / 2) near a pole
-_DRAW = np.arange(0.25, 3.01, 0.25)  # multiples of the measured bandwidth drawn around a peak
+_DRAW = (3.0, 0.25)  # around a peak: +-3 bandwidths, speeds at most 0.25 bandwidth apart
 _ROUNDS = 4
 
 
@@ -51,6 +51,26 @@ def pole_speeds(poles, start, stop, spacing):
         out.extend(p.real + half * t)
     s = np.array(out, dtype=float)
     return s[(s > start) & (s < stop)]
+
+
+def _fill(speeds, regions, start, stop):
+    """Speeds to add so that each region (bandwidth, centre), narrowest first, is sampled at most
+    0.25 bandwidth apart across +-3 bandwidths: ``(k,)`` float."""
+    s = np.asarray(speeds)
+    added = []
+    for bw, c in regions:
+        reach, step = _DRAW[0] * bw, _DRAW[1] * bw
+        lo, hi = max(start, c - reach), min(stop, c + reach)
+        inside = s[(s > lo) & (s < hi)]
+        pts = np.concatenate([[lo], inside, [hi]])
+        new = [np.linspace(a, b, int(np.ceil((b - a) / step)) + 1)[1:-1] for a, b in zip(pts[:-1], pts[1:])
+               if b - a > step]
+        ends = [e for e in (lo, hi) if np.min(np.abs(s - e)) > 0.5 * step]
+        new = np.concatenate(new + [np.array(ends)]) if new or ends else np.empty(0)
+        if new.size:
+            added.append(new)
+            s = np.union1d(s, new)
+    return np.concatenate(added) if added else np.empty(0)
 
 
 class _Curve:
@@ -143,30 +163,18 @@ def adaptive_sweep(system, Q0, start, stop, at=1.0, rtol=1e-4, coarse=101):
             break
         _refine(curve, brackets, rtol)
         s, _q, m = curve.arrays()
-        extra, widths = [], []
+        regions = []
         for name, _a, c, *_ in brackets:
             i = int(np.searchsorted(s, c))
             lower, upper = (_half_power(curve, s, m[name], i, name, step) for step in (-1, 1))
             peak = Peak(name, float(at), float(c), float(m[name][i]), lower, upper, True)
             found[name][c] = peak
             if peak.bandwidth:
-                extra.append(c + peak.bandwidth * np.concatenate([-_DRAW, _DRAW]))
-                widths.append(np.full(2 * _DRAW.size, peak.bandwidth))
-        if extra:
-            s, *_ = curve.arrays()
-            extra, widths = np.concatenate(extra), np.concatenate(widths)
-            j = np.clip(np.searchsorted(s, extra), 1, s.size - 1)
-            gap = np.minimum(np.abs(s[j - 1] - extra), np.abs(s[j] - extra))
-            keep = (gap > 0.125 * widths) & (extra > start) & (extra < stop)
-            extra, widths = extra[keep], widths[keep]
-            order = np.argsort(extra)
-            kept, last = [], -np.inf
-            for x, w in zip(extra[order], widths[order]):  # v and w peaks of one mode share speeds
-                if x - last > 0.125 * w:
-                    kept.append(x)
-                    last = x
-            if kept:
-                curve.solve(kept)
+                regions.append((peak.bandwidth, c))
+        s, *_ = curve.arrays()
+        extra = _fill(s, sorted(regions), start, stop)
+        if extra.size:
+            curve.solve(extra)
     s, q, m = curve.arrays()
     # keep only peaks that are still local maxima of the final curve (a neighbour's speeds can
     # reveal that a maximum belonged to a shoulder)
