@@ -105,11 +105,17 @@ def test_unbalance_damping_scale_changes_magnitude_and_phase(unbalance, system):
         np.testing.assert_allclose(unbalance.lines[name, "magnitude"].get_ydata(), ref.magnitude(1.0, name),
                                    rtol=1e-7, atol=1e-15)
         np.testing.assert_allclose(unbalance.lines[name, "phase"].get_ydata(), ref.phase_deg(1.0, name), atol=1e-5)
-    assert not np.allclose(unbalance.lines["v", "magnitude"].get_ydata(), before)
+    # 1 % damping: the resonance peaks rise about a hundredfold (the curves are resolved, issue 10)
+    assert np.max(unbalance.lines["v", "magnitude"].get_ydata()) > 30 * np.max(before)
     # with 1 % damping the four resonances between 25 and 45 show (paper, Section 6)
     assert np.sum((unbalance.peaks > 25) & (unbalance.peaks < 45)) >= 4
     for s in unbalance.peaks:
         assert f"{s:.4g}" in unbalance.table.value
+    # the curve reaches the refined 1 % peak of |w(1)| near 4.175: 25.47 (issue 10 item 3, the maximum
+    # of the direct solve refined independently in tests/test_sweeps.py)
+    w = np.asarray(unbalance.lines["w", "magnitude"].get_ydata())
+    assert w.max() == pytest.approx(25.47, abs=0.005)
+    assert w.max() == max(p.magnitude for p in unbalance.response.peaks["w"])
 
 
 def test_unbalance_position_and_station(unbalance, system):
@@ -118,7 +124,7 @@ def test_unbalance_position_and_station(unbalance, system):
     ref = reference_response(system, unbalance, 1.0, 0.25)
     np.testing.assert_allclose(unbalance.lines["w", "magnitude"].get_ydata(), ref.magnitude(0.75, "w"),
                                rtol=1e-7, atol=1e-15)
-    np.testing.assert_array_equal(unbalance.peaks, ref.peaks(0.75, "v"))
+    np.testing.assert_array_equal(unbalance.peaks, ref.local_maxima(0.75, "v"))
     assert "unbalance at x = 0.25, response at x = 0.75" in unbalance.heading.get_text()
 
 

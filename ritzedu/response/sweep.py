@@ -128,7 +128,7 @@ def _refine(curve, brackets, rtol):
 
 def _half_power(curve, speeds, m, i, name, step):
     """The half-power speed of the peak at index ``i`` on the side ``step`` (+1 or -1), or None."""
-    from scipy.optimize import brentq
+    from ..analysis.crossing import refine_root
 
     level = m[i] / np.sqrt(2.0)
     j = i + step
@@ -140,7 +140,7 @@ def _half_power(curve, speeds, m, i, name, step):
         return None
     a, b = sorted((speeds[j - step], speeds[j]))
     xtol = 1e-6 * abs(speeds[i] - speeds[j])
-    return float(brentq(lambda s: curve.magnitude(s, name) - level, a, b, xtol=xtol))
+    return refine_root(lambda s: curve.magnitude(s, name) - level, a, b, xtol=xtol)
 
 
 def adaptive_sweep(system, Q0, start, stop, at=1.0, rtol=1e-4, coarse=101):

@@ -2,12 +2,14 @@
 
 Controls: the damping scale (the factor on C; 0.01 is the paper's 1 % case),
 the axial position of the unbalance, and the station x at which the response is
-shown. The magnitude and phase of v and w at x (SPEC section 7; phases against
-the same component of the unbalance force, lag negative) are drawn against the
-spin speed, and the speeds of the peaks of |v| are listed. The unbalance keeps
-the amplitude m eps of the rotor's first disk (eccentricity ``eccentricity``)
-wherever it is placed; the response is computed by the direct route (Eq. 37) on
-the full Ritz model.
+shown. The magnitude and phase of v and w at x (theory: docs/theory/unbalance.md;
+phases against the same component of the unbalance force, lag negative) are drawn
+against the spin speed, and the refined peaks of |v| are listed with their API 684
+amplification factors. The unbalance keeps the amplitude m eps of the rotor's first
+disk (eccentricity ``eccentricity``) wherever it is placed; the response is the
+adaptive sweep of :func:`ritzedu.response.unbalance_response` over [0, max_speed]
+(direct route, Eq. 37, on the full Ritz model), so even the 1 % damping peaks,
+about 1.5e-4 wide, are drawn to their refined maxima.
 """
 
 from __future__ import annotations
@@ -28,7 +30,7 @@ class UnbalanceExplorer(Explorer):
     ----------
     rotor : Rotor, RitzSystem or example name (default ``"lee2002"``)
     basis, terms : the Ritz basis (ignored when a RitzSystem is given)
-    max_speed, count : the speed grid ``linspace(0, max_speed, count)``
+    max_speed, count : the adaptive sweep over [0, max_speed] on a coarse grid of ``count`` speeds
     damping_scale, position, at : initial control values (position: the unbalance's
         x, default the first disk; at: the station shown, default x = 1)
     eccentricity : eps of the unbalance (scaled by L); mass_ratio: its m (default mu of the first disk)
@@ -36,7 +38,9 @@ class UnbalanceExplorer(Explorer):
     Attributes
     ----------
     system : the nominal RitzSystem; response : the current :class:`~ritzedu.response.UnbalanceResponse`
-    lines : dict ("v"|"w", "magnitude"|"phase") -> Line2D; peaks : speeds of the peaks of |v| at x
+    speeds : the speeds of the current response (chosen by the adaptive sweep)
+    lines : dict ("v"|"w", "magnitude"|"phase"|"peaks") -> Line2D; peaks : speeds of the refined peaks
+        of |v| at x
     table : ``ipywidgets.HTML`` listing the peaks
     """
 
@@ -52,7 +56,8 @@ class UnbalanceExplorer(Explorer):
             raise ValueError("the rotor has no disk: give the unbalance's mass_ratio")
         self.mass_ratio = float(mass_ratio if mass_ratio is not None else disks[0].mass_ratio)
         self.eccentricity = float(eccentricity)
-        self.speeds = np.linspace(0.0, float(max_speed), int(count))
+        self.max_speed, self.count = float(max_speed), int(count)
+        self.speeds = np.linspace(0.0, self.max_speed, self.count)
         x0 = float(position if position is not None else (disks[0].x if disks else 1.0))
         self._start = dict(damping_scale=float(damping_scale), position=x0, at=float(at))
         self.table = W.HTML()
@@ -77,6 +82,8 @@ class UnbalanceExplorer(Explorer):
         for col, name in enumerate(("v", "w")):
             (self.lines[name, "magnitude"],) = axes[0, col].plot([], [], color="tab:red", animated=True)
             (self.lines[name, "phase"],) = axes[1, col].plot([], [], color="tab:red", animated=True)
+            (self.lines[name, "peaks"],) = axes[0, col].plot([], [], "o", ms=4, mfc="none", color="k",
+                                                            animated=True)
             axes[0, col].set(yscale="log", ylabel=f"|{name}|", xlim=(self.speeds[0], self.speeds[-1]))
             axes[1, col].set(ylabel=f"phase of {name} (deg)", ylim=(-185.0, 185.0),
                              xlabel="spin speed \u03a9 (dimensionless)", yticks=[-180, -90, 0, 90, 180])
@@ -92,10 +99,11 @@ class UnbalanceExplorer(Explorer):
         from ..response import Unbalance, unbalance_response
 
         self.unbalance = Unbalance(values["position"], self.mass_ratio, self.eccentricity)
-        self.response = unbalance_response(self.system, self.speeds, unbalances=(self.unbalance,),
-                                           damping_scale=values["damping_scale"])
         self.at = values["at"]
-        self.peaks = self.response.peaks(self.at, "v")
+        self.response = unbalance_response(self.system, (0.0, self.max_speed), unbalances=(self.unbalance,),
+                                           damping_scale=values["damping_scale"], at=self.at, coarse=self.count)
+        self.speeds = self.response.speeds
+        self.peaks = np.array([p.speed for p in self.response.peaks["v"]])
 
     def draw(self):
         r, x = self.response, self.at
@@ -104,6 +112,7 @@ class UnbalanceExplorer(Explorer):
             m = r.magnitude(x, name)
             self.lines[name, "magnitude"].set_data(r.speeds, m)
             self.lines[name, "phase"].set_data(r.speeds, r.phase_deg(x, name))
+            self.lines[name, "peaks"].set_data([p.speed for p in r.peaks[name]], [p.magnitude for p in r.peaks[name]])
             top.append(m[r.speeds > 0])
         m = np.concatenate(top)
         m = m[m > 0]
@@ -112,10 +121,15 @@ class UnbalanceExplorer(Explorer):
                 set_limits(self, self.axes[0, col], ylim=(m.min() / 3.0, m.max() * 3.0))
         self.heading.set_text(f"unbalance at x = {self.unbalance.x:.3g}, response at x = {x:.3g}, "
                               f"damping x {r.damping_scale:.3g}")
-        rows = "".join(f"<tr><td>{i + 1}</td><td>{s:.4g}</td><td>{v:.4g}</td></tr>"
-                       for i, (s, v) in enumerate(zip(self.peaks, np.interp(self.peaks, r.speeds, r.magnitude(x, "v")))))
-        self.table.value = ("<table><caption>peaks of |v| at x = " + f"{x:.3g}</caption>"
-                            "<tr><th>#</th><th>speed</th><th>|v|</th></tr>" + rows + "</table>")
+        rows = "".join(f"<tr><td>{i + 1}</td><td>{p.speed:.4g}</td><td>{p.magnitude:.4g}</td>"
+                       f"<td>{_number(p.amplification_factor)}</td></tr>" for i, p in enumerate(r.peaks["v"]))
+        self.table.value = ("<table><caption>refined peaks of |v| at x = " + f"{x:.3g}</caption>"
+                            "<tr><th>#</th><th>speed</th><th>|v|</th><th>AF (half-power)</th></tr>" + rows
+                            + "</table>")
+
+
+def _number(value):
+    return "-" if value is None else f"{value:.4g}"
 
 
 def unbalance_explorer(rotor="lee2002", **kwargs) -> UnbalanceExplorer:
