@@ -251,3 +251,49 @@ def test_bad_station_and_tolerance_are_named(lee):
         unbalance_response(lee, (1, 5), at=1.5)
     with pytest.raises(AnalysisError, match="rtol"):
         unbalance_response(lee, (1, 5), rtol=0)
+
+
+# -- speed-dependent bearings ------------------------------------------------------------------
+@pytest.fixture(scope="module")
+def crosscoupled():
+    return rz.assemble(rz.load("crosscoupled"), "free-free-eb", 6)
+
+
+def test_poles_with_speed_dependent_bearings_make_the_frozen_dynamic_stiffness_singular(crosscoupled):
+    system = crosscoupled
+    assert system.speed_dependent
+    poles = synchronous_poles(system, 0.0, 30.0)
+    assert poles.size >= 1
+    for p in poles:
+        s = p.real  # bearing coefficients at the pole's speed
+        D = system.K(s) + 1j * p * system.C(s) + p ** 2 * (1j * system.G1 - system.M)
+        sv = np.linalg.svd(D, compute_uv=False)
+        assert sv[-1] < 1e-9 * sv[0]
+
+
+def test_adaptive_sweep_with_speed_dependent_bearings_finds_the_true_maxima(crosscoupled):
+    system = crosscoupled
+    r = unbalance_response(system, (1.0, 30.0))
+    Q0 = unbalance_vector(system, disk_unbalances(system.rotor))
+    row, sl = system.field_values(np.array([1.0]), "v")[0], system.slices["v"]
+
+    def f(speeds):  # Eq. 37 with K(Omega), C(Omega) rebuilt at each speed
+        return np.abs([np.linalg.solve(system.K(s) + 1j * s * (system.C(s) + s * system.G1) - s ** 2 * system.M,
+                                       s ** 2 * Q0)[sl] @ row for s in np.atleast_1d(speeds)])
+
+    sharp = [p for p in r.peaks["v"] if p.bandwidth is not None]
+    assert sharp
+    for p in sharp:
+        _, top = true_maximum(f, p.speed, min(p.bandwidth, p.speed - p.lower, p.upper - p.speed), 201)
+        assert top * (1 - 1e-4) <= p.magnitude <= top * (1 + 1e-12)
+
+
+# -- lesson 09's Fig. 9 in one line -------------------------------------------------------------
+def test_fig9_in_one_line_draws_the_resolved_curves(lee):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    axes = rz.unbalance_response(lee, speeds=(1, 45)).plot(x=1.0)
+    line = axes[0, 1].lines[0]
+    assert np.max(line.get_ydata()) == pytest.approx(0.2548, rel=1e-3)  # |w(1)| at 4.1748, nominal damping
+    assert axes.shape == (2, 2)
