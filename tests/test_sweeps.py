@@ -297,3 +297,24 @@ def test_fig9_in_one_line_draws_the_resolved_curves(lee):
     line = axes[0, 1].lines[0]
     assert np.max(line.get_ydata()) == pytest.approx(0.2548, rel=1e-3)  # |w(1)| at 4.1748, nominal damping
     assert axes.shape == (2, 2)
+
+
+def test_cli_adaptive_sweep_reports_refined_peaks(capsys):
+    from ritzedu.cli import main
+
+    assert main(["unbalance", "lee2002", "--speeds", "0:50", "--at", "1", "--scale-damping", "0.01", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["sweep"] == "adaptive" and len(data["speeds"]) <= 3000
+    top = max(data["peaks"]["w"], key=lambda p: p["magnitude"])
+    assert top["magnitude"] == pytest.approx(25.47, abs=0.005) and top["speed"] == pytest.approx(4.17468, abs=1e-5)
+    assert max(data["w"]["magnitude"]) == top["magnitude"]
+    assert main(["unbalance", "lee2002", "--speeds", "0:50", "--at", "1"]) == 0
+    out = capsys.readouterr().out
+    assert "Peaks of |v| and |w| at x = 1 (refined)" in out and "adaptive" in out
+
+
+def test_cli_rejects_a_reversed_adaptive_range(capsys):
+    from ritzedu.cli import main
+
+    assert main(["unbalance", "lee2002", "--speeds", "5:1", "--at", "1"]) == 2
+    assert "start < stop" in capsys.readouterr().err

@@ -114,7 +114,8 @@ class Peaks(Result, Mapping):
         return ["field", "speed", "magnitude", "N1", "N2", "bandwidth", "AF"]
 
     def _rows(self):
-        return [[p.field, p.speed, p.magnitude, p.lower, p.upper, p.bandwidth, p.amplification_factor]
+        return [[p.field, p.speed, p.magnitude, *("-" if v is None else v for v in
+                                                  (p.lower, p.upper, p.bandwidth, p.amplification_factor))]
                 for p in self.all()]
 
     def _data(self):
