@@ -318,3 +318,28 @@ def test_cli_rejects_a_reversed_adaptive_range(capsys):
 
     assert main(["unbalance", "lee2002", "--speeds", "5:1", "--at", "1"]) == 2
     assert "start < stop" in capsys.readouterr().err
+
+
+# -- no damping, and nearly none -----------------------------------------------------------------
+def test_undamped_peaks_are_infinite_at_the_critical_speeds(lee):
+    undamped = scale_damping(lee, 0.0)
+    r = unbalance_response(undamped, (0.0, 50.0))
+    critical = rz.find_critical_speeds(undamped, max_speed=50.0).speeds
+    for name in ("v", "w"):
+        infinite = [p for p in r.peaks[name] if p.magnitude == np.inf]
+        assert np.allclose([p.speed for p in infinite], critical, rtol=1e-9, atol=0)
+        assert all(p.amplification_factor is None for p in infinite)
+    data = json.loads(json.dumps(r.to_dict(), allow_nan=False))
+    assert any(p["magnitude"] is None for p in data["peaks"]["w"])  # strict JSON: inf -> null
+    assert np.all(np.isfinite(r.magnitude(1.0, "w")))  # never solved at a pole
+
+
+def test_very_light_damping_gives_one_clean_peak_per_resonance(lee):
+    """Damping x 1e-6 (bandwidths ~ 1e-8): round-off of the solve must not pass for peaks."""
+    r = unbalance_response(lee, (0.0, 50.0), damping_scale=1e-6)
+    poles = synchronous_poles(scale_damping(lee, 1e-6), 0.0, 50.0)
+    for name in ("v", "w"):
+        sharp = [p for p in r.peaks[name] if p.bandwidth is not None and p.bandwidth < 1e-4]
+        assert len(sharp) == poles.size
+        # lightly damped, isolated: bandwidth = 2 Im Omega* (theory: docs/theory/unbalance.md)
+        assert np.allclose([p.bandwidth for p in sharp], 2 * poles.imag, rtol=1e-3)

@@ -23,7 +23,7 @@ import numpy as np
 
 from ..results import Result
 
-__all__ = ["Peak", "Peaks", "local_maxima", "NAMES"]
+__all__ = ["Peak", "Peaks", "local_maxima", "NAMES", "NOISE", "PROMINENCE"]
 
 #: the fields whose peaks are reported (the two transverse displacements)
 NAMES = ("v", "w")
@@ -31,11 +31,30 @@ NAMES = ("v", "w")
 NOISE = 1e-9
 
 
-def local_maxima(magnitude, floor=0.0):
-    """Indices i of interior local maxima (m[i-1] < m[i] >= m[i+1]) with m[i] > floor: ``(k,)`` int."""
+#: a maximum rising less than this fraction of its height above the valleys on either side is
+#: round-off of the solve (cond(D) eps reaches 1e-7 at damping ratios of 1e-8), not a peak
+PROMINENCE = 1e-6
+
+
+def local_maxima(magnitude, floor=0.0, prominence=0.0):
+    """Indices i of interior local maxima (m[i-1] < m[i] >= m[i+1]) with m[i] > floor and a
+    prominence above ``prominence`` m[i]: ``(k,)`` int. The prominence is the height above the
+    higher of the two valleys (the lowest values between i and the nearest higher sample on
+    each side, or the end), as in ``scipy.signal.peak_prominences``."""
     m = np.asarray(magnitude)
     i = np.nonzero((m[1:-1] > m[:-2]) & (m[1:-1] >= m[2:]))[0] + 1
-    return i[m[i] > floor]
+    i = i[m[i] > floor]
+    if prominence > 0 and i.size:
+        i = np.array([k for k in i if m[k] - _valley(m, k) > prominence * m[k]], dtype=int)
+    return i
+
+
+def _valley(m, k):
+    higher = np.flatnonzero(m[:k] > m[k])
+    left = m[(higher[-1] + 1 if higher.size else 0):k].min()
+    higher = np.flatnonzero(m[k + 1:] > m[k])
+    right = m[k + 1:(k + 1 + higher[0] if higher.size else m.size)].min()
+    return max(left, right)
 
 
 @dataclass(frozen=True)

@@ -18,14 +18,17 @@ theory: docs/theory/unbalance.md):
    speeds reveal.
 
 Every speed solved along the way is part of the returned curve; each refined peak is
-one of its samples. Everything is dimensionless.
+one of its samples. An undamped pole (|Im Omega*| <= 1e-12 Re Omega*) has an infinite peak:
+the speeds approach it geometrically (to 1e-6 of the coarse spacing) and its peak is
+reported with magnitude inf at Re Omega*, without half-power points. Everything is
+dimensionless.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from .peaks import NAMES, NOISE, Peak, local_maxima
+from .peaks import NAMES, NOISE, PROMINENCE, Peak, local_maxima
 from .poles import synchronous_poles
 
 __all__ = ["adaptive_sweep", "pole_speeds"]
@@ -33,6 +36,16 @@ __all__ = ["adaptive_sweep", "pole_speeds"]
 _INNER = np.arange(0.5, 3.01, 0.5)  # multiples of |Im Omega*| (bandwidth / 2) near a pole
 _DRAW = (3.0, 0.25)  # around a peak: +-3 bandwidths, speeds at most 0.25 bandwidth apart
 _ROUNDS = 4
+#: a pole this close to the real axis (relative) is undamped: its peak is infinite
+_UNDAMPED = 1e-12
+
+
+#: undamped poles are approached to spacing 2^-_APPROACH; maxima closer than twice that are the pole's
+_APPROACH = 20
+
+
+def _undamped(pole):
+    return abs(pole.imag) <= _UNDAMPED * abs(pole.real)
 
 
 def pole_speeds(poles, start, stop, spacing):
@@ -40,8 +53,11 @@ def pole_speeds(poles, start, stop, spacing):
     out = []
     for p in poles:
         half = abs(p.imag)
+        if _undamped(p):  # an infinite peak: approach it geometrically, never solve at it
+            out.extend(p.real + spacing * np.outer([-1.0, 1.0], 0.5 ** np.arange(1, _APPROACH + 1)).ravel())
+            continue
         out.append(p.real)
-        if half <= 0 or half >= spacing:
+        if half >= spacing:
             continue
         t = list(_INNER) + [4.0, 5.0, 6.0, 8.0]
         while t[-1] * half < spacing:
@@ -74,7 +90,12 @@ def _fill(speeds, regions, start, stop):
 
 
 class _Curve:
-    """The direct solution at every speed solved so far, with |v| and |w| at one station."""
+    """The direct solution at every speed solved so far, with |v| and |w| at one station.
+
+    Speeds solved while root-finding the half-power points are *probes*: part of the curve, but
+    left out when local maxima are sought (clustered within a few ulps, their round-off could
+    pass for maxima at very light damping).
+    """
 
     def __init__(self, system, Q0, at):
         from .unbalance import direct_response
@@ -82,26 +103,27 @@ class _Curve:
         self._solve = lambda s: direct_response(system, s, Q0)
         sl = system.slices
         self._rows = {name: (sl[name], system.field_values(np.array([at]), name)[0]) for name in NAMES}
-        self._speeds, self._q = [], []
+        self._speeds, self._q, self._probe = [], [], []
 
-    def solve(self, speeds):
+    def solve(self, speeds, probe=False):
         """Solve at ``speeds`` (s,); returns {name: |field|} each (s,)."""
         speeds = np.asarray(speeds, dtype=float)
         q = self._solve(speeds)
         self._speeds.append(speeds)
         self._q.append(q)
+        self._probe.append(np.full(speeds.size, probe))
         return {name: np.abs(q[:, sl] @ row) for name, (sl, row) in self._rows.items()}
 
     def magnitude(self, speed, name):
-        return float(self.solve([speed])[name][0])
+        return float(self.solve([speed], probe=True)[name][0])
 
-    def arrays(self):
-        """Sorted unique speeds (s,), q (s, n) and {name: |field| (s,)}."""
-        s = np.concatenate(self._speeds)
-        q = np.concatenate(self._q)
-        s, idx = np.unique(s, return_index=True)
-        q = q[idx]
-        self._speeds, self._q = [s], [q]
+    def arrays(self, probes=True):
+        """Sorted unique speeds (s,), q (s, n) and {name: |field| (s,)} (without probes if not ``probes``)."""
+        s, idx = np.unique(np.concatenate(self._speeds), return_index=True)
+        q, probe = np.concatenate(self._q)[idx], np.concatenate(self._probe)[idx]
+        self._speeds, self._q, self._probe = [s], [q], [probe]
+        if not probes:
+            s, q = s[~probe], q[~probe]
         return s, q, {name: np.abs(q[:, sl] @ row) for name, (sl, row) in self._rows.items()}
 
 
@@ -139,7 +161,7 @@ def _half_power(curve, speeds, m, i, name, step):
     if not 0 <= j < m.size:
         return None
     a, b = sorted((speeds[j - step], speeds[j]))
-    xtol = 1e-6 * abs(speeds[i] - speeds[j])
+    xtol = max(1e-6 * abs(speeds[i] - speeds[j]), 64 * np.spacing(speeds[j]))
     return refine_root(lambda s: curve.magnitude(s, name) - level, a, b, xtol=xtol)
 
 
@@ -154,11 +176,20 @@ def adaptive_sweep(system, Q0, start, stop, at=1.0, rtol=1e-4, coarse=101):
     poles = synchronous_poles(system, start, stop)
     curve.solve(np.concatenate([np.linspace(start, stop, coarse), pole_speeds(poles, start, stop, spacing)]))
     found = {name: {} for name in NAMES}  # name -> {speed: Peak}
+    undamped = np.array([p.real for p in poles if _undamped(p)])
+    infinite = {name: {} for name in NAMES}
     for _ in range(_ROUNDS):
-        s, _q, m = curve.arrays()
+        s, _q, m = curve.arrays(probes=False)
         floor = NOISE * max(float(v.max()) for v in m.values())
-        brackets = [[name, s[i - 1], s[i], s[i + 1], m[name][i - 1], m[name][i], m[name][i + 1]]
-                    for name in NAMES for i in local_maxima(m[name], floor) if s[i] not in found[name]]
+        brackets = []
+        for name in NAMES:
+            for i in local_maxima(m[name], floor, PROMINENCE):
+                at_pole = undamped[((undamped > s[i - 1]) & (undamped < s[i + 1]))
+                                   | (np.abs(undamped - s[i]) <= spacing * 0.5 ** (_APPROACH - 1))]
+                if at_pole.size:
+                    infinite[name][at_pole[0]] = Peak(name, float(at), float(at_pole[0]), np.inf, refined=True)
+                elif s[i] not in found[name]:
+                    brackets.append([name, s[i - 1], s[i], s[i + 1], m[name][i - 1], m[name][i], m[name][i + 1]])
         if not brackets:
             break
         _refine(curve, brackets, rtol)
@@ -175,11 +206,12 @@ def adaptive_sweep(system, Q0, start, stop, at=1.0, rtol=1e-4, coarse=101):
         extra = _fill(s, sorted(regions), start, stop)
         if extra.size:
             curve.solve(extra)
-    s, q, m = curve.arrays()
     # keep only peaks that are still local maxima of the final curve (a neighbour's speeds can
     # reveal that a maximum belonged to a shoulder)
+    s, q, m = curve.arrays(probes=False)
     peaks = {}
     for name in NAMES:
-        maxima = set(s[local_maxima(m[name])])
-        peaks[name] = [p for c, p in found[name].items() if c in maxima]
+        maxima = set(s[local_maxima(m[name], 0.0, PROMINENCE)])
+        peaks[name] = [p for c, p in found[name].items() if c in maxima] + list(infinite[name].values())
+    s, q, _m = curve.arrays()
     return s, q, peaks
