@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from . import add_model_options, build_system, emit_json, nonnegative_float, positive_float
+from .cmd_unbalance import station
 
 
 def register(sub):
@@ -12,6 +13,13 @@ def register(sub):
     p.add_argument("--orders", default="1", help="comma-separated nX orders (default: 1)")
     p.add_argument("--estimate", action="store_true",
                    help="attach an a-posteriori error estimate to each critical speed (hierarchical families)")
+    p.add_argument("--amplification", choices=("response", "damping"), default="response",
+                   help="amplification factor (API 684) of each 1X critical speed: 'response' (default) from "
+                        "the half-power points of the resolved unbalance response (eccentricity 1e-3 on every "
+                        "disk, seen at --at), 'damping' 1/(2 zeta); rotors without disks, and critical speeds "
+                        "without a resolved peak, keep 1/(2 zeta). The table and JSON name the source.")
+    p.add_argument("--at", type=station, default=None, metavar="X",
+                   help="station x of the response for --amplification response (default: the first disk)")
     p.set_defaults(func=run_critical)
 
     p = sub.add_parser("campbell", help="Campbell diagram: tracked whirl-frequency branches against speed")
@@ -52,6 +60,10 @@ def run_critical(args):
     system = build_system(args)
     result = campbell(system, max_speed=args.max_speed, count=_grid_count(args.max_speed * max(orders)))
     cs = result.critical_speeds(orders=orders)
+    if args.amplification == "response":
+        from ..response.amplification import amplification_from_response
+
+        cs = amplification_from_response(cs, at=args.at)
     if args.estimate:
         from ..analysis.estimate import estimate_critical_speeds
 

@@ -13,7 +13,7 @@ def register(sub):
                         "peaks with half-power points and API 684 amplification factors listed) or "
                         "START:STOP:COUNT (COUNT uniform speeds, e.g. 0:50:401; peaks are the largest "
                         "samples, not refined)")
-    p.add_argument("--at", type=_station, required=True, metavar="X", help="station x = X/L in [0, 1]")
+    p.add_argument("--at", type=station, required=True, metavar="X", help="station x = X/L in [0, 1]")
     p.add_argument("--eccentricity", type=positive_float, default=1e-3,
                    help="eccentricity of every disk, scaled by L (default: 1e-3; phase 0)")
     p.add_argument("--scale-damping", type=nonnegative_float, default=1.0, metavar="F",
@@ -24,7 +24,7 @@ def register(sub):
     p.set_defaults(func=run_unbalance)
 
 
-def _station(text):
+def station(text):
     import argparse
 
     value = nonnegative_float(text)

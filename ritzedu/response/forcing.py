@@ -1,4 +1,4 @@
-"""Unbalance loads (SPEC section 7, Eqs. 33-35) and a damping-scaled copy of a system.
+"""Unbalance loads (theory: docs/theory/unbalance.md, Eqs. 33-35) and a damping-scaled copy of a system.
 
 An unbalance of mass ratio m (scaled by rho A L) at eccentricity eps (scaled by
 L) and angle phase, at station x, on a shaft turning through the angle

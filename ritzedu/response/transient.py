@@ -1,4 +1,4 @@
-"""Time integration of the equations of motion at a varying spin speed (SPEC section 7).
+"""Time integration of the equations of motion at a varying spin speed (theory: docs/theory/unbalance.md).
 
 Integrates  M q'' + (C(Omega) + Omega G1) q' + (K(Omega) + Omega' K_acc) q = Q(t)
 (Eq. 16 with Omega = Omega(t)) from given initial conditions (rest by default),
@@ -7,7 +7,7 @@ unconditionally stable, no numerical damping, a relative error of about
 (omega dt)^2 / 12 in the frequency of a component of frequency omega.
 
 K_acc carries the angular-acceleration term of the shaft's spin kinetic energy
-(T contains -Omega alpha_t beta Bbar, SPEC section 2, whose Lagrange derivative
+(T contains -Omega alpha_t beta Bbar, theory: docs/theory/energies.md, whose Lagrange derivative
 gives -Omega' Bbar beta in the alpha equations); it is the alpha-beta block of G1
 and vanishes at constant speed. ``acceleration_terms=False`` drops it and the
 Omega' part of the unbalance load (see :mod:`ritzedu.response.forcing`).

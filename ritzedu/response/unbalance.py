@@ -1,4 +1,4 @@
-"""Steady unbalance response over a speed range (SPEC section 7, Eqs. 31-38).
+"""Steady unbalance response over a speed range (theory: docs/theory/unbalance.md, Eqs. 31-38).
 
 With Q = Re(Qhat e^{i Omega t}) and q = Re(qhat e^{i Omega t}) in
 M q'' + (C + G(Omega)) q' + K q = Q (Eq. 16):
