@@ -20,15 +20,38 @@ def lee():
     return rz.assemble(rz.load("lee2002"), "free-free-eb", 10)
 
 
-def test_lightly_damped_critical_speeds_take_the_half_power_af_close_to_one_over_two_zeta(lee):
-    """At 1 % damping every mode of lee2002 is lightly damped and isolated: AF ~ 1/(2 zeta)."""
+def branch_slope(system, c, h=1e-5):
+    """d Im(lambda)/d Omega of the critical speed's branch, by central differences of the eigenvalues."""
+    from ritzedu.analysis.eigen import eigenvalues
+
+    near = [lam[np.argmin(np.abs(lam - c.eigenvalue))] for lam in
+            (eigenvalues(system, c.speed * (1 + e)) for e in (-h, h))]
+    return (near[1].imag - near[0].imag) / (2 * h * c.speed)
+
+
+def test_half_power_af_of_a_dominant_mode_is_one_over_two_zeta_times_the_campbell_slope_factor(lee):
+    """Near a lightly damped crossing |qhat| ~ 1/|i Omega - lambda(Omega)|, and Omega - Im lambda(Omega)
+    ~ (1 - s)(Omega - Nc) with s = d Im(lambda)/d Omega: the half-power bandwidth in speed is
+    2 |Re lambda| / |1 - s|, so AF = |1 - s| / (2 zeta) (zeta = -Re lambda / |lambda|). Checked, at 1 %
+    damping, for the modes that dominate |v| or |w| at x = 1 (peak >= 10 x the response 10 bandwidths
+    away); elsewhere the background of the other modes shifts the half-power points (API 684 reads the
+    curve as it is), and the value is still the response's."""
     light = scale_damping(lee, 0.01)
     critical = rz.find_critical_speeds(light, max_speed=50.0)
     attached = amplification_from_response(critical)
+    response = unbalance_response(light, (0.0, 1.25 * critical.speeds.max()))
     assert np.array_equal(attached.speeds, critical.speeds)
+    dominant = []
     for c in attached:
         assert c.amplification_source.startswith(HALF_POWER) and c.amplification_source.endswith("at x = 1")
-        assert c.amplification_factor == pytest.approx(1 / (2 * c.damping_ratio), rel=0.03)
+        name = c.amplification_source.split("|")[1]
+        (peak,) = [p for p in response.peaks[name] if p.amplification_factor == c.amplification_factor]
+        away = unbalance_response(light, [peak.speed - 10 * peak.bandwidth, peak.speed + 10 * peak.bandwidth])
+        if peak.magnitude >= 10 * away.magnitude(1.0, name).max():
+            dominant.append(c.speed)
+            expected = abs(1 - branch_slope(light, c)) / (2 * c.damping_ratio)
+            assert c.amplification_factor == pytest.approx(expected, rel=1e-3)
+    assert len(dominant) == 3  # the two bearing modes near 4 and the forward mode near 41.4
 
 
 def test_heavily_damped_modes_without_a_resolved_peak_keep_one_over_two_zeta(lee):
@@ -61,11 +84,13 @@ def test_rigid_rotor_critical_speed_af_is_the_closed_form():
     response = unbalance_response(system, (0.0, 3 * wn), unbalances=Unbalance(0.5, 0.1, 1e-3), at=0.5)
     attached = amplification_from_response(critical, response=response)
     speed, _amp, n1, n2 = sdof(wn, zeta)
-    cylindrical = min(attached, key=lambda c: abs(c.speed - wn))
-    assert cylindrical.amplification_source == "half-power points of |v| at x = 0.5"
-    assert cylindrical.amplification_factor == pytest.approx(speed / (n2 - n1), rel=1e-4)
-    others = [c for c in attached if c is not cylindrical]
-    assert others and all(c.amplification_source == "1/(2 zeta)" for c in others)
+    cylindrical = [c for c in attached if abs(c.speed - wn) < 1e-3 * wn]  # forward and backward coincide
+    assert len(cylindrical) == 2
+    for c in cylindrical:
+        assert c.amplification_source == "half-power points of |v| at x = 0.5"
+        assert c.amplification_factor == pytest.approx(speed / (n2 - n1), rel=1e-4)
+    conical = [c for c in attached if abs(c.speed - wn) >= 1e-3 * wn]
+    assert conical and all(c.amplification_source == "1/(2 zeta)" for c in conical)
 
 
 def test_a_uniform_response_cannot_give_amplification_factors(lee):
@@ -74,16 +99,20 @@ def test_a_uniform_response_cannot_give_amplification_factors(lee):
         amplification_from_response(critical, response=unbalance_response(lee, "0:10:101"))
 
 
-def test_cli_critical_reports_the_amplification_and_its_source(capsys):
+def test_cli_critical_reports_the_amplification_and_its_source(capsys, lee):
     from ritzedu.cli import main
 
-    assert main(["critical", "lee2002", "--json"]) == 0
+    assert main(["critical", "lee2002", "--json"]) == 0  # the default: 1/(2 zeta)
+    plain = json.loads(capsys.readouterr().out)["critical_speeds"]
+    assert {r["amplification_source"] for r in plain} == {"1/(2 zeta)"}
+    assert main(["critical", "lee2002", "--json", "--amplification", "response"]) == 0
     rows = json.loads(capsys.readouterr().out)["critical_speeds"]
-    assert len(rows) == 6
-    assert np.allclose([r["speed"] for r in rows[:2]], [4.03074, 4.17487], atol=1e-5)
+    assert [r["speed"] for r in rows] == [r["speed"] for r in plain]  # the same six critical speeds
     assert [r["amplification_source"].startswith(HALF_POWER) for r in rows] == [True] * 2 + [False] * 4
-    assert main(["critical", "lee2002", "--json", "--amplification", "damping"]) == 0
-    rows = json.loads(capsys.readouterr().out)["critical_speeds"]
-    assert {r["amplification_source"] for r in rows} == {"1/(2 zeta)"}
-    assert main(["critical", "lee2002"]) == 0
-    assert "half-power" in capsys.readouterr().out
+    second = rz.find_critical_speeds(lee, max_speed=10.0)[1]  # the |w(1)| peak near 4.1748 dominates
+    expected = abs(1 - branch_slope(lee, second)) / (2 * second.damping_ratio)
+    assert rows[1]["amplification_factor"] == pytest.approx(expected, rel=2e-3)
+    assert main(["critical", "lee2002", "--amplification", "response"]) == 0
+    out = capsys.readouterr().out
+    assert "amplification: #1 half-power points of |v| at x = 1; #2 half-power points of |w| at x = 1; " \
+           "#3-6 1/(2 zeta)" in out

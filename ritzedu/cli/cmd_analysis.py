@@ -13,11 +13,12 @@ def register(sub):
     p.add_argument("--orders", default="1", help="comma-separated nX orders (default: 1)")
     p.add_argument("--estimate", action="store_true",
                    help="attach an a-posteriori error estimate to each critical speed (hierarchical families)")
-    p.add_argument("--amplification", choices=("response", "damping"), default="response",
-                   help="amplification factor (API 684) of each 1X critical speed: 'response' (default) from "
-                        "the half-power points of the resolved unbalance response (eccentricity 1e-3 on every "
-                        "disk, seen at --at), 'damping' 1/(2 zeta); rotors without disks, and critical speeds "
-                        "without a resolved peak, keep 1/(2 zeta). The table and JSON name the source.")
+    p.add_argument("--amplification", choices=("damping", "response"), default="damping",
+                   help="amplification factor (API 684) of each critical speed: 'damping' (default) 1/(2 zeta); "
+                        "'response' from the half-power points of the resolved unbalance response (eccentricity "
+                        "1e-3 on every disk, seen at --at), 1/(2 zeta) where no resolved peak belongs to a 1X "
+                        "critical speed or the rotor has no disks. The JSON and a line under the table name the "
+                        "source of each value.")
     p.add_argument("--at", type=station, default=None, metavar="X",
                    help="station x of the response for --amplification response (default: the first disk)")
     p.set_defaults(func=run_critical)
@@ -61,9 +62,10 @@ def run_critical(args):
     result = campbell(system, max_speed=args.max_speed, count=_grid_count(args.max_speed * max(orders)))
     cs = result.critical_speeds(orders=orders)
     if args.amplification == "response":
-        from ..response.amplification import amplification_from_response
+        from ..response.amplification import amplification_from_response, amplification_sources
 
         cs = amplification_from_response(cs, at=args.at)
+        sources = amplification_sources(cs)
     if args.estimate:
         from ..analysis.estimate import estimate_critical_speeds
 
@@ -73,6 +75,8 @@ def run_critical(args):
                    "critical_speeds": cs.to_dict()})
     else:
         print(cs)
+        if args.amplification == "response":
+            print(sources)
     return 0
 
 

@@ -17,7 +17,7 @@ from __future__ import annotations
 from .._validate import unit_interval
 from ..errors import AnalysisError
 
-__all__ = ["resonance_peak", "amplification_from_response"]
+__all__ = ["resonance_peak", "amplification_from_response", "amplification_sources"]
 
 #: the sweep runs this far past the highest critical speed, so its upper half-power point is reached
 _REACH = 1.25
@@ -62,6 +62,19 @@ def amplification_from_response(critical, at=None, eccentricity=1e-3, response=N
             source = f"half-power points of |{peak.field}| at x = {peak.at:g}"
             out = with_amplification(out, [peak], source=source, match=_match(peak, c.speed))
     return out
+
+
+def amplification_sources(critical):
+    """One line naming where each amplification factor of ``critical`` comes from, by row number
+    (1-based, as in the table), e.g. ``"amplification: #1 half-power points of |v| at x = 1; #2-6 1/(2 zeta)"``."""
+    groups = []
+    for i, c in enumerate(critical, start=1):
+        if groups and groups[-1][0] == c.amplification_source and groups[-1][2] == i - 1:
+            groups[-1][2] = i
+        else:
+            groups.append([c.amplification_source, i, i])
+    parts = [f"#{a} {s}" if a == b else f"#{a}-{b} {s}" for s, a, b in groups]
+    return "amplification: " + "; ".join(parts)
 
 
 def _match(peak, speed):

@@ -9,9 +9,10 @@ theory: docs/theory/unbalance.md):
    t = 0, +-0.5, ..., +-3, then growing geometrically until they meet the coarse spacing
    (|Im Omega*| is half the half-power bandwidth of a lightly damped mode);
 3. each interior local maximum of |v| and |w| at the station ``at`` is refined by
-   bisection of its bracket (the best of five samples keeps its neighbours) until the
-   best sample exceeds both neighbours by at most ``rtol`` of its value: for a smooth
-   maximum the true peak then lies within about rtol/4 of the reported sample;
+   bisection of its bracket (the best sample keeps its two neighbours) until the best
+   sample exceeds both neighbours by at most ``rtol`` of its value, the two sides within
+   a factor 2 of each other: for a locally parabolic maximum the true peak then exceeds
+   the reported sample by at most ``rtol`` of it;
 4. the half-power speeds of each peak are found by bracketed root-finding on the same
    curve, and speeds 0.25 bandwidth apart are added across +-3 bandwidths, so the curve
    can be drawn through the peak. Steps 3-4 repeat for any local maximum the new
@@ -128,22 +129,38 @@ class _Curve:
 
 
 def _refine(curve, brackets, rtol):
-    """Bisect each bracket [name, a, c, b, fa, fc, fb] (fc >= fa, fb) in place until converged."""
+    """Bisect each bracket [name, a, c, b, fa, fc, fb] (fc >= fa, fb) in place until converged.
+
+    Each pass halves both sides, or only the wider one while it is more than twice the other.
+    Converged: both drops fc - fa, fc - fb are at most ``rtol`` fc with the sides within a factor 2,
+    which bounds the true maximum by fc (1 + rtol) for a locally parabolic peak.
+    """
     active = list(brackets)
     while active:
-        left = np.array([(br[1] + br[2]) / 2 for br in active])
-        right = np.array([(br[2] + br[3]) / 2 for br in active])
-        values = curve.solve(np.concatenate([left, right]))
-        k = len(active)
-        still = []
-        for j, br in enumerate(active):
+        trial = []
+        for br in active:
+            a, c, b = br[1:4]
+            trial.append(((a + c) / 2 if c - a >= (b - c) / 2 else None, (c + b) / 2 if b - c >= (c - a) / 2 else None))
+        speeds = [s for pair in trial for s in pair if s is not None]
+        values = curve.solve(speeds)
+        k, still = 0, []
+        for br, (left, right) in zip(active, trial):
             name, a, c, b, fa, fc, fb = br
-            xs = (a, left[j], c, right[j], b)
-            fs = (fa, values[name][j], fc, values[name][k + j], fb)
-            i = int(np.argmax(fs[1:4])) + 1
+            xs, fs = [a], [fa]
+            for s in (left, c, right):
+                if s is None:
+                    continue
+                xs.append(s)
+                fs.append(fc if s == c else values[name][k])
+                k += s != c
+            xs.append(b)
+            fs.append(fb)
+            i = int(np.argmax(fs[1:-1])) + 1
             br[1:] = [xs[i - 1], xs[i], xs[i + 1], fs[i - 1], fs[i], fs[i + 1]]
-            converged = br[5] - min(br[4], br[6]) <= rtol * br[5]
-            if not converged and br[3] - br[1] > 8 * np.spacing(br[2]):
+            name, a, c, b, fa, fc, fb = br
+            balanced = max(c - a, b - c) <= 2 * min(c - a, b - c)
+            converged = balanced and fc - min(fa, fb) <= rtol * fc
+            if not converged and b - a > 8 * np.spacing(c):
                 still.append(br)
         active = still
 
