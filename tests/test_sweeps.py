@@ -183,10 +183,13 @@ def sdof(wn, zeta):
     return wn * r_peak, scale * amp, wn * r1, wn * r2
 
 
-def test_rigid_rotor_peak_half_power_points_and_af_match_the_closed_form(rigid):
+@pytest.mark.parametrize("span", [(0.5, 1.5), (0.0, 3.0)])  # x omega_n; from 0 the conical poles come in
+def test_rigid_rotor_peak_half_power_points_and_af_match_the_closed_form(rigid, span):
+    """The forward and backward cylindrical poles coincide (isotropic, no gyroscopic coupling): the
+    refinement must not be fooled by two seeds a few ulps apart."""
     system, wn = rigid
     speed, amp, n1, n2 = sdof(wn, ZETA)
-    r = unbalance_response(system, (0.5 * wn, 1.5 * wn), unbalances=Unbalance(0.5, M_U, ECC), at=0.5)
+    r = unbalance_response(system, (span[0] * wn, span[1] * wn), unbalances=Unbalance(0.5, M_U, ECC), at=0.5)
     for name in ("v", "w"):  # isotropic: a circular forward orbit, |v| = |w|
         (p,) = r.peaks[name]
         assert p.magnitude == pytest.approx(amp, rel=1e-4)
