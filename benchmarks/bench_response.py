@@ -16,12 +16,12 @@ from ritzedu.response import direct_response, disk_unbalances, unbalance_respons
 from ritzedu.response.transient import run_up_response
 
 
-def best_of(fn, repeat):
+def best_of(fn, repeat, clock=time.perf_counter):
     times = []
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0 = clock()
         fn()
-        times.append(time.perf_counter() - t0)
+        times.append(clock() - t0)
     return min(times), float(np.median(times))
 
 
@@ -35,11 +35,14 @@ def adaptive(system):
             print(f"uniform 0:50:{count}, damping x{scale:g}: largest |w(1)| {r.magnitude(1.0, 'w').max():.4g}, "
                   f"{elapsed:.3f} s")
         for span in ((0.0, 50.0), (1.0, 45.0)):
-            best, median = best_of(lambda: unbalance_response(system, span, damping_scale=scale), 7)
-            r = unbalance_response(system, span, damping_scale=scale)
+            run = lambda: unbalance_response(system, span, damping_scale=scale)  # noqa: E731
+            best, median = best_of(run, 7)
+            cpu, _ = best_of(run, 7, time.process_time)
+            r = run()
             top = max(r.peaks["w"], key=lambda p: p.magnitude)
             print(f"adaptive {span[0]:g}:{span[1]:g}, damping x{scale:g}: {r.speeds.size} speeds "
-                  f"(target <= 3000), best {best * 1e3:.0f} ms, median {median * 1e3:.0f} ms (target 200 ms); "
+                  f"(target <= 3000), wall best {best * 1e3:.0f} ms, median {median * 1e3:.0f} ms, "
+                  f"CPU best {cpu * 1e3:.0f} ms (target 200 ms); "
                   f"{len(r.peaks['v'])} + {len(r.peaks['w'])} peaks, largest |w(1)| {top.magnitude:.6g} at "
                   f"{top.speed:.6f}, bandwidth {top.bandwidth:.3g}, AF {top.amplification_factor:.5g}")
 
