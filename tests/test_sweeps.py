@@ -298,7 +298,9 @@ def test_fig9_in_one_line_draws_the_resolved_curves(lee):
     matplotlib.use("Agg")
     axes = rz.unbalance_response(lee, speeds=(1, 45)).plot(x=1.0)
     line = axes[0, 1].lines[0]
-    assert np.max(line.get_ydata()) == pytest.approx(0.2548, rel=1e-3)  # |w(1)| at 4.1748, nominal damping
+    f = station_magnitude(lee, unbalance_vector(lee, disk_unbalances(lee.rotor)), "w")
+    _, top = true_maximum(f, 4.1748, 0.005)  # |w(1)| near 4.1748 at nominal damping
+    assert np.max(line.get_ydata()) == pytest.approx(top, rel=1e-4)
     assert axes.shape == (2, 2)
 
 
