@@ -21,6 +21,8 @@ def register(sub):
                         "source of each value.")
     p.add_argument("--at", type=station, default=None, metavar="X",
                    help="station x of the response for --amplification response (default: the first disk)")
+    p.add_argument("--all-modes", action="store_true",
+                   help="also list overdamped modes (damping ratio >= 0.9), which are not critical speeds")
     p.set_defaults(func=run_critical)
 
     p = sub.add_parser("campbell", help="Campbell diagram: tracked whirl-frequency branches against speed")
@@ -60,7 +62,7 @@ def run_critical(args):
     orders = _orders(args.orders)
     system = build_system(args)
     result = campbell(system, max_speed=args.max_speed, count=_grid_count(args.max_speed * max(orders)))
-    cs = result.critical_speeds(orders=orders)
+    cs = result.critical_speeds(orders=orders, all_modes=args.all_modes)
     if args.amplification == "response":
         from ..response.amplification import amplification_from_response, amplification_sources
 
@@ -105,5 +107,5 @@ def run_modal(args):
     if args.json:
         emit_json(result.to_dict(args.modes))
     else:
-        print(str(result.__str__()) if args.modes == 12 else result.table(args.modes))
+        print(result._title() + "\n" + result.table(args.modes))
     return 0
