@@ -3,7 +3,7 @@
 * each ``lessons/*.ipynb`` executes without error in a fresh ``python3`` kernel
   (nbclient) within 60 s;
 * it is stored without outputs or execution counts;
-* with each exercise's solution (the collapsed ``solution`` cell) substituted,
+* with each exercise's solution (the collapsed ``exercise-solution`` cell) substituted,
   every self-check prints "correct" — so the checks accept the right answer;
 * ``lessons/README.md`` lists only lessons that exist, and each notebook mentions
   every equation, figure and table the index claims for it.
@@ -40,10 +40,10 @@ def _solution_cells(nb):
     cells = nb.cells
     extra = []
     for i, cell in enumerate(cells):
-        if "exercise" in cell.metadata.get("tags", []):
+        if "exercise-starter" in cell.metadata.get("tags", []):
             check, solution = cells[i + 1], cells[i + 2]
-            assert "check" in check.metadata.get("tags", []), f"exercise cell {i} is not followed by a check"
-            assert "solution" in solution.metadata.get("tags", []), f"exercise cell {i} has no solution after its check"
+            assert "exercise-check" in check.metadata.get("tags", []), f"exercise cell {i} is not followed by a check"
+            assert "exercise-solution" in solution.metadata.get("tags", []), f"exercise cell {i} has no solution after its check"
             extra += [nbformat.v4.new_code_cell(_solution_code(solution)), nbformat.v4.new_code_cell(check.source)]
     return extra
 
@@ -97,7 +97,7 @@ def test_self_checks_accept_the_solutions(path):
         assert "correct" in _text(cell), f"{path.name}: a self-check did not accept its solution:\n{cell.source}"
     # and on the stored path the checks only report "not answered yet"
     for cell in nb.cells[: -len(extra)]:
-        if "check" in cell.metadata.get("tags", []):
+        if "exercise-check" in cell.metadata.get("tags", []):
             assert "not answered yet" in _text(cell)
 
 

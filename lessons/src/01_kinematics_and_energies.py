@@ -1,0 +1,205 @@
+# %% [markdown]
+# # Lesson 01 — Kinematics and energies (Eqs. 1–6)
+#
+# **What this lesson covers.** The variables that describe a spinning Timoshenko shaft with rigid disks
+# on flexible bearings, how everything is made dimensionless, and the three ingredients from which the
+# whole Ritz model follows: the kinetic energy (Eqs. (1)–(3)), the strain energy (Eq. (4), with the shear
+# parameter of Eq. (5)) and the virtual work of the bearing forces (Eq. (6)).
+#
+# You will load the paper's rotor (Zirkelback & Ginsberg 2002, Fig. 2), look at its dimensionless
+# parameters, and evaluate energies of simple motions with ritzedu's matrices, checking them against the
+# integrals done by hand.
+
+# %% [markdown]
+# ## 1. Variables and scaling
+#
+# * The shaft of length $L$ lies along the fixed axis $X$; $x = X/L \in [0, 1]$.
+# * $v(x,t)$ and $w(x,t)$ are the transverse displacements along $Y$ and $Z$ (scaled by $L$);
+#   $\alpha$ (about $Z$) and $\beta$ (about $Y$) are the cross-section rotations.
+#   The shear strains are $v' - \alpha$ and $w' + \beta$, with $' = \partial/\partial x$.
+# * Time is scaled by $\tau = \sqrt{\rho A L^4 / (E I)}$ and energies by $EI/L$.
+#   The shaft spins at the constant dimensionless rate $\Omega$ about $+X$.
+# * *Forward whirl* turns from $+Y$ towards $+Z$, the same sense as the spin.
+#
+# Everything in ritzedu is dimensionless unless a result says otherwise.
+
+# %%
+import numpy as np
+import ritzedu as rz
+
+rotor = rz.load("lee2002")      # the paper's Fig. 2 rotor, shipped with ritzedu
+print(rz.dumps(rotor))          # the same model as a TOML file
+
+# %%
+disk = rotor.disks[0]
+print("shaft:", rotor.shaft)
+print("disk at x =", disk.x, "mass ratio mu_d =", disk.mass_ratio,
+      "r_L =", disk.polar_gyration, "r_T =", disk.transverse_gyration)
+print("time scale tau =", rotor.scales.tau, "s;  Omega = 1 is", rotor.scales.rpm(1.0), "rpm")
+
+# %% [markdown]
+# ## 2. Kinetic energy — Eqs. (1), (2), (3)
+#
+# **Eq. (1)**, the shaft, less the constant spin terms:
+#
+# $$T_\text{shaft} = \frac12 \int_0^1 \Big[ \dot v^2 + \dot w^2 + \frac{r^2}{4}\big(\dot\alpha^2 + \dot\beta^2\big)
+#   - r^2\,\Omega\,\dot\alpha\,\beta \Big]\,dx \tag{1}$$
+#
+# **Eq. (2)**: the system's kinetic energy is the shaft's plus each disk's,
+#
+# $$T = T_\text{shaft} + \sum_d T_d \tag{2}$$
+#
+# **Eq. (3)**, disk $d$ at $x_d$ with mass ratio $\mu_d = m_d/(\rho A L)$ and radii of gyration $r_T$, $r_L$:
+#
+# $$T_d = \frac12 \mu_d \Big[ \dot v^2 + \dot w^2 + r_T^2\big(\dot\alpha^2 + \dot\beta^2\big)
+#   - 2 r_L^2\,\Omega\,\dot\alpha\,\beta \Big]_{x = x_d} \tag{3}$$
+#
+# *Meaning:* translational inertia, rotary (Rayleigh) inertia, and the gyroscopic term that couples the
+# two rotations in proportion to the spin. **Sign convention** (SPEC §2): the scrambled paper reads
+# $+2\Omega\dot\alpha\beta$; with the shear-strain signs of Eq. (4) the minus sign above is the one that
+# matches the paper's own gyroscopic matrix (Eq. (19)) and makes the forward whirl of a disk mode
+# *stiffen* with speed. ritzedu follows the minus sign.
+
+# %% [markdown]
+# ### Energies of simple motions with ritzedu's matrices
+#
+# A Ritz model (lesson 02) writes each field as a sum of basis functions times coordinates $q$, so the
+# energies become quadratic forms: $T = \frac12 \dot q^T M \dot q + \dots$ and $V = \frac12 q^T K q$.
+# Here we only *use* that: we assemble the rotor with orthonormal Legendre polynomials, project a chosen
+# motion onto them, and evaluate the energy with the package's matrices.
+
+# %%
+system = rz.assemble(rotor, "legendre", 6)   # 6 polynomials per field, q = [q_v; q_alpha; q_w; q_beta]
+x, wq = system.nodes, system.weights          # the quadrature rule ritzedu integrates with
+slices = system.slices
+
+def coordinates(**fields):
+    # Ritz coordinates q of given fields f(x) (orthonormal basis: q_j = integral of f psi_j)
+    q = np.zeros(system.n)
+    for name, f in fields.items():
+        q[slices[name]] = system.bases[name].values(x).T @ (wq * f(x))
+    return q
+
+# a unit-velocity rigid translation in Y: v_t = 1 everywhere
+qdot = coordinates(v=lambda s: np.ones_like(s))
+print("T = 1/2 qdot^T M qdot =", 0.5 * qdot @ system.M @ qdot)
+print("by hand from Eqs. (1)-(3): 1/2 (1 + mu_d) =", 0.5 * (1 + disk.mass_ratio))
+
+# %% [markdown]
+# ## 3. Strain energy — Eqs. (4) and (5)
+#
+# $$V = \frac12 \int_0^1 \Big[ \alpha'^2 + \beta'^2 + \kappa' \big( (v' - \alpha)^2 + (w' + \beta)^2 \big) \Big] dx \tag{4}$$
+#
+# *Meaning:* bending energy in the curvature of the rotations plus shear energy in the difference between
+# the slope of the centreline and the rotation of the section. The shear parameter is
+#
+# $$\kappa' = \frac{\kappa G A L^2}{E I} = \frac{2\kappa}{(1+\nu)\,r^2} \tag{5}$$
+#
+# — large for a slender shaft, so shear strain is then expensive and $v' \approx \alpha$ (Euler–Bernoulli).
+# The paper gives $\kappa'$ but no $r$: ritzedu's example uses $\kappa = 10/9$, $\nu = 0.3$ and Eq. (5).
+
+# %%
+kappa, nu, r = 10 / 9, 0.3, rotor.shaft.radius
+print("Eq. (5):", 2 * kappa / ((1 + nu) * r**2), "  model file:", rotor.shaft.kappa_prime)
+
+# %%
+# pure bending without shear: alpha = x - 1/2 and v = (x - 1/2)^2 / 2, so v' = alpha and alpha' = 1
+q = coordinates(v=lambda s: 0.5 * (s - 0.5) ** 2, alpha=lambda s: s - 0.5)
+print("V = 1/2 q^T K_shaft q =", 0.5 * q @ system.K_shaft @ q, "  by hand from Eq. (4): 1/2")
+
+# %% [markdown]
+# **Try changing** the bending field to $\alpha = (x - 1/2)^2$, $v = (x-1/2)^3/3$ (still no shear) and
+# predict $V$ first: $\frac12\int_0^1 4(x-\frac12)^2 dx = 1/6$.
+
+# %% [markdown]
+# ## 4. Bearing virtual work — Eq. (6)
+#
+# $$\delta W_b = -\big[k_{yy} v + k_{yz} w + c_{yy}\dot v + c_{yz}\dot w\big]\,\delta v
+#                -\big[k_{zz} w + k_{zy} v + c_{zz}\dot w + c_{zy}\dot v\big]\,\delta w \quad \text{at } x = x_b \tag{6}$$
+#
+# *Meaning:* the bearing pushes back on the shaft with a force linear in the displacement and velocity at
+# $x_b$; the coefficients (stiffness scaled by $EI/L^3$, damping by $\tau EI/L^3$) need not be
+# symmetric, which is how fluid-film cross-coupling enters. A bearing *model* returns the matrices
+# $K = [[k_{yy}, k_{yz}], [k_{zy}, k_{zz}]]$ and $C$ likewise (row = force direction, column = motion).
+
+# %%
+bearing = rotor.bearings[0]
+K_b, C_b = bearing.model_instance().coefficients(0.0)   # dimensionless, at spin speed 0
+print("K =\n", K_b, "\nC =\n", C_b)
+motion, velocity = np.array([0.01, 0.0]), np.array([0.0, 0.02])   # (v, w) and (v_t, w_t) at x_b
+print("force on the shaft (F_y, F_z) =", -(K_b @ motion + C_b @ velocity))
+
+# %% [markdown]
+# **Try changing** the bearing to a cross-coupled one,
+# `rz.Bearing(0.0, "linear", {"kyy": 400, "kzz": 400, "kyz": 50, "kzy": -50})`, and see how a $w$
+# displacement now produces a $y$ force. `ritzedu bearings` on the command line lists every model and its
+# parameters.
+
+# %% [markdown]
+# ## 5. Exercises
+
+# %% [markdown]
+# **Exercise 1.** A rigid translation in $Z$ with unit velocity ($\dot w = 1$ everywhere). Use `coordinates(...)`
+#         and `system.M` to compute its kinetic energy `T_z`.
+
+# %% tags=["exercise-starter"]
+T_z = ...  # your code here
+
+# %% tags=["exercise-check"]
+if T_z is ...:
+    print("Exercise 1: not answered yet - replace ... above and run both cells.")
+else:
+    expected = 0.5 * (1 + disk.mass_ratio)   # Eqs. (1) and (3) by hand: shaft 1/2, disk mu_d/2
+    assert np.isclose(T_z, expected, rtol=1e-10), f"T_z = {T_z}, but Eqs. (1)-(3) give {expected}"
+    print("Exercise 1: correct!")
+
+# %% tags=["exercise-solution"]
+qdot_z = coordinates(w=lambda s: np.ones_like(s))
+T_z = 0.5 * qdot_z @ system.M @ qdot_z
+
+# %% [markdown]
+# **Exercise 2.** A pure shear field: $v = x$, $\alpha = 0$ (so $v' - \alpha = 1$). Compute its strain energy
+#         `V_shear` from `system.K_shaft`. What does Eq. (4) predict?
+
+# %% tags=["exercise-starter"]
+V_shear = ...  # your code here
+
+# %% tags=["exercise-check"]
+if V_shear is ...:
+    print("Exercise 2: not answered yet.")
+else:
+    expected = 0.5 * rotor.shaft.kappa_prime   # Eq. (4): 1/2 kappa' * integral of 1^2
+    assert np.isclose(V_shear, expected, rtol=1e-10), f"V_shear = {V_shear}; Eq. (4) gives kappa'/2 = {expected}"
+    print("Exercise 2: correct!")
+
+# %% tags=["exercise-solution"]
+q_shear = coordinates(v=lambda s: s)
+V_shear = 0.5 * q_shear @ system.K_shaft @ q_shear
+
+# %% [markdown]
+# **Exercise 3.** A cross-coupled bearing with `kyy=400, kzz=600, kyz=50, kzy=-50` (and no damping) is displaced
+#         by $w = 0.01$ only. Build it with `rz.Bearing(...)`, get its coefficients, and compute the force
+#         `F` $= (F_y, F_z)$ on the shaft (Eq. (6)).
+
+# %% tags=["exercise-starter"]
+F = ...  # your code here
+
+# %% tags=["exercise-check"]
+if F is ...:
+    print("Exercise 3: not answered yet.")
+else:
+    expected = np.array([-50 * 0.01, -600 * 0.01])   # Eq. (6): F_y = -k_yz w, F_z = -k_zz w
+    assert np.allclose(F, expected), f"F = {F}; Eq. (6) gives {expected} (mind the minus signs)"
+    print("Exercise 3: correct!")
+
+# %% tags=["exercise-solution"]
+cc = rz.Bearing(0.0, "linear", {"kyy": 400, "kzz": 600, "kyz": 50, "kzy": -50})
+K_cc, C_cc = cc.model_instance().coefficients(0.0)
+F = -(K_cc @ np.array([0.0, 0.01]))
+
+# %% [markdown]
+# ## References
+# * N. L. Zirkelback and J. H. Ginsberg, *Ritz Series Analysis of Rotating Shaft System: Validation,
+#   Convergence, Mode Functions, and Unbalance Response*, J. Vib. Acoust. 124 (2002), Section 2, Eqs. 1–6.
+# * ritzedu's physics reference, `SPEC.md` §§1–2 (variables, scaling, the sign of the gyroscopic term).
+# * Next: lesson 02, the Ritz series (Eq. 7) and the basis functions.

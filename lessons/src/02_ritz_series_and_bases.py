@@ -1,0 +1,196 @@
+# %% [markdown]
+# # Lesson 02 — The Ritz series and its basis functions (Eq. 7)
+#
+# **What this lesson covers.** How the four fields $v, \alpha, w, \beta$ are written as finite sums of
+# chosen functions (Eq. (7)); two of the registered basis families — the free-free Euler–Bernoulli beam
+# modes the paper uses, and orthonormal shifted Legendre polynomials; their orthonormality; and why the
+# textbook $\cosh/\sinh$ formula for the beam modes silently loses every digit beyond $N \approx 12$.
+
+# %% [markdown]
+# ## 1. The Ritz series — Eq. (7)
+#
+# $$\begin{aligned}
+# v &= \sum_{j=1}^N \psi_j(x)\, q_j^{(v)}(t), & w &= \sum_{j=1}^N \psi_j(x)\, q_j^{(w)}(t),\\
+# \alpha &= \sum_{j=1}^N \phi_j(x)\, q_j^{(\alpha)}(t), & \beta &= \sum_{j=1}^N \phi_j(x)\, q_j^{(\beta)}(t)
+# \end{aligned} \tag{7}$$
+#
+# *Meaning:* the unknown functions of $x$ and $t$ become $4N$ unknown functions of $t$ only, the
+# generalized coordinates $q$. The $\psi_j$ (displacement) and $\phi_j$ (rotation) must satisfy the
+# *geometric* boundary conditions that apply ($\psi_j = 0$ where the displacement is held, $\phi_j = 0$
+# where the rotation is held); the natural ones come out of the energy. The paper's rotor has free ends
+# and flexible bearings, so no function has to vanish anywhere — the free-free beam modes qualify.
+# $N$ counts every function of a series, the two rigid-body modes included.
+
+# %%
+import numpy as np
+import matplotlib.pyplot as plt
+import ritzedu as rz
+from ritzedu.bases.free_free_eb import free_free_roots
+
+for name in rz.bases.available():          # the registry: built-ins and installed plugins
+    family = rz.bases.get_family(name)
+    print(f"{name:14s} max {family.max_terms} terms - {family.description}")
+
+# %% [markdown]
+# ## 2. Free-free Euler–Bernoulli modes
+#
+# $\psi_1 = 1$ (translation), $\psi_2 = \sqrt3(2x - 1)$ (rotation about the midpoint) and, for
+# $j \ge 3$ with $k = j - 2$ and $\beta_k$ the $k$-th root of $\cos\beta\cosh\beta = 1$,
+#
+# $$\psi_j = \cosh\beta_k x + \cos\beta_k x - s_k(\sinh\beta_k x + \sin\beta_k x),\qquad
+#   s_k = \frac{\cosh\beta_k - \cos\beta_k}{\sinh\beta_k - \sin\beta_k}.$$
+#
+# All are orthonormal on $[0, 1]$: $\int_0^1 \psi_j \psi_n\,dx = \delta_{jn}$.
+
+# %%
+eb = rz.bases.get_family("free-free-eb")
+N = 6
+basis = eb.build(N, "displacement")        # a Basis: call it with points x
+x = np.linspace(0.0, 1.0, 401)
+values, slopes = basis(x)                  # each of shape (401, N)
+
+fig, ax = plt.subplots(figsize=(7, 3.5))
+for j in range(N):
+    ax.plot(x, values[:, j], label=f"$\\psi_{j + 1}$")
+ax.set_xlabel("x"); ax.legend(ncol=3, fontsize="small"); ax.grid(alpha=0.3)
+ax.set_title("free-free Euler-Bernoulli modes (Eq. 7 basis, N = 6)")
+plt.show()
+
+# %%
+betas = free_free_roots(8)
+print("beta_k         :", np.round(betas, 6))
+print("(k + 1/2) pi   :", np.round((np.arange(1, 9) + 0.5) * np.pi, 6))
+
+# %% [markdown]
+# ### Orthonormality, checked by an independent quadrature
+#
+# We build the Gram matrix $G_{jn} = \int_0^1 \psi_j\psi_n\,dx$ with numpy's own Gauss–Legendre rule
+# (not ritzedu's) and compare it with the identity.
+
+# %%
+nodes, weights = np.polynomial.legendre.leggauss(200)
+xg, wg = 0.5 * (nodes + 1.0), 0.5 * weights          # mapped to [0, 1]
+big = eb.build(30, "displacement")
+B = big.values(xg)
+gram = B.T @ (wg[:, None] * B)
+print("N = 30: max |G - I| =", np.abs(gram - np.eye(30)).max())
+
+# %% [markdown]
+# ## 3. Why the textbook form fails beyond N ≈ 12
+#
+# In the formula above $\cosh\beta x$ and $s\,\sinh\beta x$ both grow like $e^{\beta x}/2$ while their
+# difference stays of order 1: near $x = 1$ two numbers of size $e^{\beta}$ cancel, and with a relative
+# rounding error of $10^{-16}$ the result carries an absolute error of about $10^{-16} e^{\beta}$. With
+# $\beta_k \approx (k + \tfrac12)\pi$ that error reaches about $10^{-2}$ at $k = 10$ ($N = 12$) and swamps
+# the function ($|\psi| \le 2$) by $N \approx 14$. ritzedu evaluates an algebraically equal form in which every
+# term is bounded (see `help(ritzedu.bases.free_free_eb)`). Let us see the textbook form fail:
+
+# %%
+def textbook_mode(x, beta):
+    # the cosh/sinh form above, evaluated literally
+    s = (np.cosh(beta) - np.cos(beta)) / (np.sinh(beta) - np.sin(beta))
+    return np.cosh(beta * x) + np.cos(beta * x) - s * (np.sinh(beta * x) + np.sin(beta * x))
+
+K = 22
+stable = eb.build(K + 2, "displacement").values(x)[:, 2:]     # ritzedu's flexible modes, (401, K)
+roots = free_free_roots(K)
+error = [np.abs(textbook_mode(x, roots[k]) - stable[:, k]).max() for k in range(K)]
+for k in (4, 8, 10, 12, 14, 16):
+    print(f"N = {k + 2:2d} (beta = {roots[k - 1]:6.2f}): max error of the textbook form {error[k - 1]:.1e}")
+
+fig, ax = plt.subplots(figsize=(6, 3.5))
+ax.semilogy(np.arange(1, K + 1) + 2, error, "o-", label="textbook cosh/sinh form")
+ax.semilogy(np.arange(1, K + 1) + 2, 1e-16 * np.exp(roots), "k--", label=r"$10^{-16} e^{\beta}$")
+ax.axhline(2.0, color="gray", lw=0.8)
+ax.set_xlabel("N (index of the last function)"); ax.set_ylabel("max error on [0, 1]")
+ax.legend(); ax.grid(alpha=0.3)
+plt.show()
+
+# %% [markdown]
+# ## 4. Orthonormal Legendre polynomials
+#
+# $\psi_j(x) = \sqrt{2j - 1}\, P_{j-1}(2x - 1)$, evaluated by the three-term recurrence, which is stable
+# to high degree. Products of two of them are polynomials, so a Gauss rule with $N$ points integrates
+# them exactly.
+
+# %%
+leg = rz.bases.get_family("legendre").build(6, "displacement")
+fig, ax = plt.subplots(figsize=(7, 3.5))
+ax.plot(x, leg.values(x))
+ax.set_xlabel("x"); ax.set_title("orthonormal shifted Legendre polynomials, N = 6"); ax.grid(alpha=0.3)
+plt.show()
+
+# %% [markdown]
+# **Try changing** `N` in the plots, or build `"legendre"` with 100 terms and repeat the Gram check with
+# 100 Gauss points. Which family has a built-in limit (`max_terms`), and why might it need one?
+
+# %% [markdown]
+# ## 5. Exercises
+
+# %% [markdown]
+# **Exercise 1.** Every flexible free-free mode of the textbook form has $\psi(0) = 2$ and $|\psi(1)| = 2$.
+#         Evaluate ritzedu's basis with $N = 40$ at the two ends and store the absolute values of the
+#         flexible modes ($j \ge 3$) in `ends`, an array of shape `(2, 38)`.
+
+# %% tags=["exercise-starter"]
+ends = ...  # your code here
+
+# %% tags=["exercise-check"]
+if ends is ...:
+    print("Exercise 1: not answered yet.")
+else:
+    ends = np.asarray(ends)
+    assert ends.shape == (2, 38), f"ends has shape {ends.shape}, expected (2, 38)"
+    worst = np.abs(ends - 2.0).max()
+    assert worst < 1e-9, f"an end value differs from 2 by {worst:.2e}"
+    print("Exercise 1: correct! (the stable form is exact at the ends even for beta ~ 120)")
+
+# %% tags=["exercise-solution"]
+ends = np.abs(eb.build(40, "displacement").values(np.array([0.0, 1.0]))[:, 2:])
+
+# %% [markdown]
+# **Exercise 2.** Using `textbook_mode` and `free_free_roots`, find the smallest $N$ (index of the last
+#         function, $N = k + 2$) at which the textbook form's value at $x = 1$ is wrong by more than 1 %,
+#         i.e. $\big||\psi(1)| - 2\big| > 0.02$. Store it in `N_fail`.
+
+# %% tags=["exercise-starter"]
+N_fail = ...  # your code here
+
+# %% tags=["exercise-check"]
+if N_fail is ...:
+    print("Exercise 2: not answered yet.")
+else:
+    r30 = free_free_roots(30)
+    bad = [k + 3 for k in range(30) if abs(abs(textbook_mode(1.0, r30[k])) - 2.0) > 0.02]
+    assert N_fail == bad[0], f"N_fail = {N_fail}, but the first N with an error above 1 % is {bad[0]}"
+    print(f"Exercise 2: correct! The textbook form breaks at N = {N_fail}.")
+
+# %% tags=["exercise-solution"]
+r30 = free_free_roots(30)
+N_fail = next(k + 3 for k in range(30) if abs(abs(textbook_mode(1.0, r30[k])) - 2.0) > 0.02)
+
+# %% [markdown]
+# **Exercise 3.** Products of two Legendre polynomials of degree $\le 39$ have degree $\le 78$, which an $n$-point
+#         Gauss rule integrates exactly when $2n - 1 \ge 78$. Build the Gram matrix of the Legendre basis with
+#         $N = 40$ using the smallest such $n$ and store $\max|G - I|$ in `gram_error`.
+
+# %% tags=["exercise-starter"]
+gram_error = ...  # your code here
+
+# %% tags=["exercise-check"]
+if gram_error is ...:
+    print("Exercise 3: not answered yet.")
+else:
+    assert gram_error < 1e-12, f"max |G - I| = {gram_error:.2e}: use at least 40 Gauss points"
+    print("Exercise 3: correct!")
+
+# %% tags=["exercise-solution"]
+n40, w40 = np.polynomial.legendre.leggauss(40)
+L = rz.bases.get_family("legendre").build(40, "displacement").values(0.5 * (n40 + 1))
+gram_error = np.abs(L.T @ (0.5 * w40[:, None] * L) - np.eye(40)).max()
+
+# %% [markdown]
+# ## References
+# * Zirkelback & Ginsberg (2002), Section 3 (Eq. 7) and Section 6 (the free-free beam functions).
+# * `SPEC.md` §3; the module docstrings of `ritzedu.bases.free_free_eb` and `ritzedu.bases.legendre`.
+# * Next: lesson 03 assembles $M$, $K$, $C$ and $G$ from these functions.

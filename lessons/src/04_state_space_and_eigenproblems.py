@@ -1,0 +1,181 @@
+# %% [markdown]
+# # Lesson 04 — State space, right and left eigenproblems (Eqs. 23–29)
+#
+# **What this lesson covers.** Eq. (16) is not symmetric ($G$ is skew, bearings may be cross-coupled),
+# so its modes are complex and come in two families: right eigenvectors and left (adjoint) ones. You will
+# build the paper's state-space matrices $S$ and $R$, solve both eigenproblems with `ritzedu.modal`,
+# verify the bi-orthogonality conditions numerically, and read whirl frequencies and logarithmic
+# decrements from the eigenvalues.
+
+# %%
+import numpy as np
+import scipy.linalg
+import ritzedu as rz
+
+np.set_printoptions(precision=4, suppress=True, linewidth=110)
+rotor = rz.load("lee2002")
+system = rz.assemble(rotor, "free-free-eb", 10)
+speed = 4.0                       # a dimensionless spin speed near the first two critical speeds
+
+# %% [markdown]
+# ## 1. State-space form — Eqs. (23)–(26)
+#
+# $$X = \begin{bmatrix} q \\ \dot q\end{bmatrix} \tag{23}$$
+#
+# $$S\dot X - R X = F \tag{24}$$
+#
+# $$S = \begin{bmatrix}-K & 0\\ 0 & M\end{bmatrix},\qquad R = -\begin{bmatrix}0 & K\\ K & G + C\end{bmatrix} \tag{25}$$
+#
+# $$F = \begin{bmatrix}0\\ Q\end{bmatrix} \tag{26}$$
+#
+# *Meaning:* the first block row is the identity $-K\dot q + K\dot q = 0$, the second is Eq. (16). With
+# $4N$ coordinates the state has $8N$ entries. (This form needs $K$ nonsingular; ritzedu switches to
+# $S = \mathrm{diag}(I, M)$ for a rotor with rigid-body freedom — `form="auto"`.)
+
+# %%
+S, R = system.state_matrices(speed, form="paper")
+n = system.n
+print("S, R shapes:", S.shape, R.shape, "(8N = 80)")
+print("S symmetric:", np.allclose(S, S.T), "  R symmetric:", np.allclose(R, R.T))
+print("lower-right block of R is -(G + C):", np.allclose(R[n:, n:], -(system.G(speed) + system.C(speed))))
+
+# %% [markdown]
+# ## 2. Right and left eigenproblems — Eq. (27)
+#
+# $$R\,\Phi_j = \lambda_j S\,\Phi_j,\qquad R^T\tilde\Phi_j = \lambda_j S^T\tilde\Phi_j \tag{27}$$
+#
+# *Meaning:* the right eigenvectors are the free-vibration modes; the left ones are the modes of the
+# adjoint system and are what projects a force onto a mode (lesson 09). The eigenvalues are shared and
+# come in complex-conjugate pairs; ritzedu reports one per pair, with $\mathrm{Im}\,\lambda \ge 0$,
+# sorted by whirl frequency.
+
+# %%
+result = rz.modal(system, speed=speed, form="paper")
+result          # a table: frequency, log decrement, damping ratio, whirl sense
+
+# %%
+lam = result.eigenvalues[0]
+phi = result.vectors[:, 0]            # right eigenvector, state [q; q_t], shape (80,)
+phi_left = result.left_vectors[:, 0]  # left eigenvector
+print("lambda_1 =", lam)
+scale = np.abs(R).max() * np.abs(phi).max()
+print("right residual |R phi - lambda S phi| / (|R| |phi|) =", np.abs(R @ phi - lam * S @ phi).max() / scale)
+scale_left = np.abs(R).max() * np.abs(phi_left).max()
+print("left residual  |R^T phiL - lambda S^T phiL| / (|R| |phiL|) =",
+      np.abs(R.T @ phi_left - lam * S.T @ phi_left).max() / scale_left)
+print("lower half of phi is lambda times the upper half:", np.allclose(phi[n:], lam * phi[:n]))
+
+# %% [markdown]
+# An independent check: scipy's generalized eigensolver applied to $(R, S)$ directly must give the same
+# spectrum.
+
+# %%
+direct = scipy.linalg.eigvals(R, S)
+direct = direct[direct.imag > 1e-9]
+direct = direct[np.argsort(direct.imag)][:6]          # lowest six whirl frequencies
+print("scipy (R, S):  ", np.round(direct, 6))
+print("ritzedu.modal: ", np.round(result.eigenvalues[:6], 6))
+print("largest difference:", np.abs(direct - result.eigenvalues[:6]).max())
+
+# %% [markdown]
+# ## 3. Bi-orthogonality — Eq. (28)
+#
+# $$\tilde\Phi_j^T S\,\Phi_n = \delta_{jn},\qquad \tilde\Phi_j^T R\,\Phi_n = \lambda_j\,\delta_{jn} \tag{28}$$
+#
+# *Meaning:* right and left modes are orthogonal *to each other* (not among themselves) through $S$ and
+# $R$; with this normalisation a forced response decouples mode by mode (lesson 09).
+
+# %%
+PL, P = result.all_left_vectors, result.all_vectors          # all 80 of each
+print("max |PhiL^T S Phi - I|      =", np.abs(PL.T @ S @ P - np.eye(2 * n)).max())
+print("max |PhiL^T R Phi - Lambda| =", np.abs(PL.T @ R @ P - np.diag(result.all_eigenvalues)).max())
+print("ritzedu's own residual      =", result.biorthogonality_residual())
+
+# %% [markdown]
+# ## 4. Whirl frequency and logarithmic decrement — Eq. (29)
+#
+# $$\delta_j = \frac{-2\pi\,\mathrm{Re}(\lambda_j)}{|\mathrm{Im}(\lambda_j)|} \tag{29}$$
+#
+# *Meaning:* $\mathrm{Im}\,\lambda$ is the whirl frequency (units of $1/\tau$); $\delta$ is the log of
+# the ratio of successive peaks of a free vibration. A negative $\delta$ — a positive real part — is an
+# instability (flutter or divergence). The damping ratio is $\zeta = -\mathrm{Re}\,\lambda/|\lambda|$.
+
+# %%
+by_hand = -2 * np.pi * result.eigenvalues.real / np.abs(result.eigenvalues.imag)
+print("Eq. (29) by hand:", np.round(by_hand[:6], 5))
+print("result:          ", np.round(result.log_decrements[:6], 5))
+print("whirl:           ", list(result.whirl[:6]))
+print("stable:", result.stable)
+
+# %% [markdown]
+# **Try changing** `speed` (0, 4, 30) and watch the first two modes: which whirl frequency rises with
+# speed and which falls? Then set the bearing damping to zero,
+# `rotor.with_bearing(0, cyy=0, czz=0).with_bearing(1, cyy=0, czz=0)`, and look at the real parts.
+
+# %% [markdown]
+# ## 5. Exercises
+
+# %% [markdown]
+# **Exercise 1.** From the eigenvalue of mode 3, compute its damping ratio $\zeta = -\mathrm{Re}\lambda/|\lambda|$
+#         and store it in `zeta_3`.
+
+# %% tags=["exercise-starter"]
+zeta_3 = ...  # your code here
+
+# %% tags=["exercise-check"]
+if zeta_3 is ...:
+    print("Exercise 1: not answered yet.")
+else:
+    assert np.isclose(zeta_3, result.damping_ratios[2], rtol=1e-10), \
+        f"zeta_3 = {zeta_3}, ritzedu reports {result.damping_ratios[2]} (mode 3 is index 2)"
+    print("Exercise 1: correct!")
+
+# %% tags=["exercise-solution"]
+lam3 = result.eigenvalues[2]
+zeta_3 = -lam3.real / abs(lam3)
+
+# %% [markdown]
+# **Exercise 2.** Check Eq. (28) for modes 1 and 2 by hand: compute `s11` $= \tilde\Phi_1^T S\Phi_1$ and
+#         `s12` $= \tilde\Phi_1^T S\Phi_2$ from `result.left_vectors`, `result.vectors` and `S`.
+
+# %% tags=["exercise-starter"]
+s11, s12 = ..., ...  # your code here
+
+# %% tags=["exercise-check"]
+if s11 is ...:
+    print("Exercise 2: not answered yet.")
+else:
+    assert np.isclose(s11, 1.0, atol=1e-8), f"s11 = {s11}: the left vectors are normalised so this is 1"
+    assert abs(s12) < 1e-8, f"s12 = {s12}: different modes are S-orthogonal"
+    print("Exercise 2: correct!")
+
+# %% tags=["exercise-solution"]
+L, P2 = result.left_vectors, result.vectors
+s11 = L[:, 0] @ S @ P2[:, 0]
+s12 = L[:, 0] @ S @ P2[:, 1]
+
+# %% [markdown]
+# **Exercise 3.** Without damping the system is conservative (gyroscopic forces do no work), so every eigenvalue
+#         is purely imaginary. Remove the damping of both bearings, assemble, run `rz.modal` at speed 20 and
+#         store the largest $|\mathrm{Re}\,\lambda| / |\lambda|$ over all modes in `max_real`.
+
+# %% tags=["exercise-starter"]
+max_real = ...  # your code here
+
+# %% tags=["exercise-check"]
+if max_real is ...:
+    print("Exercise 3: not answered yet.")
+else:
+    assert max_real < 1e-8, f"max_real = {max_real:.2e}: did you remove cyy and czz from both bearings?"
+    print("Exercise 3: correct! Gyroscopic coupling alone neither adds nor removes energy.")
+
+# %% tags=["exercise-solution"]
+undamped = rotor.with_bearing(0, cyy=0.0, czz=0.0).with_bearing(1, cyy=0.0, czz=0.0)
+ev = rz.modal(rz.assemble(undamped, "free-free-eb", 10), speed=20.0).all_eigenvalues
+max_real = np.max(np.abs(ev.real) / np.abs(ev))
+
+# %% [markdown]
+# ## References
+# * Zirkelback & Ginsberg (2002), Section 4, Eqs. 23–29.
+# * `SPEC.md` §5; `help(ritzedu.analysis.eigen)` for the normalisation ritzedu uses.
+# * Next: lesson 05 follows the eigenvalues over speed — the Campbell diagram and the critical speeds.

@@ -1,0 +1,235 @@
+# %% [markdown]
+# # Lesson 06 — Log decrements and stability (Eq. 29)
+#
+# **What this lesson covers.** The real part of an eigenvalue says whether a free motion decays or
+# grows. You will follow the logarithmic decrement and the damping ratio along every branch of the
+# Campbell diagram of Lee's rotor, then meet the two classical ways a rotor loses stability:
+# **cross-coupled bearing stiffness** (the `crosscoupled` example, a stability map over the
+# cross-coupling) and **internal shaft damping**, which destabilises forward whirl above a critical
+# speed.
+
+# %%
+import numpy as np
+import matplotlib.pyplot as plt
+import ritzedu as rz
+from ritzedu.model.edit import with_parameter   # change one model field by its path
+from threadpoolctl import threadpool_limits
+threadpool_limits(1)   # small dense eigenproblems: one BLAS thread is fastest (and steady on a shared machine)
+
+rotor = rz.load("lee2002")
+system = rz.assemble(rotor, "free-free-eb", 10)
+
+# %% [markdown]
+# ## 1. The logarithmic decrement — Eq. (29)
+#
+# $$\delta_j = \frac{-2\pi\,\mathrm{Re}(\lambda_j)}{|\mathrm{Im}(\lambda_j)|} \tag{29}$$
+#
+# *Meaning:* a free vibration in mode $j$ behaves like $e^{\mathrm{Re}\lambda_j t}\cos(\mathrm{Im}\lambda_j t)$;
+# over one period $2\pi/|\mathrm{Im}\lambda_j|$ its amplitude shrinks by the factor $e^{-\delta_j}$. So
+# $\delta > 0$ is a decaying mode and $\delta < 0$ a **growing** one — an instability (the paper calls it
+# flutter, or divergence when the frequency is zero). With the damping ratio
+# $\zeta = -\mathrm{Re}\lambda/|\lambda|$ the two are linked by $\delta = 2\pi\zeta/\sqrt{1-\zeta^2}$.
+
+# %%
+result = rz.modal(system, speed=30.0)
+lam = result.eigenvalues[:6]
+delta = -2 * np.pi * lam.real / np.abs(lam.imag)                     # Eq. (29)
+zeta = result.damping_ratios[:6]
+print("Eq. (29):            ", np.round(delta, 5))
+print("ritzedu:             ", np.round(result.log_decrements[:6], 5))
+print("2 pi zeta/sqrt(1-z^2):", np.round(2 * np.pi * zeta / np.sqrt(1 - zeta**2), 5))
+
+# %% [markdown]
+# ## 2. Log decrements along the Campbell branches
+#
+# Every tracked branch of lesson 05 carries its eigenvalue at every speed, so its log decrement is a
+# curve too. Table 1's log decrements are these curves read at the critical speeds (circles).
+
+# %%
+diagram = rz.campbell(system, max_speed=50.0, count=51)
+critical = diagram.critical_speeds()
+colours = {"forward": "tab:red", "backward": "tab:blue", "mixed": "tab:gray"}
+low = [k for k in range(diagram.n_branches) if diagram.frequencies[:, k].max() < 55]
+
+fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4))
+for k in low:
+    c = colours[diagram.branch_whirl(k)]
+    ax1.plot(diagram.speeds, diagram.log_decrements[:, k], color=c)
+    ax2.plot(diagram.speeds, diagram.damping_ratios[:, k], color=c)
+ax1.plot(critical.speeds, [c.log_decrement for c in critical], "ko", mfc="none", label="Table 1")
+ax2.plot(critical.speeds, [c.damping_ratio for c in critical], "ko", mfc="none")
+ax1.set(xlabel=r"spin speed $\Omega$", ylabel=r"log decrement $\delta$ (Eq. 29)", yscale="log")
+ax2.set(xlabel=r"spin speed $\Omega$", ylabel=r"damping ratio $\zeta$", yscale="log")
+ax1.legend(); ax1.grid(alpha=0.3); ax2.grid(alpha=0.3)
+plt.show()
+critical
+
+# %% [markdown]
+# (Red: forward branches, blue: backward, grey: mixed.) Every curve stays positive: Lee's rotor is stable over the whole range, because its bearings only
+# *dissipate* (direct damping $c_{yy}, c_{zz}$) and the gyroscopic matrix does no work. The first two
+# modes have small decrements (the bearings barely move in them), the last four large ones — up to
+# $\zeta \approx 0.122$, which is why they hardly show in the unbalance response (lesson 09).
+#
+# **Try changing** the bearing damping: `rotor.with_bearing(0, cyy=0.5, czz=0.5).with_bearing(1, cyy=0.5, czz=0.5)`.
+# Which decrements fall roughly in proportion, and which barely move?
+
+# %% [markdown]
+# ## 3. Cross-coupled bearings and the onset of instability
+#
+# A fluid-film bearing pushes back not only against a displacement but also *sideways*: with
+# $k_{yz} = +q$, $k_{zy} = -q$ (SPEC §2, Eq. 6) the bearing force has a part
+# $(F_y, F_z) = q\,(-w, v)$, perpendicular to the displacement and turned in the sense of spin. On a
+# forward whirl orbit this force points along the motion and feeds energy in at a rate proportional to
+# $q$; the bearing damping takes energy out at a rate proportional to $c\,\omega$. The motion grows once
+# $q > c\,\omega$. In the `crosscoupled` example the cross-coupling grows with speed, $q = c\,\Omega/2$
+# (a tabulated bearing), so the onset is at $\Omega \approx 2\omega_n$ — *half-frequency whirl*.
+
+# %%
+cc = rz.load("crosscoupled")
+model = cc.bearings[0].model_instance()
+for speed in (0.0, 10.0, 20.0):
+    K, C = model.coefficients(speed)
+    print(f"speed {speed:4.0f}: K = {K.tolist()},  C = {C.tolist()}")
+
+# %%
+onset = rz.stability(cc, max_speed=60.0, count=61, terms=8)
+print(onset)
+print(f"whirl frequency / spin speed at the onset: {onset.frequency / onset.onset_speed:.3f}")
+onset.plot(max_frequency=40.0)
+plt.show()
+
+# %% [markdown]
+# `rz.stability` follows each branch (by mode identity, as in lesson 05) and refines the speed where its
+# real part crosses zero with Brent's method. The onset mode whirls **forward** at half the spin speed.
+#
+# ## 4. A stability map
+#
+# Now give Lee's rotor a constant cross-coupling $q$ on both bearings and sweep it: a path such as
+# `"bearings[*].kyz"` names the field, and the dictionary sets $k_{yz} = q$, $k_{zy} = -q$ from one value.
+# The colour is the largest growth rate $\max\mathrm{Re}\,\lambda$ over all modes; the black line is the
+# stability boundary; dots mark the onset speeds.
+
+# %%
+q_values = np.linspace(0.0, 50.0, 11)
+smap = rz.stability_map(rotor, {"bearings[*].kyz": 1.0, "bearings[*].kzy": -1.0}, q_values,
+                        max_speed=50.0, count=26, terms=8)
+smap.plot()
+plt.show()
+smap
+
+# %% [markdown]
+# Small $q$ is absorbed by the bearing damping. The threshold is close to the estimate of section 3,
+# $q \approx c\,\omega = 5.093 \times 4.17 \approx 21$ for the first forward mode; above it the rotor goes
+# unstable at a low speed — as soon as the gyroscopic effect has turned the first modes into forward
+# and backward whirls (at rest the unequal bearing stiffnesses keep the orbits nearly flat) — and the
+# larger $q$, the lower the onset speed. Compare the `crosscoupled` example, whose $q$ grows with speed.
+#
+# **Try changing** the sign: $k_{yz} = -q$, $k_{zy} = +q$ (factors $-1$ and $+1$). Which whirl direction
+# goes unstable now?
+
+# %% [markdown]
+# ## 5. Internal shaft damping destabilises forward whirl
+#
+# Damping *in the shaft material* (Kelvin–Voigt, retardation time $\eta$: `shaft.internal_damping`) acts
+# on the strain rate seen in the **rotating** shaft. In the fixed frame it adds $\eta K$ to $C$ and a
+# skew, *circulatory* stiffness $\Omega\,\eta\,K_{\mathrm{circ}}$. A forward whirl at frequency $\omega$ is
+# seen by the shaft at $\omega - \Omega$: below a critical speed ($\Omega < \omega$) the internal damping
+# damps it, above ($\Omega > \omega$) it drives it. Bearing damping pushes the onset a little beyond the
+# critical speed.
+
+# %%
+damped_shaft = with_parameter(rotor, "shaft.internal_damping", 0.05)
+internal = rz.stability(damped_shaft, max_speed=50.0, count=51, terms=8)
+print(internal)
+print("forward critical speed of the same rotor:", critical.speeds[1])
+
+# %% [markdown]
+# **Try changing** $\eta$ (0.01, 0.1) and the bearing damping: does the onset move? Then make the
+# bearings isotropic ($k_{zz} = k_{yy}$): anisotropic supports are known to *raise* the onset speed.
+
+# %% [markdown]
+# ## 6. Exercises
+
+# %% [markdown]
+# **Exercise 1.** From the log decrement $\delta$ of critical speed 3 in Table 1 (`critical[2].log_decrement`),
+#         recover its damping ratio by inverting $\delta = 2\pi\zeta/\sqrt{1-\zeta^2}$; store it in `zeta_3`.
+
+# %% tags=["exercise-starter"]
+zeta_3 = ...  # your code here
+
+# %% tags=["exercise-check"]
+if zeta_3 is ...:
+    print("Exercise 1: not answered yet.")
+else:
+    assert np.isclose(zeta_3, critical[2].damping_ratio, rtol=1e-8), \
+        f"zeta_3 = {zeta_3}, Table 1 says {critical[2].damping_ratio}"
+    print(f"Exercise 1: correct! zeta = {zeta_3:.4f}: the most strongly damped critical speed.")
+
+# %% tags=["exercise-solution"]
+d = critical[2].log_decrement
+zeta_3 = d / np.sqrt(4 * np.pi**2 + d**2)
+
+# %% [markdown]
+# **Exercise 2.** Give both bearings of Lee's rotor the constant cross-coupling $q = 40$ ($k_{yz} = 40$,
+#         $k_{zy} = -40$), run `rz.stability` up to speed 50 with `terms=8`, and store the onset speed in
+#         `onset_40`. The check compares it with the stability map of section 4.
+
+# %% tags=["exercise-starter"]
+onset_40 = ...  # your code here
+
+# %% tags=["exercise-check"]
+if onset_40 is ...:
+    print("Exercise 2: not answered yet.")
+else:
+    i = int(np.argmin(np.abs(smap.values - 40.0)))
+    assert onset_40 is not None, "the rotor should be unstable below speed 50 with q = 40"
+    assert np.isclose(onset_40, smap.onset_speeds[i], rtol=1e-3), \
+        f"onset_40 = {onset_40}, the map says {smap.onset_speeds[i]}"
+    print(f"Exercise 2: correct! Unstable above speed {onset_40:.4f}.")
+
+# %% tags=["exercise-solution"]
+coupled = rotor
+for i in range(2):
+    coupled = coupled.with_bearing(i, kyz=40.0, kzy=-40.0)
+onset_40 = rz.stability(coupled, max_speed=50.0, count=51, terms=8).onset_speed
+
+# %% [markdown]
+# **Exercise 3.** Internal damping alone, on a symmetric rotor, goes unstable exactly at the forward critical
+#         speed. Make both bearings isotropic ($k_{zz} = 407.4$) and undamped ($c_{yy} = c_{zz} = 0$), set
+#         `shaft.internal_damping` to 0.01, and store `rz.stability(..., max_speed=10, count=41).onset_speed`
+#         (N = 10) in `onset_iso`.
+
+# %% tags=["exercise-starter"]
+onset_iso = ...  # your code here
+
+# %% tags=["exercise-check"]
+if onset_iso is ...:
+    print("Exercise 3: not answered yet.")
+else:
+    iso = rotor
+    for i in range(2):
+        iso = iso.with_bearing(i, kzz=407.4, cyy=0.0, czz=0.0)
+    forward = [c.speed for c in rz.campbell(rz.assemble(iso, "free-free-eb", 10), max_speed=10.0,
+                                            count=41).critical_speeds() if c.whirl == "forward"]
+    assert onset_iso is not None, "the rotor should be unstable below speed 10"
+    assert np.isclose(onset_iso, forward[0], rtol=1e-4), \
+        f"onset {onset_iso} vs forward critical speed {forward[0]}: did you make the bearings isotropic?"
+    print("Exercise 3: correct! The rotating shaft sees the forward whirl at omega - Omega, "
+          "which changes sign at the critical speed.")
+
+# %% tags=["exercise-solution"]
+iso = rotor
+for i in range(2):
+    iso = iso.with_bearing(i, kzz=407.4, cyy=0.0, czz=0.0)
+iso = with_parameter(iso, "shaft.internal_damping", 0.01)
+onset_iso = rz.stability(iso, max_speed=10.0, count=41).onset_speed
+
+# %% [markdown]
+# ## References
+# * Zirkelback & Ginsberg (2002), Section 4 (Eq. 29; instabilities as eigenvalues with positive real
+#   part) and Table 1 (log decrements at the critical speeds).
+# * D. W. Childs, *Turbomachinery Rotordynamics* (Wiley, 1993), ch. 3: cross-coupled stiffness and
+#   half-frequency whirl. M. I. Friswell et al., *Dynamics of Rotating Machines* (CUP, 2010), §5.8:
+#   internal (rotating) damping.
+# * `SPEC.md` §2 and §5; `help(rz.stability)`, `help(rz.stability_map)`, `help(ritzedu.model.edit)`.
+# * Next: lesson 07, convergence and the basis families.

@@ -1,0 +1,280 @@
+# %% [markdown]
+# # Lesson 07 — Convergence (Fig. 4) and comparing basis families
+#
+# **What this lesson covers.** A Ritz answer depends on how many functions $N$ each series of Eq. (7)
+# keeps, and on *which* functions. You will repeat the paper's **rezoning** study (Fig. 4: solve again
+# with more terms until the critical speeds and log decrements stop moving), then compare the five
+# basis families ritzedu ships on Lee's rotor, see why the piecewise family wins (the slope of the
+# displacement jumps at a bearing), and how families adapt to geometric end conditions.
+#
+# Then the paper's second view of convergence — the size of the generalized coordinates $q_j$ at one
+# $N$ (Fig. 5) — which ritzedu turns into an error estimate from a single run, and a check against an
+# independent finite-element model.
+
+# %%
+import numpy as np
+import matplotlib.pyplot as plt
+import ritzedu as rz
+from threadpoolctl import threadpool_limits
+threadpool_limits(1)   # these small dense eigenproblems run fastest (and steadiest) on one BLAS thread
+
+rotor = rz.load("lee2002")
+
+# %% [markdown]
+# ## 1. Rezoning — Fig. 4
+#
+# Recall the Ritz series (Eq. (7)): $v = \sum_{j=1}^{N}\psi_j(x)\,q^v_j$ and likewise for $w$, $\alpha$,
+# $\beta$. Because the Ritz method is a minimum principle over the span of the functions, adding terms
+# can only improve the approximation of the energies; the critical speeds settle as $N$ grows.
+# `rz.convergence_study` solves the Campbell problem of lesson 05 at each $N$ and lines the critical
+# speeds up in columns (one column per critical speed).
+
+# %%
+study = rz.convergence_study(rotor, bases=("free-free-eb",), terms=range(4, 13, 2), max_speed=50.0, count=51)
+study
+
+# %%
+fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4))
+markers = "osd^v<"
+for j in range(study.n_critical):
+    ax1.plot(study.terms, study.speeds["free-free-eb"][:, j], marker=markers[j], label=f"{j + 1}")
+    ax2.plot(study.terms, study.log_decrements["free-free-eb"][:, j], marker=markers[j], label=f"{j + 1}")
+ax1.set(xlabel="terms N", ylabel="critical speed", title="Fig. 4: critical speeds")
+ax2.set(xlabel="terms N", ylabel="log decrement (Eq. 29)", title="Fig. 4: log decrements")
+ax1.legend(title="critical speed", fontsize="small", ncol=3, loc="center right"); ax1.grid(alpha=0.3); ax2.grid(alpha=0.3)
+plt.show()
+
+# %% [markdown]
+# A `nan` means that run had no crossing near that column (at small $N$ some modes are missing or far
+# off). From about $N = 8$ the critical speeds change little and the log decrements, which converge more
+# slowly, settle too — the paper's conclusion: "although their convergence rates differ, the two
+# quantities have obviously converged by $N = 10$". But look at the relative change of
+# critical speed 4 between the last two runs: rezoning says how much the answer *moves*, not how far it
+# is from the truth. A better family tells us more.
+
+# %% [markdown]
+# ## 2. The basis families
+#
+# Every family is a plugin behind one interface (lesson 11); ritzedu lists what is installed:
+
+# %%
+for name in rz.bases.available():
+    family = rz.bases.get_family(name)
+    print(f"{name:20s} {family.description}")
+
+# %% [markdown]
+# ## 3. Comparing the families on Lee's rotor
+#
+# As a reference take the piecewise family at $N = 12$ and measure every family's relative error
+# $|\Omega_N - \Omega_{\mathrm{ref}}|/\Omega_{\mathrm{ref}}$, the largest over the six critical speeds.
+
+# %%
+reference = rz.campbell(rz.assemble(rotor, "piecewise-legendre", 12), max_speed=50.0, count=51).critical_speeds()
+families = rz.convergence_study(rotor, bases=rz.bases.available(), terms=(4, 6, 8, 10), max_speed=50.0,
+                                count=51, reference=reference)
+families.plot(kind="error")
+plt.show()
+for name in families.bases:
+    print(f"{name:20s} largest error at N = 10: {np.nanmax(families.errors(name)[-1]):.2e}")
+
+# %% [markdown]
+# The smooth global families (free-free beam modes, Timoshenko and Euler–Bernoulli modes, Legendre
+# polynomials) are still at errors of $5\cdot 10^{-3}$ to $3\cdot 10^{-2}$ at $N = 10$; the piecewise
+# family drops fast once it has a few functions per segment.
+#
+# ## 4. Why the piecewise family wins: a slope jump at a bearing
+#
+# At a bearing the shaft receives a point force $F$. In a Timoshenko shaft the shear force
+# $\kappa'(v' - \alpha)$ (Eq. (4)) must jump by $F$ there, while the bending moment $\alpha'$ stays
+# continuous. So the **displacement slope $v'$ has a kink** at each bearing (and at the disk). A smooth
+# global function cannot have a kink — it can only round it off, which costs accuracy everywhere. The
+# piecewise family puts breakpoints at the bearings and disks, where its functions are only $C^0$.
+#
+# Here is the shear strain $\gamma = v' - \alpha$ of the mode at critical speed 4, from the basis
+# functions' slopes (`system.bases["v"].slopes(x)`) and the mode's coordinates:
+
+# %%
+x = np.linspace(0.0, 1.0, 801)
+fig, ax = plt.subplots(figsize=(8, 3.5))
+for name in ("free-free-eb", "piecewise-legendre"):
+    system = rz.assemble(rotor, name, 10)
+    critical = rz.campbell(system, max_speed=50.0, count=51).critical_speeds()
+    shape = rz.critical_mode_shapes(critical, which=[3], x=x)[0]
+    sl = system.slices
+    q = shape.q * np.exp(-1j * np.angle(shape.fields["v"][-1]))     # v real at the disk
+    gamma = system.bases["v"].slopes(x) @ q[sl["v"]] - system.bases["alpha"].values(x) @ q[sl["alpha"]]
+    ax.plot(x, gamma.real, label=name)
+for b in rotor.bearings:
+    ax.axvline(b.x, color="0.5", ls=":")
+ax.set(xlabel="x", ylabel=r"shear strain Re$(v' - \alpha)$", title="mode at critical speed 4")
+ax.legend(); ax.grid(alpha=0.3)
+plt.show()
+
+# %% [markdown]
+# The piecewise solution steps at the bearing $x = 0.5$ and is smooth elsewhere; at the ends its shear
+# strain is set by the bearing force ($x = 0$) and the disk's inertia ($x = 1$). The free-free series
+# cannot make the step: it oscillates about the true curve along the whole shaft (Gibbs-like) and
+# converges slowly.
+#
+# **Try changing** the bearing stiffness to 4000 on both bearings: the jump (the bearing force) grows —
+# do the smooth families fall further behind?
+
+# %% [markdown]
+# ## 5. End conditions
+#
+# Lee's rotor has free ends; a shaft **pinned** or **clamped** at an end needs functions that vanish
+# there (SPEC §3: geometric boundary conditions). The paper's free-free functions cannot do that and
+# ritzedu says so; the end-condition adapted families can. For a bare pinned–pinned shaft the
+# Euler–Bernoulli frequencies are $(n\pi)^2$ (dimensionless), slightly lowered by shear and rotary
+# inertia:
+
+# %%
+bare = rz.Rotor(rz.Shaft(2738.0, 0.02499), supports=rz.Supports("pinned", "pinned"), name="pinned shaft")
+try:
+    rz.assemble(bare, "free-free-eb", 8)
+except rz.errors.BasisError as err:
+    print("BasisError:", err)
+pinned = rz.modal(rz.assemble(bare, "legendre", 8), speed=0.0)
+print("frequencies / pi^2:", np.round(pinned.frequencies[::2][:3] / np.pi**2, 4), "(Euler-Bernoulli: 1, 4, 9)")
+
+# %% [markdown]
+# ## 6. Convergence from one run — Fig. 5
+#
+# The paper's claim (its Section 6): a Ritz series shows its own convergence from **one** evaluation.
+# At a critical speed, the mode's right eigenvector holds the generalized coordinates $q_j$ of Eq. (7)
+# for each field. If the last ones are far below the first ones, more functions would change little.
+# `rz.analysis.coordinate_study` collects $|q_j| / \max_j |q_j|$ per field (v, α, w, β) at every
+# critical speed.
+
+# %%
+coords = rz.analysis.coordinate_study(rotor, basis="free-free-eb", terms=10, max_speed=50.0, count=51)
+coords.plot()
+plt.show()
+print("decades between the largest and the last coordinates, per critical speed:",
+      np.round(coords.orders_of_magnitude(), 1))
+
+# %% [markdown]
+# The paper: "the higher generalized coordinates are two orders of magnitude lower than those for the
+# first part of the series". ritzedu goes one step further. For a *hierarchical* family (the first
+# $n$ functions of the size-$N$ set are the size-$n$ set) the smaller series are leading blocks of the
+# same matrices, so one assembly also gives the answers at $N-1, N-2, \dots$ The estimate extends
+# those increments at the slowest rate seen on the test rotors (error falling like $1/N$) and refuses
+# (`?`) when the last coordinates are not small. It is honest — on the test rotors the true error never
+# exceeded it — but cautious: typically 10 to 100 times the true error.
+
+# %%
+estimates = rz.analysis.critical_speeds_with_errors(rotor, "free-free-eb", 10, max_speed=50.0, count=51)
+estimates
+
+# %%
+# the true errors, against the converged reference of section 3
+true_error = np.abs(estimates.speeds - reference.speeds)
+for e, t in zip(estimates, true_error):
+    print(f"{str(e):>16s}   true error {t:.3g}   bounded: {t <= e.error}")
+
+# %% [markdown]
+# ## 7. An independent check: finite elements
+#
+# Lee's own results came from a finite-element model. `ritzedu.fem` builds one from the same rotor
+# (Nelson–McVaugh Timoshenko elements with rotary inertia, shear and gyroscopics; nodes at every disk and
+# bearing), and the same analyses run on it. Refining the mesh converges on the Ritz reference —
+# the two methods agree.
+
+# %%
+from ritzedu.fem import assemble_fem
+fe = rz.campbell(assemble_fem(rotor, elements=20), max_speed=50.0, count=51).critical_speeds()
+print("FE, 20 elements:", np.round(fe.speeds, 4))
+print("Ritz reference: ", np.round(reference.speeds, 4))
+print("largest relative difference:", f"{np.max(np.abs(fe.speeds / reference.speeds - 1)):.1e}")
+
+# %% [markdown]
+# **Try changing** `elements` to 5 and 40: the FE error falls roughly like $h^2$ (the element's shear
+# strain is constant), while the piecewise Ritz family of section 3 converges exponentially in $N$.
+
+# %% [markdown]
+# ## 8. The convergence explorer
+#
+# Choose families (ctrl/shift-click) and the range of $N$; switch the view to *relative difference* for
+# the log plot. Runs are cached, so going back is instant. The dashed lines are the reference above.
+
+# %%
+explorer = rz.widgets.ConvergenceExplorer(rotor, bases=("free-free-eb", "piecewise-legendre"), terms=(4, 8),
+                                          count=26, reference=reference)
+explorer
+
+# %% [markdown]
+# **Try changing** the families to `legendre` and `timoshenko`: which converges faster, global polynomials
+# or beam modes? The state lives in the object: `explorer.study`, `explorer.reference_speeds`.
+
+# %% [markdown]
+# ## 9. Exercises
+
+# %% [markdown]
+# **Exercise 1.** From `families` (section 3), find the smallest $N$ at which the piecewise family's largest
+#         relative error drops below $10^{-3}$ and stays there; store it in `n_piecewise`.
+
+# %% tags=["exercise-starter"]
+n_piecewise = ...  # your code here
+
+# %% tags=["exercise-check"]
+if n_piecewise is ...:
+    print("Exercise 1: not answered yet.")
+else:
+    expected = families.terms_to_reach("piecewise-legendre", 1e-3)
+    assert n_piecewise == expected, f"n_piecewise = {n_piecewise}, but the errors first stay below 1e-3 at N = {expected}"
+    print(f"Exercise 1: correct! N = {n_piecewise}; no smooth family gets there by N = 10.")
+
+# %% tags=["exercise-solution"]
+err = np.nanmax(families.errors("piecewise-legendre"), axis=1)
+ok = err < 1e-3
+n_piecewise = next(int(n) for i, n in enumerate(families.terms) if ok[i:].all())
+
+# %% [markdown]
+# **Exercise 2.** Clamp the bare shaft at the left end and leave it free at the right (a cantilever,
+#         `rz.Supports("clamped", "free")`), solve with `"legendre"` and $N = 8$ at speed 0, and store the
+#         lowest frequency in `f_cantilever`. The Euler–Bernoulli value is $(1.8751)^2 = 3.516$.
+
+# %% tags=["exercise-starter"]
+f_cantilever = ...  # your code here
+
+# %% tags=["exercise-check"]
+if f_cantilever is ...:
+    print("Exercise 2: not answered yet.")
+else:
+    assert abs(f_cantilever / 1.8751041**2 - 1) < 0.01, \
+        f"f_cantilever = {f_cantilever}: expected about 3.516 (within 1 %, shear lowers it slightly)"
+    print(f"Exercise 2: correct! {f_cantilever:.4f}")
+
+# %% tags=["exercise-solution"]
+cantilever = bare.replace(supports=rz.Supports("clamped", "free"))
+f_cantilever = rz.modal(rz.assemble(cantilever, "legendre", 8), speed=0.0).frequencies[0]
+
+# %% [markdown]
+# **Exercise 3.** Use the explorer: show the `legendre` family alone for $N$ from 4 to 10 with
+#         `explorer.set(bases=("legendre",), terms=(4, 10))`, then store the critical speeds it finds at $N = 10$
+#         (the last row of `explorer.study["legendre"].speeds["legendre"]`) in `legendre_10`.
+
+# %% tags=["exercise-starter"]
+legendre_10 = ...  # your code here
+
+# %% tags=["exercise-check"]
+if legendre_10 is ...:
+    print("Exercise 3: not answered yet.")
+else:
+    direct = rz.campbell(rz.assemble(rotor, "legendre", 10), max_speed=50.0, count=26).critical_speeds()
+    assert np.allclose(np.sort(legendre_10), direct.speeds, rtol=1e-8), f"{legendre_10} vs {direct.speeds}"
+    print("Exercise 3: correct! The explorer runs the same study as rz.convergence_study.")
+
+# %% tags=["exercise-solution"]
+explorer.set(bases=("legendre",), terms=(4, 10))
+legendre_10 = explorer.study["legendre"].speeds["legendre"][-1]
+
+# %% [markdown]
+# ## References
+# * Zirkelback & Ginsberg (2002), Section 6: Eq. (7), the rezoning study of Fig. 4 (convergence by
+#   $N = 10$) and the generalized coordinates at one $N$ (Fig. 5).
+# * H. D. Nelson, J. M. McVaugh, "The dynamics of rotor-bearing systems using finite elements",
+#   J. Eng. Ind. 98 (1976) 593-600: the reference finite-element model of section 7.
+# * B. Szabó, I. Babuška, *Finite Element Analysis* (Wiley, 1991): the p-version and why breakpoints
+#   belong where the solution is not smooth.
+# * `SPEC.md` §3; `help(rz.convergence_study)`; `ritzedu bases` on the command line; lesson 11 (writing a family).

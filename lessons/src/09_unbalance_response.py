@@ -1,0 +1,272 @@
+# %% [markdown]
+# # Lesson 09 — Unbalance response (Eqs. 31–38, Fig. 9)
+#
+# **What this lesson covers.** An eccentric disk loads the shaft with a force that turns with it. You
+# will write that load in Ritz coordinates, compute the steady response two ways — by **modal analysis**
+# with the bi-orthonormal left and right eigenvectors of lesson 04, and by the **direct frequency
+# response** — check that they agree to round-off, see what truncating the modal sum costs, reproduce the
+# paper's Fig. 9 (nominal damping and damping cut to 1 %) and finish with a run-up through the first
+# critical speeds in the time domain.
+
+# %%
+import numpy as np
+import matplotlib.pyplot as plt
+import ritzedu as rz
+from threadpoolctl import threadpool_limits
+threadpool_limits(1)   # small dense eigenproblems: one BLAS thread is fastest
+
+np.set_printoptions(precision=4, linewidth=110)
+rotor = rz.load("lee2002")
+system = rz.assemble(rotor, "free-free-eb", 10)
+critical = rz.campbell(system, max_speed=50.0, count=51).critical_speeds()
+n = system.n
+unbalance = rz.Unbalance.on_disk(rotor, 0, eccentricity=1e-3)   # the disk at x = 1, eps = 0.001 L
+unbalance
+
+# %% [markdown]
+# ## 1. The unbalance load — Eqs. (33) and (35)
+#
+# $$Q^{(v)}_n = \psi_n(x_d)\,m_d\,\varepsilon\,\Omega^2\cos\Omega t,\qquad
+#   Q^{(w)}_n = \psi_n(x_d)\,m_d\,\varepsilon\,\Omega^2\sin\Omega t \tag{33}$$
+#
+# *Meaning:* the centrifugal force $m_d\varepsilon\Omega^2$ of the eccentric disk turns with the shaft;
+# $\psi_n(x_d)$ distributes it over the displacement coordinates (the virtual work of a point force).
+# Written as $Q = \mathrm{Re}(\hat Q e^{i\Omega t})$:
+#
+# $$\hat F = \begin{bmatrix}0\\ \hat Q\end{bmatrix},\qquad
+#   \hat Q = \begin{bmatrix}\psi(x_d)\\ 0\\ -i\,\psi(x_d)\\ 0\end{bmatrix} m_d\,\varepsilon\,\Omega^2 \tag{35}$$
+#
+# The $-i$ in the $w$ rows is what makes the load rotate ($\sin\Omega t = \mathrm{Re}(-i e^{i\Omega t})$);
+# the printed Eq. (35) drops it (SPEC §7).
+
+# %%
+sl = system.slices
+psi_d = system.bases["v"].values(np.array([unbalance.x]))[0]          # psi_n(x_d), shape (N,)
+Q0 = np.zeros(n, dtype=complex)
+Q0[sl["v"]] = psi_d * unbalance.mass_ratio * unbalance.eccentricity
+Q0[sl["w"]] = -1j * psi_d * unbalance.mass_ratio * unbalance.eccentricity
+print("Eq. (35) by hand equals ritzedu's load:", np.allclose(Q0, rz.response.unbalance_vector(system, [unbalance])))
+speed = 10.0
+Q_hat = speed**2 * Q0
+
+# %% [markdown]
+# ## 2. The modal route — Eqs. (31), (32), (34), (36)
+#
+# Expand the state in the right eigenvectors and project with the left ones:
+#
+# $$X = [\Phi_1\ \Phi_2\ \cdots]\,\eta \tag{31}$$
+#
+# $$\dot\eta_j - \lambda_j\eta_j = \tilde\Phi_j^T F,\qquad j = 1,\dots,8N \tag{32}$$
+#
+# *Meaning:* thanks to bi-orthogonality (Eq. (28)) the $8N$ first-order equations uncouple. For the
+# harmonic load each one is solved at once:
+#
+# $$\hat Y_j = \frac{\tilde\Phi_j^T \hat F}{i\Omega - \lambda_j} \tag{34}$$
+#
+# $$\hat X = [\Phi_1\ \Phi_2\ \cdots]\,\hat Y \tag{36}$$
+#
+# and the upper half of $\hat X$ is $\hat q$. The price: the eigenproblem must be solved again at every
+# speed, because $G$ (and possibly the bearings) depend on $\Omega$.
+
+# %%
+modes = rz.modal(system, speed=speed)
+lam, right, left = modes.all_eigenvalues, modes.all_vectors, modes.all_left_vectors   # all 8N
+F_hat = np.concatenate([np.zeros(n), Q_hat])
+Y_hat = (left.T @ F_hat) / (1j * speed - lam)          # Eq. (34)
+X_hat = right @ Y_hat                                  # Eq. (36)
+q_modal = X_hat[:n]
+print("8N =", lam.size, "modes;  |v(1)| =", abs(system.bases["v"].values(np.array([1.0]))[0] @ q_modal[sl["v"]]))
+
+# %% [markdown]
+# ## 3. The direct route — Eqs. (37) and (38)
+#
+# $$\hat\Gamma(\Omega) = \left[K + i\Omega\,(C + G(\Omega)) - \Omega^2 M\right]^{-1} \tag{37}$$
+#
+# $$q = \mathrm{Re}\left(\hat q\,e^{i\Omega t}\right),\qquad \hat q = \hat\Gamma(\Omega)\,\hat Q \tag{38}$$
+#
+# *Meaning:* substitute $q = \mathrm{Re}(\hat q e^{i\Omega t})$ into Eq. (16) and solve one complex linear
+# system per speed — no eigenproblem. (The printed Eq. (37) has $-i\Omega$; with the time factor
+# $e^{+i\Omega t}$ of Eq. (38) it is $+i\Omega$.) With all $8N$ modes kept the two routes are the same
+# mathematics, so they must agree to round-off:
+
+# %%
+K, C, G, M = system.K(speed), system.C(speed), system.G(speed), system.M
+q_direct = np.linalg.solve(K + 1j * speed * (C + G) - speed**2 * M, Q_hat)     # Eqs. (37)-(38)
+print("relative difference modal vs direct:", np.abs(q_modal - q_direct).max() / np.abs(q_direct).max())
+
+# %% [markdown]
+# ## 4. Fig. 9 — the response at the disk, nominal and with 1 % damping
+#
+# `rz.unbalance_response` does either route over a speed range; `damping_scale=0.01` multiplies the
+# damping matrix by 0.01, the paper's second case.
+
+# %%
+speeds = "0:50:201"
+nominal = rz.unbalance_response(system, speeds, unbalances=[unbalance])
+light = rz.unbalance_response(system, speeds, unbalances=[unbalance], damping_scale=0.01)
+modal_route = rz.unbalance_response(system, speeds, unbalances=[unbalance], method="modal")
+print("largest relative difference, modal vs direct over all speeds:",
+      np.abs(modal_route.q - nominal.q).max() / np.abs(nominal.q).max())
+axes = rz.plotting.plot_unbalance_response([nominal, light], x=1.0, critical=critical)
+axes[0, 0].figure.suptitle("Fig. 9: unbalance response at the disk (x = 1)")
+plt.show()
+
+# %% [markdown]
+# The paper's reading of Fig. 9, checked: with nominal damping the response **peaks at the first two
+# critical speeds** and only rises near the sixth — the other three are hidden by their large damping
+# ($\zeta$ up to 0.122, lesson 06). With the damping cut to 1 % **four resonances appear between 25 and
+# 45**, and the backward-whirling ones (critical speeds 3–5) are **smaller** than the forward one (6): an
+# unbalance is a forward-rotating load and excites forward whirl best.
+
+# %%
+v_nominal = nominal.magnitude(1.0, "v")
+first = v_nominal[nominal.speeds < 10].max()
+middle = v_nominal[(nominal.speeds > 20) & (nominal.speeds < 40)].max()
+print(f"nominal: first peak {first:.2e} at speed {nominal.peaks(1.0, 'v')[0]}, largest between 20 and 40: {middle:.2e}")
+print("nominal peaks above 40:", nominal.peaks(1.0, "v", low=40.0))
+assert middle < 0.05 * first, "with nominal damping nothing between 20 and 40 should stand out"
+assert len(nominal.peaks(1.0, "v", low=40.0, high=46.0)) == 1, "a rise near the sixth critical speed"
+peaks_light = light.peaks(1.0, "v", low=25.0, high=45.0)
+print("with 1 % damping, peaks between 25 and 45:", peaks_light)
+assert len(peaks_light) >= 4, "four resonances between 25 and 45 with 1 % damping"
+at_critical = {f"{i + 1} ({c.whirl})": np.interp(c.speed, light.speeds, light.magnitude(1.0, "v"))
+               for i, c in enumerate(critical)}
+print({k: f"{v:.2e}" for k, v in at_critical.items()})
+backward = [v for k, v in list(at_critical.items())[2:5]]
+assert max(backward) < at_critical["6 (forward)"], "the backward resonances should be smaller than the forward one"
+print("Fig. 9: the paper's observations hold.")
+
+# %% [markdown]
+# **Try changing** the unbalance position, e.g. `rz.Unbalance(0.5, 0.4775, 1e-3)` (over the second
+# bearing): which resonances disappear? And compare $v$ with $w$: why are they different (hint:
+# $k_{yy} \neq k_{zz}$)?
+
+# %% [markdown]
+# ## 5. Truncating the modal sum
+#
+# In practice only the lowest modes are kept. `modes=k` keeps the $k$ lowest modes and their conjugate
+# partners; the error is measured in the mass norm against the direct solution.
+
+# %%
+kept = [2, 4, 6, 8, 12, 20]
+errors = [rz.unbalance_response(system, "0:50:51", unbalances=[unbalance], method="modal", modes=k)
+          .truncation_error.max() for k in kept]
+fig, ax = plt.subplots(figsize=(6, 3.5))
+ax.semilogy(kept, errors, "o-")
+ax.set(xlabel="modes kept k", ylabel="largest relative error (mass norm)", title="modal truncation, speeds 0-50")
+ax.grid(alpha=0.3, which="both")
+plt.show()
+
+# %% [markdown]
+# A handful of modes is not enough here: the static (stiffness) part of the response of the dropped
+# high modes adds up. That is one reason the paper prefers the direct route.
+#
+# ## 6. The unbalance explorer
+#
+# Move the damping scale (log slider; 0.01 is the paper's 1 % case), the unbalance position and the
+# station shown. Magnitude and phase of $v$ and $w$ are updated in place; the table lists the peaks of
+# $|v|$.
+
+# %%
+explorer = rz.widgets.UnbalanceExplorer(system, max_speed=50.0, count=201)
+explorer
+
+# %% [markdown]
+# **Try changing** the damping scale slowly from 1 to 0.01 and watch resonances 3–5 emerge; then put
+# the unbalance at $x = 0.5$.
+#
+# ## 7. A run-up in the time domain
+#
+# Real machines pass through their critical speeds while accelerating. `rz.run_up_response` integrates
+# Eq. (16) with $\Omega(t)$ rising at a constant rate (the unbalance load includes the
+# angular-acceleration term). A quick run-up passes the resonance before the amplitude has built up,
+# so the peak is lower and later than the steady one; the free vibration it leaves behind rings on
+# for a long time, because the first two modes are lightly damped ($\zeta \approx 0.002$–$0.003$, Table 1)
+# and beats with the forced response.
+#
+# **Try changing** the acceleration to 0.05 (four times slower, and a few seconds more to compute): the
+# peak comes closer to the steady curve.
+
+# %%
+run = rz.run_up_response(system, 0.0, 8.0, 0.2, unbalances=[unbalance], points_per_revolution=100, every=2)
+steady = rz.unbalance_response(system, "0:8:161", unbalances=[unbalance])
+run.plot(x=1.0, steady=steady)
+plt.show()
+
+# %% [markdown]
+# ## 8. Exercises
+
+# %% [markdown]
+# **Exercise 1.** By the direct route (Eq. (37)), compute $\hat q$ at the second critical speed
+#         $\Omega$ = `critical.speeds[1]` for the load $\Omega^2 Q_0$, then the amplitude $|\hat v(1)|$ at the disk;
+#         store it in `v_peak`.
+
+# %% tags=["exercise-starter"]
+v_peak = ...  # your code here
+
+# %% tags=["exercise-check"]
+if v_peak is ...:
+    print("Exercise 1: not answered yet.")
+else:
+    s2 = critical.speeds[1]
+    expected = rz.unbalance_response(system, [s2], unbalances=[unbalance], method="modal").magnitude(1.0, "v")[0]
+    assert np.isclose(v_peak, expected, rtol=1e-8), f"v_peak = {v_peak}, the modal route gives {expected}"
+    print(f"Exercise 1: correct! |v(1)| = {v_peak:.4g} L, {v_peak / unbalance.eccentricity:.1f} times the eccentricity.")
+
+# %% tags=["exercise-solution"]
+s2 = critical.speeds[1]
+D = system.K(s2) + 1j * s2 * (system.C(s2) + system.G(s2)) - s2**2 * system.M
+q2 = np.linalg.solve(D, s2**2 * Q0)
+v_peak = abs(system.bases["v"].values(np.array([1.0]))[0] @ q2[sl["v"]])
+
+# %% [markdown]
+# **Exercise 2.** Find the smallest number of kept modes $k$ among 10, 15, 20, 25, 30, 35 for which the truncation
+#         error stays below 1e-4 at every speed of `"0:50:51"`; store it in `k_small`.
+
+# %% tags=["exercise-starter"]
+k_small = ...  # your code here
+
+# %% tags=["exercise-check"]
+if k_small is ...:
+    print("Exercise 2: not answered yet.")
+else:
+    def worst(k):
+        return rz.unbalance_response(system, "0:50:51", unbalances=[unbalance], method="modal",
+                                     modes=k).truncation_error.max()
+    assert worst(k_small) < 1e-4, f"with k = {k_small} the error is {worst(k_small):.2e}"
+    if k_small > 10:
+        assert worst(k_small - 5) >= 1e-4, f"k = {k_small - 5} is already enough"
+    print(f"Exercise 2: correct! k = {k_small} of {system.n} modes.")
+
+# %% tags=["exercise-solution"]
+for k_small in (10, 15, 20, 25, 30, 35):
+    r = rz.unbalance_response(system, "0:50:51", unbalances=[unbalance], method="modal", modes=k_small)
+    if r.truncation_error.max() < 1e-4:
+        break
+
+# %% [markdown]
+# **Exercise 3.** With the explorer, cut the damping to 1 % and look at the response at the bearing-free span
+#         point $x = 0.25$: `explorer.set(damping_scale=0.01, at=0.25)`. Store the peak speeds
+#         `explorer.peaks` in `peaks_025`.
+
+# %% tags=["exercise-starter"]
+peaks_025 = ...  # your code here
+
+# %% tags=["exercise-check"]
+if peaks_025 is ...:
+    print("Exercise 3: not answered yet.")
+else:
+    ref = rz.unbalance_response(system, np.linspace(0, 50, 201), unbalances=[unbalance], damping_scale=0.01)
+    assert np.allclose(peaks_025, ref.peaks(0.25, "v")), f"{peaks_025} vs {ref.peaks(0.25, 'v')}"
+    print("Exercise 3: correct! The explorer shows rz.unbalance_response at the chosen x.")
+
+# %% tags=["exercise-solution"]
+explorer.set(damping_scale=0.01, at=0.25)
+peaks_025 = explorer.peaks
+
+# %% [markdown]
+# ## References
+# * Zirkelback & Ginsberg (2002), Section 5 (Eqs. 31–38) and Section 6 (Fig. 9).
+# * `SPEC.md` §7 (the $-i$ of Eq. 35 and the sign in Eq. 37); `help(rz.unbalance_response)`,
+#   `help(ritzedu.response.transient)`.
+# * Next: lesson 10 — writing your own bearing model.
