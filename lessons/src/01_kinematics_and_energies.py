@@ -73,15 +73,16 @@ system = rz.assemble(rotor, "legendre", 6)   # 6 polynomials per field, q = [q_v
 x, wq = system.nodes, system.weights          # the quadrature rule ritzedu integrates with
 slices = system.slices
 
-def coordinates(**fields):
+def coordinates(system, **fields):
     # Ritz coordinates q of given fields f(x) (orthonormal basis: q_j = integral of f psi_j)
+    x, wq = system.nodes, system.weights
     q = np.zeros(system.n)
     for name, f in fields.items():
-        q[slices[name]] = system.bases[name].values(x).T @ (wq * f(x))
+        q[system.slices[name]] = system.bases[name].values(x).T @ (wq * f(x))
     return q
 
 # a unit-velocity rigid translation in Y: v_t = 1 everywhere
-qdot = coordinates(v=lambda s: np.ones_like(s))
+qdot = coordinates(system, v=lambda s: np.ones_like(s))
 print("T = 1/2 qdot^T M qdot =", 0.5 * qdot @ system.M @ qdot)
 print("by hand from Eqs. (1)-(3): 1/2 (1 + mu_d) =", 0.5 * (1 + disk.mass_ratio))
 
@@ -104,7 +105,7 @@ print("Eq. (5):", 2 * kappa / ((1 + nu) * r**2), "  model file:", rotor.shaft.ka
 
 # %%
 # pure bending without shear: alpha = x - 1/2 and v = (x - 1/2)^2 / 2, so v' = alpha and alpha' = 1
-q = coordinates(v=lambda s: 0.5 * (s - 0.5) ** 2, alpha=lambda s: s - 0.5)
+q = coordinates(system, v=lambda s: 0.5 * (s - 0.5) ** 2, alpha=lambda s: s - 0.5)
 print("V = 1/2 q^T K_shaft q =", 0.5 * q @ system.K_shaft @ q, "  by hand from Eq. (4): 1/2")
 
 # %% [markdown]
@@ -139,63 +140,60 @@ print("force on the shaft (F_y, F_z) =", -(K_b @ motion + C_b @ velocity))
 # ## 5. Exercises
 
 # %% [markdown]
-# **Exercise 1.** A rigid translation in $Z$ with unit velocity ($\dot w = 1$ everywhere). Use `coordinates(...)`
-#         and `system.M` to compute its kinetic energy `T_z`.
+# **Exercise 1.** A rigid translation in $Z$ with unit velocity ($\dot w = 1$ everywhere). Write a function
+# `kinetic_energy_z(system)` that projects this motion with `coordinates(system, ...)` and returns its
+# kinetic energy $\frac12 \dot q^T M \dot q$. The check runs it on the lesson's rotor *and* on a second
+# rotor with another disk, and compares with Eqs. (1)-(3) by hand.
 
 # %% tags=["exercise-starter"]
-T_z = ...  # your code here
+def kinetic_energy_z(system):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if T_z is ...:
-    print("Exercise 1: not answered yet - replace ... above and run both cells.")
-else:
-    expected = 0.5 * (1 + disk.mass_ratio)   # Eqs. (1) and (3) by hand: shaft 1/2, disk mu_d/2
-    assert np.isclose(T_z, expected, rtol=1e-10), f"T_z = {T_z}, but Eqs. (1)-(3) give {expected}"
-    print("Exercise 1: correct!")
+from ritzedu.exercises import lesson01
+lesson01.ex1(kinetic_energy_z)
 
 # %% tags=["exercise-solution"]
-qdot_z = coordinates(w=lambda s: np.ones_like(s))
-T_z = 0.5 * qdot_z @ system.M @ qdot_z
+def kinetic_energy_z(system):
+    qdot_z = coordinates(system, w=lambda s: np.ones_like(s))
+    return 0.5 * qdot_z @ system.M @ qdot_z
 
 # %% [markdown]
-# **Exercise 2.** A pure shear field: $v = x$, $\alpha = 0$ (so $v' - \alpha = 1$). Compute its strain energy
-#         `V_shear` from `system.K_shaft`. What does Eq. (4) predict?
+# **Exercise 2.** A pure shear field: $v = x$, $\alpha = 0$ (so $v' - \alpha = 1$). Write `shear_energy(system)`
+# returning its strain energy $\frac12 q^T K_\text{shaft} q$. What does Eq. (4) predict? (The check uses a
+# second shaft with another $\kappa'$.)
 
 # %% tags=["exercise-starter"]
-V_shear = ...  # your code here
+def shear_energy(system):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if V_shear is ...:
-    print("Exercise 2: not answered yet.")
-else:
-    expected = 0.5 * rotor.shaft.kappa_prime   # Eq. (4): 1/2 kappa' * integral of 1^2
-    assert np.isclose(V_shear, expected, rtol=1e-10), f"V_shear = {V_shear}; Eq. (4) gives kappa'/2 = {expected}"
-    print("Exercise 2: correct!")
+lesson01.ex2(shear_energy)
 
 # %% tags=["exercise-solution"]
-q_shear = coordinates(v=lambda s: s)
-V_shear = 0.5 * q_shear @ system.K_shaft @ q_shear
+def shear_energy(system):
+    q_shear = coordinates(system, v=lambda s: s)
+    return 0.5 * q_shear @ system.K_shaft @ q_shear
 
 # %% [markdown]
-# **Exercise 3.** A cross-coupled bearing with `kyy=400, kzz=600, kyz=50, kzy=-50` (and no damping) is displaced
-#         by $w = 0.01$ only. Build it with `rz.Bearing(...)`, get its coefficients, and compute the force
-#         `F` $= (F_y, F_z)$ on the shaft (Eq. (6)).
+# **Exercise 3.** Write `bearing_force(bearing, w)`: the force $(F_y, F_z)$ on the shaft (Eq. (6)) from an
+# `rz.Bearing` without damping when the shaft is displaced by $w$ only (take the coefficients from
+# `bearing.model_instance().coefficients(0.0)`). Try it on `rz.Bearing(0.0, "linear", {"kyy": 400, "kzz": 600,
+# "kyz": 50, "kzy": -50})` with $w = 0.01$; the check also uses a bearing of its own.
 
 # %% tags=["exercise-starter"]
-F = ...  # your code here
+def bearing_force(bearing, w):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if F is ...:
-    print("Exercise 3: not answered yet.")
-else:
-    expected = np.array([-50 * 0.01, -600 * 0.01])   # Eq. (6): F_y = -k_yz w, F_z = -k_zz w
-    assert np.allclose(F, expected), f"F = {F}; Eq. (6) gives {expected} (mind the minus signs)"
-    print("Exercise 3: correct!")
+lesson01.ex3(bearing_force)
 
 # %% tags=["exercise-solution"]
-cc = rz.Bearing(0.0, "linear", {"kyy": 400, "kzz": 600, "kyz": 50, "kzy": -50})
-K_cc, C_cc = cc.model_instance().coefficients(0.0)
-F = -(K_cc @ np.array([0.0, 0.01]))
+def bearing_force(bearing, w):
+    K, C = bearing.model_instance().coefficients(0.0)
+    return -(K @ np.array([0.0, w]))
+
+print(bearing_force(rz.Bearing(0.0, "linear", {"kyy": 400, "kzz": 600, "kyz": 50, "kzy": -50}), 0.01))
 
 # %% [markdown]
 # ## References

@@ -128,66 +128,67 @@ plt.show()
 # ## 5. Exercises
 
 # %% [markdown]
-# **Exercise 1.** Every flexible free-free mode of the textbook form has $\psi(0) = 2$ and $|\psi(1)| = 2$.
-#         Evaluate ritzedu's basis with $N = 40$ at the two ends and store the absolute values of the
-#         flexible modes ($j \ge 3$) in `ends`, an array of shape `(2, 38)`.
+# **Exercise 1.** Every flexible free-free mode has $\psi(0) = 2$ and $|\psi(1)| = 2$. Write
+# `flexible_values(n, x)`: the values of the flexible modes ($j \ge 3$) of ritzedu's free-free basis with
+# $N = n$ at the points `x`, an array of shape `(len(x), n - 2)`. Look at `np.abs(flexible_values(40, np.array([0.0, 1.0])))`.
+# The check compares with the closed form at small $N$ and at interior points of its choice, and with
+# $|\psi| = 2$ at the ends for $N = 40$.
 
 # %% tags=["exercise-starter"]
-ends = ...  # your code here
+def flexible_values(n, x):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if ends is ...:
-    print("Exercise 1: not answered yet.")
-else:
-    ends = np.asarray(ends)
-    assert ends.shape == (2, 38), f"ends has shape {ends.shape}, expected (2, 38)"
-    worst = np.abs(ends - 2.0).max()
-    assert worst < 1e-9, f"an end value differs from 2 by {worst:.2e}"
-    print("Exercise 1: correct! (the stable form is exact at the ends even for beta ~ 120)")
+from ritzedu.exercises import lesson02
+lesson02.ex1(flexible_values)
 
 # %% tags=["exercise-solution"]
-ends = np.abs(eb.build(40, "displacement").values(np.array([0.0, 1.0]))[:, 2:])
+def flexible_values(n, x):
+    return eb.build(n, "displacement").values(np.asarray(x, dtype=float))[:, 2:]
+
+print(np.abs(flexible_values(40, np.array([0.0, 1.0]))).round(12).max())
 
 # %% [markdown]
-# **Exercise 2.** Using `textbook_mode` and `free_free_roots`, find the smallest $N$ (index of the last
-#         function, $N = k + 2$) at which the textbook form's value at $x = 1$ is wrong by more than 1 %,
-#         i.e. $\big||\psi(1)| - 2\big| > 0.02$. Store it in `N_fail`.
+# **Exercise 2.** Using `textbook_mode` and `free_free_roots`, write `first_failure(tolerance)`: the smallest
+# $N$ (index of the last function, $N = k + 2$) at which the textbook form's value at $x = 1$ is wrong by more
+# than `tolerance`, i.e. $\big||\psi(1)| - 2\big| >$ `tolerance`. What is `first_failure(0.02)` (1 %)? The check
+# tries three tolerances.
 
 # %% tags=["exercise-starter"]
-N_fail = ...  # your code here
+def first_failure(tolerance):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if N_fail is ...:
-    print("Exercise 2: not answered yet.")
-else:
-    r30 = free_free_roots(30)
-    bad = [k + 3 for k in range(30) if abs(abs(textbook_mode(1.0, r30[k])) - 2.0) > 0.02]
-    assert N_fail == bad[0], f"N_fail = {N_fail}, but the first N with an error above 1 % is {bad[0]}"
-    print(f"Exercise 2: correct! The textbook form breaks at N = {N_fail}.")
+lesson02.ex2(first_failure)
 
 # %% tags=["exercise-solution"]
-r30 = free_free_roots(30)
-N_fail = next(k + 3 for k in range(30) if abs(abs(textbook_mode(1.0, r30[k])) - 2.0) > 0.02)
+def first_failure(tolerance):
+    r40 = free_free_roots(40)
+    return next(k + 3 for k in range(40) if abs(abs(textbook_mode(1.0, r40[k])) - 2.0) > tolerance)
+
+print(first_failure(0.02))
 
 # %% [markdown]
-# **Exercise 3.** Products of two Legendre polynomials of degree $\le 39$ have degree $\le 78$, which an $n$-point
-#         Gauss rule integrates exactly when $2n - 1 \ge 78$. Build the Gram matrix of the Legendre basis with
-#         $N = 40$ using the smallest such $n$ and store $\max|G - I|$ in `gram_error`.
+# **Exercise 3.** Products of two Legendre polynomials of degree $\le 39$ have degree $\le 78$, which an
+# $n$-point Gauss rule integrates exactly when $2n - 1 \ge 78$. Write `gram(n, points)`: the Gram matrix
+# $G_{jk} = \int_0^1 \psi_j\psi_k\,dx$ of the Legendre basis with $N = n$, integrated by numpy's `points`-point
+# Gauss rule mapped to $[0, 1]$. Compare `gram(40, 40)` and `gram(40, 39)` with the identity. The check also
+# uses too few points, where $G \ne I$.
 
 # %% tags=["exercise-starter"]
-gram_error = ...  # your code here
+def gram(n, points):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if gram_error is ...:
-    print("Exercise 3: not answered yet.")
-else:
-    assert gram_error < 1e-12, f"max |G - I| = {gram_error:.2e}: use at least 40 Gauss points"
-    print("Exercise 3: correct!")
+lesson02.ex3(gram)
 
 # %% tags=["exercise-solution"]
-n40, w40 = np.polynomial.legendre.leggauss(40)
-L = rz.bases.get_family("legendre").build(40, "displacement").values(0.5 * (n40 + 1))
-gram_error = np.abs(L.T @ (0.5 * w40[:, None] * L) - np.eye(40)).max()
+def gram(n, points):
+    nodes, weights = np.polynomial.legendre.leggauss(points)
+    L = rz.bases.get_family("legendre").build(n, "displacement").values(0.5 * (nodes + 1))
+    return L.T @ (0.5 * weights[:, None] * L)
+
+print(np.abs(gram(40, 40) - np.eye(40)).max(), np.abs(gram(40, 39) - np.eye(40)).max())
 
 # %% [markdown]
 # ## References

@@ -148,69 +148,70 @@ print("tip deflection v(1) =", v[-1])
 # ## 5. Exercises
 
 # %% [markdown]
-# **Exercise 1.** Build $\bar B$ from Eq. (11) yourself — shaft part $\frac{r^2}{2} I$ (the basis is orthonormal)
-#         plus the disk term — and store in `gyro_ok` whether the $\alpha$-row/$\beta$-column block of
-#         `system.G1` equals $-\bar B$ and the $\beta$-row/$\alpha$-column block equals $+\bar B^T$ (Eq. (19)).
+# **Exercise 1.** Write `gyro_bar(system)`: $\bar B$ from Eq. (11) built by hand — shaft part
+# $\frac{r^2}{2} I$ (the basis is orthonormal) plus the disk term $\mu_d r_L^2\, \phi(x_d)\phi(x_d)^T$ — from
+# `system.rotor` and `system.bases["alpha"]`. Compare it with the $\alpha$-row/$\beta$-column block of
+# `system.G1` (it should be $-\bar B$) and with the $\beta$/$\alpha$ block ($+\bar B^T$, Eq. (19)). The check
+# runs your function on a second rotor too.
 
 # %% tags=["exercise-starter"]
-gyro_ok = ...  # your code here
+def gyro_bar(system):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if gyro_ok is ...:
-    print("Exercise 1: not answered yet.")
-else:
-    assert gyro_ok is True or gyro_ok == True, "G1 should hold -Bbar in the (alpha, beta) block and +Bbar^T in (beta, alpha)"
-    print("Exercise 1: correct!")
+from ritzedu.exercises import lesson03
+lesson03.ex1(gyro_bar)
 
 # %% tags=["exercise-solution"]
-phi_d = system.bases["alpha"].values(np.array([disk.x]))[0]
-Bbar = 0.5 * rotor.shaft.radius**2 * np.eye(10) + disk.mass_ratio * disk.polar_gyration**2 * np.outer(phi_d, phi_d)
-gyro_ok = bool(np.allclose(system.G1[sl["alpha"], sl["beta"]], -Bbar)
-               and np.allclose(system.G1[sl["beta"], sl["alpha"]], Bbar.T))
+def gyro_bar(system):
+    rotor = system.rotor
+    B = 0.5 * rotor.shaft.radius**2 * np.eye(system.sizes["alpha"])
+    for d in rotor.disks:
+        phi_d = system.bases["alpha"].values(np.array([d.x]))[0]
+        B = B + d.mass_ratio * d.polar_gyration**2 * np.outer(phi_d, phi_d)
+    return B
+
+print(np.allclose(system.G1[sl["alpha"], sl["beta"]], -gyro_bar(system)))
 
 # %% [markdown]
-# **Exercise 2.** Compute $\hat K^{(ww)}$ from Eq. (15) — the sum over both bearings of
-#         $k_{zz,b}\,\psi(x_b)\psi(x_b)^T$ — and store it in `K_hat_ww` (shape (10, 10)).
+# **Exercise 2.** Write `bearing_ww(system)`: $\hat K^{(ww)}$ from Eq. (15) — the sum over the bearings of
+# $k_{zz,b}\,\psi(x_b)\psi(x_b)^T$ — from `system.rotor.bearings` and `system.bases["w"]` (shape (10, 10) for
+# the lesson's system). The check compares it with the bearing part of $K$ on two rotors.
 
 # %% tags=["exercise-starter"]
-K_hat_ww = ...  # your code here
+def bearing_ww(system):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if K_hat_ww is ...:
-    print("Exercise 2: not answered yet.")
-else:
-    got = (system.K(0.0) - system.K_shaft)[sl["w"], sl["w"]]
-    assert np.shape(K_hat_ww) == (10, 10), f"K_hat_ww has shape {np.shape(K_hat_ww)}, expected (10, 10)"
-    assert np.allclose(K_hat_ww, got), "K_hat_ww differs from the bearing part of K in the w-w block"
-    print("Exercise 2: correct!")
+lesson03.ex2(bearing_ww)
 
 # %% tags=["exercise-solution"]
-K_hat_ww = sum(b.params["kzz"] * np.outer(system.bases["w"].values(np.array([b.x]))[0],
-                                          system.bases["w"].values(np.array([b.x]))[0])
-               for b in rotor.bearings)
+def bearing_ww(system):
+    total = 0.0
+    for b in system.rotor.bearings:
+        psi_b = system.bases["w"].values(np.array([b.x]))[0]
+        total = total + b.params["kzz"] * np.outer(psi_b, psi_b)
+    return total
 
 # %% [markdown]
 # **Exercise 3.** A free shaft has rigid-body motions that cost no strain energy: in each plane a translation
-#         and a rotation with $v' = \alpha$ constant. Count the (numerically) zero eigenvalues of
-#         `system.K_shaft` and of `system.K(0.0)` (threshold $10^{-8}$ times the largest) and store them in
-#         `zeros_shaft` and `zeros_supported`.
+# and a rotation with $v' = \alpha$ constant. Write `count_zero(A)`: the number of (numerically) zero
+# eigenvalues of a symmetric matrix `A` (threshold $10^{-8}$ times the largest magnitude). How many has
+# `system.K_shaft`, how many `system.K(0.0)`? The check also hands your function matrices of its own.
 
 # %% tags=["exercise-starter"]
-zeros_shaft, zeros_supported = ..., ...  # your code here
+def count_zero(A):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if zeros_shaft is ...:
-    print("Exercise 3: not answered yet.")
-else:
-    assert zeros_shaft == 4, f"zeros_shaft = {zeros_shaft}: two rigid-body modes per plane make 4"
-    assert zeros_supported == 0, f"zeros_supported = {zeros_supported}: two bearings hold every rigid motion"
-    print("Exercise 3: correct!")
+lesson03.ex3(count_zero)
 
 # %% tags=["exercise-solution"]
 def count_zero(A):
     e = np.abs(np.linalg.eigvalsh(A))
     return int(np.sum(e < 1e-8 * e.max()))
-zeros_shaft, zeros_supported = count_zero(system.K_shaft), count_zero(system.K(0.0))
+
+print(count_zero(system.K_shaft), count_zero(system.K(0.0)))
 
 # %% [markdown]
 # ## References

@@ -116,63 +116,70 @@ print("stable:", result.stable)
 # ## 5. Exercises
 
 # %% [markdown]
-# **Exercise 1.** From the eigenvalue of mode 3, compute its damping ratio $\zeta = -\mathrm{Re}\lambda/|\lambda|$
-#         and store it in `zeta_3`.
+# **Exercise 1.** Write `damping_ratio(eigenvalue)`: $\zeta = -\mathrm{Re}\lambda/|\lambda|$. Apply it to mode 3,
+# `result.eigenvalues[2]`. The check also feeds it eigenvalues of its own.
 
 # %% tags=["exercise-starter"]
-zeta_3 = ...  # your code here
+def damping_ratio(eigenvalue):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if zeta_3 is ...:
-    print("Exercise 1: not answered yet.")
-else:
-    assert np.isclose(zeta_3, result.damping_ratios[2], rtol=1e-10), \
-        f"zeta_3 = {zeta_3}, ritzedu reports {result.damping_ratios[2]} (mode 3 is index 2)"
-    print("Exercise 1: correct!")
+from ritzedu.exercises import lesson04
+lesson04.ex1(damping_ratio)
 
 # %% tags=["exercise-solution"]
-lam3 = result.eigenvalues[2]
-zeta_3 = -lam3.real / abs(lam3)
+def damping_ratio(eigenvalue):
+    return -eigenvalue.real / abs(eigenvalue)
+
+print(damping_ratio(result.eigenvalues[2]))
 
 # %% [markdown]
-# **Exercise 2.** Check Eq. (28) for modes 1 and 2 by hand: compute `s11` $= \tilde\Phi_1^T S\Phi_1$ and
-#         `s12` $= \tilde\Phi_1^T S\Phi_2$ from `result.left_vectors`, `result.vectors` and `S`.
+# **Exercise 2.** Check Eq. (28) by hand: write `s_products(left, right, S)`, the matrix of all products
+# $\tilde\Phi_j^T S\,\Phi_k$ for the columns of `left` and `right`, and look at
+# `s_products(result.left_vectors, result.vectors, S)`. The check also uses vectors and a matrix of its own.
 
 # %% tags=["exercise-starter"]
-s11, s12 = ..., ...  # your code here
+def s_products(left, right, S):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if s11 is ...:
-    print("Exercise 2: not answered yet.")
-else:
-    assert np.isclose(s11, 1.0, atol=1e-8), f"s11 = {s11}: the left vectors are normalised so this is 1"
-    assert abs(s12) < 1e-8, f"s12 = {s12}: different modes are S-orthogonal"
-    print("Exercise 2: correct!")
+lesson04.ex2(s_products)
 
 # %% tags=["exercise-solution"]
-L, P2 = result.left_vectors, result.vectors
-s11 = L[:, 0] @ S @ P2[:, 0]
-s12 = L[:, 0] @ S @ P2[:, 1]
+def s_products(left, right, S):
+    return left.T @ S @ right
+
+P = s_products(result.left_vectors, result.vectors, S)
+print("diagonal:", np.round(P.diagonal()[:3], 10), " largest off-diagonal:", np.abs(P - np.diag(P.diagonal())).max())
 
 # %% [markdown]
-# **Exercise 3.** Without damping the system is conservative (gyroscopic forces do no work), so every eigenvalue
-#         is purely imaginary. Remove the damping of both bearings, assemble, run `rz.modal` at speed 20 and
-#         store the largest $|\mathrm{Re}\,\lambda| / |\lambda|$ over all modes in `max_real`.
+# **Exercise 3.** Without damping the system is conservative (gyroscopic forces do no work), so every
+# eigenvalue is purely imaginary. Write `undamped(rotor)`, a copy of a rotor with $c_{yy} = c_{zz} = 0$ on every
+# bearing (`rotor.with_bearing(i, ...)`), and `max_real_part(rotor, speed)`: assemble with `"free-free-eb"`,
+# $N = 10$, run `rz.modal` and return the largest $|\mathrm{Re}\,\lambda| / |\lambda|$ over all modes
+# (`.all_eigenvalues`). Compare `max_real_part(rotor, 20.0)` with `max_real_part(undamped(rotor), 20.0)`.
 
 # %% tags=["exercise-starter"]
-max_real = ...  # your code here
+def undamped(rotor):
+    return ...  # your code here
+
+def max_real_part(rotor, speed):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if max_real is ...:
-    print("Exercise 3: not answered yet.")
-else:
-    assert max_real < 1e-8, f"max_real = {max_real:.2e}: did you remove cyy and czz from both bearings?"
-    print("Exercise 3: correct! Gyroscopic coupling alone neither adds nor removes energy.")
+lesson04.ex3(undamped, max_real_part)
 
 # %% tags=["exercise-solution"]
-undamped = rotor.with_bearing(0, cyy=0.0, czz=0.0).with_bearing(1, cyy=0.0, czz=0.0)
-ev = rz.modal(rz.assemble(undamped, "free-free-eb", 10), speed=20.0).all_eigenvalues
-max_real = np.max(np.abs(ev.real) / np.abs(ev))
+def undamped(rotor):
+    for i in range(len(rotor.bearings)):
+        rotor = rotor.with_bearing(i, cyy=0.0, czz=0.0)
+    return rotor
+
+def max_real_part(rotor, speed):
+    ev = rz.modal(rz.assemble(rotor, "free-free-eb", 10), speed=speed).all_eigenvalues
+    return np.max(np.abs(ev.real) / np.abs(ev))
+
+print(max_real_part(rotor, 20.0), max_real_part(undamped(rotor), 20.0))
 
 # %% [markdown]
 # ## References

@@ -1,0 +1,162 @@
+"""Self-checks for the lesson exercises (``lessons/src/NN_*.py``), one module per lesson.
+
+A check recomputes from the student's own work: it calls the student's function on the lesson's
+rotor *and* on a second rotor (or on inputs the check chooses), or it checks structure and value
+together, so that no constant, no number quoted in the prompt and no unedited starter passes.
+
+Each check is a plain function decorated with :func:`exercise`; it raises :class:`Hint` with a
+message that says what to look at, and returns a short remark when the answer is right. The
+decorated object, called from a notebook cell, *prints* one line::
+
+    Exercise 2: not answered yet.           # an answer is ``...`` or a function returning ``...``
+    Exercise 2: not yet - <hint>            # wrong: what is off and where to look
+    Exercise 2: correct! <remark>
+
+and ``.grade(...)`` returns the :class:`Verdict` instead, which is how
+``tests/test_lesson_exercises.py`` feeds trivial answers to every check without running a notebook.
+Checks never raise on a wrong answer: an error inside the student's code becomes a hint that names it.
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["Hint", "Verdict", "exercise", "call", "require", "close", "unanswered", "lesson_rotor",
+           "second_rotor"]
+
+
+class Hint(Exception):
+    """The answer is wrong; the message says what is off and what would be right."""
+
+
+class _Unanswered(Exception):
+    pass
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """Outcome of one self-check: ``status`` is "correct", "hint" or "unanswered"."""
+
+    number: int
+    status: str
+    message: str = ""
+
+    @property
+    def correct(self) -> bool:
+        return self.status == "correct"
+
+    def __str__(self) -> str:
+        if self.status == "unanswered":
+            return f"Exercise {self.number}: not answered yet - replace ... above and run both cells."
+        if self.status == "hint":
+            return f"Exercise {self.number}: not yet - {self.message}"
+        return f"Exercise {self.number}: correct! {self.message}".rstrip()
+
+
+def unanswered(value) -> bool:
+    """True for the starter's placeholder ``...``."""
+    return value is Ellipsis
+
+
+def call(function, *args, name: str = "your function"):
+    """Call the student's function; its ``...`` (an unedited starter body) means "not answered"."""
+    if unanswered(function):
+        raise _Unanswered
+    if not callable(function):
+        raise Hint(f"{name} should be a function (def ...), not the value {function!r}: "
+                   "the check calls it on a second rotor")
+    try:
+        value = function(*args)
+    except (Hint, _Unanswered):
+        raise
+    except Exception as err:  # the student's code failed: say where, do not crash the lesson
+        raise Hint(f"{name}{args!r:.80} raised {type(err).__name__}: {err}") from None
+    if unanswered(value):
+        raise _Unanswered
+    if value is None:
+        raise Hint(f"{name} returned None: end it with return ...")
+    return value
+
+
+def require(condition, message: str) -> None:
+    if not condition:
+        raise Hint(message)
+
+
+def close(got, want, what: str, rtol: float = 1e-8, atol: float = 0.0) -> np.ndarray:
+    """``got`` has ``want``'s shape and agrees with it; otherwise a hint naming ``what``."""
+    want = np.asarray(want)
+    try:
+        got = np.asarray(got)
+        if got.dtype.kind not in "biufc":
+            got = got.astype(float)
+    except (TypeError, ValueError):
+        raise Hint(f"{what} should be a number or array of numbers, not {type(got).__name__}") from None
+    if got.shape != want.shape:
+        raise Hint(f"{what} has shape {got.shape}, expected {want.shape}")
+    if not np.all(np.isfinite(got)):
+        raise Hint(f"{what} contains inf or nan")
+    if not np.allclose(got, want, rtol=rtol, atol=atol):
+        worst = np.max(np.abs(got - want))
+        shown = np.array2string(want, precision=6, threshold=6) if want.size > 1 else f"{want.item():.8g}"
+        raise Hint(f"{what} is off by up to {worst:.3g}; the check computes {shown}")
+    return got
+
+
+def exercise(number: int):
+    """Decorate a check ``f(*answers) -> remark``: calling it prints the verdict, ``.grade`` returns it."""
+
+    def decorate(check):
+        @functools.wraps(check)
+        def grade(*answers) -> Verdict:
+            if any(unanswered(a) for a in answers):
+                return Verdict(number, "unanswered")
+            try:
+                remark = check(*answers)
+            except _Unanswered:
+                return Verdict(number, "unanswered")
+            except Hint as hint:
+                return Verdict(number, "hint", str(hint))
+            except Exception as err:  # a malformed answer (wrong type, missing attribute)
+                return Verdict(number, "hint", f"the check could not use your answer: {type(err).__name__}: {err}")
+            return Verdict(number, "correct", remark or "")
+
+        @functools.wraps(check)
+        def show(*answers) -> None:
+            print(grade(*answers))
+
+        show.grade = grade
+        show.number = number
+        return show
+
+    return decorate
+
+
+@functools.lru_cache(maxsize=None)
+def lesson_rotor():
+    """The paper's Fig. 2 rotor, as every lesson loads it."""
+    from ritzedu.model import load
+
+    return load("lee2002")
+
+
+@functools.lru_cache(maxsize=None)
+def second_rotor():
+    """Another rotor the checks rerun the student's code on: lighter disk, further in, other bearings.
+
+    Its numbers are the check's choice, not the lesson's, so an answer typed in for the lesson's rotor
+    fails here.
+    """
+    from ritzedu.model.edit import with_parameter
+
+    rotor = lesson_rotor()
+    for path, value in (("disks[0].mass_ratio", 0.31), ("disks[0].x", 0.85),
+                        ("disks[0].polar_gyration", 0.09), ("disks[0].transverse_gyration", 0.064),
+                        ("shaft.kappa_prime", 1500.0), ("shaft.radius", 0.0365)):
+        rotor = with_parameter(rotor, path, value)
+    for i, (kyy, kzz, c) in enumerate(((300.0, 820.0, 3.1), (520.0, 610.0, 7.4))):
+        rotor = rotor.with_bearing(i, kyy=kyy, kzz=kzz, cyy=c, czz=1.3 * c)
+    return rotor
