@@ -91,62 +91,57 @@ explorer
 # ## 5. Exercises
 
 # %% [markdown]
-# **Exercise 1.** With isotropic bearings ($k_{zz} = k_{yy} = 407.4$ on both) the rotor is axisymmetric, so at
-#         zero speed each forward/backward pair has one frequency. Build that rotor, run `rz.modal` at
-#         speed 0 and store the first two whirl frequencies in `f1, f2`.
+# **Exercise 1.** With isotropic bearings ($k_{zz} = k_{yy} = k$ on both) the rotor is axisymmetric, so at zero
+# speed each forward/backward pair has one frequency. Write `rest_frequencies(k)`: build that rotor from
+# `rotor` with `with_bearing`, run `rz.modal` at speed 0 (`"free-free-eb"`, $N = 10$) and return the first two
+# whirl frequencies. Try `rest_frequencies(407.4)`; the check tries another $k$ too.
 
 # %% tags=["exercise-starter"]
-f1, f2 = ..., ...  # your code here
+def rest_frequencies(k):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if f1 is ...:
-    print("Exercise 1: not answered yet.")
-else:
-    assert abs(f1 - f2) < 1e-6 * abs(f1), f"f1 = {f1}, f2 = {f2}: an axisymmetric rotor has equal pairs at rest"
-    print("Exercise 1: correct! The anisotropy k_yy != k_zz is what splits them in Fig. 3 at zero speed.")
+from ritzedu.exercises import lesson05
+lesson05.ex1(rest_frequencies)
 
 # %% tags=["exercise-solution"]
-iso = rotor.with_bearing(0, kzz=407.4).with_bearing(1, kzz=407.4)
-f1, f2 = rz.modal(rz.assemble(iso, "free-free-eb", 10), speed=0.0).frequencies[:2]
+def rest_frequencies(k):
+    iso = rotor.with_bearing(0, kyy=k, kzz=k).with_bearing(1, kyy=k, kzz=k)
+    return rz.modal(rz.assemble(iso, "free-free-eb", 10), speed=0.0).frequencies[:2]
+
+print(rest_frequencies(407.4))
 
 # %% [markdown]
 # **Exercise 2.** The explorer is the package: set its $k_{yy}$ slider to 600 with `explorer.set(kyy=600.0)` and
-#         store `explorer.critical.speeds` in `explorer_speeds`.
+# store `explorer.critical.speeds` in `explorer_speeds`. The check reads the slider and recomputes the table.
 
 # %% tags=["exercise-starter"]
 explorer_speeds = ...  # your code here
 
 # %% tags=["exercise-check"]
-if explorer_speeds is ...:
-    print("Exercise 2: not answered yet.")
-else:
-    stiffer = rotor.with_bearing(0, kyy=600.0).with_bearing(1, kyy=600.0)
-    reference = rz.campbell(rz.assemble(stiffer, "free-free-eb", 10), max_speed=50.0, count=100).critical_speeds()
-    assert np.allclose(explorer_speeds, reference.speeds, rtol=1e-8), \
-        f"explorer {explorer_speeds} vs campbell {reference.speeds}"
-    print("Exercise 2: correct! The explorer's table is ritzedu.campbell's, for the changed rotor.")
+lesson05.ex2(explorer, explorer_speeds)
 
 # %% tags=["exercise-solution"]
 explorer.set(kyy=600.0)
 explorer_speeds = explorer.critical.speeds
 
 # %% [markdown]
-# **Exercise 3.** Convert the first critical speed to rpm by hand: $\Omega$ is in units of $1/\tau$ rad/s and
-#         $\tau$ = `rotor.scales.tau`. Store the result in `rpm_1`.
+# **Exercise 3.** Write `to_rpm(speed, tau)`: a dimensionless spin speed $\Omega$ is in units of $1/\tau$ rad/s, so
+# convert it to revolutions per minute by hand. Apply it to `critical.speeds[0]` with $\tau$ =
+# `rotor.scales.tau` and compare with the table's rpm column.
 
 # %% tags=["exercise-starter"]
-rpm_1 = ...  # your code here
+def to_rpm(speed, tau):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if rpm_1 is ...:
-    print("Exercise 3: not answered yet.")
-else:
-    expected = critical.to_dict()[0]["speed_rpm"]
-    assert np.isclose(rpm_1, expected, rtol=1e-10), f"rpm_1 = {rpm_1}, expected {expected}"
-    print(f"Exercise 3: correct! {rpm_1:.0f} rpm.")
+lesson05.ex3(to_rpm)
 
 # %% tags=["exercise-solution"]
-rpm_1 = critical.speeds[0] / rotor.scales.tau * 60 / (2 * np.pi)
+def to_rpm(speed, tau):
+    return speed / tau * 60 / (2 * np.pi)
+
+print(to_rpm(critical.speeds[0], rotor.scales.tau), critical.to_dict()[0]["speed_rpm"])
 
 # %% [markdown]
 # ## References

@@ -151,78 +151,68 @@ print("forward critical speed of the same rotor:", critical.speeds[1])
 # ## 6. Exercises
 
 # %% [markdown]
-# **Exercise 1.** From the log decrement $\delta$ of critical speed 3 in Table 1 (`critical[2].log_decrement`),
-#         recover its damping ratio by inverting $\delta = 2\pi\zeta/\sqrt{1-\zeta^2}$; store it in `zeta_3`.
+# **Exercise 1.** Write `zeta_from_delta(delta)`, the damping ratio recovered from a log decrement by
+# inverting $\delta = 2\pi\zeta/\sqrt{1-\zeta^2}$, and apply it to critical speed 3 of Table 1
+# (`critical[2].log_decrement`). The check also uses decrements of its own.
 
 # %% tags=["exercise-starter"]
-zeta_3 = ...  # your code here
+def zeta_from_delta(delta):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if zeta_3 is ...:
-    print("Exercise 1: not answered yet.")
-else:
-    assert np.isclose(zeta_3, critical[2].damping_ratio, rtol=1e-8), \
-        f"zeta_3 = {zeta_3}, Table 1 says {critical[2].damping_ratio}"
-    print(f"Exercise 1: correct! zeta = {zeta_3:.4f}: the most strongly damped critical speed.")
+from ritzedu.exercises import lesson06
+lesson06.ex1(zeta_from_delta)
 
 # %% tags=["exercise-solution"]
-d = critical[2].log_decrement
-zeta_3 = d / np.sqrt(4 * np.pi**2 + d**2)
+def zeta_from_delta(delta):
+    return delta / np.sqrt(4 * np.pi**2 + delta**2)
+
+print(zeta_from_delta(critical[2].log_decrement), critical[2].damping_ratio)
 
 # %% [markdown]
-# **Exercise 2.** Give both bearings of Lee's rotor the constant cross-coupling $q = 40$ ($k_{yz} = 40$,
-#         $k_{zy} = -40$), run `rz.stability` up to speed 50 with `terms=8`, and store the onset speed in
-#         `onset_40`. The check compares it with the stability map of section 4.
+# **Exercise 2.** Write `onset_for(q)`: give both bearings of Lee's rotor the constant cross-coupling $q$
+# ($k_{yz} = q$, $k_{zy} = -q$), run `rz.stability` up to speed 50 with `count=51, terms=8`, and return the onset
+# speed. Compare `onset_for(40.0)` with the stability map of section 4; the check recomputes two values of $q$.
 
 # %% tags=["exercise-starter"]
-onset_40 = ...  # your code here
+def onset_for(q):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if onset_40 is ...:
-    print("Exercise 2: not answered yet.")
-else:
-    i = int(np.argmin(np.abs(smap.values - 40.0)))
-    assert onset_40 is not None, "the rotor should be unstable below speed 50 with q = 40"
-    assert np.isclose(onset_40, smap.onset_speeds[i], rtol=1e-3), \
-        f"onset_40 = {onset_40}, the map says {smap.onset_speeds[i]}"
-    print(f"Exercise 2: correct! Unstable above speed {onset_40:.4f}.")
+lesson06.ex2(onset_for)
 
 # %% tags=["exercise-solution"]
-coupled = rotor
-for i in range(2):
-    coupled = coupled.with_bearing(i, kyz=40.0, kzy=-40.0)
-onset_40 = rz.stability(coupled, max_speed=50.0, count=51, terms=8).onset_speed
+def onset_for(q):
+    coupled = rotor
+    for i in range(2):
+        coupled = coupled.with_bearing(i, kyz=q, kzy=-q)
+    return rz.stability(coupled, max_speed=50.0, count=51, terms=8).onset_speed
+
+print(onset_for(40.0), smap.onset_speeds[int(np.argmin(np.abs(smap.values - 40.0)))])
 
 # %% [markdown]
 # **Exercise 3.** Internal damping alone, on a symmetric rotor, goes unstable exactly at the forward critical
-#         speed. Make both bearings isotropic ($k_{zz} = 407.4$) and undamped ($c_{yy} = c_{zz} = 0$), set
-#         `shaft.internal_damping` to 0.01, and store `rz.stability(..., max_speed=10, count=41).onset_speed`
-#         (N = 10) in `onset_iso`.
+# speed. Write `internal_onset(k)`: make both bearings isotropic ($k_{yy} = k_{zz} = k$) and undamped
+# ($c_{yy} = c_{zz} = 0$), set `shaft.internal_damping` to 0.01 with `with_parameter`, and return
+# `rz.stability(..., max_speed=10, count=41).onset_speed` (N = 10). Try $k = 407.4$; the check tries a second $k$
+# and compares with the forward critical speed.
 
 # %% tags=["exercise-starter"]
-onset_iso = ...  # your code here
+def internal_onset(k):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if onset_iso is ...:
-    print("Exercise 3: not answered yet.")
-else:
-    iso = rotor
-    for i in range(2):
-        iso = iso.with_bearing(i, kzz=407.4, cyy=0.0, czz=0.0)
-    forward = [c.speed for c in rz.campbell(rz.assemble(iso, "free-free-eb", 10), max_speed=10.0,
-                                            count=41).critical_speeds() if c.whirl == "forward"]
-    assert onset_iso is not None, "the rotor should be unstable below speed 10"
-    assert np.isclose(onset_iso, forward[0], rtol=1e-4), \
-        f"onset {onset_iso} vs forward critical speed {forward[0]}: did you make the bearings isotropic?"
-    print("Exercise 3: correct! The rotating shaft sees the forward whirl at omega - Omega, "
-          "which changes sign at the critical speed.")
+lesson06.ex3(internal_onset)
 
 # %% tags=["exercise-solution"]
-iso = rotor
-for i in range(2):
-    iso = iso.with_bearing(i, kzz=407.4, cyy=0.0, czz=0.0)
-iso = with_parameter(iso, "shaft.internal_damping", 0.01)
-onset_iso = rz.stability(iso, max_speed=10.0, count=41).onset_speed
+def internal_onset(k):
+    iso = rotor
+    for i in range(2):
+        iso = iso.with_bearing(i, kyy=k, kzz=k, cyy=0.0, czz=0.0)
+    iso = with_parameter(iso, "shaft.internal_damping", 0.01)
+    return rz.stability(iso, max_speed=10.0, count=41).onset_speed
+
+print(internal_onset(407.4))
 
 # %% [markdown]
 # ## References

@@ -210,60 +210,58 @@ explorer
 # ## 9. Exercises
 
 # %% [markdown]
-# **Exercise 1.** From `families` (section 3), find the smallest $N$ at which the piecewise family's largest
-#         relative error drops below $10^{-3}$ and stays there; store it in `n_piecewise`.
+# **Exercise 1.** Write `terms_to_stay(study, name, tolerance)`: the smallest $N$ of `study.terms` from which the
+# largest relative error over the critical speeds (`study.errors(name)`, one row per $N$) is below `tolerance`
+# and *stays* there for every larger $N$ (a critical speed not found, `nan`, counts as not converged);
+`None` if it never does. Apply it to `families` (section 3) for the
+# piecewise family and $10^{-3}$. The check also hands it a study whose errors dip and rise again.
 
 # %% tags=["exercise-starter"]
-n_piecewise = ...  # your code here
+def terms_to_stay(study, name, tolerance):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if n_piecewise is ...:
-    print("Exercise 1: not answered yet.")
-else:
-    expected = families.terms_to_reach("piecewise-legendre", 1e-3)
-    assert n_piecewise == expected, f"n_piecewise = {n_piecewise}, but the errors first stay below 1e-3 at N = {expected}"
-    print(f"Exercise 1: correct! N = {n_piecewise}; no smooth family gets there by N = 10.")
+from ritzedu.exercises import lesson07
+lesson07.ex1(terms_to_stay, families)
 
 # %% tags=["exercise-solution"]
-err = np.nanmax(families.errors("piecewise-legendre"), axis=1)
-ok = err < 1e-3
-n_piecewise = next(int(n) for i, n in enumerate(families.terms) if ok[i:].all())
+def terms_to_stay(study, name, tolerance):
+    ok = np.nan_to_num(study.errors(name), nan=np.inf).max(axis=1) < tolerance
+    return next((int(n) for i, n in enumerate(study.terms) if ok[i:].all()), None)
+
+print(terms_to_stay(families, "piecewise-legendre", 1e-3))
 
 # %% [markdown]
-# **Exercise 2.** Clamp the bare shaft at the left end and leave it free at the right (a cantilever,
-#         `rz.Supports("clamped", "free")`), solve with `"legendre"` and $N = 8$ at speed 0, and store the
-#         lowest frequency in `f_cantilever`. The Euler–Bernoulli value is $(1.8751)^2 = 3.516$.
+# **Exercise 2.** Write `cantilever_frequency(shaft)`: clamp a bare shaft at the left end and leave it free at the
+# right (`rz.Rotor(shaft, supports=rz.Supports("clamped", "free"))`), solve with `"legendre"` and $N = 8$ at speed
+# 0, and return the lowest frequency. For the lesson's slender shaft (`bare.shaft`) the Euler–Bernoulli value
+# is $(1.8751)^2 = 3.516$; the check also uses a stubby shaft, where shear matters.
 
 # %% tags=["exercise-starter"]
-f_cantilever = ...  # your code here
+def cantilever_frequency(shaft):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if f_cantilever is ...:
-    print("Exercise 2: not answered yet.")
-else:
-    assert abs(f_cantilever / 1.8751041**2 - 1) < 0.01, \
-        f"f_cantilever = {f_cantilever}: expected about 3.516 (within 1 %, shear lowers it slightly)"
-    print(f"Exercise 2: correct! {f_cantilever:.4f}")
+lesson07.ex2(cantilever_frequency)
 
 # %% tags=["exercise-solution"]
-cantilever = bare.replace(supports=rz.Supports("clamped", "free"))
-f_cantilever = rz.modal(rz.assemble(cantilever, "legendre", 8), speed=0.0).frequencies[0]
+def cantilever_frequency(shaft):
+    cantilever = rz.Rotor(shaft, supports=rz.Supports("clamped", "free"))
+    return rz.modal(rz.assemble(cantilever, "legendre", 8), speed=0.0).frequencies[0]
+
+print(cantilever_frequency(bare.shaft))
 
 # %% [markdown]
 # **Exercise 3.** Use the explorer: show the `legendre` family alone for $N$ from 4 to 10 with
-#         `explorer.set(bases=("legendre",), terms=(4, 10))`, then store the critical speeds it finds at $N = 10$
-#         (the last row of `explorer.study["legendre"].speeds["legendre"]`) in `legendre_10`.
+# `explorer.set(bases=("legendre",), terms=(4, 10))`, then store the critical speeds it finds at $N = 10$
+# (the last row of `explorer.study["legendre"].speeds["legendre"]`) in `legendre_10`. The check reads the
+# explorer's controls and solves $N = 10$ directly.
 
 # %% tags=["exercise-starter"]
 legendre_10 = ...  # your code here
 
 # %% tags=["exercise-check"]
-if legendre_10 is ...:
-    print("Exercise 3: not answered yet.")
-else:
-    direct = rz.campbell(rz.assemble(rotor, "legendre", 10), max_speed=50.0, count=26).critical_speeds()
-    assert np.allclose(np.sort(legendre_10), direct.speeds, rtol=1e-8), f"{legendre_10} vs {direct.speeds}"
-    print("Exercise 3: correct! The explorer runs the same study as rz.convergence_study.")
+lesson07.ex3(explorer, legendre_10)
 
 # %% tags=["exercise-solution"]
 explorer.set(bases=("legendre",), terms=(4, 10))

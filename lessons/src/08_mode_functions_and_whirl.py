@@ -126,65 +126,58 @@ viewer
 # ## 6. Exercises
 
 # %% [markdown]
-# **Exercise 1.** Compute the tilt $\theta$ (in degrees) of the orbit of critical mode 2 at $x = 0.5$ by hand from
-#         $r_f$ and $r_b$ (use `shapes[1].fields["v"][50]` and `...["w"][50]`), folded into $(-90°, 90°]$,
-#         and store it in `theta_2`.
+# **Exercise 1.** Write `tilt(V, W)`: the tilt $\theta$ (in degrees) of the orbit with complex amplitudes $V$, $W$,
+# computed by hand from $r_f$ and $r_b$ and folded into $(-90°, 90°]$. Try it on critical mode 2 at $x = 0.5$
+# (`shapes[1].fields["v"][50]` and `...["w"][50]`). The check also uses other modes and stations, and ellipses
+# it tilted itself.
 
 # %% tags=["exercise-starter"]
-theta_2 = ...  # your code here
+def tilt(V, W):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if theta_2 is ...:
-    print("Exercise 1: not answered yet.")
-else:
-    expected = shapes[1].theta_deg[50]
-    assert np.isclose(theta_2, expected, atol=1e-6), f"theta_2 = {theta_2}, ritzedu says {expected} deg"
-    print(f"Exercise 1: correct! theta = {theta_2:.2f} deg.")
+from ritzedu.exercises import lesson08
+lesson08.ex1(tilt, shapes)
 
 # %% tags=["exercise-solution"]
-V2, W2 = shapes[1].fields["v"][50], shapes[1].fields["w"][50]
-rf2, rb2 = (V2 + 1j * W2) / 2, (np.conj(V2) + 1j * np.conj(W2)) / 2
-theta_2 = np.degrees(0.5 * (np.angle(rf2) + np.angle(rb2)))
-theta_2 = theta_2 - 180.0 * np.ceil((theta_2 - 90.0) / 180.0)
+def tilt(V, W):
+    rf, rb = (V + 1j * W) / 2, (np.conj(V) + 1j * np.conj(W)) / 2
+    theta = np.degrees(0.5 * (np.angle(rf) + np.angle(rb)))
+    return theta - 180.0 * np.ceil((theta - 90.0) / 180.0)
+
+print(tilt(shapes[1].fields["v"][50], shapes[1].fields["w"][50]), shapes[1].theta_deg[50])
 
 # %% [markdown]
-# **Exercise 2.** The orbit is an ellipse: its largest distance from the axis is $a$ and its smallest $|b|$. Take
-#         the orbit of critical mode 6 at $x = 0.75$ with `shapes[5].orbit([0.75], count=721)` (two arrays $y$, $z$)
-#         and store the largest and smallest radius $\sqrt{y^2+z^2}$ in `r_max, r_min`.
+# **Exercise 2.** The orbit is an ellipse: its largest distance from the axis is $a$ and its smallest $|b|$. Write
+# `orbit_radii(shape, x)`: take the orbit at station `x` with `shape.orbit([x], count=721)` (two arrays $y$,
+# $z$, one row per station) and return the largest and smallest radius $\sqrt{y^2+z^2}$. Try critical mode 6
+# at $x = 0.75$ (`shapes[5]`).
 
 # %% tags=["exercise-starter"]
-r_max, r_min = ..., ...  # your code here
+def orbit_radii(shape, x):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if r_max is ...:
-    print("Exercise 2: not answered yet.")
-else:
-    a6, b6, _ = shapes[5].ellipse_at(np.array([0.75]))
-    assert np.isclose(r_max, a6[0], rtol=1e-4), f"r_max = {r_max}, a = {a6[0]}"
-    assert np.isclose(r_min, abs(b6[0]), rtol=1e-3, atol=1e-6), f"r_min = {r_min}, |b| = {abs(b6[0])}"
-    print("Exercise 2: correct! a and |b| are the orbit's half-axes.")
+lesson08.ex2(orbit_radii, shapes)
 
 # %% tags=["exercise-solution"]
-y, z = shapes[5].orbit([0.75], count=721)
-radius = np.hypot(y[0], z[0])
-r_max, r_min = radius.max(), radius.min()
+def orbit_radii(shape, x):
+    y, z = shape.orbit([x], count=721)
+    radius = np.hypot(y[0], z[0])
+    return radius.max(), radius.min()
+
+print(orbit_radii(shapes[5], 0.75))
 
 # %% [markdown]
 # **Exercise 3.** With the viewer, show critical mode 3: set the speed to `critical.speeds[2]` and the mode
-#         number to `shapes[2].mode + 1` in one call, `viewer.set(speed=..., mode=...)`; store the viewer's
-#         whirl label `viewer.shape.whirl` in `whirl_3`.
+# number to `shapes[2].mode + 1` in one call, `viewer.set(speed=..., mode=...)`; store the viewer's whirl label
+# `viewer.shape.whirl` in `whirl_3`. The check reads the viewer's controls and its curve.
 
 # %% tags=["exercise-starter"]
 whirl_3 = ...  # your code here
 
 # %% tags=["exercise-check"]
-if whirl_3 is ...:
-    print("Exercise 3: not answered yet.")
-else:
-    assert whirl_3 == critical[2].whirl, f"whirl_3 = {whirl_3!r}, Table 1 says {critical[2].whirl!r}"
-    assert np.allclose(viewer.line_a.get_ydata(), rz.mode_shape(system, critical.speeds[2], shapes[2].mode).a), \
-        "the viewer's a(x) should be that of critical mode 3"
-    print("Exercise 3: correct!")
+lesson08.ex3(viewer, whirl_3, critical)
 
 # %% tags=["exercise-solution"]
 viewer.set(speed=float(critical.speeds[2]), mode=shapes[2].mode + 1)

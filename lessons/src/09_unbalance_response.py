@@ -197,68 +197,58 @@ plt.show()
 # ## 8. Exercises
 
 # %% [markdown]
-# **Exercise 1.** By the direct route (Eq. (37)), compute $\hat q$ at the second critical speed
-#         $\Omega$ = `critical.speeds[1]` for the load $\Omega^2 Q_0$, then the amplitude $|\hat v(1)|$ at the disk;
-#         store it in `v_peak`.
+# **Exercise 1.** Write `disk_amplitude(system, Q0, speed, x)`: by the direct route (Eq. (37)) solve for $\hat q$ at
+# spin speed `speed` with the load $\Omega^2 Q_0$, then return the amplitude $|\hat v(x)|$. Apply it at the
+# second critical speed, `disk_amplitude(system, Q0, critical.speeds[1], 1.0)`. The check compares with the
+# modal route on this rotor and on a second one, at two speeds each.
 
 # %% tags=["exercise-starter"]
-v_peak = ...  # your code here
+def disk_amplitude(system, Q0, speed, x):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if v_peak is ...:
-    print("Exercise 1: not answered yet.")
-else:
-    s2 = critical.speeds[1]
-    expected = rz.unbalance_response(system, [s2], unbalances=[unbalance], method="modal").magnitude(1.0, "v")[0]
-    assert np.isclose(v_peak, expected, rtol=1e-8), f"v_peak = {v_peak}, the modal route gives {expected}"
-    print(f"Exercise 1: correct! |v(1)| = {v_peak:.4g} L, {v_peak / unbalance.eccentricity:.1f} times the eccentricity.")
+from ritzedu.exercises import lesson09
+lesson09.ex1(disk_amplitude)
 
 # %% tags=["exercise-solution"]
-s2 = critical.speeds[1]
-D = system.K(s2) + 1j * s2 * (system.C(s2) + system.G(s2)) - s2**2 * system.M
-q2 = np.linalg.solve(D, s2**2 * Q0)
-v_peak = abs(system.bases["v"].values(np.array([1.0]))[0] @ q2[sl["v"]])
+def disk_amplitude(system, Q0, speed, x):
+    D = system.K(speed) + 1j * speed * (system.C(speed) + system.G(speed)) - speed**2 * system.M
+    q = np.linalg.solve(D, speed**2 * Q0)
+    return abs(system.bases["v"].values(np.array([x]))[0] @ q[system.slices["v"]])
+
+print(disk_amplitude(system, Q0, critical.speeds[1], 1.0))
 
 # %% [markdown]
-# **Exercise 2.** Find the smallest number of kept modes $k$ among 10, 15, 20, 25, 30, 35 for which the truncation
-#         error stays below 1e-4 at every speed of `"0:50:51"`; store it in `k_small`.
+# **Exercise 2.** Write `smallest_k(tolerance)`: the smallest number of kept modes $k$ among 10, 15, 20, 25, 30, 35
+# for which the modal route's truncation error stays below `tolerance` at every speed of `"0:50:51"`. Try
+# `smallest_k(1e-4)`; the check recomputes it for two tolerances.
 
 # %% tags=["exercise-starter"]
-k_small = ...  # your code here
+def smallest_k(tolerance):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if k_small is ...:
-    print("Exercise 2: not answered yet.")
-else:
-    def worst(k):
-        return rz.unbalance_response(system, "0:50:51", unbalances=[unbalance], method="modal",
-                                     modes=k).truncation_error.max()
-    assert worst(k_small) < 1e-4, f"with k = {k_small} the error is {worst(k_small):.2e}"
-    if k_small > 10:
-        assert worst(k_small - 5) >= 1e-4, f"k = {k_small - 5} is already enough"
-    print(f"Exercise 2: correct! k = {k_small} of {system.n} modes.")
+lesson09.ex2(smallest_k)
 
 # %% tags=["exercise-solution"]
-for k_small in (10, 15, 20, 25, 30, 35):
-    r = rz.unbalance_response(system, "0:50:51", unbalances=[unbalance], method="modal", modes=k_small)
-    if r.truncation_error.max() < 1e-4:
-        break
+def smallest_k(tolerance):
+    for k in (10, 15, 20, 25, 30, 35):
+        r = rz.unbalance_response(system, "0:50:51", unbalances=[unbalance], method="modal", modes=k)
+        if r.truncation_error.max() < tolerance:
+            return k
+
+print(smallest_k(1e-4))
 
 # %% [markdown]
 # **Exercise 3.** With the explorer, cut the damping to 1 % and look at the response at the bearing-free span
-#         point $x = 0.25$: `explorer.set(damping_scale=0.01, at=0.25)`. Store the peak speeds
-#         `explorer.peaks` in `peaks_025`.
+# point $x = 0.25$: `explorer.set(damping_scale=0.01, at=0.25)`. Store the peak speeds `explorer.peaks` in
+# `peaks_025`. The check reads the explorer's controls and recomputes the response.
 
 # %% tags=["exercise-starter"]
 peaks_025 = ...  # your code here
 
 # %% tags=["exercise-check"]
-if peaks_025 is ...:
-    print("Exercise 3: not answered yet.")
-else:
-    ref = rz.unbalance_response(system, np.linspace(0, 50, 201), unbalances=[unbalance], damping_scale=0.01)
-    assert np.allclose(peaks_025, ref.peaks(0.25, "v")), f"{peaks_025} vs {ref.peaks(0.25, 'v')}"
-    print("Exercise 3: correct! The explorer shows rz.unbalance_response at the chosen x.")
+lesson09.ex3(explorer, peaks_025)
 
 # %% tags=["exercise-solution"]
 explorer.set(damping_scale=0.01, at=0.25)

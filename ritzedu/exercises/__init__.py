@@ -61,7 +61,7 @@ def unanswered(value) -> bool:
     return value is Ellipsis
 
 
-def call(function, *args, name: str = "your function"):
+def call(function, *args, name: str = "your function", allow_none: bool = False):
     """Call the student's function; its ``...`` (an unedited starter body) means "not answered"."""
     if unanswered(function):
         raise _Unanswered
@@ -76,7 +76,7 @@ def call(function, *args, name: str = "your function"):
         raise Hint(f"{name}{args!r:.80} raised {type(err).__name__}: {err}") from None
     if unanswered(value):
         raise _Unanswered
-    if value is None:
+    if value is None and not allow_none:
         raise Hint(f"{name} returned None: end it with return ...")
     return value
 
