@@ -3,14 +3,13 @@
 #
 # **What this lesson covers.** ritzedu's bearings are plugins: small classes behind one interface,
 # found through Python *entry points*. You will read the interface, walk through the example plugin in
-# `plugins/ritzedu-journal` (a short plain journal bearing), write a small bearing model in this notebook,
-# check it the way ritzedu does, register it for this session without installing anything, and use it
-# in a stability analysis — where it reproduces the `crosscoupled` example of lesson 06.
+# `plugins/ritzedu-journal` (a short plain journal bearing, installed with the course environment), write
+# a small bearing model in this notebook, check it the way ritzedu does, register it for this session
+# with `rz.registry.register`, and use it in a stability analysis — where it reproduces the
+# `crosscoupled` example of lesson 06.
 
 # %%
-import sys
-import tempfile
-from pathlib import Path
+from importlib import metadata
 
 import numpy as np
 import ritzedu as rz
@@ -18,13 +17,12 @@ from ritzedu.bearings import BearingModel, Parameter
 from threadpoolctl import threadpool_limits
 threadpool_limits(1)   # small dense eigenproblems: one BLAS thread is fastest
 
-PLUGIN = Path("..") / "plugins" / "ritzedu-journal"      # the example plugin, next to the lessons
 print("installed bearing models:", rz.bearings.available())
 
 # %% [markdown]
 # ## 1. What a bearing model is
 #
-# A bearing at $x_b$ exerts on the shaft (SPEC §2, the virtual work of Eq. (6))
+# A bearing at $x_b$ exerts on the shaft (theory: docs/theory/energies.md, the virtual work of Eq. (6))
 #
 # $$F_y = -(k_{yy}v + k_{yz}w + c_{yy}\dot v + c_{yz}\dot w),\qquad
 #   F_z = -(k_{zy}v + k_{zz}w + c_{zy}\dot v + c_{zz}\dot w),$$
@@ -44,27 +42,37 @@ for p in linear.parameters:
 
 # %% [markdown]
 # The *kind* is what lets ritzedu convert SI model files (stiffness scaled by $L^3/EI$, damping by
-# $L^3/(\tau EI)$, speed by $\tau$, SPEC §1), and the declared ranges are what turn a typo into a clear
+# $L^3/(\tau EI)$, speed by $\tau$; theory: docs/theory/scaling.md), and the declared ranges are what turn a typo into a clear
 # error rather than a silently wrong rotor.
 #
 # ## 2. The example plugin: `plugins/ritzedu-journal`
 #
 # A plugin is an ordinary Python distribution. Its `pyproject.toml` holds the one line that makes it a
 # plugin — an entry point in the group `ritzedu.bearings`, `NAME = "module:Class"`:
+#
+# ```toml
+# [project.entry-points."ritzedu.bearings"]
+# short-journal = "ritzedu_journal:ShortJournal"
+# ```
+#
+# The course environment installs it (`environment.txt` has the line `-e plugins/ritzedu-journal`), so
+# the installed distribution's metadata carries that entry point — which is all ritzedu's registry reads:
 
 # %%
-toml = (PLUGIN / "pyproject.toml").read_text()
-print(toml[toml.index("[project.entry-points"):].split("\n\n")[0])
+journal_dist = metadata.distribution("ritzedu-journal")
+print(journal_dist.metadata["Name"], journal_dist.version)
+for ep in journal_dist.entry_points:
+    print(f"  [{ep.group}] {ep.name} = {ep.value}")
 
 # %% [markdown]
 # The physics lives in plain functions (`short_bearing.py`: Sommerfeld number, eccentricity,
 # load-frame coefficients — testable on their own); `model.py` is the thin `BearingModel` class around
-# them. We can import it from the folder without installing it, and call it directly:
+# them. It is an installed package, so we import it like any other, and call it directly:
 
 # %%
-sys.path.insert(0, str(PLUGIN))
 from ritzedu_journal import ShortJournal
 
+print("the registry finds the same class:", rz.bearings.get_model("short-journal") is ShortJournal)
 for p in ShortJournal.parameters:
     print(f"  {p.name:17s} kind={p.kind:13s} default={p.default!s:5s} {p.meaning}")
 journal = ShortJournal(diameter=0.08, length=0.03, clearance=1e-4, viscosity=0.12, load=100.0)
@@ -126,32 +134,25 @@ for bad in ({"k": 100.0, "c": 1.0, "swirl": 2.0}, {"k": 100.0, "cc": 1.0}, {"k":
         print("ModelError:", err)
 
 # %% [markdown]
-# ## 5. Registering it — the entry point
+# ## 5. Registering it
 #
-# In your own distribution's `pyproject.toml` you would write
+# For a distribution, the entry point above is the registration: in your own `pyproject.toml` you would
+# write
 #
 # ```toml
 # [project.entry-points."ritzedu.bearings"]
 # swirl = "my_bearings:SwirlBearing"
 # ```
 #
-# and `pip install` it. What pip does with that line is write it into a file `entry_points.txt` in the
-# distribution's `.dist-info` folder, where `importlib.metadata` — and so ritzedu's registry — finds it.
-# We can do the same by hand for this session: a `.dist-info` folder in a temporary directory on
-# `sys.path`, pointing at the class defined in this notebook (module `__main__`). Then
-# `rz.registry.refresh()` lists the entry points again.
+# and `pip install` it; pip writes that line into the `.dist-info` folder, where `importlib.metadata` —
+# and so ritzedu's registry — finds it in every later session. For a model defined in a notebook there is
+# nothing to install: `rz.registry.register(kind, name, obj)` adds it to the registry for this session
+# only (kind `"bearings"` or `"bases"`). ritzedu runs the same load-time checks on it as on an installed
+# plugin, and `ritzedu bearings` run in this process lists it.
 
 # %%
-site = Path(tempfile.mkdtemp(prefix="ritzedu-lesson10-"))
-info = site / "lesson10_bearings-0.1.dist-info"
-info.mkdir()
-(info / "METADATA").write_text("Metadata-Version: 2.1\nName: lesson10-bearings\nVersion: 0.1\n")
-(info / "entry_points.txt").write_text("[ritzedu.bearings]\nswirl = __main__:SwirlBearing\n")
-sys.path.append(str(site))
-rz.registry.refresh()
-
+rz.registry.register("bearings", "swirl", SwirlBearing)
 print("installed bearing models:", rz.bearings.available())
-print(rz.registry.bearings.entry("swirl"))
 print("lookup gives our class:", rz.bearings.get_model("swirl") is SwirlBearing)
 
 # %% [markdown]
@@ -191,21 +192,15 @@ print(rz.dumps(ours).split("[[bearings]]")[1])
 
 # %% [markdown]
 # **Exercise 1.** Write a bearing model `Spring` (a `BearingModel` subclass, `name = "spring"`) with one required
-#         stiffness parameter `k` and no damping: $K = k I$, $C = 0$. Create `spring = Spring(k=50.0)`.
+# stiffness parameter `k` and no damping: $K = k I$, $C = 0$. Create `spring = Spring(k=50.0)`. The check builds
+# more springs from your class, with stiffnesses of its own.
 
 # %% tags=["exercise-starter"]
 spring = ...  # your code here: the class, then the instance
 
 # %% tags=["exercise-check"]
-if spring is ...:
-    print("Exercise 1: not answered yet.")
-else:
-    assert isinstance(spring, BearingModel), "Spring must subclass ritzedu.bearings.BearingModel"
-    type(spring).check_contract()
-    K, C = spring.coefficients(3.0)
-    assert np.allclose(K, 50.0 * np.eye(2)) and np.allclose(C, 0.0), f"K = {K}, C = {C}"
-    assert [p.kind for p in type(spring).parameters] == ["stiffness"], "declare k with kind 'stiffness'"
-    print("Exercise 1: correct!")
+from ritzedu.exercises import lesson10
+lesson10.ex1(spring)
 
 # %% tags=["exercise-solution"]
 class Spring(BearingModel):
@@ -219,47 +214,47 @@ class Spring(BearingModel):
 spring = Spring(k=50.0)
 
 # %% [markdown]
-# **Exercise 2.** With the registered `swirl` model, give the `crosscoupled` rotor's bearings a swirl ratio of
-#         0.4 and store the result of `rz.stability(..., max_speed=60, count=61, terms=8)` in `st_04`.
+# **Exercise 2.** Write `stability_with_swirl(f)`: give the `crosscoupled` rotor's bearings the registered `swirl`
+# model (`k = 100`, `c = 1`, swirl ratio `f`) and return `rz.stability(..., max_speed=60, count=61, terms=8)`.
+# Look at `stability_with_swirl(0.4)`; the check runs two ratios and compares the whirl ratio at the onset
+# with $f$.
 
 # %% tags=["exercise-starter"]
-st_04 = ...  # your code here
+def stability_with_swirl(f):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if st_04 is ...:
-    print("Exercise 2: not answered yet.")
-else:
-    assert st_04.system.rotor.bearings[0].params["swirl"] == 0.4, "set swirl = 0.4 on the bearings"
-    ratio = st_04.frequency / st_04.onset_speed
-    assert np.isclose(ratio, 0.4, rtol=1e-5), f"whirl frequency / onset speed = {ratio}"
-    print(f"Exercise 2: correct! Onset at {st_04.onset_speed:.4f}: the mode whirls at f times the spin.")
+lesson10.ex2(stability_with_swirl)
 
 # %% tags=["exercise-solution"]
-swirl_04 = cc.replace(bearings=tuple(rz.Bearing(b.x, "swirl", {"k": 100.0, "c": 1.0, "swirl": 0.4})
-                                     for b in cc.bearings))
-st_04 = rz.stability(swirl_04, max_speed=60.0, count=61, terms=8)
+def stability_with_swirl(f):
+    swirling = cc.replace(bearings=tuple(rz.Bearing(b.x, "swirl", {"k": 100.0, "c": 1.0, "swirl": f})
+                                         for b in cc.bearings))
+    return rz.stability(swirling, max_speed=60.0, count=61, terms=8)
+
+print(stability_with_swirl(0.4).summary())
 
 # %% [markdown]
-# **Exercise 3.** SI model files are converted by the declared kinds. For a shaft with $L = 0.6$ m,
-#         $EI = 6.4\cdot10^4$ N m² and $\tau = 0.0016$ s, convert $k = 2\cdot10^7$ N/m, $c = 800$ N s/m with
-#         `SwirlBearing.from_si(params, scales)` (scales: `rz.Scales(tau, length, flexural_rigidity)`) and
-#         store the dictionary in `dimensionless`.
+# **Exercise 3.** SI model files are converted by the declared kinds. Write `dimensionless(k, c, length, EI, tau)`
+# returning `{"k": ..., "c": ...}`, the dimensionless stiffness and damping of a bearing with $k$ in N/m and
+# $c$ in N s/m, by hand (theory: docs/theory/scaling.md). Try $L = 0.6$ m, $EI = 6.4\cdot10^4$ N m²,
+# $\tau = 0.0016$ s, $k = 2\cdot10^7$ N/m, $c = 800$ N s/m and compare with
+# `SwirlBearing.from_si({"k": 2e7, "c": 800.0}, rz.Scales(tau, length, flexural_rigidity))`. The check
+# converts a second machine too.
 
 # %% tags=["exercise-starter"]
-dimensionless = ...  # your code here
+def dimensionless(k, c, length, EI, tau):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if dimensionless is ...:
-    print("Exercise 3: not answered yet.")
-else:
-    L, EI, tau = 0.6, 6.4e4, 0.0016
-    assert np.isclose(dimensionless["k"], 2e7 * L**3 / EI), f"k: expected k L^3/EI = {2e7 * L**3 / EI}"
-    assert np.isclose(dimensionless["c"], 800.0 * L**3 / (tau * EI)), "c: expected c L^3/(tau EI)"
-    print(f"Exercise 3: correct! k = {dimensionless['k']:.4g}, c = {dimensionless['c']:.4g}")
+lesson10.ex3(dimensionless)
 
 # %% tags=["exercise-solution"]
-scales = rz.Scales(tau=0.0016, length=0.6, flexural_rigidity=6.4e4)
-dimensionless = SwirlBearing.from_si({"k": 2e7, "c": 800.0}, scales)
+def dimensionless(k, c, length, EI, tau):
+    return {"k": k * length**3 / EI, "c": c * length**3 / (tau * EI)}
+
+print(dimensionless(2e7, 800.0, 0.6, 6.4e4, 0.0016))
+print(SwirlBearing.from_si({"k": 2e7, "c": 800.0}, rz.Scales(tau=0.0016, length=0.6, flexural_rigidity=6.4e4)))
 
 # %% [markdown]
 # ## References

@@ -4,12 +4,11 @@
 # **What this lesson covers.** The functions $\psi_j$, $\phi_j$ of the Ritz series (Eq. 7) are a plugin
 # too. You will read the `BasisFamily` interface, write a small family in this notebook (powers of $x$),
 # put it through the same contract checks every built-in family passes (`ritzedu.testing`) — and watch
-# them catch a real flaw — then look at the example plugin `plugins/ritzedu-chebyshev` and compare the
-# families on Lee's rotor.
+# them catch a real flaw — then look at the example plugin `plugins/ritzedu-chebyshev` (installed with the
+# course environment) and compare the families on Lee's rotor.
 
 # %%
-import sys
-from pathlib import Path
+from importlib import metadata
 
 import numpy as np
 import matplotlib.pyplot as plt
@@ -21,7 +20,6 @@ from threadpoolctl import threadpool_limits
 threadpool_limits(1)   # small dense eigenproblems: one BLAS thread is fastest
 
 rotor = rz.load("lee2002")
-PLUGIN = Path("..") / "plugins" / "ritzedu-chebyshev"
 
 # %% [markdown]
 # ## 1. The interface
@@ -51,7 +49,7 @@ print("values at x = 0, 0.5, 1 (rows):\n", np.round(values, 4))
 
 # %% [markdown]
 # The functions vanish at $x = 0$, where a pinned end holds the displacement (a *geometric* boundary
-# condition, SPEC §3); nothing is imposed at the free end — the natural conditions come out of the
+# condition, theory: docs/theory/ritz_series.md); nothing is imposed at the free end — the natural conditions come out of the
 # energy.
 #
 # ## 2. A family of our own: powers of $x$
@@ -109,9 +107,27 @@ except AssertionError as err:
 
 # %% [markdown]
 # The checks caught a genuine flaw: powers of $x$ are nearly dependent (their Gram matrix is the Hilbert
-# matrix, whose condition number grows like $e^{3.5N}$). By $N \approx 7$ a free–free set has lost eight
-# digits — which is why ritzedu's polynomial families use orthogonal (Legendre) polynomials. In a plugin
-# you would run the same checks under pytest:
+# matrix, whose condition number grows like $e^{3.5N}$, about 30 times per added function). The message
+# above names the first case that fails at $N = 6$: a **pinned–free** displacement set, whose functions
+# all carry the factor $x$ and so are closer to dependent still. The free–free powers fail one function
+# later, at $N = 7$ — the next cell prints the scaled condition numbers of both cases against ritzedu's
+# limit `testing.MAX_GRAM_CONDITION` ($10^8$, i.e. eight digits lost). That is why ritzedu's polynomial
+# families use orthogonal (Legendre) polynomials.
+
+# %%
+for n in (5, 6, 7):
+    for ends in (("free", "free"), ("pinned", "free")):
+        b = Monomials().build(n, "displacement", *ends)
+        xg, wg = np.polynomial.legendre.leggauss(40)
+        F = b.values(0.5 * (xg + 1))
+        G = F.T @ (0.5 * wg[:, None] * F)
+        d = np.sqrt(np.diag(G))
+        cond = np.linalg.cond(G / np.outer(d, d))
+        print(f"N = {n}, {ends[0]:6s}-{ends[1]}: scaled Gram condition {cond:8.2e}",
+              "fails" if cond > testing.MAX_GRAM_CONDITION else "passes")
+
+# %% [markdown]
+# In a plugin you would run the same checks under pytest:
 #
 # ```python
 # # tests/test_my_family.py
@@ -141,18 +157,32 @@ print("largest relative difference:", np.max(np.abs(ours.speeds - theirs.speeds)
 # ## 5. The example plugin: `plugins/ritzedu-chebyshev`
 #
 # A complete third-party distribution with one family: Chebyshev polynomials $T_k(2x-1)$, combined as
-# $T_{k+1} \pm T_k$ to vanish at held ends. Its `pyproject.toml` registers it in the group `ritzedu.bases`
-# (installing works exactly as for the bearing plugin of lesson 10), and its own test suite is the
-# shipped contract:
+# $T_{k+1} \pm T_k$ to vanish at held ends. Its `pyproject.toml` registers it in the group `ritzedu.bases`;
+# the course environment installs it (`-e plugins/ritzedu-chebyshev` in `environment.txt`), exactly as
+# for the bearing plugin of lesson 10, so the installed metadata carries the entry point:
 
 # %%
-toml = (PLUGIN / "pyproject.toml").read_text()
-print(toml[toml.index("[project.entry-points"):].split("\n\n")[0])
-print((PLUGIN / "tests" / "test_contract.py").read_text())
+cheb_dist = metadata.distribution("ritzedu-chebyshev")
+for ep in cheb_dist.entry_points:
+    print(f"[{ep.group}] {ep.name} = {ep.value}")
 
-# %%
-sys.path.insert(0, str(PLUGIN))                      # import it from the folder, without installing
 from ritzedu_chebyshev import Chebyshev
+
+print("the registry finds the same class:", type(rz.bases.get_family("chebyshev")) is Chebyshev)
+
+# %% [markdown]
+# Its own test suite, `plugins/ritzedu-chebyshev/tests/test_contract.py`, is the shipped contract:
+#
+# ```python
+# from ritzedu.testing import BasisFamilyContract
+# from ritzedu_chebyshev import Chebyshev
+#
+# class TestChebyshevContract(BasisFamilyContract):
+#     family = Chebyshev
+#     terms = 8
+# ```
+
+# %%
 
 testing.check_family(Chebyshev, n=8)
 print("Chebyshev passes the contract at N = 8")
@@ -174,24 +204,17 @@ plt.show()
 
 # %% [markdown]
 # **Exercise 1.** The Gram matrix of $1, x, \dots, x^{N-1}$ on $[0, 1]$ is the Hilbert matrix
-#         $H_{ij} = 1/(i + j - 1)$. Scale it to unit diagonal, $H_{ij}/\sqrt{H_{ii}H_{jj}}$, and find the
-#         largest $N$ (from 2 to 12) whose condition number is at most $10^8$ (ritzedu's limit,
-#         `testing.MAX_GRAM_CONDITION`). Store it in `n_max`.
+# $H_{ij} = 1/(i + j - 1)$. Write `largest_n(limit)`: scale $H$ to unit diagonal, $H_{ij}/\sqrt{H_{ii}H_{jj}}$, and
+# return the largest $N$ (from 2 to 12) whose condition number is at most `limit`. What is
+# `largest_n(testing.MAX_GRAM_CONDITION)` (ritzedu's limit, $10^8$)? The check tries other limits too.
 
 # %% tags=["exercise-starter"]
-n_max = ...  # your code here
+def largest_n(limit):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if n_max is ...:
-    print("Exercise 1: not answered yet.")
-else:
-    testing.check_independence(Monomials, "displacement", "free", "free", n=n_max)
-    try:
-        testing.check_independence(Monomials, "displacement", "free", "free", n=n_max + 1)
-    except AssertionError:
-        print(f"Exercise 1: correct! The contract check agrees: N = {n_max} passes, N = {n_max + 1} fails.")
-    else:
-        raise AssertionError(f"n_max = {n_max}: N = {n_max + 1} still passes ritzedu's independence check")
+from ritzedu.exercises import lesson11
+lesson11.ex1(largest_n)
 
 # %% tags=["exercise-solution"]
 def scaled_hilbert_condition(n):
@@ -200,13 +223,19 @@ def scaled_hilbert_condition(n):
     d = np.sqrt(np.diag(H))
     return np.linalg.cond(H / np.outer(d, d))
 
-n_max = max(n for n in range(2, 13) if scaled_hilbert_condition(n) <= testing.MAX_GRAM_CONDITION)
+def largest_n(limit):
+    return max(n for n in range(2, 13) if scaled_hilbert_condition(n) <= limit)
+
+n_max = largest_n(testing.MAX_GRAM_CONDITION)
+testing.check_independence(Monomials, "displacement", "free", "free", n=n_max)    # passes
+print("N =", n_max, "passes the contract's independence check")
 
 # %% [markdown]
-# **Exercise 2.** A broken family: `Short` builds one function too few (an off-by-one that is easy to make). Run
-#         `testing.check_shapes(Short, "displacement", "free", "free", n=4)`, catch the error — a
-#         `rz.errors.BasisError`, raised by `BasisFamily.build` before any array is used — and store its
-#         message (`str(err)`) in `message`.
+# **Exercise 2.** A broken family: `Short` builds one function too few (an off-by-one that is easy to make).
+# Write `shape_error(family, n)`: run `testing.check_shapes(family, "displacement", "free", "free", n=n)`, catch
+# the error — a `rz.errors.BasisError`, raised by `BasisFamily.build` before any array is used — and return
+# its message (`str(err)`), or `None` if the check passes. The check calls it on `Short`, on a broken family
+# of its own and on a sound one.
 
 # %% tags=["exercise-starter"]
 class Short(Monomials):
@@ -215,14 +244,11 @@ class Short(Monomials):
     def functions(self, n, field, left, right, rotor=None):
         return super().functions(n - 1, field, left, right, rotor)
 
-message = ...  # your code here
+def shape_error(family, n):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if message is ...:
-    print("Exercise 2: not answered yet.")
-else:
-    assert "'short'" in message and "expected 4" in message, f"unexpected message: {message!r}"
-    print("Exercise 2: correct! The error names the family and what was wrong:\n ", message)
+lesson11.ex2(shape_error, Short)
 
 # %% tags=["exercise-solution"]
 class Short(Monomials):
@@ -231,29 +257,33 @@ class Short(Monomials):
     def functions(self, n, field, left, right, rotor=None):
         return super().functions(n - 1, field, left, right, rotor)
 
-try:
-    testing.check_shapes(Short, "displacement", "free", "free", n=4)
-except rz.errors.BasisError as err:
-    message = str(err)
+def shape_error(family, n):
+    try:
+        testing.check_shapes(family, "displacement", "free", "free", n=n)
+    except rz.errors.BasisError as err:
+        return str(err)
+    return None
+
+print(shape_error(Short, 4))
 
 # %% [markdown]
-# **Exercise 3.** Same space, same answer: compute the critical speeds of Lee's rotor with the Chebyshev family at
-#         $N = 10$ (`rz.campbell(..., max_speed=50, count=26).critical_speeds()`) and store their `.speeds` in
-#         `cheb_10`.
+# **Exercise 3.** Same space, same answer: write `speeds_with(family)`, the critical speeds of Lee's rotor with a
+# basis family (a name or a family object) at $N = 10$ (`rz.campbell(..., max_speed=50, count=26).critical_speeds().speeds`).
+# Compare `speeds_with(Chebyshev)` with `speeds_with("legendre")`. The check runs it on the installed
+# Chebyshev family and on the beam modes.
 
 # %% tags=["exercise-starter"]
-cheb_10 = ...  # your code here
+def speeds_with(family):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-if cheb_10 is ...:
-    print("Exercise 3: not answered yet.")
-else:
-    leg_10 = rz.campbell(rz.assemble(rotor, "legendre", 10), max_speed=50.0, count=26).critical_speeds().speeds
-    assert np.allclose(cheb_10, leg_10, rtol=1e-7), f"chebyshev {cheb_10} vs legendre {leg_10}"
-    print("Exercise 3: correct! Chebyshev and Legendre polynomials span the same space.")
+lesson11.ex3(speeds_with)
 
 # %% tags=["exercise-solution"]
-cheb_10 = rz.campbell(rz.assemble(rotor, Chebyshev, 10), max_speed=50.0, count=26).critical_speeds().speeds
+def speeds_with(family):
+    return rz.campbell(rz.assemble(rotor, family, 10), max_speed=50.0, count=26).critical_speeds().speeds
+
+print(speeds_with(Chebyshev) / speeds_with("legendre") - 1)
 
 # %% [markdown]
 # ## References

@@ -16,7 +16,8 @@ class _Study:
         return self._errors[basis]
 
 
-_MADE_UP = _Study([3, 5, 7, 9, 11], [[1e-1, 2e-2], [2e-3, 5e-4], [4e-4, 2e-3], [8e-5, 3e-4], [1e-5, 9e-6]])
+# the largest error per N: 1e-1, 5e-4 (a dip), 3e-3, 3e-4, 1e-5
+_MADE_UP = _Study([3, 5, 7, 9, 11], [[1e-1, 2e-2], [5e-4, 2e-4], [3e-3, 1e-4], [8e-5, 3e-4], [1e-5, 9e-6]])
 
 
 @exercise(1)
@@ -27,7 +28,7 @@ def ex1(terms_to_stay, families):
         got = call(terms_to_stay, families, name, tol, name="terms_to_stay", allow_none=True)
         require(got == want, f"terms_to_stay(families, {name!r}, {tol}) = {got}, but the errors first stay "
                              f"below {tol} at N = {want}")
-    for tol, want in ((1e-3, 9), (1e-1, 5), (5e-3, 5), (1e-6, None)):
+    for tol, want in ((1e-3, 9), (0.2, 3), (5e-3, 5), (1e-6, None)):
         got = call(terms_to_stay, _MADE_UP, "made-up", tol, name="terms_to_stay", allow_none=True)
         require(got == want, f"on a study the check made up (errors dip below {tol} and rise again), "
                              f"terms_to_stay gives {got}, expected {want}: the errors must *stay* below, "
