@@ -37,7 +37,7 @@ unbalance
 #   \hat Q = \begin{bmatrix}\psi(x_d)\\ 0\\ -i\,\psi(x_d)\\ 0\end{bmatrix} m_d\,\varepsilon\,\Omega^2 \tag{35}$$
 #
 # The $-i$ in the $w$ rows is what makes the load rotate ($\sin\Omega t = \mathrm{Re}(-i e^{i\Omega t})$);
-# the printed Eq. (35) drops it (SPEC §7).
+# the printed Eq. (35) drops it (theory: docs/theory/unbalance.md, docs/theory/paper_slips.md).
 
 # %%
 sl = system.slices
@@ -98,43 +98,81 @@ print("relative difference modal vs direct:", np.abs(q_modal - q_direct).max() /
 # ## 4. Fig. 9 — the response at the disk, nominal and with 1 % damping
 #
 # `rz.unbalance_response` does either route over a speed range; `damping_scale=0.01` multiplies the
-# damping matrix by 0.01, the paper's second case.
+# damping matrix by 0.01, the paper's second case. Given a range `(start, stop)` it sweeps
+# **adaptively**: it seeds speeds at the damped natural frequencies (the poles of the response), adds
+# speeds where the curve bends, and refines every peak to a relative $10^{-4}$ in magnitude. A fixed
+# grid of 201 speeds steps 0.25 apart — wider than the half-power bandwidth of the first two peaks with
+# 1 % damping (printed below) — so it would miss their height by orders of magnitude.
 
 # %%
-speeds = "0:50:201"
-nominal = rz.unbalance_response(system, speeds, unbalances=[unbalance])
-light = rz.unbalance_response(system, speeds, unbalances=[unbalance], damping_scale=0.01)
-modal_route = rz.unbalance_response(system, speeds, unbalances=[unbalance], method="modal")
+nominal = rz.unbalance_response(system, (0.0, 50.0), unbalances=[unbalance])
+light = rz.unbalance_response(system, (0.0, 50.0), unbalances=[unbalance], damping_scale=0.01)
+print(f"adaptive sweep: {len(nominal.speeds)} speeds (nominal), {len(light.speeds)} (1 % damping)")
+grid = "0:50:51"
+modal_route = rz.unbalance_response(system, grid, unbalances=[unbalance], method="modal")
+direct_grid = rz.unbalance_response(system, grid, unbalances=[unbalance])
 print("largest relative difference, modal vs direct over all speeds:",
-      np.abs(modal_route.q - nominal.q).max() / np.abs(nominal.q).max())
+      np.abs(modal_route.q - direct_grid.q).max() / np.abs(direct_grid.q).max())
 axes = rz.plotting.plot_unbalance_response([nominal, light], x=1.0, critical=critical)
-axes[0, 0].figure.suptitle("Fig. 9: unbalance response at the disk (x = 1)")
+axes[0, 0].figure.suptitle("Fig. 9: unbalance response at the disk (x = 1); circles: refined peaks")
 plt.show()
+light.peaks
 
 # %% [markdown]
-# The paper's reading of Fig. 9, checked: with nominal damping the response **peaks at the first two
-# critical speeds** and only rises near the sixth — the other three are hidden by their large damping
-# ($\zeta$ up to 0.122, lesson 06). With the damping cut to 1 % **four resonances appear between 25 and
-# 45**, and the backward-whirling ones (critical speeds 3–5) are **smaller** than the forward one (6): an
-# unbalance is a forward-rotating load and excites forward whirl best.
+# What the resolved peaks show — each peak of $|v|$ next to the critical speed it belongs to (Table 1,
+# lesson 05), and its amplification factor $\mathrm{AF} = N_c/(N_2 - N_1)$ (API 684, from the half-power
+# speeds) against $1/(2\zeta)$, which it equals for a lightly damped single mode:
 
 # %%
-v_nominal = nominal.magnitude(1.0, "v")
-first = v_nominal[nominal.speeds < 10].max()
-middle = v_nominal[(nominal.speeds > 20) & (nominal.speeds < 40)].max()
-print(f"nominal: first peak {first:.2e} at speed {nominal.peaks(1.0, 'v')[0]}, largest between 20 and 40: {middle:.2e}")
-print("nominal peaks above 40:", nominal.peaks(1.0, "v", low=40.0))
-assert middle < 0.05 * first, "with nominal damping nothing between 20 and 40 should stand out"
-assert len(nominal.peaks(1.0, "v", low=40.0, high=46.0)) == 1, "a rise near the sixth critical speed"
-peaks_light = light.peaks(1.0, "v", low=25.0, high=45.0)
-print("with 1 % damping, peaks between 25 and 45:", peaks_light)
-assert len(peaks_light) >= 4, "four resonances between 25 and 45 with 1 % damping"
-at_critical = {f"{i + 1} ({c.whirl})": np.interp(c.speed, light.speeds, light.magnitude(1.0, "v"))
-               for i, c in enumerate(critical)}
-print({k: f"{v:.2e}" for k, v in at_critical.items()})
-backward = [v for k, v in list(at_critical.items())[2:5]]
-assert max(backward) < at_critical["6 (forward)"], "the backward resonances should be smaller than the forward one"
-print("Fig. 9: the paper's observations hold.")
+def nearest(speed):
+    i = int(np.argmin(np.abs(critical.speeds - speed)))
+    return i, critical[i]
+
+for label, response in (("nominal damping", nominal), ("1 % damping", light)):
+    print(label)
+    for p in response.peaks["v"]:
+        i, c = nearest(p.speed)
+        af = "  -  " if p.amplification_factor is None else f"{p.amplification_factor:7.1f}"
+        print(f"  |v| = {p.magnitude:9.3e} at {p.speed:7.4f}: critical speed {i + 1} ({c.whirl:8s} {c.speed:7.4f})"
+              f"  AF {af}   1/(2 zeta) = {1 / (2 * c.damping_ratio * response.damping_scale):8.1f}")
+
+# %% [markdown]
+# Read off the printout:
+#
+# * **Nominal damping.** Two sharp peaks, at critical speeds 1 (backward) and 2 (forward), whose
+#   amplification factors equal $1/(2\zeta)$ of Table 1 — each is a single lightly damped mode. Between
+#   20 and 40 there is only a low, broad maximum (no half-power points: not a resonance in the API sense)
+#   and a rise past the sixth critical speed, displaced from it by that mode's heavy damping
+#   ($\zeta \approx 0.05$). Critical speeds 3–5 ($\zeta$ up to 0.12) do not show — the paper's reading.
+# * **1 % damping.** A peak appears at each of critical speeds 3–6 (the table's speeds are those of the
+#   nominal rotor; with less damping the resonances move slightly; a small extra maximum near
+#   critical speed 4 has no half-power bandwidth to speak of), and the first two grow by about the
+#   factor 100 by which the damping fell.
+# * **Which whirl the unbalance excites best.** The unbalance is a forward-rotating load. Among the
+#   higher modes the forward one (6) responds most strongly — the next cell prints by how much. At the
+#   first two critical speeds the backward mode responds almost as much as the forward one: there the
+#   unequal bearing stiffnesses make both orbits strongly elliptical (lesson 08), so the "backward"
+#   mode has a large forward component that the rotating load drives. Backward whirl is excited only
+#   through such ellipticity, which is why it is weak where the bearings matter less (modes 3–5).
+
+# %%
+v_light = {}                                   # the largest |v| peak next to each critical speed above 20
+for p in light.peaks["v"]:
+    if p.speed > 20.0:
+        i = nearest(p.speed)[0]
+        v_light[i] = max(v_light.get(i, 0.0), p.magnitude)
+backward = {i + 1: v for i, v in v_light.items() if critical[i].whirl == "backward"}
+forward6 = v_light[5]
+print("1 % damping, |v| at the disk:", {k: f"{v:.2e}" for k, v in backward.items()}, "(backward 3-5) vs",
+      f"{forward6:.2e} (forward 6): {forward6 / max(backward.values()):.0f} times the largest backward one")
+first_two = [p.magnitude for p in light.peaks["v"] if p.speed < 10.0]
+print(f"critical speeds 1 and 2 (backward, forward): {first_two[0]:.2f} and {first_two[1]:.2f}")
+assert sorted(backward) == [3, 4, 5] and forward6 > 10 * max(backward.values())
+nominal_v = [p for p in nominal.peaks["v"]]
+assert [nearest(p.speed)[0] for p in nominal_v[:2]] == [0, 1], "nominal: peaks at critical speeds 1 and 2"
+for p in nominal_v[:2]:
+    c = nearest(p.speed)[1]
+    assert abs(p.amplification_factor * 2 * c.damping_ratio - 1) < 0.05, "AF = 1/(2 zeta) for the first two"
 
 # %% [markdown]
 # **Try changing** the unbalance position, e.g. `rz.Unbalance(0.5, 0.4775, 1e-3)` (over the second
@@ -159,7 +197,10 @@ plt.show()
 
 # %% [markdown]
 # A handful of modes is not enough here: the static (stiffness) part of the response of the dropped
-# high modes adds up. That is one reason the paper prefers the direct route.
+# high modes adds up. This is a practical cost of the modal route, not the paper's argument: the paper
+# prefers the direct route because the modal route must solve the eigenproblem again at every speed
+# ($G$, and possibly the bearings, depend on $\Omega$), while the direct route solves one linear system
+# per speed.
 #
 # ## 6. The unbalance explorer
 #

@@ -65,6 +65,8 @@ def ex3(explorer, peaks_025):
             f"the explorer is at damping scale {values['damping_scale']:.3g} and x = {values['at']:.3g}: "
             "use explorer.set(damping_scale=0.01, at=0.25)")
     system, unbalance, _ = _case("lesson")
-    ref = unbalance_response(system, explorer.speeds, unbalances=[unbalance], damping_scale=0.01)
-    close(peaks_025, ref.peaks(0.25, "v"), "peaks_025 (against rz.unbalance_response at x = 0.25)", rtol=1e-8)
+    ref = unbalance_response(system, (0.0, explorer.max_speed), unbalances=[unbalance], damping_scale=0.01,
+                             at=0.25, coarse=explorer.count)
+    close(peaks_025, [p.speed for p in ref.peaks["v"]], "peaks_025 (against rz.unbalance_response at x = 0.25)",
+          rtol=1e-8)
     return "the explorer shows rz.unbalance_response at the chosen x."
