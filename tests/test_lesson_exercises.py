@@ -79,6 +79,10 @@ PROMPT = {
     ("11", 2): [{"shape_error": const("basis family 'short' returned 3 functions, expected 4")},
                 {"shape_error": const(None)}],
     ("11", 3): [{"speeds_with": const(np.array([4.035437, 4.180503, 27.150559, 30.765365, 33.76438, 41.819308]))}],
+    ("13", 1): [{"mass_matrix": lambda psi: __import__("sympy").eye(4 * len(psi))},
+                {"mass_matrix": lambda psi: __import__("sympy").eye(4 * len(psi)) * 1.4775}],
+    ("13", 2): [{"bearing_block": lambda psi, xb, k: __import__("sympy").zeros(len(psi))},
+                {"bearing_block": lambda psi, xb, k: k * __import__("sympy").eye(len(psi))}],
 }
 GENERIC = [0.0, 1.0, True, const(0.0), const(1.0), const(True)]
 
