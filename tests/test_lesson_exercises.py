@@ -83,6 +83,8 @@ PROMPT = {
                 {"mass_matrix": lambda psi: __import__("sympy").eye(4 * len(psi)) * 1.4775}],
     ("13", 2): [{"bearing_block": lambda psi, xb, k: __import__("sympy").zeros(len(psi))},
                 {"bearing_block": lambda psi, xb, k: k * __import__("sympy").eye(len(psi))}],
+    ("14", 1): [{"to_micrometres": lambda a, rotor: a * 0.8 * 1e6}, {"to_micrometres": const(275.73066218531324)}],
+    ("14", 2): [{"first_critical_hz": const(61.18)}, {"first_critical_hz": lambda text: 6.3419 / (2 * np.pi * 0.0165)}],
 }
 GENERIC = [0.0, 1.0, True, const(0.0), const(1.0), const(True)]
 
