@@ -55,10 +55,20 @@ print("time scale tau =", rotor.scales.tau, "s;  Omega = 1 is", rotor.scales.rpm
 #   - 2 r_L^2\,\Omega\,\dot\alpha\,\beta \Big]_{x = x_d} \tag{3}$$
 #
 # *Meaning:* translational inertia, rotary (Rayleigh) inertia, and the gyroscopic term that couples the
-# two rotations in proportion to the spin. **Sign convention** (SPEC §2): the scrambled paper reads
-# $+2\Omega\dot\alpha\beta$; with the shear-strain signs of Eq. (4) the minus sign above is the one that
-# matches the paper's own gyroscopic matrix (Eq. (19)) and makes the forward whirl of a disk mode
-# *stiffen* with speed. ritzedu follows the minus sign.
+# two rotations in proportion to the spin. **Sign convention** (theory: docs/theory/energies.md,
+# docs/theory/paper_slips.md): the printed paper writes this term with a **plus** sign in Eqs. (1) and
+# (3), and keeps that sign in the Ritz form of the kinetic energy, Eq. (8) — those three agree with each
+# other, so this is not a garbled print. But Lagrange's equations applied to them give a gyroscopic
+# matrix of the opposite sign to the paper's own Eq. (19): the printed Eqs. (1), (3), (8) are
+# inconsistent with Eq. (19). Which is right follows from Eq. (4): its shear strains $v' - \alpha$ and
+# $w' + \beta$ make $\alpha$ a rotation about $+Z$ ($\alpha \approx v'$) and $\beta$ one about $+Y$
+# ($\beta \approx -w'$). A section turned by $\alpha$ about $Z$ and $\beta$ about $Y$ spins about its own
+# axis at $\Omega - \dot\alpha\beta$ to second order (turning in the other order gives
+# $\Omega + \alpha\dot\beta$, which differs by the time derivative of $\alpha\beta$ and so gives the same
+# equations of motion), and its polar inertia $r^2/2$ per unit length turns
+# $\frac12\frac{r^2}{2}(\Omega - \dot\alpha\beta)^2$ into the $-r^2\Omega\dot\alpha\beta/2$ above. That sign
+# reproduces Eq. (19) and makes the forward whirl of a disk mode *stiffen* with speed; ritzedu follows
+# it. Lesson 13 derives Eq. (16) from these energies and shows both signs side by side.
 
 # %% [markdown]
 # ### Energies of simple motions with ritzedu's matrices

@@ -114,12 +114,18 @@ print("C_hat_vv (first 3 x 3):\n", C_hat[sl["v"], sl["v"]][:3, :3])
 # %%
 M, C, G, Kfull = system.matrices(speed=10.0)
 print("G = 10 G1:", np.allclose(G, 10.0 * system.G1), "  G1 skew-symmetric:", np.allclose(system.G1, -system.G1.T))
-fig, axes = plt.subplots(1, 4, figsize=(12, 3))
+fig, axes = plt.subplots(1, 4, figsize=(12, 3.6))
+blocks = {"v": "$v$", "alpha": r"$\alpha$", "w": "$w$", "beta": r"$\beta$"}
+centres = [(s.start + s.stop - 1) / 2 for s in sl.values()]
 for ax, (name, A) in zip(axes, [("M", M), ("K", Kfull), ("C", C), ("G1", system.G1)]):
     ax.spy(A, precision=1e-12, markersize=2)
     ax.set_title(name)
     for s in sl.values():
         ax.axhline(s.start - 0.5, color="gray", lw=0.5); ax.axvline(s.start - 0.5, color="gray", lw=0.5)
+    # label the field blocks: rows are equations, columns coordinates, in the order of Eq. (17)
+    ax.set_xticks(centres, list(blocks.values())); ax.set_yticks(centres, list(blocks.values()))
+    ax.tick_params(length=0, labeltop=False, labelbottom=True)
+fig.suptitle("nonzero entries by field block (rows: equations, columns: coordinates)", fontsize="medium")
 plt.show()
 
 # %% [markdown]

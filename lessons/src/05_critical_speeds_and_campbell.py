@@ -60,7 +60,13 @@ assert whirl[0] == "backward" and whirl[1] == "forward", f"first two should be b
 assert np.all(np.abs(speeds[:2] - 4.0) < 0.3), f"first two should be near 4: {speeds[:2]}"
 assert np.all((speeds[2:] > 25) & (speeds[2:] < 45)), f"four should lie in (25, 45): {speeds[2:]}"
 assert abs(zeta.max() - 0.122) < 0.005, f"largest damping ratio {zeta.max():.4f}, the paper says about 0.122"
-print("Table 1 reproduced in every respect the paper states.")
+print(f"{len(critical)} critical speeds; whirl {whirl[0]}, {whirl[1]} at {speeds[0]:.4f}, {speeds[1]:.4f};",
+      f"{np.sum((speeds > 25) & (speeds < 45))} between 25 and 45; largest damping ratio {zeta.max():.4f}")
+
+# %% [markdown]
+# These are the paper's statements in words, and they hold. Whether the numbers themselves are
+# converged at $N = 10$ is another question: lesson 07 sets this table side by side with a converged
+# Ritz reference and a finite-element model, and explains the paper's "within 1 % except one at 2.5 %".
 
 # %% [markdown]
 # **Try changing** `count` to 26 (a coarse grid): are the critical speeds still the same? (They are
@@ -147,5 +153,6 @@ print(to_rpm(critical.speeds[0], rotor.scales.tau), critical.to_dict()[0]["speed
 # ## References
 # * Zirkelback & Ginsberg (2002), Section 4 (critical speeds from the 1X line) and Section 6 (Fig. 3,
 #   Table 1; Lee's finite-element model, the paper's ref. [20]).
-# * `SPEC.md` §5 and §8; `help(ritzedu.widgets.fast_campbell)` for how the explorer stays fast.
-# * Next: lesson 06, log decrements and stability (still to come).
+# * theory: docs/theory/state_space.md, docs/theory/example.md; `help(ritzedu.widgets.fast_campbell)` for how
+#   the explorer stays fast.
+# * Next: lesson 06, log decrements and stability.

@@ -43,7 +43,9 @@ print("2 pi zeta/sqrt(1-z^2):", np.round(2 * np.pi * zeta / np.sqrt(1 - zeta**2)
 # ## 2. Log decrements along the Campbell branches
 #
 # Every tracked branch of lesson 05 carries its eigenvalue at every speed, so its log decrement is a
-# curve too. Table 1's log decrements are these curves read at the critical speeds (circles).
+# curve too. The log decrements of Table 1 are these curves read at the critical speeds (circles: ritzedu's
+# values for the paper's model, free-free beam modes with $N = 10$; lesson 07 compares them with a
+# converged reference).
 
 # %%
 diagram = rz.campbell(system, max_speed=50.0, count=51)
@@ -56,11 +58,12 @@ for k in low:
     c = colours[diagram.branch_whirl(k)]
     ax1.plot(diagram.speeds, diagram.log_decrements[:, k], color=c)
     ax2.plot(diagram.speeds, diagram.damping_ratios[:, k], color=c)
-ax1.plot(critical.speeds, [c.log_decrement for c in critical], "ko", mfc="none", label="Table 1")
+ax1.plot(critical.speeds, [c.log_decrement for c in critical], "ko", mfc="none",
+         label="at the critical speeds\n(ritzedu, free-free N = 10)")
 ax2.plot(critical.speeds, [c.damping_ratio for c in critical], "ko", mfc="none")
 ax1.set(xlabel=r"spin speed $\Omega$", ylabel=r"log decrement $\delta$ (Eq. 29)", yscale="log")
 ax2.set(xlabel=r"spin speed $\Omega$", ylabel=r"damping ratio $\zeta$", yscale="log")
-ax1.legend(); ax1.grid(alpha=0.3); ax2.grid(alpha=0.3)
+ax1.legend(fontsize="small"); ax1.grid(alpha=0.3); ax2.grid(alpha=0.3)
 plt.show()
 critical
 
@@ -98,9 +101,29 @@ print(f"whirl frequency / spin speed at the onset: {onset.frequency / onset.onse
 onset.plot(max_frequency=40.0)
 plt.show()
 
+def describe(result):
+    """What "branch k" in a stability report means, in terms of the modes of the rotor."""
+    freq = result.campbell.frequencies
+    k = result.branch
+    at_start = int(np.argsort(freq[0]).tolist().index(k)) + 1
+    at_onset = int(np.argmin(np.abs(rz.modal(result.system, speed=result.onset_speed).frequencies - result.frequency))) + 1
+    print(f"branch {k + 1} of {freq.shape[1]}: the {at_start}. lowest whirl frequency at speed {result.speeds[0]:g} "
+          f"({freq[0, k]:.4g}); at the onset ({result.onset_speed:.4g}) it is mode {at_onset} of rz.modal, "
+          f"whirling {result.whirl} at {result.frequency:.4g}")
+
+describe(onset)
+
 # %% [markdown]
 # `rz.stability` follows each branch (by mode identity, as in lesson 05) and refines the speed where its
 # real part crosses zero with Brent's method. The onset mode whirls **forward** at half the spin speed.
+#
+# **What "branch" means.** The report names the unstable mode by its *branch*: the index (from 1) of
+# the tracked eigenvalue branch in the Campbell result the analysis ran on. With $N = 8$ functions per
+# field there are $4N = 32$ branches (one per conjugate pair), numbered by whirl frequency at the first
+# speed of the grid and then followed by mode identity — so a branch number is bookkeeping, and a high
+# number such as 27 only says the mode started high in that list. `describe` above translates it: which
+# mode it was at the start, which mode of `rz.modal` it is at the onset, and its whirl and frequency,
+# which are what identify the mode physically.
 #
 # ## 4. A stability map
 #
@@ -113,7 +136,7 @@ plt.show()
 q_values = np.linspace(0.0, 50.0, 11)
 smap = rz.stability_map(rotor, {"bearings[*].kyz": 1.0, "bearings[*].kzy": -1.0}, q_values,
                         max_speed=50.0, count=26, terms=8)
-smap.plot()
+smap.plot(label=r"cross-coupling $q$ ($k_{yz} = q$, $k_{zy} = -q$ on both bearings)")
 plt.show()
 smap
 
@@ -141,6 +164,7 @@ smap
 damped_shaft = with_parameter(rotor, "shaft.internal_damping", 0.05)
 internal = rz.stability(damped_shaft, max_speed=50.0, count=51, terms=8)
 print(internal)
+describe(internal)
 print("forward critical speed of the same rotor:", critical.speeds[1])
 
 # %% [markdown]

@@ -24,8 +24,12 @@ rotor = rz.load("lee2002")
 # ## 1. Rezoning — Fig. 4
 #
 # Recall the Ritz series (Eq. (7)): $v = \sum_{j=1}^{N}\psi_j(x)\,q^v_j$ and likewise for $w$, $\alpha$,
-# $\beta$. Because the Ritz method is a minimum principle over the span of the functions, adding terms
-# can only improve the approximation of the energies; the critical speeds settle as $N$ grows.
+# $\beta$. For a conservative, non-gyroscopic system (symmetric $M$ and $K$, no $G$, no damping, no
+# circulatory terms) the Ritz method is a minimum principle: each natural frequency is an upper bound
+# that can only fall as terms are added (Rayleigh's principle; theory: docs/theory/convergence.md).
+# Lee's rotor has gyroscopic coupling and nonconservative bearings, so — as the paper warns — that
+# guarantee is gone: a critical speed may approach its limit from either side, and not monotonically.
+# What remains is that the critical speeds settle as $N$ grows, which we now watch.
 # `rz.convergence_study` solves the Campbell problem of lesson 05 at each $N$ and lines the critical
 # speeds up in columns (one column per critical speed).
 
@@ -41,7 +45,10 @@ for j in range(study.n_critical):
     ax2.plot(study.terms, study.log_decrements["free-free-eb"][:, j], marker=markers[j], label=f"{j + 1}")
 ax1.set(xlabel="terms N", ylabel="critical speed", title="Fig. 4: critical speeds")
 ax2.set(xlabel="terms N", ylabel="log decrement (Eq. 29)", title="Fig. 4: log decrements")
-ax1.legend(title="critical speed", fontsize="small", ncol=3, loc="center right"); ax1.grid(alpha=0.3); ax2.grid(alpha=0.3)
+ax1.grid(alpha=0.3); ax2.grid(alpha=0.3)
+fig.legend(*ax1.get_legend_handles_labels(), title="critical speed", fontsize="small", ncol=6,
+           loc="lower center", bbox_to_anchor=(0.5, -0.02))      # below both panels, covering no curve
+fig.tight_layout(rect=(0, 0.1, 1, 1))
 plt.show()
 
 # %% [markdown]
@@ -70,7 +77,8 @@ for name in rz.bases.available():
 
 # %%
 reference = rz.campbell(rz.assemble(rotor, "piecewise-legendre", 12), max_speed=50.0, count=51).critical_speeds()
-families = rz.convergence_study(rotor, bases=rz.bases.available(), terms=(4, 6, 8, 10), max_speed=50.0,
+BUILT_IN = ("eb-modes", "free-free-eb", "legendre", "piecewise-legendre", "timoshenko")   # lesson 11 adds plugins
+families = rz.convergence_study(rotor, bases=BUILT_IN, terms=(4, 6, 8, 10), max_speed=50.0,
                                 count=51, reference=reference)
 families.plot(kind="error")
 plt.show()
@@ -160,7 +168,7 @@ print("decades between the largest and the last coordinates, per critical speed:
 # same matrices, so one assembly also gives the answers at $N-1, N-2, \dots$ The estimate extends
 # those increments at the slowest rate seen on the test rotors (error falling like $1/N$) and refuses
 # (`?`) when the last coordinates are not small. It is honest — on the test rotors the true error never
-# exceeded it — but cautious: typically 10 to 100 times the true error.
+# exceeded it — but cautious: the next cell prints by how much it overestimates the true error here.
 
 # %%
 estimates = rz.analysis.critical_speeds_with_errors(rotor, "free-free-eb", 10, max_speed=50.0, count=51)
@@ -171,6 +179,8 @@ estimates
 true_error = np.abs(estimates.speeds - reference.speeds)
 for e, t in zip(estimates, true_error):
     print(f"{str(e):>16s}   true error {t:.3g}   bounded: {t <= e.error}")
+ratios = np.array([e.error / t for e, t in zip(estimates, true_error) if e.error is not None and t > 0])
+print(f"the estimate is {ratios.min():.0f} to {ratios.max():.0f} times the true error")
 
 # %% [markdown]
 # ## 7. An independent check: finite elements
@@ -188,6 +198,34 @@ print("Ritz reference: ", np.round(reference.speeds, 4))
 print("largest relative difference:", f"{np.max(np.abs(fe.speeds / reference.speeds - 1)):.1e}")
 
 # %% [markdown]
+# ### Table 1 side by side
+#
+# Now the paper's Table 1 — its method, free-free beam modes at $N = 10$, computed by ritzedu (lesson 05)
+# — next to the two converged references: the piecewise family at $N = 12$ (section 3) and the
+# finite-element model above. The paper's accuracy statement reads: "within 1 % of Lee's FE critical
+# speeds, except one at 2.5 %".
+
+# %%
+paper_method = families.speeds["free-free-eb"][list(families.terms).index(10)]
+off = paper_method / reference.speeds - 1
+print(" #  whirl      free-free N=10   piecewise N=12   FE 20 el.   N=10 vs reference   FE vs reference")
+for i, c in enumerate(reference):
+    print(f"{i + 1:2d}  {c.whirl:9s} {paper_method[i]:14.4f} {reference.speeds[i]:16.4f} {fe.speeds[i]:11.4f}"
+          f" {100 * off[i]:16.2f} % {100 * (fe.speeds[i] / reference.speeds[i] - 1):15.3f} %")
+worst = int(np.argmax(np.abs(off)))
+print(f"within 1 %: critical speeds {[i + 1 for i in range(off.size) if abs(off[i]) < 0.01]};",
+      f"the exception: critical speed {worst + 1} ({reference[worst].whirl}), {100 * off[worst]:.1f} % high")
+assert np.sum(np.abs(off) > 0.01) == 1 and 0.015 < abs(off[worst]) < 0.035
+
+# %% [markdown]
+# The numbers explain the paper's sentence. The two references, by different methods, agree with each
+# other to about $10^{-4}$ or better, so they are the converged answer; against them five of the
+# $N = 10$ critical speeds are within 1 % and **one** — critical speed 4, as printed — is 2.5–3 % high.
+# It is the mode of section 4 above whose shear strain jumps at the bearing $x = 0.5$, which smooth
+# beam modes cannot follow. So the "2.5 %" is the truncation error of the paper's basis at $N = 10$ for
+# that mode, not a difference between the Ritz and finite-element *models*: refined, both give the
+# same numbers.
+#
 # **Try changing** `elements` to 5 and 40: the FE error falls roughly like $h^2$ (the element's shear
 # strain is constant), while the piecewise Ritz family of section 3 converges exponentially in $N$.
 

@@ -166,10 +166,24 @@ print(f"with sigma = +1 the gyroscopic blocks differ by {wrong:.3g}: G changes s
 # $+\Omega\bar B$ in the $\alpha$ rows and $\beta$ columns (section 4 with $\sigma = +1$), whereas the
 # paper's own gyroscopic matrix, Eq. (19), has $-\bar B$ there. So Eqs. (1), (3), (8) and Eq. (19) cannot
 # all hold for the same $\alpha$, $\beta$. Which one is right follows from the definitions of Eq. (4): the
-# shear strains $v' - \alpha$ and $w' + \beta$ make $\alpha$ the rotation *about* $Z$ ($\approx v'$) and
-# $\beta$ the rotation *about* $Y$ ($\approx -w'$); for a disk spinning about $+X$ the gyroscopic moment
-# then *stiffens* forward whirl — the physical test of record. The signs decide it; we compute the whirl
-# of the $N = 2$ model with both:
+# shear strains $v' - \alpha$ and $w' + \beta$ make $\alpha$ the rotation about $+Z$ ($\approx v'$) and
+# $\beta$ the rotation about $+Y$ ($\approx -w'$). A section so turned spins about its own axis at
+# $\Omega - \dot\alpha\beta$ to second order (lesson 01), so $\frac12 I_p(\Omega - \dot\alpha\beta)^2$ holds
+# $-I_p\Omega\dot\alpha\beta$: $\sigma = -1$, the sign of Eq. (19). The physical test of record is the whirl:
+# for a spinning disk the gyroscopic moment *stiffens* forward whirl. We compute the whirl of the
+# $N = 2$ model with both signs:
+
+# %%
+# the spin rate of a section turned by alpha about Z, then beta about Y, spinning by phi about its axis
+a_, b_, phi_ = (sp.Function(n)(t) for n in ("alpha", "beta", "phi"))
+def rot(axis, angle):
+    c, s_ = sp.cos(angle), sp.sin(angle)
+    return {"x": sp.Matrix([[1, 0, 0], [0, c, -s_], [0, s_, c]]), "y": sp.Matrix([[c, 0, s_], [0, 1, 0], [-s_, 0, c]]),
+            "z": sp.Matrix([[c, -s_, 0], [s_, c, 0], [0, 0, 1]])}[axis]
+R = rot("z", a_) * rot("y", b_) * rot("x", phi_)
+omega_x = sp.simplify((R.T * R.diff(t))[2, 1])                  # body-frame angular velocity about the axis
+eps = sp.Symbol("epsilon")
+print("spin rate to second order:", sp.series(omega_x.subs({a_: eps * a_, b_: eps * b_}).doit(), eps, 0, 3).removeO().subs(eps, 1))
 
 # %%
 def whirls(s, spin):

@@ -7,6 +7,11 @@ import numpy as np
 __all__ = ["plot_ellipse_parameters", "plot_mode_3d", "plot_mode_orbits"]
 
 
+def _name(shape):
+    """The shape's label with its whirl sense, said once (a critical-mode label already carries it)."""
+    return shape.label if shape.whirl in shape.label else f"{shape.label}: {shape.whirl}"
+
+
 def _axes(axes, rows, figsize, **kwargs):
     import matplotlib.pyplot as plt
 
@@ -30,7 +35,7 @@ def plot_ellipse_parameters(shapes, axes=None, degrees=True, x=None):
         xs = shape.x if x is None else np.asarray(x, float)
         a, b, theta = (shape.a, shape.b, shape.theta) if x is None else shape.ellipse_at(xs)
         style = dict(color=WHIRL_COLORS.get(shape.whirl, None) if len(shapes) <= 2 else None,
-                     ls=styles[i % len(styles)], label=f"{shape.label}: {shape.whirl}")
+                     ls=styles[i % len(styles)], label=_name(shape))
         axes[0].plot(xs, a, **style)
         axes[1].plot(xs, b, **style)
         axes[2].plot(xs, np.degrees(theta) if degrees else theta, **style)
@@ -85,12 +90,16 @@ def plot_mode_3d(shape, ax=None, stations=21, snapshots=8, count=73):
     ax.set_xlabel("x")
     ax.set_ylabel("v (Y)")
     ax.set_zlabel("w (Z)")
-    ax.set_title(f"{shape.label}: {shape.whirl} whirl, frequency {shape.frequency:.4g}")
+    ax.set_title(f"{_name(shape)} whirl, frequency {shape.frequency:.4g}")
     return ax
 
 
 def plot_mode_orbits(shape, stations=(0.0, 0.25, 0.5, 0.75, 1.0), ax=None, count=73):
-    """Orbits of the mode at a few stations, side by side on one axes (each centred at its x)."""
+    """Orbits of the mode at a few stations, side by side on one axes (each centred at its x).
+
+    Each orbit is drawn to the same size, so that its shape and sense show even where the mode barely
+    moves; its semi-major axis a (the mode's scale: largest a on the shaft = 1 for "peak"
+    normalization) is written under it. A dot marks t = 0."""
     import matplotlib.pyplot as plt
 
     if ax is None:
@@ -98,12 +107,14 @@ def plot_mode_orbits(shape, stations=(0.0, 0.25, 0.5, 0.75, 1.0), ax=None, count
     stations = np.asarray(stations, float)
     y, z = shape.orbit(stations, count)
     scale = 0.4 * np.min(np.diff(stations)) if stations.size > 1 else 0.4
-    top = max(np.abs(y).max(), np.abs(z).max(), 1e-300)
+    size = np.maximum(np.hypot(y, z).max(axis=1), 1e-300)       # semi-major axis a of each orbit
     for i, x0 in enumerate(stations):
-        ax.plot(x0 + scale * y[i] / top, scale * z[i] / top, color="tab:blue")
-        ax.plot(x0 + scale * y[i, 0] / top, scale * z[i, 0] / top, "ko", ms=3)
+        ax.plot(x0 + scale * y[i] / size[i], scale * z[i] / size[i], color="tab:blue")
+        ax.plot(x0 + scale * y[i, 0] / size[i], scale * z[i, 0] / size[i], "ko", ms=3)
+        ax.annotate(f"a = {size[i]:.2g}", (x0, -1.3 * scale), ha="center", va="top", fontsize="small")
     ax.set_aspect("equal")
-    ax.set_xlabel("x (orbits: Y to the right, Z up, dot at t = 0)")
+    ax.set_ylim(-1.9 * scale, 1.2 * scale)
+    ax.set_xlabel("x (orbits drawn to one size, a under each: Y to the right, Z up, dot at t = 0)")
     ax.set_yticks([])
-    ax.set_title(f"Orbits of {shape.label} ({shape.whirl})")
+    ax.set_title(f"Orbits of {_name(shape)}")
     return ax

@@ -43,9 +43,11 @@ def plot_stability(result, ax=None, branches=None, max_frequency=None):
     return ax
 
 
-def plot_stability_map(smap, ax=None, cmap="RdBu_r"):
+def plot_stability_map(smap, ax=None, cmap="RdBu_r", label=None):
     """The growth rate max Re(lambda) of a :class:`~ritzedu.analysis.StabilityMap` over
-    (speed, parameter), diverging about zero, with the boundary Re = 0 and the onset speeds."""
+    (speed, parameter), diverging about zero, with the boundary Re = 0 and the onset speeds.
+    ``label``: the parameter's name on the axis and in the title (default: its path, e.g. a swept q
+    shows as its fields, "bearings[*].kyz, bearings[*].kzy (x -1)")."""
     import matplotlib.pyplot as plt
     from matplotlib.colors import TwoSlopeNorm
 
@@ -63,8 +65,8 @@ def plot_stability_map(smap, ax=None, cmap="RdBu_r"):
     found = ~np.isnan(smap.onset_speeds)
     ax.plot(smap.onset_speeds[found], smap.values[found], "ko", ms=3, label="onset speed")
     ax.set_xlabel(r"spin speed $\Omega$ (dimensionless)")
-    ax.set_ylabel(smap.parameter)
-    ax.set_title(f"Stability map: {smap.label} (red: unstable)")
+    ax.set_ylabel(label or smap.parameter)
+    ax.set_title(f"Stability map: {label or smap.label} (red: unstable)")
     if found.any():
         ax.legend(loc="best", fontsize="small")
     return ax
