@@ -131,7 +131,7 @@ plt.show()
 # ## 5. End conditions
 #
 # Lee's rotor has free ends; a shaft **pinned** or **clamped** at an end needs functions that vanish
-# there (SPEC §3: geometric boundary conditions). The paper's free-free functions cannot do that and
+# there (theory: docs/theory/ritz_series.md: geometric boundary conditions). The paper's free-free functions cannot do that and
 # ritzedu says so; the end-condition adapted families can. For a bare pinned–pinned shaft the
 # Euler–Bernoulli frequencies are $(n\pi)^2$ (dimensionless), slightly lowered by shear and rotary
 # inertia:
@@ -313,4 +313,4 @@ legendre_10 = explorer.study["legendre"].speeds["legendre"][-1]
 #   J. Eng. Ind. 98 (1976) 593-600: the reference finite-element model of section 7.
 # * B. Szabó, I. Babuška, *Finite Element Analysis* (Wiley, 1991): the p-version and why breakpoints
 #   belong where the solution is not smooth.
-# * `SPEC.md` §3; `help(rz.convergence_study)`; `ritzedu bases` on the command line; lesson 11 (writing a family).
+# * theory: docs/theory/ritz_series.md; `help(rz.convergence_study)`; `ritzedu bases` on the command line; lesson 11 (writing a family).

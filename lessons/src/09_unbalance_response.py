@@ -298,6 +298,6 @@ peaks_025 = explorer.peaks
 # %% [markdown]
 # ## References
 # * Zirkelback & Ginsberg (2002), Section 5 (Eqs. 31–38) and Section 6 (Fig. 9).
-# * `SPEC.md` §7 (the $-i$ of Eq. 35 and the sign in Eq. 37); `help(rz.unbalance_response)`,
+# * theory: docs/theory/unbalance.md and docs/theory/paper_slips.md (the $-i$ of Eq. 35 and the sign in Eq. 37); `help(rz.unbalance_response)`,
 #   `help(ritzedu.response.transient)`.
 # * Next: lesson 10 — writing your own bearing model.
