@@ -9,181 +9,59 @@ ritzedu registers its own built-ins the same way, in its ``pyproject.toml``.
 Discovery is cached and lazy: entry points are listed once (``refresh()`` lists
 them again) and a plugin is imported only when it is asked for.
 
-Rules (after xarray's backend plugins, with its pitfalls avoided):
+Names (after xarray's backend plugins, with its pitfalls avoided)
+-----------------------------------------------------------------
+* ``"NAME"`` is the plugin registered as NAME, when exactly one distribution
+  registers it. ``"DISTRIBUTION:NAME"`` picks the one from that distribution,
+  e.g. ``model = "magnetics-real:pd-magnetic"`` in a bearing table,
+  ``--basis ritzedu-chebyshev:chebyshev`` or ``assemble(rotor, "ritzedu:legendre")``.
+  Names and distributions compare case-insensitively, ``_`` and ``-`` alike.
+* A NAME registered by two or more third-party distributions is ambiguous: using
+  it raises a :class:`~ritzedu.errors.RegistryError` that names every distribution
+  and the qualified names to write instead. Listing never raises: the listings
+  show such entries by their qualified names.
+* ritzedu's own names keep priority: when a third-party distribution also
+  registers one of them, NAME is ritzedu's and the other stays reachable as
+  ``"DISTRIBUTION:NAME"``; one :class:`PluginWarning` says so, the first time the
+  name is used (not when it is listed).
+* A plugin that fails to import, or breaks the contract (wrong base class, a
+  smoke call that fails), raises a :class:`~ritzedu.errors.RegistryError` naming
+  the entry point, its distribution and the error when it is asked for; listings
+  report it apart from the usable ones, and "available:" lists leave it out.
+* An unknown name raises a :class:`~ritzedu.errors.RegistryError` listing the
+  usable names and hinting that the plugin providing it may not be installed.
 
-* a name registered by several distributions is resolved the same way every
-  run: ritzedu's own entry wins, otherwise the distribution whose name sorts
-  first; a :class:`PluginWarning` names both distributions;
-* a plugin that fails to import, or breaks the contract (wrong base class, a
-  smoke call that fails), is skipped with a warning naming the entry point, its
-  distribution and the error when everything is listed (``load_all``); asking
-  for it by name raises that error as a :class:`~ritzedu.errors.RegistryError`;
-* an unknown name raises a :class:`~ritzedu.errors.RegistryError` listing the
-  available names.
+Session registrations (:func:`register`)
+----------------------------------------
+A class defined in a notebook or script can be registered for the running
+process only, without packaging: ``register("bearings", "swirl", SwirlBearing)``.
+It passes the same contract checks as an entry point, is listed by
+:func:`ritzedu.bearings.available` / :func:`ritzedu.bases.available` and by
+``ritzedu.cli.main(["bearings"])`` run in the same process (not by a ``ritzedu``
+command in another process), and is found by every name lookup (model files,
+``Bearing(...)``, ``assemble``). The rules:
+
+* registering a NAME again in the session replaces the earlier registration
+  (so a notebook cell can be run again); bearings already built refer to their
+  model by name and use the newest class;
+* ritzedu's own names cannot be registered (choose another name);
+* a NAME that an installed third-party distribution also registers means the
+  session's class, with a :class:`PluginWarning` at registration; the installed
+  one stays reachable as ``"DISTRIBUTION:NAME"``;
+* :func:`unregister` removes a session registration; :func:`registered` is a
+  context manager that registers on entry and restores the previous state on exit.
 """
 
 from __future__ import annotations
 
-import importlib
-import warnings
-from dataclasses import dataclass
-from importlib import metadata
+from contextlib import contextmanager
+from importlib import metadata  # noqa: F401  (tests stub metadata.entry_points through this name)
 
+from ._registry import OWN_DISTRIBUTION, SESSION, Entry, PluginWarning, Registry
 from .errors import RegistryError
 
-__all__ = ["PluginWarning", "Entry", "Registry", "bases", "bearings", "refresh"]
-
-OWN_DISTRIBUTION = "ritzedu"
-
-
-class PluginWarning(UserWarning):
-    """A plugin was skipped or a name clash was resolved."""
-
-
-@dataclass(frozen=True)
-class Entry:
-    """One registered plugin: its name, ``module:attr`` target and distribution."""
-
-    name: str
-    value: str
-    distribution: str
-
-    def load(self):
-        module_name, _, attr = self.value.partition(":")
-        obj = importlib.import_module(module_name)
-        for part in filter(None, attr.split(".")):
-            obj = getattr(obj, part)
-        return obj
-
-
-def _distribution_name(ep) -> str:
-    dist = getattr(ep, "dist", None)
-    name = getattr(dist, "name", None) if dist is not None else None
-    return name or "<unknown distribution>"
-
-
-def _canonical(name: str) -> str:
-    return name.lower().replace("_", "-")
-
-
-class Registry:
-    """A lazily discovered, cached set of plugins of one entry-point group.
-
-    Parameters
-    ----------
-    group : str
-        Entry-point group name, e.g. ``"ritzedu.bases"``.
-    kind : str
-        Human name used in messages ("basis family", "bearing model").
-    base : str
-        ``"module:Class"`` of the abstract base every plugin must subclass
-        (imported only when a plugin is loaded).
-    builtins : dict
-        ``name -> "module:attr"`` used only when the ritzedu distribution itself
-        registers nothing (running from an uninstalled source tree).
-    """
-
-    def __init__(self, group: str, kind: str, base: str, builtins: dict[str, str]):
-        self.group = group
-        self.kind = kind
-        self._base = base
-        self._builtins = dict(builtins)
-        self._entries: dict[str, Entry] | None = None
-        self._loaded: dict[str, object] = {}
-        self._errors: dict[str, Exception] = {}
-        self.clashes: list[tuple[str, Entry, Entry]] = []
-
-    # discovery ---------------------------------------------------------------
-    def refresh(self) -> None:
-        """Forget the cache: entry points are listed again on next use."""
-        self._entries = None
-        self._loaded.clear()
-        self._errors.clear()
-        self.clashes = []
-
-    def _discover(self) -> dict[str, Entry]:
-        if self._entries is not None:
-            return self._entries
-        found: dict[str, list[Entry]] = {}
-        for ep in metadata.entry_points(group=self.group):
-            entry = Entry(_canonical(ep.name), ep.value, _distribution_name(ep))
-            bucket = found.setdefault(entry.name, [])
-            if entry not in bucket:  # editable installs can list an entry twice
-                bucket.append(entry)
-        if not any(e.distribution == OWN_DISTRIBUTION for b in found.values() for e in b):
-            for name, value in self._builtins.items():
-                found.setdefault(name, []).insert(0, Entry(name, value, OWN_DISTRIBUTION))
-        entries = {}
-        for name in sorted(found):
-            ranked = sorted(
-                found[name],
-                key=lambda e: (e.distribution != OWN_DISTRIBUTION, e.distribution.lower(), e.value),
-            )
-            entries[name] = ranked[0]
-            for loser in ranked[1:]:
-                self.clashes.append((name, ranked[0], loser))
-                warnings.warn(
-                    f"{self.kind} {name!r} is registered by both {ranked[0].distribution!r} "
-                    f"({ranked[0].value}) and {loser.distribution!r} ({loser.value}); "
-                    f"using the one from {ranked[0].distribution!r}",
-                    PluginWarning,
-                    stacklevel=3,
-                )
-        self._entries = entries
-        return entries
-
-    # access --------------------------------------------------------------------
-    def names(self) -> list[str]:
-        """Registered names, sorted (nothing is imported)."""
-        return list(self._discover())
-
-    def entry(self, name: str) -> Entry:
-        entries = self._discover()
-        key = _canonical(str(name))
-        if key not in entries:
-            available = ", ".join(entries) or "none"
-            raise RegistryError(f"unknown {self.kind} {name!r}; available: {available}")
-        return entries[key]
-
-    def get(self, name: str):
-        """The plugin class registered as ``name``, imported and checked on first use."""
-        entry = self.entry(name)
-        if entry.name in self._loaded:
-            return self._loaded[entry.name]
-        if entry.name in self._errors:
-            raise self._errors[entry.name]
-        try:
-            obj = entry.load()
-            self._check(entry, obj)
-        except Exception as exc:  # a broken plugin must not break the host
-            err = RegistryError(
-                f"{self.kind} {entry.name!r} ({entry.value}) from distribution "
-                f"{entry.distribution!r} failed to load: {type(exc).__name__}: {exc}"
-            )
-            err.__cause__ = exc
-            self._errors[entry.name] = err
-            raise err from exc
-        self._loaded[entry.name] = obj
-        return obj
-
-    def load_all(self) -> dict[str, object]:
-        """Every plugin that loads; broken ones are skipped with a :class:`PluginWarning`."""
-        out = {}
-        for name in self.names():
-            try:
-                out[name] = self.get(name)
-            except RegistryError as exc:
-                warnings.warn(f"skipping {exc}", PluginWarning, stacklevel=2)
-        return out
-
-    def _check(self, entry: Entry, obj) -> None:
-        module_name, _, cls_name = self._base.partition(":")
-        base = getattr(importlib.import_module(module_name), cls_name)
-        if not (isinstance(obj, type) and issubclass(obj, base)):
-            raise TypeError(f"{entry.value} is not a subclass of {base.__module__}.{base.__qualname__}")
-        check = getattr(obj, "check_contract", None)
-        if check is not None:
-            check()
+__all__ = ["PluginWarning", "Entry", "Registry", "bases", "bearings", "refresh", "register",
+           "unregister", "registered", "SESSION", "OWN_DISTRIBUTION"]
 
 
 bases = Registry(
@@ -197,6 +75,8 @@ bases = Registry(
         "timoshenko": "ritzedu.bases.timoshenko:Timoshenko",
         "piecewise-legendre": "ritzedu.bases.piecewise_legendre:PiecewiseLegendre",
     },
+    command="bases",
+    qualify='--basis DISTRIBUTION:NAME, or assemble(rotor, "DISTRIBUTION:NAME")',
 )
 
 bearings = Registry(
@@ -208,10 +88,57 @@ bearings = Registry(
         "isotropic": "ritzedu.bearings.linear:Isotropic",
         "tabulated": "ritzedu.bearings.tabulated:Tabulated",
     },
+    command="bearings",
+    qualify='model = "DISTRIBUTION:NAME" in the bearing\'s table',
 )
+
+_KINDS = {"bases": bases, "bearings": bearings}
+
+
+def _registry(kind) -> Registry:
+    if kind not in _KINDS:
+        raise RegistryError(f"kind = {kind!r}: expected 'bases' (basis families) or 'bearings' (bearing models)")
+    return _KINDS[kind]
 
 
 def refresh() -> None:
     """Re-list the entry points of both registries (after installing a plugin)."""
     bases.refresh()
     bearings.refresh()
+
+
+def register(kind: str, name: str, obj=None):
+    """Register ``obj`` (a BasisFamily or BearingModel subclass) as ``name`` for this session.
+
+    ``kind`` is ``"bases"`` or ``"bearings"``. Returns ``obj``; without ``obj``
+    returns a class decorator. See the module docstring for the rules (a second
+    registration of a name replaces the first; ritzedu's own names are refused)::
+
+        ritzedu.registry.register("bearings", "swirl", SwirlBearing)
+        rotor = rotor.replace(bearings=(ritzedu.Bearing(0.0, "swirl", {"k": 100.0}),))
+    """
+    registry = _registry(kind)
+    if obj is None:
+        def decorate(cls):
+            registry.register(name, cls)
+            return cls
+
+        return decorate
+    registry.register(name, obj)
+    return obj
+
+
+def unregister(kind: str, name: str) -> None:
+    """Remove the session registration of ``name`` (RegistryError if there is none)."""
+    _registry(kind).unregister(name)
+
+
+@contextmanager
+def registered(kind: str, name: str, obj):
+    """Register ``obj`` as ``name`` inside a ``with`` block (for tests); restores what was there before."""
+    registry = _registry(kind)
+    previous = registry.register(name, obj)
+    try:
+        yield obj
+    finally:
+        registry._restore(name, previous)
