@@ -118,8 +118,11 @@ def _run(source):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    import ritzedu as rz
+
     cells = jupytext.read(source, fmt="py:percent").cells
     records, ns, number = [], {"__name__": "__main__"}, 0
+    before = {kind: set(getattr(rz, kind).available()) for kind in ("bases", "bearings")}
     cwd = os.getcwd()
     os.chdir(LESSONS)
     try:
@@ -148,9 +151,9 @@ def _run(source):
     finally:
         os.chdir(cwd)
         plt.close("all")
-        import ritzedu.registry
-
-        ritzedu.registry.refresh()  # forget anything a lesson registered for its session
+        for kind, names in before.items():  # forget what the lesson registered for its session
+            for name in set(getattr(rz, kind).available()) - names:
+                rz.registry.unregister(kind, name)
     return records
 
 

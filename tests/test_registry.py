@@ -20,7 +20,9 @@ def test_builtins_are_registered_by_the_package_metadata():
 def test_lookup_is_cached_and_unknown_names_list_the_available():
     cls = registry.bases.get("free-free-eb")
     assert registry.bases.get("FREE_FREE_EB") is cls
-    with pytest.raises(RegistryError, match="unknown basis family 'chebychev'; available: .*free-free-eb"):
+    # with the Chebyshev plugin installed (environment.txt) the message also suggests 'chebyshev'
+    with pytest.raises(RegistryError, match=r"unknown basis family 'chebychev'( \(did you mean 'chebyshev'\?\))?; "
+                                            r"available: .*free-free-eb"):
         registry.bases.get("chebychev")
 
 
