@@ -105,11 +105,12 @@ def describe(result):
     """What "branch k" in a stability report means, in terms of the modes of the rotor."""
     freq = result.campbell.frequencies
     k = result.branch
-    at_start = int(np.argsort(freq[0]).tolist().index(k)) + 1
+    rank = int(np.argsort(freq[0], kind="stable").tolist().index(k)) + 1
+    overdamped = int(np.sum(freq[0] < 1e-9))            # real eigenvalues: frequency 0, listed first
     at_onset = int(np.argmin(np.abs(rz.modal(result.system, speed=result.onset_speed).frequencies - result.frequency))) + 1
-    print(f"branch {k + 1} of {freq.shape[1]}: the {at_start}. lowest whirl frequency at speed {result.speeds[0]:g} "
-          f"({freq[0, k]:.4g}); at the onset ({result.onset_speed:.4g}) it is mode {at_onset} of rz.modal, "
-          f"whirling {result.whirl} at {result.frequency:.4g}")
+    print(f"branch {k + 1} of {freq.shape[1]}: number {rank} in ascending frequency at speed {result.speeds[0]:g} "
+          f"({freq[0, k]:.4g}), after {overdamped} overdamped branches of frequency 0; at the onset "
+          f"({result.onset_speed:.4g}) it is mode {at_onset} of rz.modal, whirling {result.whirl} at {result.frequency:.4g}")
 
 describe(onset)
 
@@ -120,10 +121,10 @@ describe(onset)
 # **What "branch" means.** The report names the unstable mode by its *branch*: the index (from 1) of
 # the tracked eigenvalue branch in the Campbell result the analysis ran on. With $N = 8$ functions per
 # field there are $4N = 32$ branches (one per conjugate pair), numbered by whirl frequency at the first
-# speed of the grid and then followed by mode identity — so a branch number is bookkeeping, and a high
-# number such as 27 only says the mode started high in that list. `describe` above translates it: which
-# mode it was at the start, which mode of `rz.modal` it is at the onset, and its whirl and frequency,
-# which are what identify the mode physically.
+# speed of the grid and then followed by mode identity — so a branch number is bookkeeping. `describe`
+# above translates it: where the branch stood at the start, which mode of `rz.modal` it is at the onset,
+# and its whirl and frequency, which are what identify the mode physically. Section 5 shows why a number
+# can be surprisingly high.
 #
 # ## 4. A stability map
 #
@@ -136,7 +137,7 @@ describe(onset)
 q_values = np.linspace(0.0, 50.0, 11)
 smap = rz.stability_map(rotor, {"bearings[*].kyz": 1.0, "bearings[*].kzy": -1.0}, q_values,
                         max_speed=50.0, count=26, terms=8)
-smap.plot(label=r"cross-coupling $q$ ($k_{yz} = q$, $k_{zy} = -q$ on both bearings)")
+smap.plot(label=r"cross-coupling $q$ ($k_{yz} = -k_{zy} = q$)")
 plt.show()
 smap
 
@@ -165,6 +166,14 @@ damped_shaft = with_parameter(rotor, "shaft.internal_damping", 0.05)
 internal = rz.stability(damped_shaft, max_speed=50.0, count=51, terms=8)
 print(internal)
 describe(internal)
+
+# %% [markdown]
+# The onset is reported on a high branch number (27 of 32 here) although it is the first forward mode.
+# The reason is printed above: internal damping adds $\eta K$ to $C$, damping proportional to
+# stiffness, so every mode with $\omega \gtrsim 2/\eta$ (here 40) is **overdamped** — its eigenvalues are
+# real, its "frequency" 0 — and those branches come first in ascending frequency at speed 0. Counted
+# among the oscillating modes it is the lowest one at speed 0 (the frequency printed), and at the onset
+# it whirls forward at a frequency close to the forward critical speed.
 print("forward critical speed of the same rotor:", critical.speeds[1])
 
 # %% [markdown]
