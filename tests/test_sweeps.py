@@ -183,10 +183,13 @@ def sdof(wn, zeta):
     return wn * r_peak, scale * amp, wn * r1, wn * r2
 
 
-def test_rigid_rotor_peak_half_power_points_and_af_match_the_closed_form(rigid):
+@pytest.mark.parametrize("span", [(0.5, 1.5), (0.0, 3.0)])  # x omega_n; from 0 the conical poles come in
+def test_rigid_rotor_peak_half_power_points_and_af_match_the_closed_form(rigid, span):
+    """The forward and backward cylindrical poles coincide (isotropic, no gyroscopic coupling): the
+    refinement must not be fooled by two seeds a few ulps apart."""
     system, wn = rigid
     speed, amp, n1, n2 = sdof(wn, ZETA)
-    r = unbalance_response(system, (0.5 * wn, 1.5 * wn), unbalances=Unbalance(0.5, M_U, ECC), at=0.5)
+    r = unbalance_response(system, (span[0] * wn, span[1] * wn), unbalances=Unbalance(0.5, M_U, ECC), at=0.5)
     for name in ("v", "w"):  # isotropic: a circular forward orbit, |v| = |w|
         (p,) = r.peaks[name]
         assert p.magnitude == pytest.approx(amp, rel=1e-4)
@@ -295,7 +298,9 @@ def test_fig9_in_one_line_draws_the_resolved_curves(lee):
     matplotlib.use("Agg")
     axes = rz.unbalance_response(lee, speeds=(1, 45)).plot(x=1.0)
     line = axes[0, 1].lines[0]
-    assert np.max(line.get_ydata()) == pytest.approx(0.2548, rel=1e-3)  # |w(1)| at 4.1748, nominal damping
+    f = station_magnitude(lee, unbalance_vector(lee, disk_unbalances(lee.rotor)), "w")
+    _, top = true_maximum(f, 4.1748, 0.005)  # |w(1)| near 4.1748 at nominal damping
+    assert np.max(line.get_ydata()) == pytest.approx(top, rel=1e-4)
     assert axes.shape == (2, 2)
 
 
@@ -318,3 +323,28 @@ def test_cli_rejects_a_reversed_adaptive_range(capsys):
 
     assert main(["unbalance", "lee2002", "--speeds", "5:1", "--at", "1"]) == 2
     assert "start < stop" in capsys.readouterr().err
+
+
+# -- no damping, and nearly none -----------------------------------------------------------------
+def test_undamped_peaks_are_infinite_at_the_critical_speeds(lee):
+    undamped = scale_damping(lee, 0.0)
+    r = unbalance_response(undamped, (0.0, 50.0))
+    critical = rz.find_critical_speeds(undamped, max_speed=50.0).speeds
+    for name in ("v", "w"):
+        infinite = [p for p in r.peaks[name] if p.magnitude == np.inf]
+        assert np.allclose([p.speed for p in infinite], critical, rtol=1e-9, atol=0)
+        assert all(p.amplification_factor is None for p in infinite)
+    data = json.loads(json.dumps(r.to_dict(), allow_nan=False))
+    assert any(p["magnitude"] is None for p in data["peaks"]["w"])  # strict JSON: inf -> null
+    assert np.all(np.isfinite(r.magnitude(1.0, "w")))  # never solved at a pole
+
+
+def test_very_light_damping_gives_one_clean_peak_per_resonance(lee):
+    """Damping x 1e-6 (bandwidths ~ 1e-8): round-off of the solve must not pass for peaks."""
+    r = unbalance_response(lee, (0.0, 50.0), damping_scale=1e-6)
+    poles = synchronous_poles(scale_damping(lee, 1e-6), 0.0, 50.0)
+    for name in ("v", "w"):
+        sharp = [p for p in r.peaks[name] if p.bandwidth is not None and p.bandwidth < 1e-4]
+        assert len(sharp) == poles.size
+        # lightly damped, isolated: bandwidth = 2 Im Omega* (theory: docs/theory/unbalance.md)
+        assert np.allclose([p.bandwidth for p in sharp], 2 * poles.imag, rtol=1e-3)
