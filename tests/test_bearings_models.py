@@ -270,7 +270,8 @@ def test_a_bearing_without_a_model_is_an_error_naming_it_and_the_choices():
         rz.loads(NO_MODEL, source="rig.toml")
     text = str(info.value)
     assert text.startswith("rig.toml: bearings[1]: missing required key 'model'")
-    assert "isotropic, linear, tabulated" in text
+    # every built-in is listed (an installed plugin such as short-journal may stand between them)
+    assert all(name in text for name in ("isotropic", "linear", "tabulated"))
     with pytest.raises(ModelError, match=r"bearings\[0\]: missing required key 'model'"):
         rotor_from_si(length=1.0, diameter=0.04, youngs_modulus=2.1e11, poisson_ratio=0.3,
                       density=7850.0, bearings=[{"x": 0.0, "kyy": 1e6}])
@@ -283,7 +284,7 @@ def test_an_unknown_model_names_the_file_the_bearing_and_a_missing_plugin():
         rz.loads(NO_MODEL.replace("kyy = 100.0", 'model = "hydro"'), source="rig.toml")
     text = str(info.value)
     assert text.startswith("rig.toml: bearings[1].model = 'hydro': unknown bearing model 'hydro'; available: ")
-    assert "isotropic, linear, tabulated" in text and "may not be installed" in text
+    assert all(name in text for name in ("isotropic", "linear", "tabulated")) and "may not be installed" in text
     assert "`ritzedu bearings` lists them" in text
 
 
