@@ -168,7 +168,9 @@ print(internal)
 describe(internal)
 
 # %% [markdown]
-# The onset is reported on a high branch number (27 of 32 here) although it is the first forward mode.
+# The onset is reported on a high Campbell branch number (printed above) although it is a low mode:
+# its *mode* number in the report — the position in ascending frequency at the onset speed, as in
+# `rz.modal` — is what `describe` also finds.
 # The reason is printed above: internal damping adds $\eta K$ to $C$, damping proportional to
 # stiffness, so every mode with $\omega \gtrsim 2/\eta$ (here 40) is **overdamped** — its eigenvalues are
 # real, its "frequency" 0 — and those branches come first in ascending frequency at speed 0. Counted
