@@ -1,0 +1,180 @@
+"""Eigenvalue sensitivities from one solve: d lambda_j / dp for every mode and parameter.
+
+The state-space pencil (theory: docs/theory/state_space.md, Eqs. 24-28) is
+R Phi_j = lambda_j S Phi_j with bi-orthonormal left eigenvectors,
+PhiL^T S Phi = I. Differentiating R Phi = lambda S Phi and multiplying by PhiL_j^T
+(the left eigenvector removes the unknown d Phi_j) gives
+
+    d lambda_j / dp = PhiL_j^T (dR/dp - lambda_j dS/dp) Phi_j.
+
+The system is not self-adjoint (gyroscopic G, damping, cross-coupled or
+circulatory stiffness): PhiL_j is not Phi_j, and using Phi_j in its place gives
+the wrong derivative. With D = C + G and Phi = [p1; p2], PhiL = [l1; l2]:
+
+* paper form, S = [[-K, 0], [0, M]], R = -[[0, K], [K, D]]:
+  d lambda = -(l1^T dK p2 + l2^T dK p1 + l2^T dD p2) - lambda (-l1^T dK p1 + l2^T dM p2)
+* rigid-body form, S = diag(I, M), R = [[0, I], [-K, -D]]:
+  d lambda = -(l2^T dK p1 + l2^T dD p2) - lambda l2^T dM p2
+
+(both give the same numbers: the formula is form-independent). The same
+formula with d/dOmega (dD = G1 + dCb/dOmega, dK = K_circ1 + dKb/dOmega) gives
+the eigenvalues' speed derivatives. The derivative of a repeated eigenvalue
+(e.g. the y and z modes of an isotropic rotor at rest) is not defined; pick a
+speed where the modes are distinct.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..analysis.eigen import real_matmul
+from ..results import Result, freeze
+from .derivatives import matrix_derivative, speed_derivative
+
+__all__ = ["eigenvalue_derivative", "SensitivityResult", "sensitivity", "resolve_parameters"]
+
+
+def _dot(left, A, right):
+    """Column-wise l_j^T A r_j for real ``A`` ``(n, n)``, complex ``left``, ``right`` ``(n, m)``."""
+    return np.sum(left * real_matmul(A, right), axis=0)
+
+
+def eigenvalue_derivative(modal, mats, index=None):
+    """d lambda / dp of the modes of ``modal`` (a ModalResult) for ``mats = (dM, dD, dK)``.
+
+    ``index``: which of ``modal.all_eigenvalues`` (default ``modal.index``, one per pair).
+    Returns a complex array of their derivatives.
+    """
+    index = modal.index if index is None else index
+    n = modal.system.n
+    lam = modal.all_eigenvalues[index]
+    P = modal.all_vectors[:, index]
+    L = modal.all_left_vectors[:, index]
+    p1, p2, l1, l2 = P[:n], P[n:], L[:n], L[n:]
+    dM, dD, dK = mats
+    if modal.form == "paper":
+        dr = -(_dot(l1, dK, p2) + _dot(l2, dK, p1) + _dot(l2, dD, p2))
+        ds = -_dot(l1, dK, p1) + _dot(l2, dM, p2)
+    else:
+        dr = -(_dot(l2, dK, p1) + _dot(l2, dD, p2))
+        ds = _dot(l2, dM, p2)
+    return dr - lam * ds
+
+
+def resolve_parameters(rotor, parameters):
+    """A list of parameter paths: ``None`` means every scalar parameter of the rotor."""
+    from ..errors import AnalysisError
+    from ..model.edit import parameter_paths
+
+    if parameters is None:
+        return parameter_paths(rotor)
+    if isinstance(parameters, str):
+        return [parameters]
+    try:
+        out = list(parameters)
+    except TypeError:
+        raise AnalysisError(f"parameters = {parameters!r}: expected a list of paths like 'bearings[0].kyy'") from None
+    if not out or not all(isinstance(p, str) for p in out):
+        raise AnalysisError(f"parameters = {parameters!r}: expected a non-empty list of paths like "
+                            "'bearings[0].kyy'")
+    return out
+
+
+class SensitivityResult(Result):
+    """d lambda_j / dp for the modes at one speed (one per conjugate pair, ascending frequency).
+
+    Attributes
+    ----------
+    speed : float, dimensionless spin speed
+    parameters : list of paths (P,); values : (P,) their current values
+    eigenvalues : (m,) complex lambda_j
+    derivatives : (m, P) complex d lambda_j / dp
+    speed_derivatives : (m,) complex d lambda_j / dOmega
+    whirl : (m,) labels
+    relative : (m, P) complex p d lambda_j / dp (the change of lambda per unit relative change of p)
+    methods : (P,) how each dR/dp was obtained ("analytic" or "assembled difference")
+    """
+
+    def __init__(self, system, speed, parameters, values, eigenvalues, derivatives, speed_derivatives, whirl,
+                 methods):
+        self.system = system
+        self.speed = float(speed)
+        self.parameters = list(parameters)
+        self.values = freeze(np.asarray(values, dtype=float))
+        self.eigenvalues = freeze(np.asarray(eigenvalues))
+        self.derivatives = freeze(np.asarray(derivatives))
+        self.speed_derivatives = freeze(np.asarray(speed_derivatives))
+        self.whirl = list(whirl)
+        self.methods = list(methods)
+
+    @property
+    def relative(self):
+        return self.derivatives * self.values[None, :]
+
+    def frame(self):
+        """A tidy pandas DataFrame: one row per (mode, parameter)."""
+        import pandas as pd
+
+        return pd.DataFrame([dict(zip(self._keys, row)) for row in self._rows()])
+
+    _keys = ["mode", "frequency", "growth_rate", "whirl", "parameter", "value", "d_growth_rate", "d_frequency",
+             "relative_d_frequency"]
+
+    def _columns(self):
+        return ["mode", "frequency", "Re(lambda)", "whirl", "parameter", "value", "d Re(lambda)/dp",
+                "d Im(lambda)/dp", "p d Im/dp"]
+
+    def _rows(self):
+        rows = []
+        for j, lam in enumerate(self.eigenvalues):
+            for k, path in enumerate(self.parameters):
+                d = self.derivatives[j, k]
+                rows.append([j + 1, float(lam.imag), float(lam.real), self.whirl[j], path, float(self.values[k]),
+                             float(d.real), float(d.imag), float((self.values[k] * d).imag)])
+        return rows
+
+    def _data(self):
+        return {"speed": self.speed, "parameters": self.parameters, "values": self.values,
+                "modes": [{"eigenvalue": complex(lam), "whirl": self.whirl[j],
+                           "derivatives": {p: complex(self.derivatives[j, k]) for k, p in enumerate(self.parameters)},
+                           "speed_derivative": complex(self.speed_derivatives[j])}
+                          for j, lam in enumerate(self.eigenvalues)]}
+
+    def _title(self):
+        return (f"Eigenvalue sensitivities of {self.system.rotor.name!r} at speed {self.speed:g} "
+                f"({self.system.label})")
+
+    def _plot(self, ax, mode=0, quantity="frequency", change=0.1, **kwargs):
+        """Tornado chart of mode ``mode``'s frequency (or ``quantity="growth_rate"``) for a relative
+        ``change`` of every parameter (see :func:`ritzedu.plotting.studies.plot_tornado`)."""
+        from ..plotting.studies import plot_tornado
+
+        part = np.imag if quantity == "frequency" else np.real
+        effect = part(self.relative[mode]) * change
+        label = f"mode {mode + 1} {quantity.replace('_', ' ')} change"
+        return plot_tornado(self.parameters, effect, ax=ax, xlabel=label, change=change, **kwargs)
+
+
+def sensitivity(model, speed, parameters=None, basis="free-free-eb", terms=10, form="auto") -> SensitivityResult:
+    """d lambda_j / dp of every mode of ``model`` at ``speed`` for each parameter path.
+
+    ``model``: a RitzSystem, Rotor, model file or example name; ``parameters``: paths
+    such as ``"bearings[0].kyy"``, ``"disks[0].mass_ratio"``, ``"shaft.kappa_prime"``
+    (default: every scalar parameter of the rotor). One eigen-solve (right and left
+    eigenvectors) serves every parameter; see the module docstring for the formula.
+    """
+    from .._validate import nonnegative
+    from ..analysis.eigen import classify_modes
+    from ..analysis.modal import ModalResult, as_system
+    from ..errors import AnalysisError
+
+    speed = nonnegative("speed", speed, AnalysisError)
+    system = as_system(model, basis, terms)
+    paths = resolve_parameters(system.rotor, parameters)
+    derivs = [matrix_derivative(system, p) for p in paths]
+    modal = ModalResult(system, speed, form)
+    table = np.column_stack([eigenvalue_derivative(modal, d.at(speed)) for d in derivs])
+    dspeed = eigenvalue_derivative(modal, speed_derivative(system, speed))
+    _, whirl = classify_modes(system, modal.vectors)
+    return SensitivityResult(system, speed, paths, [d.value for d in derivs], modal.eigenvalues, table, dspeed,
+                             whirl, [d.method for d in derivs])

@@ -1,0 +1,151 @@
+"""Sensitivities of critical speeds and of the onset speed, from the eigenvalue sensitivities.
+
+A critical speed of order n solves f(Omega, p) = Im lambda(Omega, p) - n Omega = 0
+(theory: docs/theory/state_space.md); by the implicit-function theorem
+
+    dOmega_c/dp = -Im(d lambda/dp) / (Im(d lambda/dOmega) - n),
+
+with both partial derivatives of lambda at Omega_c from one eigen-solve
+(:func:`ritzedu.studies.sensitivity.eigenvalue_derivative`; d lambda/dOmega
+includes G1, K_circ1 and speed-dependent bearings). The onset speed solves
+Re lambda(Omega, p) = 0, so dOmega_o/dp = -Re(d lambda/dp) / Re(d lambda/dOmega)
+(theory: docs/theory/stability.md).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..results import Result, freeze
+from .derivatives import matrix_derivative, speed_derivative
+from .sensitivity import eigenvalue_derivative, resolve_parameters
+
+__all__ = ["SpeedSensitivity", "critical_speed_sensitivity", "onset_speed_sensitivity", "mode_at"]
+
+
+def mode_at(system, speed, eigenvalue, form="auto"):
+    """``(modal, k)``: the ModalResult at ``speed`` and the index (into ``modal.all_eigenvalues``)
+    of the eigenvalue nearest ``eigenvalue``."""
+    from ..analysis.modal import ModalResult
+
+    modal = ModalResult(system, speed, form)
+    k = int(np.argmin(np.abs(modal.all_eigenvalues - eigenvalue)))
+    return modal, k
+
+
+def _partials(system, derivs, speed, eigenvalue):
+    """``(lambda, d lambda/dp (P,), d lambda/dOmega, vector)`` of the mode nearest ``eigenvalue`` at ``speed``."""
+    modal, k = mode_at(system, speed, eigenvalue)
+    idx = np.array([k])
+    dp = np.array([eigenvalue_derivative(modal, d.at(speed), idx)[0] for d in derivs])
+    dw = eigenvalue_derivative(modal, speed_derivative(system, speed), idx)[0]
+    return modal.all_eigenvalues[k], dp, dw, modal.all_vectors[:, k]
+
+
+class SpeedSensitivity(Result):
+    """d(speed)/dp of critical speeds (``kind="critical"``) or of the onset speed (``"onset"``).
+
+    Attributes
+    ----------
+    speeds : (K,) the speeds; orders : (K,) nX order (critical), whirl : (K,) labels
+    parameters : (P,) paths; values : (P,) their values
+    derivatives : (K, P) dOmega/dp; relative : (K, P) p dOmega/dp
+    eigenvalues : (K,) lambda at each speed; vectors : (2n, K) the modes (state vectors)
+    """
+
+    def __init__(self, system, kind, speeds, orders, whirl, eigenvalues, vectors, parameters, values, derivatives):
+        self.system = system
+        self.kind = kind
+        self.speeds = freeze(np.asarray(speeds, dtype=float))
+        self.orders = list(orders)
+        self.whirl = list(whirl)
+        self.eigenvalues = freeze(np.asarray(eigenvalues, dtype=complex))
+        self.vectors = vectors
+        self.parameters = list(parameters)
+        self.values = freeze(np.asarray(values, dtype=float))
+        self.derivatives = freeze(np.asarray(derivatives, dtype=float).reshape(len(self.speeds), len(self.parameters)))
+
+    @property
+    def relative(self):
+        return self.derivatives * self.values[None, :]
+
+    def predict(self, changes: dict):
+        """First-order estimate of the speeds for parameter changes ``{path: delta}``: shape (K,)."""
+        delta = np.array([float(changes.get(p, 0.0)) for p in self.parameters])
+        return self.speeds + self.derivatives @ delta
+
+    def frame(self):
+        """A tidy pandas DataFrame: one row per (speed, parameter)."""
+        import pandas as pd
+
+        keys = ["index", "speed", "whirl", "parameter", "value", "derivative", "relative"]
+        return pd.DataFrame([dict(zip(keys, row)) for row in self._rows()])
+
+    def _columns(self):
+        return ["#", f"{self.kind} speed", "whirl", "parameter", "value", "dOmega/dp", "p dOmega/dp"]
+
+    def _rows(self):
+        return [[i + 1, float(s), self.whirl[i], p, float(self.values[k]), float(self.derivatives[i, k]),
+                 float(self.relative[i, k])]
+                for i, s in enumerate(self.speeds) for k, p in enumerate(self.parameters)]
+
+    def _data(self):
+        return {"kind": self.kind, "parameters": self.parameters, "values": self.values,
+                "speeds": [{"speed": float(s), "order": self.orders[i], "whirl": self.whirl[i],
+                            "derivatives": dict(zip(self.parameters, self.derivatives[i].tolist()))}
+                           for i, s in enumerate(self.speeds)]}
+
+    def _title(self):
+        return f"Sensitivities of the {self.kind} speeds of {self.system.rotor.name!r} ({self.system.label})"
+
+    def _plot(self, ax, index=0, change=0.1, **kwargs):
+        """Tornado chart: the change of speed ``index`` for a relative ``change`` of each parameter."""
+        from ..plotting.studies import plot_tornado
+
+        label = f"change of {self.kind} speed {index + 1} ({self.speeds[index]:.4g})"
+        return plot_tornado(self.parameters, self.relative[index] * change, ax=ax, xlabel=label, change=change,
+                            **kwargs)
+
+
+def critical_speed_sensitivity(model, parameters=None, critical_speeds=None, max_speed=50.0, orders=(1,),
+                               basis="free-free-eb", terms=10) -> SpeedSensitivity:
+    """dOmega_c/dp of every critical speed of ``model`` (found up to ``max_speed`` unless given)."""
+    from ..analysis import find_critical_speeds
+    from ..analysis.eigen import classify_modes
+    from ..analysis.modal import as_system
+
+    system = as_system(model, basis, terms)
+    paths = resolve_parameters(system.rotor, parameters)
+    derivs = [matrix_derivative(system, p) for p in paths]
+    if critical_speeds is None:
+        critical_speeds = find_critical_speeds(system, max_speed=max_speed, orders=orders,
+                                               count=max(101, int(max_speed / 0.5) + 1))
+    rows, lams, vecs = [], [], []
+    for c in critical_speeds:
+        lam, dp, dw, vec = _partials(system, derivs, c.speed, c.eigenvalue)
+        rows.append(-dp.imag / (dw.imag - c.order))
+        lams.append(lam)
+        vecs.append(vec)
+    vectors = np.column_stack(vecs) if vecs else np.zeros((2 * system.n, 0), dtype=complex)
+    whirl = list(classify_modes(system, vectors)[1]) if vecs else []
+    return SpeedSensitivity(system, "critical", [c.speed for c in critical_speeds],
+                            [c.order for c in critical_speeds], whirl, lams, vectors, paths,
+                            [d.value for d in derivs], np.array(rows).reshape(len(rows), len(paths)))
+
+
+def onset_speed_sensitivity(model, parameters=None, max_speed=50.0, count=201, basis="free-free-eb",
+                            terms=10) -> SpeedSensitivity:
+    """dOmega_o/dp of the onset speed of instability (none when stable up to ``max_speed``)."""
+    from ..analysis import stability
+    from ..analysis.modal import as_system
+
+    system = as_system(model, basis, terms)
+    paths = resolve_parameters(system.rotor, parameters)
+    derivs = [matrix_derivative(system, p) for p in paths]
+    result = stability(system, max_speed=max_speed, count=count)
+    if result.onset is None or result.onset.kind != "onset":
+        return SpeedSensitivity(system, "onset", [], [], [], [], np.zeros((2 * system.n, 0), dtype=complex),
+                                paths, [d.value for d in derivs], np.zeros((0, len(paths))))
+    lam, dp, dw, vec = _partials(system, derivs, result.onset_speed, result.eigenvalue)
+    return SpeedSensitivity(system, "onset", [result.onset_speed], [None], [result.whirl], [lam], vec[:, None],
+                            paths, [d.value for d in derivs], (-dp.real / dw.real)[None, :])
