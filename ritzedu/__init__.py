@@ -61,9 +61,16 @@ _LAZY = {
     "assemble_fem": "ritzedu.fem",
     "BearingModel": "ritzedu.bearings",
     "Parameter": "ritzedu.bearings",
+    "sensitivity": "ritzedu.studies",
+    "SensitivityResult": "ritzedu.studies",
+    "critical_speed_sensitivity": "ritzedu.studies",
+    "onset_speed_sensitivity": "ritzedu.studies",
+    "SpeedSensitivity": "ritzedu.studies",
+    "study": "ritzedu.studies",
+    "StudyResult": "ritzedu.studies",
 }
 _SUBMODULES = {"model", "bases", "bearings", "assembly", "analysis", "response", "plotting", "registry",
-               "errors", "cli", "tables", "testing", "widgets", "fem"}
+               "errors", "cli", "tables", "testing", "widgets", "fem", "studies"}
 
 __all__ = sorted(_LAZY) + ["__version__"]
 

@@ -9,7 +9,9 @@ pandas, tqdm and dask are imported only when a study runs.
 """
 
 from .sensitivity import SensitivityResult, sensitivity
+from .sampling import StudyError
 from .speeds import SpeedSensitivity, critical_speed_sensitivity, onset_speed_sensitivity
+from .study import StudyResult, study
 
-__all__ = ["sensitivity", "SensitivityResult", "critical_speed_sensitivity", "onset_speed_sensitivity",
+__all__ = ["study", "StudyResult", "StudyError", "sensitivity", "SensitivityResult", "critical_speed_sensitivity", "onset_speed_sensitivity",
            "SpeedSensitivity"]

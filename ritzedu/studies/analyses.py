@@ -1,0 +1,147 @@
+"""What a study computes per sample: ``"critical"``, ``"campbell"``, ``"stability"``, ``"unbalance"`` or a callable.
+
+An analysis is prepared once on the nominal system (in the calling process) and
+then evaluated on each sample's system, in any process: it holds numbers and
+arrays only, so it pickles. ``analysis(system, values)`` returns
+``(scalars, curves)``: a dict of the row's outputs and a dict of arrays (one
+curve per sample, for percentile bands; e.g. the Campbell branches).
+
+* ``"critical"``: the nominal critical speeds continued by Newton's method
+  (:mod:`ritzedu.studies.continuation`); columns ``critical_speed_1..K`` and ``method``.
+* ``"campbell"``: a full Campbell sweep per sample (slow; for bands): the same
+  columns (assigned by MAC) and the curves ``"campbell"``: (speeds, branches) frequencies.
+* ``"stability"``: the onset speed continued from the nominal one; ``onset_speed``,
+  ``onset_frequency``, ``method`` (NaN: stable up to ``max_speed``).
+* ``"unbalance"``: the unbalance response magnitude |v| at ``x`` (default: the
+  first disk) over ``speeds``; ``peak_amplitude``, ``peak_speed`` and the curve ``"unbalance"``.
+* a callable ``f(system) -> dict or number``, run on each sample's
+  :class:`~ritzedu.assembly.RitzSystem` (``system.rotor`` is the sample's rotor);
+  it must be picklable (a module-level function) for a process pool or Dask.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .sampling import StudyError
+
+__all__ = ["ANALYSES", "make_analysis"]
+
+ANALYSES = ("critical", "campbell", "stability", "unbalance")
+
+
+class _Critical:
+    name = "critical"
+
+    def __init__(self, system, paths, max_speed=50.0, orders=(1,)):
+        from .continuation import CriticalContinuation
+        from .speeds import critical_speed_sensitivity
+
+        self.sens = critical_speed_sensitivity(system, paths, max_speed=max_speed, orders=orders)
+        self.cont = CriticalContinuation(self.sens, max_speed, orders)
+        k = self.cont.speeds.size
+        self.speed_columns = [f"critical_speed_{i + 1}" for i in range(k)]
+        self.outputs = self.speed_columns + ["method"]
+        self.nominal = dict(zip(self.speed_columns, self.cont.speeds.tolist()))
+
+    def __getstate__(self):
+        state = dict(self.__dict__)
+        state["sens"] = None  # holds the system (not picklable); the continuation has the numbers
+        return state
+
+    def __call__(self, system, values):
+        speeds, method = self.cont(system, values)
+        return {**dict(zip(self.speed_columns, speeds.tolist())), "method": method}, {}
+
+
+class _Campbell(_Critical):
+    name = "campbell"
+
+    def __init__(self, system, paths, max_speed=50.0, count=101, branches=8, orders=(1,)):
+        super().__init__(system, paths, max_speed, orders)
+        from ..analysis import campbell
+
+        self.grid = np.linspace(0.0, float(max_speed), int(count))
+        self.branches = int(branches)
+        self.outputs = self.speed_columns
+        self.nominal_curves = {"campbell": campbell(system, speeds=self.grid).frequencies[:, :self.branches]}
+
+    def __call__(self, system, values):
+        from ..analysis import campbell
+
+        result = campbell(system, speeds=self.grid)
+        speeds = self.cont.assign(system, result.critical_speeds(orders=self.cont.grid_orders))
+        return dict(zip(self.speed_columns, speeds.tolist())), {"campbell": result.frequencies[:, :self.branches]}
+
+
+class _Stability:
+    name = "stability"
+    outputs = ["onset_speed", "onset_frequency", "method"]
+
+    def __init__(self, system, paths, max_speed=50.0, count=201):
+        from .continuation import OnsetContinuation
+        from .speeds import onset_speed_sensitivity
+
+        self.sens = onset_speed_sensitivity(system, paths, max_speed=max_speed, count=count)
+        self.cont = OnsetContinuation(self.sens, max_speed, count)
+        self.nominal = {"onset_speed": np.nan if self.cont.speed is None else self.cont.speed}
+
+    __getstate__ = _Critical.__getstate__
+
+    def __call__(self, system, values):
+        speed, freq, method = self.cont(system, values)
+        return {"onset_speed": speed, "onset_frequency": freq, "method": method}, {}
+
+
+class _Unbalance:
+    name = "unbalance"
+    outputs = ["peak_amplitude", "peak_speed"]
+
+    def __init__(self, system, paths, speeds=None, x=None, eccentricity=1e-3, max_speed=50.0, count=200):
+        self.speeds = np.asarray(speeds if speeds is not None else np.linspace(0.5, max_speed, count), dtype=float)
+        disks = system.rotor.disks
+        self.x = float(x if x is not None else (disks[0].x if disks else 1.0))
+        self.eccentricity = float(eccentricity)
+        self.sens = None
+        scalars, curves = self(system, None)
+        self.nominal, self.nominal_curves = scalars, curves
+
+    def __call__(self, system, values):
+        from ..response import unbalance_response
+
+        magnitude = unbalance_response(system, speeds=self.speeds, eccentricity=self.eccentricity).magnitude(self.x)
+        i = int(np.argmax(magnitude))
+        return {"peak_amplitude": float(magnitude[i]), "peak_speed": float(self.speeds[i])}, {"unbalance": magnitude}
+
+
+class _Callable:
+    name = "callable"
+
+    def __init__(self, func, system):
+        self.func = func
+        self.sens = None
+        scalars, _ = self(system, None)
+        self.outputs = list(scalars)
+        self.nominal = scalars
+
+    def __call__(self, system, values):
+        out = self.func(system)
+        if isinstance(out, dict):
+            return {str(k): v for k, v in out.items()}, {}
+        return {getattr(self.func, "__name__", "output"): out}, {}
+
+
+def make_analysis(analysis, system, paths, options):
+    """The prepared analysis for ``analysis`` (a name of :data:`ANALYSES` or a callable)."""
+    if callable(analysis):
+        if options:
+            raise StudyError(f"options {sorted(options)} apply to the named analyses only, not to a callable")
+        return _Callable(analysis, system)
+    table = {"critical": _Critical, "campbell": _Campbell, "stability": _Stability, "unbalance": _Unbalance}
+    if analysis not in table:
+        raise StudyError(f"analysis = {analysis!r}: expected one of {', '.join(ANALYSES)} or a function "
+                         "f(system) -> dict")
+    try:
+        return table[analysis](system, paths, **options)
+    except TypeError as exc:
+        raise StudyError(f"analysis {analysis!r}: {exc}") from None

@@ -1,0 +1,141 @@
+"""Running a study's samples: serially, on a process pool, or on any ``concurrent.futures.Executor``
+(a Dask cluster through ``client.get_executor()``).
+
+Samples go out in batches (one task per batch, so the per-task overhead - pickling
+the job, a scheduler round trip - is paid once per batch, not per sample). The
+job carries numbers and arrays only (the nominal results an analysis needs); each
+sample's system is assembled where it runs. A sample that raises records
+its error; a KeyboardInterrupt stops the study and keeps the rows finished so far.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+
+import numpy as np
+
+__all__ = ["Job", "run_batch", "run", "default_executor", "POOL_THRESHOLD"]
+
+#: studies with at least this many samples run on a local process pool by default
+POOL_THRESHOLD = 400
+
+class Job:
+    """Everything a worker needs: the nominal rotor, how to assemble it, the paths, the analysis."""
+
+    def __init__(self, rotor, basis, terms, rotation_basis, rotation_terms, paths, analysis):
+        self.rotor = rotor
+        self.assembly = (basis, terms, rotation_basis, rotation_terms)
+        self.paths = list(paths)
+        self.analysis = analysis
+
+    def build(self, rotor):
+        from ..assembly import assemble
+
+        basis, terms, rotation_basis, rotation_terms = self.assembly
+        return assemble(rotor, basis, terms, rotation_basis=rotation_basis, rotation_terms=rotation_terms)
+
+
+def evaluate(job, index, values):
+    """``(index, scalars, curves, error)`` for one sample; never raises (but KeyboardInterrupt)."""
+    from ..model.edit import with_parameters
+
+    try:
+        rotor = with_parameters(job.rotor, dict(zip(job.paths, (float(v) for v in values))))
+        scalars, curves = job.analysis(job.build(rotor), np.asarray(values, dtype=float))
+        return index, scalars, curves, None
+    except Exception as exc:  # a failing sample records its error and never stops the study
+        return index, {}, {}, f"{type(exc).__name__}: {exc}"
+
+
+def run_batch(job, batch):
+    """Evaluate a batch ``[(index, values), ...]``: a list of :func:`evaluate` results."""
+    return [evaluate(job, index, values) for index, values in batch]
+
+
+def _workers(executor):
+    for name in ("_max_workers",):
+        value = getattr(executor, name, None)
+        if isinstance(value, int) and value > 0:
+            return value
+    client = getattr(executor, "_client", None)
+    if client is not None:
+        try:
+            return max(1, sum(w.get("nthreads", 1) for w in client.scheduler_info()["workers"].values()))
+        except Exception:  # an unreachable scheduler: let the submission report it
+            return 2
+    return 2
+
+
+def default_executor(samples, workers=None):
+    """``None`` (serial) below :data:`POOL_THRESHOLD` samples or on one core, else a process pool."""
+    cores = os.cpu_count() or 1
+    if workers is None and (samples < POOL_THRESHOLD or cores < 2):
+        return None
+    from concurrent.futures import ProcessPoolExecutor
+
+    return ProcessPoolExecutor(max_workers=workers or cores)
+
+
+def batches(samples, size):
+    """``[[(index, values), ...], ...]`` of at most ``size`` samples each."""
+    rows = list(enumerate(samples))
+    return [rows[i:i + size] for i in range(0, len(rows), size)]
+
+
+def run(job, samples, executor=None, batch_size=None, progress=None):
+    """Evaluate every row of ``samples`` ``(N, P)``: ``(results sorted by index, interrupted, seconds)``.
+
+    ``executor`` None runs serially (one sample per batch); otherwise batches of
+    ``batch_size`` (default: about 8 batches per worker, at most 200 samples) are submitted.
+    ``progress``: True, False or None (a tqdm.auto bar when the study runs longer than a second).
+    """
+    start = time.perf_counter()
+    n = len(samples)
+    if batch_size is None:
+        batch_size = 1 if executor is None else max(1, min(200, -(-n // (8 * _workers(executor)))))
+    work = batches(samples, int(batch_size))
+    bar = _bar(n, progress)
+    results, interrupted = [], False
+    try:
+        if executor is None:
+            for batch in work:
+                part = run_batch(job, batch)
+                results += part
+                bar.update(len(part))
+        else:
+            from concurrent.futures import as_completed
+
+            futures = [executor.submit(run_batch, job, batch) for batch in work]
+            try:
+                for future in as_completed(futures):
+                    part = future.result()
+                    results += part
+                    bar.update(len(part))
+            except KeyboardInterrupt:
+                for f in futures:
+                    f.cancel()
+                raise
+    except KeyboardInterrupt:
+        interrupted = True
+    finally:
+        bar.close()
+    results.sort(key=lambda r: r[0])
+    return results, interrupted, time.perf_counter() - start
+
+
+class _NoBar:
+    def update(self, k):
+        pass
+
+    def close(self):
+        pass
+
+
+def _bar(total, progress):
+    if progress is False:
+        return _NoBar()
+    from tqdm.auto import tqdm
+
+    # delay: the bar appears only when the study runs longer than a second (unless progress=True)
+    return tqdm(total=total, unit="sample", desc="study", delay=0.0 if progress else 1.0, leave=False)

@@ -1,0 +1,258 @@
+"""Parameter studies: vary model parameters by a design, run an analysis per sample, get a tidy table.
+
+``study(rotor, vary={path: values | distribution}, design=..., samples=..., seed=...,
+analysis=..., executor=...)`` returns a :class:`StudyResult` whose ``frame`` is a pandas
+DataFrame with one row per sample: ``sample``, the sampled parameters (one column per
+path), the analysis outputs, and ``error`` (None, or the message of a sample that
+failed; its outputs are then NaN). The samples are drawn in the calling process
+from ``seed``, so the rows are the same whichever executor evaluates them.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..results import Result
+from .sampling import StudyError, check_values, design_samples, parse_variable
+
+__all__ = ["study", "StudyResult"]
+
+
+class StudyResult(Result):
+    """The rows of a study and what its plots need.
+
+    Attributes
+    ----------
+    frame : pandas DataFrame, one row per sample (sample, parameters..., outputs..., error)
+    parameters : list of paths; outputs : list of output columns
+    nominal : dict output -> nominal value (the unperturbed rotor)
+    nominal_values : dict path -> nominal parameter value
+    curves : dict name -> (samples, ...) arrays (NaN for failed samples), e.g. "campbell", "unbalance"
+    curve_x : dict name -> the abscissa of each curve (speeds)
+    sensitivity : the nominal speed sensitivities (critical / stability analyses), or None
+    interrupted : True when a KeyboardInterrupt stopped the study (the rows so far are kept)
+    seconds : wall time of the sample evaluations
+    """
+
+    def __init__(self, frame, parameters, outputs, nominal, nominal_values, curves, curve_x, sensitivity, design,
+                 seed, analysis, interrupted, seconds, nominal_curves=None):
+        self.frame = frame
+        self.parameters = list(parameters)
+        self.outputs = list(outputs)
+        self.nominal = dict(nominal)
+        self.nominal_values = dict(nominal_values)
+        self.curves = curves
+        self.curve_x = curve_x
+        self.nominal_curves = nominal_curves or {}
+        self.sensitivity = sensitivity
+        self.design = design
+        self.seed = seed
+        self.analysis = analysis
+        self.interrupted = bool(interrupted)
+        self.seconds = float(seconds)
+
+    # -- numbers ------------------------------------------------------------------------
+    @property
+    def errors(self):
+        """The rows of the samples that failed."""
+        return self.frame[self.frame["error"].notna()]
+
+    @property
+    def samples_per_second(self):
+        return len(self.frame) / self.seconds if self.seconds > 0 else float("inf")
+
+    def numeric_outputs(self):
+        return [c for c in self.outputs if self.frame[c].dtype.kind in "fiu"]
+
+    def first_order(self):
+        """The first-order (sensitivity) estimate of the speed outputs for each sample's parameters:
+        a DataFrame with the same index and speed columns (critical and stability analyses only)."""
+        import pandas as pd
+
+        sens = self.sensitivity
+        if sens is None:
+            raise StudyError(f"analysis {self.analysis!r} has no sensitivities: a first-order estimate needs "
+                             "analysis='critical', 'campbell' or 'stability'")
+        values = self.frame[self.parameters].to_numpy(dtype=float)
+        delta = values - np.array([self.nominal_values[p] for p in self.parameters])[None, :]
+        est = np.asarray(sens.speeds)[None, :] + delta @ np.asarray(sens.derivatives).T
+        cols = [c for c in self.numeric_outputs() if c.startswith(("critical_speed", "onset_speed"))]
+        return pd.DataFrame(est[:, :len(cols)], columns=cols, index=self.frame.index)
+
+    def summary(self):
+        """Mean, standard deviation and the 5/50/95 % percentiles of each numeric output (DataFrame)."""
+        data = self.frame[self.numeric_outputs()]
+        out = data.describe(percentiles=[0.05, 0.5, 0.95]).T
+        out.insert(0, "nominal", [self.nominal.get(c, np.nan) for c in out.index])
+        return out
+
+    # -- result protocol ------------------------------------------------------------------
+    def _columns(self):
+        return list(self.frame.columns)
+
+    def _rows(self):
+        return [list(r) for r in self.frame.itertuples(index=False)]
+
+    def _data(self):
+        return {"design": self.design, "seed": self.seed, "analysis": self.analysis, "parameters": self.parameters,
+                "outputs": self.outputs, "nominal": self.nominal, "nominal_values": self.nominal_values,
+                "interrupted": self.interrupted,
+                "rows": [{k: (None if isinstance(v, float) and not np.isfinite(v) else v) for k, v in r.items()}
+                         for r in self.frame.to_dict(orient="records")]}
+
+    def _title(self):
+        failed = int(self.frame["error"].notna().sum())
+        extra = (f", {failed} failed" if failed else "") + (", interrupted" if self.interrupted else "")
+        return f"Study ({self.design}, {len(self.frame)} samples, analysis {self.analysis}{extra})"
+
+    def _plot(self, ax, kind=None, **kwargs):
+        kinds = {"histogram": self.plot_histogram, "bands": self.plot_bands, "tornado": self.plot_tornado,
+                 "scatter": self.plot_scatter}
+        if kind is None:
+            kind = "bands" if self.curves else "histogram"
+        if kind not in kinds:
+            raise StudyError(f"kind = {kind!r}: expected one of {', '.join(kinds)}")
+        return kinds[kind](ax=ax, **kwargs)
+
+    # -- plots ------------------------------------------------------------------------------
+    def plot_histogram(self, ax=None, columns=None, bins=30, estimate=True):
+        """Histograms of the critical / onset speeds (or ``columns``), with the first-order normal
+        estimate (mean from the nominal, spread from the sensitivities and the sample spread of the
+        parameters) drawn dashed when ``estimate``."""
+        from ..plotting.studies import plot_histograms
+
+        columns = columns or self.numeric_outputs()
+        est = None
+        if estimate and self.sensitivity is not None:
+            first = self.first_order()
+            est = {c: (float(first[c].mean()), float(first[c].std())) for c in first.columns}
+        return plot_histograms(self.frame, columns, ax=ax, bins=bins, estimate=est)
+
+    def plot_bands(self, ax=None, name=None, percentiles=(5, 50, 95), **kwargs):
+        """Percentile bands of the per-sample curves: the Campbell branches (``"campbell"``) or the
+        unbalance response (``"unbalance"``)."""
+        from ..plotting.studies import plot_bands
+
+        if not self.curves:
+            raise StudyError("this study has no curves: bands need analysis='campbell' or 'unbalance'")
+        name = name or next(iter(self.curves))
+        x, curves = self.curve_x[name], self.curves[name]
+        nominal = self.nominal_curves.get(name)
+        if curves.ndim == 2:
+            ax = plot_bands(x, curves, ax=ax, percentiles=percentiles, nominal=nominal, logy=name == "unbalance",
+                            **kwargs)
+            ax.set_ylabel("|v| at the disk (scaled by L)" if name == "unbalance" else name)
+        else:
+            for b in range(curves.shape[2]):
+                ax = plot_bands(x, curves[:, :, b], ax=ax, percentiles=percentiles, color=f"C{b % 10}",
+                                nominal=None if nominal is None else nominal[:, b], **kwargs)
+            ax.plot(x, x, "k:", lw=1, label="1X")
+            ax.set_ylabel("whirl frequency")
+        ax.set_xlabel("speed (dimensionless)")
+        return ax
+
+    def plot_tornado(self, ax=None, index=0, change=0.1, **kwargs):
+        """Tornado chart of the nominal sensitivities of speed ``index`` (critical or onset)."""
+        if self.sensitivity is None:
+            raise StudyError(f"analysis {self.analysis!r} has no sensitivities for a tornado chart")
+        return self.sensitivity._plot(ax, index=index, change=change, **kwargs)
+
+    def plot_scatter(self, ax=None, x=None, y=None):
+        """Output ``y`` against parameter ``x`` (defaults: the first of each), with the first-order line."""
+        from ..plotting.studies import plot_scatter
+
+        x = x or self.parameters[0]
+        y = y or self.numeric_outputs()[0]
+        est = None
+        if self.sensitivity is not None and y in self.first_order().columns:
+            xs = np.sort(self.frame[x].to_numpy(dtype=float))
+            k = self.parameters.index(x)
+            j = self.first_order().columns.get_loc(y)
+            est = (xs, self.sensitivity.speeds[j] + self.sensitivity.derivatives[j, k] * (xs - self.nominal_values[x]))
+        return plot_scatter(self.frame, x, y, ax=ax, estimate=est)
+
+
+def _frame(paths, samples, results, outputs):
+    import pandas as pd
+
+    rows = []
+    for index, scalars, _, error in results:
+        row = {"sample": index, **dict(zip(paths, samples[index].tolist()))}
+        row.update({k: scalars.get(k, np.nan) for k in outputs})
+        row["error"] = error
+        rows.append(row)
+    return pd.DataFrame(rows, columns=["sample", *paths, *outputs, "error"])
+
+
+def _curves(results, nominal_curves):
+    out = {}
+    for name, ref in nominal_curves.items():
+        stack = np.full((len(results),) + np.shape(ref), np.nan)
+        for i, (_, _, curves, _) in enumerate(results):
+            if name in curves:
+                stack[i] = curves[name]
+        out[name] = stack
+    return out
+
+
+def study(rotor, vary, design="monte-carlo", samples=100, seed=None, analysis="critical", executor=None,
+          basis="free-free-eb", terms=10, batch_size=None, progress=None, **options) -> StudyResult:
+    """Run ``analysis`` on samples of the parameters in ``vary`` (see the module docstring).
+
+    Parameters
+    ----------
+    rotor : Rotor, model file, example name or RitzSystem (whose basis and sizes are kept)
+    vary : dict path -> values (a list), a frozen scipy.stats distribution, or text such as
+        ``"normal(407.4, 20)"`` (see :mod:`ritzedu.studies.sampling`)
+    design : "grid" | "monte-carlo" | "latin-hypercube"
+    samples : rows of a Monte Carlo / LHS design; points per distribution axis of a grid
+    seed : int or None, the numpy ``default_rng`` seed
+    analysis : "critical" | "campbell" | "stability" | "unbalance" or a function f(system) -> dict
+    executor : None (serial below 400 samples, else a local process pool), "serial", an int (a process
+        pool of that many workers) or any ``concurrent.futures.Executor`` (e.g. a Dask
+        ``client.get_executor()``); an executor you pass is not shut down
+    options : passed to the analysis (e.g. ``max_speed=50``, ``speeds=`` for unbalance)
+    """
+    from ..analysis.modal import as_system
+    from ..model.edit import check_path
+    from .analyses import make_analysis
+    from .executors import Job, default_executor, run
+
+    system = as_system(rotor, basis, terms)
+    nominal_rotor = system.rotor
+    if not isinstance(vary, dict) or not vary:
+        raise StudyError(f"vary = {vary!r}: expected a dict {{path: values or distribution}}, e.g. "
+                         "{'bearings[0].kyy': 'normal(407.4, 20)'}")
+    paths = list(vary)
+    variables = []
+    for path in paths:
+        try:
+            check_path(nominal_rotor, path)
+        except ValueError as exc:
+            raise StudyError(str(exc)) from None
+        var = parse_variable(path, vary[path])
+        check_values(nominal_rotor, var)
+        variables.append(var)
+    table = design_samples(variables, design, samples, seed)
+    prepared = make_analysis(analysis, system, paths, options)
+    names, sizes = system.basis_names, system.sizes
+    rotation = names["alpha"] if names["alpha"] != names["v"] else None
+    job = Job(nominal_rotor, names["v"], sizes["v"], rotation, sizes["alpha"], paths, prepared)
+    owned = None
+    if executor is None:
+        executor = owned = default_executor(len(table))
+    elif executor == "serial":
+        executor = None
+    elif isinstance(executor, int) and not isinstance(executor, bool):
+        executor = owned = default_executor(len(table), workers=executor)
+    try:
+        results, interrupted, seconds = run(job, table, executor, batch_size, progress)
+    finally:
+        if owned is not None:
+            owned.shutdown(wait=True, cancel_futures=True)
+    nominal_curves = getattr(prepared, "nominal_curves", {})
+    curve_x = {name: (prepared.grid if name == "campbell" else prepared.speeds) for name in nominal_curves}
+    nominal_values = {p: check_path(nominal_rotor, p) for p in paths}
+    return StudyResult(_frame(paths, table, results, prepared.outputs), paths, prepared.outputs, prepared.nominal,
+                       nominal_values, _curves(results, nominal_curves), curve_x, prepared.sens, design, seed,
+                       prepared.name, interrupted, seconds, nominal_curves)
