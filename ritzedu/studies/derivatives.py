@@ -67,12 +67,18 @@ class MatrixDerivative:
         return self.dM, dD, dK
 
 
-def _richardson(f, p, h, lower_ok=True):
-    """df/dp by Richardson-extrapolated central differences (forward 3-point when p - h is invalid)."""
-    if lower_ok:
+def _richardson(f, p, h, ok=None):
+    """df/dp by Richardson-extrapolated central differences, error O(h^4); where ``ok(p - h)`` or
+    ``ok(p + h)`` is False (a bound), the 3-point one-sided difference on the valid side with a
+    step h/10, O(h^3)."""
+    def valid(x):
+        return True if ok is None else ok(x)
+
+    if valid(p - h) and valid(p + h):
         d1 = (f(p + h) - f(p - h)) / (2 * h)
         d2 = (f(p + h / 2) - f(p - h / 2)) / h
         return (4 * d2 - d1) / 3
+    h = h / 10 if valid(p + 0.2 * h) else -h / 10
     f0 = f(p)
     d1 = (-3 * f0 + 4 * f(p + h) - f(p + 2 * h)) / (2 * h)
     d2 = (-3 * f0 + 4 * f(p + h / 2) - f(p + h)) / h
@@ -199,7 +205,7 @@ def _bearings(system, indices, name, path, value):
     for i in indices:
         b = rotor.bearings[i]
         rows = system.bearing_values[i]
-        model = system._bearing_models[i]
+        model = system.bearing_models[i]
         if name == "x":
             slopes = (_embed(system, "v", system.bases["v"].slopes(np.array([b.x]))[0]),
                       _embed(system, "w", system.bases["w"].slopes(np.array([b.x]))[0]))
@@ -214,7 +220,10 @@ def _bearings(system, indices, name, path, value):
             p = float(b.params[base] if entry is None else b.params[base][entry])
             h = _step(p)
             spec = next((q for q in b.model_class().parameters if q.name == base), None)
-            lower_ok = spec is None or spec.minimum is None or p - h >= spec.minimum
+
+            def in_range(x, spec=spec):
+                return spec is None or ((spec.minimum is None or x >= spec.minimum)
+                                        and (spec.maximum is None or x <= spec.maximum))
             models = {}
 
             def instance(x, b=b, i=i):
@@ -222,12 +231,12 @@ def _bearings(system, indices, name, path, value):
                     models[x] = with_parameter(rotor, f"bearings[{i}].{name}", x).bearings[i].model_instance()
                 return models[x]
 
-            def term(speed, rows=rows, p=p, h=h, lower_ok=lower_ok, instance=instance):
+            def term(speed, rows=rows, p=p, h=h, in_range=in_range, instance=instance):
                 def coef(x):
                     k, c = instance(x).coefficients(speed)
                     return np.concatenate([np.ravel(k), np.ravel(c)])
 
-                d = _richardson(coef, p, h, lower_ok)
+                d = _richardson(coef, p, h, in_range)
                 return _outer_sum(d[:4].reshape(2, 2), rows, rows), _outer_sum(d[4:].reshape(2, 2), rows, rows)
         terms.append(term)
 
@@ -263,21 +272,23 @@ def _assembled(system, path, value):
         return cache[x]
 
     h = _step(value)
-    try:
-        build(value - h), build(value - h / 2)
-        lower_ok = True
-    except ValueError:
-        lower_ok = False
+
+    def ok(x):
+        try:
+            with_parameter(system.rotor, path, x)
+            return True
+        except ValueError:
+            return False
 
     def field(name):
-        return _richardson(lambda x: getattr(build(x), name), value, h, lower_ok)
+        return _richardson(lambda x: getattr(build(x), name), value, h, ok)
 
     speed_cache = {}
 
     def bearings(speed):
         key = float(speed) if system._bearings_vary else None
         if key not in speed_cache:
-            both = _richardson(lambda x: np.concatenate(build(x).bearing_matrices(speed)), value, h, lower_ok)
+            both = _richardson(lambda x: np.concatenate(build(x).bearing_matrices(speed)), value, h, ok)
             speed_cache[key] = (both[: system.n], both[system.n:])
         return speed_cache[key]
 
@@ -338,7 +349,7 @@ def speed_derivative(system, speed: float):
     dK = system.K_circ1.copy()
     if system._bearings_vary:
         h = STEP * max(speed, 1.0)
-        both = _richardson(lambda s: np.concatenate(system.bearing_matrices(s)), speed, h, lower_ok=speed - h >= 0)
+        both = _richardson(lambda s: np.concatenate(system.bearing_matrices(s)), speed, h, lambda s: s >= 0)
         dK = dK + both[:n]
         dD = dD + both[n:]
     return _zero(n), dD, dK
