@@ -140,14 +140,14 @@ def check_values(rotor, var):
     from ..model.edit import with_parameter
 
     if var.values is not None:
-        points = [(v, f"value {v:g}") for v in var.values]
+        points = [(v, "value") for v in var.values]
     else:
         points = [(float(var.dist.ppf(q)), f"{q:.1%} quantile") for q in (0.001, 0.5, 0.999)]
     for value, where in points:
         try:
             with_parameter(rotor, var.path, value)
         except ValueError as exc:
-            raise StudyError(f"{var.path} = {var.label}: its {where} ({value:.6g}) is outside the parameter's "
+            raise StudyError(f"{var.path} = {var.label}: its {where} {value:.6g} is outside the parameter's "
                              f"range: {exc}") from None
 
 

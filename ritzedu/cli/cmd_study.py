@@ -1,0 +1,88 @@
+"""``ritzedu study``: a Monte Carlo / Latin-hypercube / grid parameter study (one row per sample)."""
+
+from __future__ import annotations
+
+from . import add_model_options, positive_float
+
+
+def register(sub):
+    p = sub.add_parser(
+        "study", help="parameter study: vary model parameters, one row of outputs per sample",
+        description="Sample the parameters given by --vary PATH=SPEC (SPEC: normal(MEAN,SD), uniform(LOW,HIGH), "
+                    "truncnormal(MEAN,SD,LOW,HIGH), triangular(LOW,MODE,HIGH), lognormal(MEDIAN,SIGMA), "
+                    "linspace(START,STOP,COUNT) or V1,V2,...) and run --analysis on each sample. Prints a table, "
+                    "writes --csv FILE, or prints JSON {design, seed, analysis, parameters, outputs, nominal, rows}.")
+    add_model_options(p)
+    p.add_argument("--vary", action="append", required=True, metavar="PATH=SPEC",
+                   help="a parameter path and its distribution or values, e.g. 'bearings[0].kyy=normal(407.4,20)'")
+    p.add_argument("--samples", type=_count, default=100, help="samples (grid: points per distribution; default 100)")
+    p.add_argument("--design", choices=("monte-carlo", "latin-hypercube", "grid"), default="monte-carlo")
+    p.add_argument("--analysis", choices=("critical", "stability", "unbalance", "campbell"), default="critical")
+    p.add_argument("--seed", type=int, default=None, help="random seed (reproducible rows)")
+    p.add_argument("--max-speed", type=positive_float, default=50.0, help="largest spin speed (default: 50)")
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=_count, default=None, help="a local process pool of this many workers")
+    where.add_argument("--scheduler", metavar="ADDR", help="a Dask scheduler, e.g. tcp://HOST:8786")
+    p.add_argument("--csv", metavar="FILE", help="write the rows to a CSV file")
+    p.set_defaults(func=run)
+
+
+def _count(text):
+    import argparse
+
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {text!r}")
+    return value
+
+
+def _vary(items):
+    from . import CLIError
+
+    out = {}
+    for item in items:
+        path, sep, spec = item.partition("=")
+        if not sep or not path.strip() or not spec.strip():
+            raise CLIError(f"--vary {item!r}: expected PATH=SPEC, e.g. 'bearings[0].kyy=normal(407.4,20)'")
+        if path.strip() in out:
+            raise CLIError(f"--vary {item!r}: {path.strip()} is varied twice")
+        out[path.strip()] = spec.strip()
+    return out
+
+
+def run(args):
+    from ..assembly import assemble
+    from ..model import load
+    from ..results import jsonable
+    from ..studies import study
+    from . import emit_json
+
+    vary = _vary(args.vary)
+    system = assemble(load(args.model), basis=args.basis, terms=args.terms)
+    options = {"max_speed": args.max_speed}
+    client = None
+    executor = args.workers
+    if args.scheduler:
+        from distributed import Client
+
+        client = Client(args.scheduler, timeout=10)
+        executor = client.get_executor()
+    try:
+        result = study(system, vary, design=args.design, samples=args.samples, seed=args.seed,
+                       analysis=args.analysis, executor=executor,
+                       progress=None if not args.json else False, **options)
+    finally:
+        if client is not None:
+            client.close()
+    if args.csv:
+        result.frame.to_csv(args.csv, index=False)
+    if args.json:
+        emit_json(jsonable(result.to_dict()))
+    else:
+        print(result)
+        if args.csv:
+            print(f"wrote {args.csv}")
+    return 130 if result.interrupted else 0
