@@ -54,6 +54,21 @@ def test_continued_critical_speeds_equal_campbell_ones_on_perturbed_samples(lee_
         assert row["method"] == "newton"
 
 
+def test_large_changes_follow_the_modes_through_the_veering(lee_system):
+    """Doubling and quadrupling k_yy carries it past k_zz = 651.9: the y and z modes mix and the
+    nominal shapes no longer match. The continuation moves k_yy in steps (homotopy); the speeds it
+    finds are the Campbell sweep's, assigned to modes by identity (so not in ascending order)."""
+    result = rz.study(lee_system, {"bearings[*].kyy": [800.0, 1600.0]}, design="grid", executor="serial",
+                      progress=False)
+    cols = [f"critical_speed_{k}" for k in range(1, 7)]
+    for _, row in result.frame.iterrows():
+        rotor = rz.model.edit.with_parameter(lee_system.rotor, "bearings[*].kyy", row["bearings[*].kyy"])
+        found = rz.find_critical_speeds(rz.assemble(rotor, "free-free-eb", 10), max_speed=50.0, count=201).speeds
+        assert row["method"] == "homotopy"
+        assert np.allclose(np.sort(row[cols].to_numpy(dtype=float)), found, rtol=1e-8, atol=0)
+    assert result.frame["critical_speed_4"][0] > result.frame["critical_speed_5"][0]  # two modes crossed
+
+
 def test_first_order_estimate_is_close_for_small_tolerances(mc):
     """Within +-5 % of kyy and +-5 % of the disk mass the critical speeds are nearly linear."""
     first = mc.first_order()

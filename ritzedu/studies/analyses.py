@@ -2,7 +2,8 @@
 
 An analysis is prepared once on the nominal system (in the calling process) and
 then evaluated on each sample's system, in any process: it holds numbers and
-arrays only, so it pickles. ``analysis(system, values)`` returns
+arrays only, so it pickles. ``analysis(system, values, build)`` (``build(values) ->
+system`` assembles the rotor at other parameter values, for continuation) returns
 ``(scalars, curves)``: a dict of the row's outputs and a dict of arrays (one
 curve per sample, for percentile bands; e.g. the Campbell branches).
 
@@ -49,8 +50,8 @@ class _Critical:
         state["sens"] = None  # holds the system (not picklable); the continuation has the numbers
         return state
 
-    def __call__(self, system, values):
-        speeds, method = self.cont(system, values)
+    def __call__(self, system, values, build=None):
+        speeds, method = self.cont(system, values, build)
         return {**dict(zip(self.speed_columns, speeds.tolist())), "method": method}, {}
 
 
@@ -66,7 +67,7 @@ class _Campbell(_Critical):
         self.outputs = self.speed_columns
         self.nominal_curves = {"campbell": campbell(system, speeds=self.grid).frequencies[:, :self.branches]}
 
-    def __call__(self, system, values):
+    def __call__(self, system, values, build=None):
         from ..analysis import campbell
 
         result = campbell(system, speeds=self.grid)
@@ -88,7 +89,7 @@ class _Stability:
 
     __getstate__ = _Critical.__getstate__
 
-    def __call__(self, system, values):
+    def __call__(self, system, values, build=None):
         speed, freq, method = self.cont(system, values)
         return {"onset_speed": speed, "onset_frequency": freq, "method": method}, {}
 
@@ -106,7 +107,7 @@ class _Unbalance:
         scalars, curves = self(system, None)
         self.nominal, self.nominal_curves = scalars, curves
 
-    def __call__(self, system, values):
+    def __call__(self, system, values, build=None):
         from ..response import unbalance_response
 
         magnitude = unbalance_response(system, speeds=self.speeds, eccentricity=self.eccentricity).magnitude(self.x)
@@ -124,7 +125,7 @@ class _Callable:
         self.outputs = list(scalars)
         self.nominal = scalars
 
-    def __call__(self, system, values):
+    def __call__(self, system, values, build=None):
         out = self.func(system)
         if isinstance(out, dict):
             return {str(k): v for k, v in out.items()}, {}

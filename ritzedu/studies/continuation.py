@@ -5,9 +5,13 @@ predicted to first order, Omega_c + (dOmega_c/dp) dp (:mod:`ritzedu.studies.spee
 then refined by Newton's method on Im lambda(Omega) = n Omega in the
 second-order form (:func:`ritzedu.analysis.newton.newton_critical_speed`: one
 real linear solve of size 2n + 2 per step, no eigen-decomposition). The
-converged mode must continue the nominal one (mass-weighted MAC >= ``MIN_MAC``);
-otherwise the sample falls back to a full Campbell sweep, its critical speeds
-assigned to the nominal ones by MAC.
+converged mode must continue the nominal one (mass-weighted MAC >= ``MIN_MAC``).
+A large change can carry a mode through a veering (e.g. the y and z modes mixing
+as k_yy approaches k_zz), where the nominal shape no longer resembles the new one:
+then the parameters are moved from the nominal values in steps (a homotopy), each
+step's Newton starting from the previous step's mode. Only when that fails too
+does the sample fall back to a full Campbell sweep, its critical speeds assigned
+to the nominal ones by MAC.
 
 The onset speed (Re lambda = 0) is continued the same way, by Newton steps with
 d Re(lambda)/dOmega from the left and right eigenvectors; it is accepted when no
@@ -18,7 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..analysis.campbell import mac
+from ..analysis.tracking import LOST_MAC, mac
 from .derivatives import speed_derivative
 from .sensitivity import eigenvalue_derivative
 
@@ -28,8 +32,23 @@ __all__ = ["CriticalContinuation", "OnsetContinuation", "MIN_MAC"]
 MIN_MAC = 0.7
 
 
+#: numbers of parameter steps tried, in turn, when the direct prediction does not converge
+HOMOTOPY_STEPS = (4, 16, 64)
+
+
 def _state(q, lam):
     return np.concatenate([q, lam * q])[:, None]
+
+
+def _continue(system, guess, lam, q, order):
+    """Newton from ``(guess, lam, q)``: ``(speed, lambda, q)`` when it converges to the same mode
+    (MAC >= MIN_MAC with ``q``), else None. (The tangent prediction uses the nominal slopes.)"""
+    from ..analysis.newton import newton_critical_speed
+
+    res = newton_critical_speed(system, max(guess, 1e-9), lam.real, q, order=order)
+    if res is None or mac(system, res[2], q)[0, 0] < MIN_MAC:
+        return None
+    return res
 
 
 class CriticalContinuation:
@@ -54,22 +73,46 @@ class CriticalContinuation:
         """First-order critical speeds at parameter ``values`` (P,): shape (K,)."""
         return self.speeds + self.derivatives @ (np.asarray(values, dtype=float) - self.values)
 
-    def __call__(self, system, values):
-        """``(speeds (K,), method)``: ``method`` is "newton" or "campbell" (the fallback)."""
-        from ..analysis.newton import newton_critical_speed
+    def __call__(self, system, values, build=None):
+        """``(speeds (K,), method)`` at parameter ``values`` (P,) of ``system``.
 
+        ``method`` is "newton" (from the first-order prediction), "homotopy" (the parameters
+        moved from the nominal ones in steps, Newton from the previous step, the mode followed
+        by MAC step to step; needs ``build(values) -> system``) or "campbell" (a full sweep).
+        """
+        out = self._newton_all(system, values)
+        if out is not None:
+            return out, "newton"
+        if build is not None:
+            for steps in HOMOTOPY_STEPS:
+                out = self._homotopy(system, values, build, steps)
+                if out is not None:
+                    return out, "homotopy"
+        return self._fallback(system), "campbell"
+
+    def _newton_all(self, system, values):
         guess = self.predict(values)
         out = np.empty(self.speeds.size)
         for k in range(self.speeds.size):
-            res = newton_critical_speed(system, max(guess[k], 1e-9), self.eigenvalues[k].real, self.q[:, k],
-                                        order=self.orders[k])
+            res = _continue(system, guess[k], self.eigenvalues[k], self.q[:, k], self.orders[k])
             if res is None:
-                return self._fallback(system), "campbell"
-            speed, lam, q = res
-            if mac(system, _state(q, lam), _state(self.q[:, k], self.eigenvalues[k]))[0, 0] < MIN_MAC:
-                return self._fallback(system), "campbell"
-            out[k] = speed
-        return out, "newton"
+                return None
+            out[k] = res[0]
+        return out
+
+    def _homotopy(self, system, values, build, steps):
+        values = np.asarray(values, dtype=float)
+        states = [(s, lam, self.q[:, k]) for k, (s, lam) in enumerate(zip(self.speeds, self.eigenvalues))]
+        for i in range(1, steps + 1):
+            t = i / steps
+            step = system if i == steps else build(self.values + t * (values - self.values))
+            delta = (values - self.values) / steps
+            for k, (speed, lam, q) in enumerate(states):
+                res = _continue(step, speed + float(self.derivatives[k] @ delta), lam, q, self.orders[k])
+                if res is None:
+                    return None
+                states[k] = res
+        return np.array([s[0] for s in states])
 
     def _fallback(self, system):
         """Critical speeds from a full Campbell sweep, assigned to the nominal modes by MAC."""
@@ -100,7 +143,7 @@ class CriticalContinuation:
             score[[i for i in range(self.speeds.size) if self.orders[i] != c.order], j] = 0.0
         rows, cols = linear_sum_assignment(-score)
         for r, c in zip(rows, cols):
-            if score[r, c] >= MIN_MAC:
+            if score[r, c] >= LOST_MAC:
                 out[r] = found[c].speed
         return out
 

@@ -29,6 +29,12 @@ class Job:
         self.paths = list(paths)
         self.analysis = analysis
 
+    def system_at(self, values):
+        """The assembled system of the nominal rotor with the paths set to ``values``."""
+        from ..model.edit import with_parameters
+
+        return self.build(with_parameters(self.rotor, dict(zip(self.paths, (float(v) for v in values)))))
+
     def build(self, rotor):
         from ..assembly import assemble
 
@@ -38,11 +44,8 @@ class Job:
 
 def evaluate(job, index, values):
     """``(index, scalars, curves, error)`` for one sample; never raises (but KeyboardInterrupt)."""
-    from ..model.edit import with_parameters
-
     try:
-        rotor = with_parameters(job.rotor, dict(zip(job.paths, (float(v) for v in values))))
-        scalars, curves = job.analysis(job.build(rotor), np.asarray(values, dtype=float))
+        scalars, curves = job.analysis(job.system_at(values), np.asarray(values, dtype=float), job.system_at)
         return index, scalars, curves, None
     except Exception as exc:  # a failing sample records its error and never stops the study
         return index, {}, {}, f"{type(exc).__name__}: {exc}"
