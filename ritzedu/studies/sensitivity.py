@@ -16,7 +16,10 @@ the wrong derivative. With D = C + G and Phi = [p1; p2], PhiL = [l1; l2]:
 * rigid-body form, S = diag(I, M), R = [[0, I], [-K, -D]]:
   d lambda = -(l2^T dK p1 + l2^T dD p2) - lambda l2^T dM p2
 
-(both give the same numbers: the formula is form-independent). The same
+Both reduce to the same number: with Phi = [q; lambda q] (X = [q; q_t]) and y the lower
+half of PhiL, d lambda = -y^T (lambda^2 dM + lambda dD + dK) q, the sensitivity of the
+quadratic eigenproblem (lambda^2 M + lambda D + K) q = 0 with the normalisation that the
+state-space bi-orthonormality implies. That is what is computed. The same
 formula with d/dOmega (dD = G1 + dCb/dOmega, dK = K_circ1 + dKb/dOmega) gives
 the eigenvalues' speed derivatives. The derivative of a repeated eigenvalue
 (e.g. the y and z modes of an isotropic rotor at rest) is not defined; pick a
@@ -27,16 +30,31 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..analysis.eigen import real_matmul
 from ..results import Result, freeze
 from .derivatives import matrix_derivative, speed_derivative
 
-__all__ = ["eigenvalue_derivative", "SensitivityResult", "sensitivity", "resolve_parameters"]
+__all__ = ["eigenvalue_derivative", "eigenvalue_derivatives", "SensitivityResult", "sensitivity", "resolve_parameters"]
 
 
-def _dot(left, A, right):
-    """Column-wise l_j^T A r_j for real ``A`` ``(n, n)``, complex ``left``, ``right`` ``(n, m)``."""
-    return np.sum(left * real_matmul(A, right), axis=0)
+def eigenvalue_derivatives(modal, mats, index=None):
+    """d lambda / dp for a list of ``(dM, dD, dK)`` (one per parameter): complex ``(m, P)``.
+
+    ``index``: which of ``modal.all_eigenvalues`` (default ``modal.index``, one per pair).
+    Uses the reduced form -y^T (lambda^2 dM + lambda dD + dK) q (module docstring): one
+    stacked real matrix product per matrix kind for all parameters at once.
+    """
+    index = modal.index if index is None else np.asarray(index)
+    n = modal.system.n
+    lam = modal.all_eigenvalues[index]
+    q = modal.all_vectors[:n, index]
+    y = modal.all_left_vectors[n:, index]
+    count, m = len(mats), lam.size
+    out = np.zeros((count, m), dtype=complex)
+    for part, weight in ((0, lam * lam), (1, lam), (2, 1.0)):
+        A = np.stack([np.asarray(mat[part], dtype=float) for mat in mats]).reshape(count * n, n)
+        T = (A @ q.real + 1j * (A @ q.imag)).reshape(count, n, m)
+        out += weight * np.sum(T * y[None, :, :], axis=1)
+    return -out.T
 
 
 def eigenvalue_derivative(modal, mats, index=None):
@@ -45,20 +63,7 @@ def eigenvalue_derivative(modal, mats, index=None):
     ``index``: which of ``modal.all_eigenvalues`` (default ``modal.index``, one per pair).
     Returns a complex array of their derivatives.
     """
-    index = modal.index if index is None else index
-    n = modal.system.n
-    lam = modal.all_eigenvalues[index]
-    P = modal.all_vectors[:, index]
-    L = modal.all_left_vectors[:, index]
-    p1, p2, l1, l2 = P[:n], P[n:], L[:n], L[n:]
-    dM, dD, dK = mats
-    if modal.form == "paper":
-        dr = -(_dot(l1, dK, p2) + _dot(l2, dK, p1) + _dot(l2, dD, p2))
-        ds = -_dot(l1, dK, p1) + _dot(l2, dM, p2)
-    else:
-        dr = -(_dot(l2, dK, p1) + _dot(l2, dD, p2))
-        ds = _dot(l2, dM, p2)
-    return dr - lam * ds
+    return eigenvalue_derivatives(modal, [mats], index)[:, 0]
 
 
 def resolve_parameters(rotor, parameters):
@@ -164,7 +169,6 @@ def sensitivity(model, speed, parameters=None, basis="free-free-eb", terms=10, f
     eigenvectors) serves every parameter; see the module docstring for the formula.
     """
     from .._validate import nonnegative
-    from ..analysis.eigen import classify_modes
     from ..analysis.modal import ModalResult, as_system
     from ..errors import AnalysisError
 
@@ -173,8 +177,7 @@ def sensitivity(model, speed, parameters=None, basis="free-free-eb", terms=10, f
     paths = resolve_parameters(system.rotor, parameters)
     derivs = [matrix_derivative(system, p) for p in paths]
     modal = ModalResult(system, speed, form)
-    table = np.column_stack([eigenvalue_derivative(modal, d.at(speed)) for d in derivs])
-    dspeed = eigenvalue_derivative(modal, speed_derivative(system, speed))
-    _, whirl = classify_modes(system, modal.vectors)
+    both = eigenvalue_derivatives(modal, [d.at(speed) for d in derivs] + [speed_derivative(system, speed)])
+    table, dspeed = both[:, :-1], both[:, -1]
     return SensitivityResult(system, speed, paths, [d.value for d in derivs], modal.eigenvalues, table, dspeed,
-                             whirl, [d.method for d in derivs])
+                             modal.whirl, [d.method for d in derivs])

@@ -18,7 +18,7 @@ import numpy as np
 
 from ..results import Result, freeze
 from .derivatives import matrix_derivative, speed_derivative
-from .sensitivity import eigenvalue_derivative, resolve_parameters
+from .sensitivity import eigenvalue_derivatives, resolve_parameters
 
 __all__ = ["SpeedSensitivity", "critical_speed_sensitivity", "onset_speed_sensitivity", "mode_at"]
 
@@ -36,9 +36,8 @@ def mode_at(system, speed, eigenvalue, form="auto"):
 def _partials(system, derivs, speed, eigenvalue):
     """``(lambda, d lambda/dp (P,), d lambda/dOmega, vector)`` of the mode nearest ``eigenvalue`` at ``speed``."""
     modal, k = mode_at(system, speed, eigenvalue)
-    idx = np.array([k])
-    dp = np.array([eigenvalue_derivative(modal, d.at(speed), idx)[0] for d in derivs])
-    dw = eigenvalue_derivative(modal, speed_derivative(system, speed), idx)[0]
+    both = eigenvalue_derivatives(modal, [d.at(speed) for d in derivs] + [speed_derivative(system, speed)], [k])[0]
+    dp, dw = both[:-1], both[-1]
     return modal.all_eigenvalues[k], dp, dw, modal.all_vectors[:, k]
 
 
