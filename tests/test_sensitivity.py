@@ -139,24 +139,23 @@ def test_both_state_space_forms_give_the_same_derivatives(lee_system):
     assert np.all(np.abs(paper.derivatives - identity.derivatives) <= 1e-8 * scale)
 
 
-def test_the_right_eigenvector_alone_gives_the_wrong_derivative(lee_system):
-    """Gyroscopic and damping terms make the system non-self-adjoint: the Rayleigh-quotient guess
-    Phi^H (dR - lambda dS) Phi / Phi^H S Phi, with the right vector in place of the left one,
-    misses the derivative by far more than round-off."""
+def test_the_conjugate_right_eigenvector_gives_the_wrong_damping_derivative(lee_system):
+    """Bearing damping makes the system non-self-adjoint: the Rayleigh-quotient guess with conj(q) in
+    place of the left eigenvector, -q^H (lambda^2 dM + lambda dD + dK) q / q^H (2 lambda M + D) q,
+    misses d Re(lambda)/dk_yy of the first mode entirely (the exact one is checked against finite
+    differences above)."""
     from ritzedu.analysis.modal import ModalResult
 
     result = rz.sensitivity(lee_system, 4.0, ["bearings[0].kyy"])
     modal = ModalResult(lee_system, 4.0)
-    d = matrix_derivative(lee_system, "bearings[0].kyy")
-    _, _, dK = d.at(4.0)
+    dM, dD, dK = matrix_derivative(lee_system, "bearings[0].kyy").at(4.0)
+    M, C, G, _ = lee_system.matrices(4.0)
     n = lee_system.n
-    S, _ = lee_system.state_matrices(4.0, modal.form)
-    Z = np.zeros((n, n))
-    dR, dS = -np.block([[Z, dK], [dK, Z]]), np.block([[-dK, Z], [Z, Z]])
-    P, lam = modal.vectors[:, :MODES], modal.eigenvalues[:MODES]
-    guess = np.array([(P[:, j].conj() @ (dR - lam[j] * dS) @ P[:, j]) / (P[:, j].conj() @ S @ P[:, j])
-                      for j in range(MODES)])
-    assert relative_error(guess, result.derivatives[:MODES, 0]).max() > 1e-2
+    q, lam = modal.vectors[:n, 0], modal.eigenvalues[0]
+    guess = -(q.conj() @ (lam**2 * dM + lam * dD + dK) @ q) / (q.conj() @ (2 * lam * M + C + G) @ q)
+    exact = result.derivatives[0, 0]
+    assert abs(guess.real - exact.real) > 0.5 * abs(exact.real)
+    assert abs(guess - exact) > 1e-2 * abs(exact)
 
 
 def test_analytic_matrix_derivatives_equal_the_reassembled_difference(lee_system):

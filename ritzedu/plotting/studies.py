@@ -33,23 +33,32 @@ def plot_tornado(labels, effects, ax=None, xlabel="change", change=None, top=12,
     return ax
 
 
-def plot_histograms(frame, columns, ax=None, bins=30, estimate=None):
+def plot_histograms(frame, columns, ax=None, bins=30, estimate=None, reference=None):
     """Histograms of ``columns`` of a study's DataFrame on one axes; ``estimate``: optional
-    ``{column: (mean, std)}`` drawn as normal densities (e.g. the first-order estimate)."""
+    ``{column: (mean, std)}`` drawn as normal densities (e.g. the first-order estimate).
+    ``reference``: ``{column: nominal}`` to draw each as its change from the nominal value in %
+    (so that speeds far apart share one axis)."""
     ax = _axes(ax)
     for i, col in enumerate(columns):
         data = np.asarray(frame[col], dtype=float)
         data = data[np.isfinite(data)]
         if data.size == 0:
             continue
-        ax.hist(data, bins=bins, density=True, alpha=0.5, color=f"C{i}", label=col)
+        ref = None if reference is None else reference.get(col)
+
+        def scale(v, ref=ref):
+            return v if ref is None else 100.0 * (np.asarray(v) / ref - 1.0)
+
+        ax.hist(scale(data), bins=bins, density=True, alpha=0.5, color=f"C{i}", label=col)
         if estimate and col in estimate:
             mean, std = estimate[col]
+            if ref is not None:
+                mean, std = scale(mean), 100.0 * std / ref
             if std > 0:
-                x = np.linspace(data.min(), data.max(), 200)
+                x = np.linspace(scale(data.min()), scale(data.max()), 200)
                 ax.plot(x, np.exp(-0.5 * ((x - mean) / std) ** 2) / (std * np.sqrt(2 * np.pi)), color=f"C{i}",
                         lw=1.5, ls="--")
-    ax.set_xlabel("speed (dimensionless)")
+    ax.set_xlabel("speed (dimensionless)" if reference is None else "change from the nominal value (%)")
     ax.set_ylabel("density")
     ax.legend(fontsize="small")
     return ax

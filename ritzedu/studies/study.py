@@ -115,10 +115,11 @@ class StudyResult(Result):
         return kinds[kind](ax=ax, **kwargs)
 
     # -- plots ------------------------------------------------------------------------------
-    def plot_histogram(self, ax=None, columns=None, bins=30, estimate=True):
+    def plot_histogram(self, ax=None, columns=None, bins=30, estimate=True, relative=None):
         """Histograms of the critical / onset speeds (or ``columns``), with the first-order normal
-        estimate (mean from the nominal, spread from the sensitivities and the sample spread of the
-        parameters) drawn dashed when ``estimate``."""
+        estimate (the first-order speeds of the same samples: their mean and spread) drawn dashed
+        when ``estimate``. ``relative`` (default: when several columns) draws each as its change
+        from the nominal value in %."""
         from ..plotting.studies import plot_histograms
 
         columns = columns or self.numeric_outputs()
@@ -126,7 +127,9 @@ class StudyResult(Result):
         if estimate and self.sensitivity is not None:
             first = self.first_order()
             est = {c: (float(first[c].mean()), float(first[c].std())) for c in first.columns}
-        return plot_histograms(self.frame, columns, ax=ax, bins=bins, estimate=est)
+        relative = len(columns) > 1 if relative is None else relative
+        reference = {c: self.nominal[c] for c in columns if c in self.nominal} if relative else None
+        return plot_histograms(self.frame, columns, ax=ax, bins=bins, estimate=est, reference=reference)
 
     def plot_bands(self, ax=None, name=None, percentiles=(5, 50, 95), **kwargs):
         """Percentile bands of the per-sample curves: the Campbell branches (``"campbell"``) or the
@@ -145,7 +148,7 @@ class StudyResult(Result):
         else:
             for b in range(curves.shape[2]):
                 ax = plot_bands(x, curves[:, :, b], ax=ax, percentiles=percentiles, color=f"C{b % 10}",
-                                nominal=None if nominal is None else nominal[:, b], **kwargs)
+                                label=f"branch {b + 1}", nominal=None if nominal is None else nominal[:, b], **kwargs)
             ax.plot(x, x, "k:", lw=1, label="1X")
             ax.set_ylabel("whirl frequency")
         ax.set_xlabel("speed (dimensionless)")
