@@ -27,8 +27,9 @@ system = rz.assemble(rotor, "free-free-eb", 10)
 # %% [markdown]
 # ## 1. The derivative of an eigenvalue — Eqs. (24)-(28) differentiated
 #
-# The state-space eigenproblem of lesson 04 is $R\,\Phi_j = \lambda_j S\,\Phi_j$, with left eigenvectors
-# $R^T \Phi^L_j = \lambda_j S^T \Phi^L_j$ normalised so that $\Phi^{L\,T}_j S\,\Phi_n = \delta_{jn}$ (Eq. 28).
+# The state-space form of lesson 04, $S\dot X - R X = F$ (Eq. (24), with $S$ from Eq. (25) and $R$ from Eq. (26)),
+# has the eigenproblem $R\,\Phi_j = \lambda_j S\,\Phi_j$ and the left eigenvectors
+# $R^T \Phi^L_j = \lambda_j S^T \Phi^L_j$ (Eq. (27)), normalised so that $\Phi^{L\,T}_j S\,\Phi_n = \delta_{jn}$ (Eq. (28)).
 # Let a parameter $p$ (a bearing stiffness, a disk mass...) change. Differentiate $R\Phi_j = \lambda_j S\Phi_j$:
 #
 # $$ R'\Phi_j + R\,\Phi_j' = \lambda_j' S\Phi_j + \lambda_j S'\Phi_j + \lambda_j S\,\Phi_j' .$$
@@ -36,7 +37,7 @@ system = rz.assemble(rotor, "free-free-eb", 10)
 # The unknown $\Phi_j'$ is in the way. Multiply by $\Phi^{L\,T}_j$ from the left: since
 # $\Phi^{L\,T}_j R = \lambda_j \Phi^{L\,T}_j S$, the two $\Phi_j'$ terms cancel, and with Eq. (28)
 #
-# $$ \frac{d\lambda_j}{dp} = \Phi^{L\,T}_j \left( \frac{\partial R}{\partial p} - \lambda_j \frac{\partial S}{\partial p} \right) \Phi_j .$$
+# $$ \frac{d\lambda_j}{dp} = \Phi^{L\,T}_j \left( \frac{\partial R}{\partial p} - \lambda_j \frac{\partial S}{\partial p} \right) \Phi_j . \tag{S1}$$
 #
 # *Meaning:* one eigen-solve (both eigenvector sets) gives the derivative of **every** eigenvalue for
 # **every** parameter; only $\partial R/\partial p$, $\partial S/\partial p$ are needed, and the matrices
@@ -136,7 +137,7 @@ print(np.round(crit_sens.speeds, 4))
 # %%
 nominal = {p: rotor.bearings[int(p[9])].params[p[-3:]] for p in bearing_paths if p[-3] == "k"}
 vary = {p: f"normal({v}, {0.025 * v})" for p, v in nominal.items()}
-mc = rz.study(system, vary, design="monte-carlo", samples=300, seed=1, analysis="critical", executor="serial")
+mc = rz.study(system, vary, design="monte-carlo", samples=200, seed=1, analysis="critical", executor="serial")
 mc.frame.head()
 
 # %% [markdown]
@@ -273,9 +274,56 @@ def linear_sigma(sens, sigmas):
 print(linear_sigma(k_sens, {p: 0.025 * v for p, v in nominal.items()}))
 
 # %% [markdown]
+# **Exercise 2.** Write `most_influential(sens, index, tolerances)`: the path (a string) of the parameter
+# whose tolerance moves critical speed `index` the most, to first order ($|\partial\Omega_c/\partial p|\,\sigma_p$
+# largest). `tolerances` is a dict `{path: sigma}` over `sens.parameters`. The check builds its own
+# sensitivity and tolerances, and moves each parameter by its tolerance in the full model (Newton from the
+# nominal critical speed) to see which one really moves the speed most.
+
+# %% tags=["exercise-starter"]
+def most_influential(sens, index, tolerances):
+    return ...  # your code here
+
+# %% tags=["exercise-check"]
+def check_most_influential(func):
+    from ritzedu.analysis.newton import newton_critical_speed
+
+    if func(k_sens, 0, {p: 1.0 for p in k_sens.parameters}) is ...:
+        print("Exercise 2: not answered yet.")
+        return
+    paths = ["bearings[0].kyy", "bearings[1].kyy", "bearings[1].kzz", "disks[0].mass_ratio"]
+    tolerances = {"bearings[0].kyy": 30.0, "bearings[1].kyy": 10.0, "bearings[1].kzz": 40.0,
+                  "disks[0].mass_ratio": 0.003}
+    other = rz.critical_speed_sensitivity(system, paths)
+    n = system.n
+    for index in (0, 3, 5):
+        moved = {}
+        for i, p in enumerate(paths):
+            perturbed = rz.assemble(with_parameter(rotor, p, other.values[i] + tolerances[p]), "free-free-eb", 10)
+            speed, _, _ = newton_critical_speed(perturbed, other.speeds[index], other.eigenvalues[index].real,
+                                                other.vectors[:n, index])
+            moved[p] = abs(speed - other.speeds[index])
+        truth = max(moved, key=moved.get)
+        answer = func(other, index, tolerances)
+        if answer != truth:
+            print(f"Exercise 2: not yet - for critical speed {index + 1} the largest shift comes from {truth} "
+                  f"(shifts {', '.join(f'{p}: {v:.2e}' for p, v in moved.items())}); yours: {answer!r}")
+            return
+    print("Exercise 2: correct! the first-order ranking picks the parameter that moves each speed most")
+
+check_most_influential(most_influential)
+
+# %% tags=["exercise-solution"]
+def most_influential(sens, index, tolerances):
+    effect = [abs(sens.derivatives[index, k]) * tolerances[p] for k, p in enumerate(sens.parameters)]
+    return sens.parameters[int(np.argmax(effect))]
+
+print(most_influential(crit_sens, 0, {p: 0.05 * abs(v) for p, v in zip(crit_sens.parameters, crit_sens.values)}))
+
+# %% [markdown]
 # ## References
 # * Zirkelback & Ginsberg (2002), Eqs. (24)-(28): the state-space form and the bi-orthonormal left and
-#   right eigenvectors that make one-solve sensitivities possible.
+#   right eigenvectors that make one-solve sensitivities possible; (S1) is their derivative (not in the paper).
 # * R. L. Fox & M. P. Kapoor, "Rates of change of eigenvalues and eigenvectors", *AIAA J.* 6 (1968);
 #   M. I. Friswell & J. E. Mottershead, *Finite Element Model Updating in Structural Dynamics* (Kluwer,
 #   1995), ch. 7: eigenvalue sensitivities of non-self-adjoint systems.
