@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from . import _positive_int as _count
 from . import add_model_options, positive_float
 
 
@@ -25,18 +26,6 @@ def register(sub):
     where.add_argument("--scheduler", metavar="ADDR", help="a Dask scheduler, e.g. tcp://HOST:8786")
     p.add_argument("--csv", metavar="FILE", help="write the rows to a CSV file")
     p.set_defaults(func=run)
-
-
-def _count(text):
-    import argparse
-
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {text!r}")
-    return value
 
 
 def _vary(items):
