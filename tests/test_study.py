@@ -168,3 +168,8 @@ def test_unknown_design_and_analysis(lee_system):
         rz.study(lee_system, VARY, design="sobol", samples=2, progress=False)
     with pytest.raises(StudyError, match="analysis"):
         rz.study(lee_system, VARY, analysis="modal", samples=2, progress=False)
+
+
+def test_a_misspelt_analysis_option_is_named(lee_system):
+    with pytest.raises(StudyError, match="max_sped"):
+        rz.study(lee_system, VARY, samples=2, progress=False, max_sped=30.0)

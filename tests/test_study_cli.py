@@ -55,3 +55,14 @@ def test_bad_vary_is_a_one_line_error_with_exit_2(capsys, vary, message):
 def test_workers_and_scheduler_exclude_each_other(capsys):
     assert main(BASE + ["--workers", "2", "--scheduler", "tcp://127.0.0.1:1"]) == 2
     assert "not allowed with" in capsys.readouterr().err
+
+
+def test_scheduler_runs_the_study_on_a_dask_cluster(capsys):
+    """--scheduler ADDR: an in-process LocalCluster (no network) serves the same rows."""
+    distributed = pytest.importorskip("distributed")
+    assert main(BASE + ["--json"]) == 0
+    serial = json.loads(capsys.readouterr().out)["rows"]
+    with distributed.LocalCluster(processes=False, n_workers=1, threads_per_worker=1,
+                                  dashboard_address=None) as cluster:
+        assert main(BASE + ["--json", "--scheduler", cluster.scheduler_address]) == 0
+    assert json.loads(capsys.readouterr().out)["rows"] == serial
