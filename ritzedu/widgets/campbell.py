@@ -6,7 +6,7 @@ section 1), the number of terms N (Eq. 7) and a basis-family dropdown filled
 from the ``ritzedu.bases`` registry. On every change the branches, the 1X line,
 the critical-speed markers and the critical-speed table are updated in place.
 The curves come from a modal reduction, the table from the full Ritz model
-(see :mod:`ritzedu.widgets.fast_campbell`).
+(see :mod:`ritzedu.analysis.reduced`).
 """
 
 from __future__ import annotations
@@ -15,6 +15,7 @@ import numpy as np
 import ipywidgets as W
 
 from .base import Explorer
+from ..results import DEFAULT_BASIS, DEFAULT_TERMS
 from .fast_campbell import sweep
 
 __all__ = ["CampbellExplorer", "campbell_explorer"]
@@ -47,14 +48,14 @@ class CampbellExplorer(Explorer):
 
     Attributes
     ----------
-    rotor, system : the current model; result : :class:`~ritzedu.widgets.fast_campbell.CampbellSweep`
+    rotor, system : the current model; result : :class:`~ritzedu.analysis.reduced.CampbellSweep`
     critical : the current :class:`~ritzedu.analysis.CriticalSpeeds`
     lines : branch ``Line2D`` s; line_1x; markers (critical speeds); table : ``ipywidgets.HTML``
     """
 
     title = "Campbell explorer: critical speed map (Fig. 3) and critical speeds (Table 1)"
 
-    def __init__(self, rotor="lee2002", basis="free-free-eb", terms=10, max_speed=50.0, count=100,
+    def __init__(self, rotor="lee2002", basis=DEFAULT_BASIS, terms=DEFAULT_TERMS, max_speed=50.0, count=100,
                  bearings=None, **kwargs):
         from ..model import Rotor, load
 
