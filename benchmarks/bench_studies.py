@@ -27,6 +27,10 @@ import ritzedu as rz
 VARY = {"bearings[0].kyy": "normal(407.4, 20)", "disks[0].mass_ratio": "uniform(0.45, 0.50)"}
 
 
+def load():
+    return f"load average {os.getloadavg()[0]:.1f}"
+
+
 def best(fn, repeat=5):
     times = []
     for _ in range(repeat):
@@ -47,7 +51,7 @@ def monte_carlo(samples):
     methods = serial.frame["method"].value_counts().to_dict()
     print(f"serial: {samples} samples in {t_serial:.1f} s = {samples / t_serial:.1f} samples/s on one core "
           f"(plus {total - t_serial:.1f} s for the nominal sweep and sensitivities, once; methods {methods}, "
-          f"{serial.frame['error'].notna().sum()} failed)")
+          f"{serial.frame['error'].notna().sum()} failed; {load()})")
 
     start = time.perf_counter()
     with ProcessPoolExecutor(max_workers=2) as pool:
@@ -55,7 +59,7 @@ def monte_carlo(samples):
     t_pool = pooled.seconds
     same = pooled.frame.equals(serial.frame)
     print(f"process pool, 2 workers: {t_pool:.1f} s = {samples / t_pool:.1f} samples/s, efficiency "
-          f"{t_serial / (2 * t_pool):.0%} (pool start included; rows equal the serial ones: {same})")
+          f"{t_serial / (2 * t_pool):.0%} (pool start included; rows equal the serial ones: {same}; {load()})")
 
     from distributed import Client, LocalCluster
 
@@ -68,7 +72,7 @@ def monte_carlo(samples):
     same = dasked.frame.equals(serial.frame)
     print(f"Dask LocalCluster, 2 workers: {t_dask:.1f} s = {samples / t_dask:.1f} samples/s, efficiency "
           f"{t_serial / (2 * t_dask):.0%} (cluster start {t_up:.1f} s not included; rows equal the serial "
-          f"ones: {same})")
+          f"ones: {same}; {load()})")
 
     k = 5
     start = time.perf_counter()
