@@ -73,6 +73,8 @@ class StudyResult(Result):
         if sens is None:
             raise StudyError(f"analysis {self.analysis!r} has no sensitivities: a first-order estimate needs "
                              "analysis='critical', 'campbell' or 'stability'")
+        if not len(sens.speeds):
+            raise StudyError("the nominal rotor has no onset speed (stable up to max_speed): nothing to estimate")
         values = self.frame[self.parameters].to_numpy(dtype=float)
         delta = values - np.array([self.nominal_values[p] for p in self.parameters])[None, :]
         est = np.asarray(sens.speeds)[None, :] + delta @ np.asarray(sens.derivatives).T
