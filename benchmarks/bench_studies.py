@@ -31,12 +31,13 @@ def load():
     return f"load average {os.getloadavg()[0]:.1f}"
 
 
-def best(fn, repeat=5):
+def best(fn, repeat=15):
+    """The least CPU time of ``repeat`` calls (process time: robust on a shared machine, BLAS on one thread)."""
     times = []
     for _ in range(repeat):
-        start = time.perf_counter()
+        start = time.process_time()
         fn()
-        times.append(time.perf_counter() - start)
+        times.append(time.process_time() - start)
     return min(times)
 
 
@@ -100,7 +101,7 @@ def sensitivity_cost():
 
     t_solve = best(lambda: solve(407.4 + np.random.rand()))
     t_fd = 2 * t_solve
-    print(f"one solve (assembly + eigen-solve): {1e3 * t_solve:.1f} ms; one central difference (one parameter): "
+    print(f"CPU times, least of 15: one solve (assembly + eigen-solve): {1e3 * t_solve:.1f} ms; one central difference (one parameter): "
           f"{1e3 * t_fd:.1f} ms")
     print(f"one sensitivity, all {len(paths)} parameters, every mode: {1e3 * t_sens:.1f} ms "
           f"= {t_sens / t_solve:.2f} solves (first call, building the matrix derivatives: {1e3 * t_first:.1f} ms); "
@@ -110,11 +111,13 @@ def sensitivity_cost():
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--samples", type=int, default=10_000)
+    parser.add_argument("--sensitivity-only", action="store_true", help="skip the Monte Carlo part")
     args = parser.parse_args()
     print(f"OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS', 'unset')}, {os.cpu_count()} cores "
           f"(shared with other work; load average {os.getloadavg()[0]:.1f})")
     sensitivity_cost()
-    monte_carlo(args.samples)
+    if not args.sensitivity_only:
+        monte_carlo(args.samples)
 
 
 if __name__ == "__main__":

@@ -135,8 +135,10 @@ def test_both_state_space_forms_give_the_same_derivatives(lee_system):
     paths = ["bearings[0].kyy", "disks[0].mass_ratio", "shaft.radius"]
     paper = rz.sensitivity(lee_system, 4.0, paths, form="paper")
     identity = rz.sensitivity(lee_system, 4.0, paths, form="identity")
+    inverse = rz.sensitivity(lee_system, 4.0, paths)  # left vectors from the inverse of the right ones
     scale = np.abs(paper.derivatives).max(axis=0)
     assert np.all(np.abs(paper.derivatives - identity.derivatives) <= 1e-8 * scale)
+    assert np.all(np.abs(paper.derivatives - inverse.derivatives) <= 1e-8 * scale)
 
 
 def test_the_conjugate_right_eigenvector_gives_the_wrong_damping_derivative(lee_system):

@@ -167,13 +167,13 @@ class OnsetContinuation:
 
     def __call__(self, system, values, xtol=1e-10, max_iter=30):
         """``(onset speed or NaN, whirl frequency or NaN, method)``."""
-        from ..analysis.modal import ModalResult
+        from .modes import Modes
 
         if self.speed is None:
             return self._fallback(system)
         speed, ref = max(self.predict(values), 1e-6), self.vector
         for _ in range(max_iter):
-            modal = ModalResult(system, speed)
+            modal = Modes(system, speed)
             k = int(np.argmax(mac(system, ref[:, None], modal.all_vectors)[0]))
             lam = modal.all_eigenvalues[k]
             d = eigenvalue_derivative(modal, speed_derivative(system, speed), np.array([k]))[0]

@@ -39,15 +39,19 @@ __all__ = ["eigenvalue_derivative", "eigenvalue_derivatives", "SensitivityResult
 def eigenvalue_derivatives(modal, mats, index=None):
     """d lambda / dp for a list of ``(dM, dD, dK)`` (one per parameter): complex ``(m, P)``.
 
+    ``modal``: a :class:`~ritzedu.studies.modes.Modes` or a ModalResult (whose own left
+    eigenvectors, of its state-space form, are then used).
     ``index``: which of ``modal.all_eigenvalues`` (default ``modal.index``, one per pair).
     Uses the reduced form -y^T (lambda^2 dM + lambda dD + dK) q (module docstring): one
     stacked real matrix product per matrix kind for all parameters at once.
     """
+    from .modes import left_lower
+
     index = modal.index if index is None else np.asarray(index)
     n = modal.system.n
     lam = modal.all_eigenvalues[index]
     q = modal.all_vectors[:n, index]
-    y = modal.all_left_vectors[n:, index]
+    y = left_lower(modal, index)
     count, m = len(mats), lam.size
     out = np.zeros((count, m), dtype=complex)
     for part, weight in ((0, lam * lam), (1, lam), (2, 1.0)):
@@ -58,7 +62,7 @@ def eigenvalue_derivatives(modal, mats, index=None):
 
 
 def eigenvalue_derivative(modal, mats, index=None):
-    """d lambda / dp of the modes of ``modal`` (a ModalResult) for ``mats = (dM, dD, dK)``.
+    """d lambda / dp of the modes of ``modal`` (Modes or ModalResult) for ``mats = (dM, dD, dK)``.
 
     ``index``: which of ``modal.all_eigenvalues`` (default ``modal.index``, one per pair).
     Returns a complex array of their derivatives.
@@ -160,24 +164,30 @@ class SensitivityResult(Result):
         return plot_tornado(self.parameters, effect, ax=ax, xlabel=label, change=change, **kwargs)
 
 
-def sensitivity(model, speed, parameters=None, basis="free-free-eb", terms=10, form="auto") -> SensitivityResult:
+def sensitivity(model, speed, parameters=None, basis="free-free-eb", terms=10, form=None) -> SensitivityResult:
     """d lambda_j / dp of every mode of ``model`` at ``speed`` for each parameter path.
 
     ``model``: a RitzSystem, Rotor, model file or example name; ``parameters``: paths
     such as ``"bearings[0].kyy"``, ``"disks[0].mass_ratio"``, ``"shaft.kappa_prime"``
     (default: every scalar parameter of the rotor). One eigen-solve (right and left
     eigenvectors) serves every parameter; see the module docstring for the formula.
+    ``form``: None (the left eigenvectors from the inverse of the right ones,
+    :mod:`ritzedu.studies.modes`), or ``"paper"`` / ``"identity"`` / ``"auto"`` to use the
+    left eigenvectors of that state-space pencil (:class:`~ritzedu.analysis.ModalResult`).
     """
     from .._validate import nonnegative
+    from ..analysis.eigen import classify_modes
     from ..analysis.modal import ModalResult, as_system
+    from .modes import Modes
     from ..errors import AnalysisError
 
     speed = nonnegative("speed", speed, AnalysisError)
     system = as_system(model, basis, terms)
     paths = resolve_parameters(system.rotor, parameters)
     derivs = [matrix_derivative(system, p) for p in paths]
-    modal = ModalResult(system, speed, form)
+    modal = Modes(system, speed) if form is None else ModalResult(system, speed, form)
     both = eigenvalue_derivatives(modal, [d.at(speed) for d in derivs] + [speed_derivative(system, speed)])
     table, dspeed = both[:, :-1], both[:, -1]
+    whirl = modal.whirl if form is not None else classify_modes(system, modal.vectors)[1]
     return SensitivityResult(system, speed, paths, [d.value for d in derivs], modal.eigenvalues, table, dspeed,
-                             modal.whirl, [d.method for d in derivs])
+                             whirl, [d.method for d in derivs])

@@ -23,12 +23,12 @@ from .sensitivity import eigenvalue_derivatives, resolve_parameters
 __all__ = ["SpeedSensitivity", "critical_speed_sensitivity", "onset_speed_sensitivity", "mode_at"]
 
 
-def mode_at(system, speed, eigenvalue, form="auto"):
-    """``(modal, k)``: the ModalResult at ``speed`` and the index (into ``modal.all_eigenvalues``)
-    of the eigenvalue nearest ``eigenvalue``."""
-    from ..analysis.modal import ModalResult
+def mode_at(system, speed, eigenvalue):
+    """``(modes, k)``: the :class:`~ritzedu.studies.modes.Modes` at ``speed`` and the index (into
+    ``modes.all_eigenvalues``) of the eigenvalue nearest ``eigenvalue``."""
+    from .modes import Modes
 
-    modal = ModalResult(system, speed, form)
+    modal = Modes(system, speed)
     k = int(np.argmin(np.abs(modal.all_eigenvalues - eigenvalue)))
     return modal, k
 
