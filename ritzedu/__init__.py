@@ -54,8 +54,11 @@ _LAZY = {
     "StabilityResult": "ritzedu.analysis",
     "stability_map": "ritzedu.analysis",
     "StabilityMap": "ritzedu.analysis",
-    "convergence_study": "ritzedu.analysis.convergence",
-    "ConvergenceResult": "ritzedu.analysis.convergence",
+    "convergence_study": "ritzedu.convergence",
+    "ConvergenceResult": "ritzedu.convergence",
+    "rezoning_study": "ritzedu.convergence",
+    "critical_speeds_with_errors": "ritzedu.convergence",
+    "coordinate_study": "ritzedu.convergence",
     "BasisFamily": "ritzedu.bases",
     "Basis": "ritzedu.bases",
     "assemble_fem": "ritzedu.fem",
@@ -70,7 +73,7 @@ _LAZY = {
     "StudyResult": "ritzedu.studies",
 }
 _SUBMODULES = {"model", "bases", "bearings", "assembly", "analysis", "response", "plotting", "registry",
-               "errors", "cli", "tables", "testing", "widgets", "fem", "studies"}
+               "errors", "cli", "tables", "testing", "widgets", "fem", "convergence", "studies"}
 
 __all__ = sorted(_LAZY) + ["__version__"]
 
