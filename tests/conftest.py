@@ -84,3 +84,30 @@ def single_blas_thread():
         return
     with threadpool_limits(1):
         yield
+
+
+# Tests that take more than a few seconds each, marked ``slow`` here in one place so that
+# ``python -m pytest -m "not slow"`` is a quick loop (about a minute) while plain
+# ``python -m pytest`` still runs everything. Keys are test files; values are test-name
+# prefixes (``"*"``: the whole file).
+SLOW = {
+    "test_lessons.py": ("test_runs_top_to_bottom", "test_self_checks"),
+    "test_browser.py": ("*",),
+    "test_properties.py": ("test_bi_orthonormality_for_any_rotor",
+                           "test_undamped_conservative_rotors_have_imaginary_eigenvalues"),
+    "test_estimate.py": ("test_estimate_bounds_the_true_error_for_every_family_and_size",),
+    "test_cli_converge.py": ("test_converge_fem_bad_elements", "test_converge_with_fem_and_estimates"),
+    "test_plugin_journal.py": ("*",),
+    "test_plugin_chebyshev.py": ("*",),
+    "test_eigen.py": ("test_lee2002_rezoning_has_converged_by_n10",),
+    "test_rezoning.py": ("test_one_assembly_matches_separate_assemblies",),
+    "test_cli.py": ("test_console_script_and_module_entry_point",),
+    "test_analysis_core.py": ("test_campbell_memory_is_per_speed",),
+}
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        prefixes = SLOW.get(item.path.name, ())
+        if "*" in prefixes or item.name.startswith(tuple(prefixes)):
+            item.add_marker(pytest.mark.slow)

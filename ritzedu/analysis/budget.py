@@ -62,22 +62,25 @@ def set_limits(memory=None, work=None):
             _session[key] = float(value)
 
 
+def _refuse(what, need, limit, kind, env):
+    raise BudgetError(
+        f"{what} would need about {need}, beyond the {kind} limit of {limit}; ask for fewer speeds or "
+        f"terms, or raise the limit (environment variable {env}, or ritzedu.analysis.budget.set_limits)")
+
+
 def check_memory(what, nbytes):
+    """Refuse ``nbytes`` of memory beyond the limit (:class:`BudgetError` naming it)."""
     limit = limits()[0]
     if nbytes > limit:
-        raise BudgetError(
-            f"{what} would need about {nbytes / 2 ** 30:.3g} GiB, beyond the memory limit of "
-            f"{limit / 2 ** 30:.3g} GiB; ask for fewer speeds or terms, or raise the limit "
-            "(environment variable RITZEDU_MEMORY_LIMIT in bytes, or ritzedu.analysis.budget.set_limits)")
+        _refuse(what, f"{nbytes / 2 ** 30:.3g} GiB", f"{limit / 2 ** 30:.3g} GiB", "memory",
+                "RITZEDU_MEMORY_LIMIT in bytes")
 
 
 def check_work(what, flops):
+    """Refuse ``flops`` floating-point operations beyond the limit (:class:`BudgetError` naming it)."""
     limit = limits()[1]
     if flops > limit:
-        raise BudgetError(
-            f"{what} would take about {flops:.2g} floating-point operations, beyond the work limit of "
-            f"{limit:.2g}; ask for fewer speeds or terms, or raise the limit (environment variable "
-            "RITZEDU_WORK_LIMIT, or ritzedu.analysis.budget.set_limits)")
+        _refuse(what, f"{flops:.2g} floating-point operations", f"{limit:.2g}", "work", "RITZEDU_WORK_LIMIT")
 
 
 def sweep_bytes(speeds: int, n: int, keep_vectors: bool = False) -> float:

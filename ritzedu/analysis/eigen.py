@@ -126,12 +126,13 @@ def check_trust(system, speed, lam, vectors, limit=TRUST_LIMIT):
     it by about eps |C| / |lambda_1|. Either estimate above ``limit`` (TRUST_LIMIT = 1e-2) is
     refused with the remedy: a family whose functions keep the bearing in one of them
     (``piecewise-legendre``, bearing at a vertex) or a geometric support instead of a
-    rigid bearing; damping of a physical size. Rigid-body modes are left out of lambda_1.
+    rigid bearing; damping of a physical size. Rigid-body modes and eigenvalues that are zero
+    within round-off (2n eps max|lambda|) are left out of lambda_1.
     """
     eps = np.finfo(float).eps
     lam = np.asarray(lam)
     live = np.abs(lam[~rigid_body_mask(system, speed, lam, vectors)])
-    live = live[live > 0]
+    live = live[live > 2 * lam.size * eps * float(np.abs(lam).max(initial=0.0))]  # zero within round-off
     low = float(live.min()) if live.size else 0.0
     worst, why, remedy = 0.0, "", ""
     for i, (model, (py, pz)) in enumerate(zip(system.bearing_models, system.bearing_values)):

@@ -404,7 +404,8 @@ class RitzSystem:
         for symmetric K and no damping, [[0, omega0], [-omega0, -G~]] is skew-symmetric, so
         its eigenvalues are computed with round-off of order eps * max|lambda| (A itself,
         with ||A|| ~ max|lambda|^2, loses far more digits for stiff Ritz models). None when
-        sym(K) is not positive definite (rigid-body freedom, strong cross-coupling).
+        sym(K) is not positive definite beyond round-off, w0^2_min <= 2n eps w0^2_max
+        (rigid-body freedom, strong cross-coupling).
         """
         if "modal_scaling" not in self._cache:
             from scipy.linalg import LinAlgError, eigh
@@ -413,7 +414,8 @@ class RitzSystem:
             result = None
             try:
                 w2, phi = eigh(0.5 * (K0 + K0.T), self.M)
-                if w2[0] > 1e-12 * w2[-1]:
+                # positive beyond eigh's round-off (2n eps w2_max): omega0 is meaningful
+                if w2[0] > 2 * self.n * np.finfo(float).eps * w2[-1]:
                     result = (phi, np.sqrt(w2))
             except (LinAlgError, ValueError):
                 result = None
