@@ -1,0 +1,234 @@
+"""Adaptive speed sweeps that resolve every resonance of the steady unbalance response.
+
+The speeds are chosen in four steps, all solved by the direct route (Eq. 37,
+theory: docs/theory/unbalance.md):
+
+1. a coarse uniform grid of ``coarse`` speeds over [start, stop];
+2. around every pole Omega* of the response (:func:`~ritzedu.response.poles.synchronous_poles`:
+   the damped critical speeds, every mode included), speeds Re Omega* + t |Im Omega*| with
+   t = 0, +-0.5, ..., +-3, then growing geometrically until they meet the coarse spacing
+   (|Im Omega*| is half the half-power bandwidth of a lightly damped mode);
+3. each interior local maximum of |v| and |w| at the station ``at`` is refined by
+   bisection of its bracket (the best sample keeps its two neighbours) until the best
+   sample exceeds both neighbours by at most ``rtol`` of its value, the two sides within
+   a factor 2 of each other: for a locally parabolic maximum the true peak then exceeds
+   the reported sample by at most ``rtol`` of it;
+4. the half-power speeds of each peak are found by bracketed root-finding on the same
+   curve, and speeds 0.25 bandwidth apart are added across +-3 bandwidths, so the curve
+   can be drawn through the peak. Steps 3-4 repeat for any local maximum the new
+   speeds reveal.
+
+Every speed solved along the way is part of the returned curve; each refined peak is
+one of its samples. An undamped pole (|Im Omega*| <= 1e-12 Re Omega*) has an infinite peak:
+the speeds approach it geometrically (to 1e-6 of the coarse spacing) and its peak is
+reported with magnitude inf at Re Omega*, without half-power points. Everything is
+dimensionless.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .peaks import NAMES, NOISE, PROMINENCE, Peak, local_maxima
+from .poles import synchronous_poles
+
+__all__ = ["adaptive_sweep", "pole_speeds"]
+
+_INNER = np.arange(0.5, 3.01, 0.5)  # multiples of |Im Omega*| (bandwidth / 2) near a pole
+_DRAW = (3.0, 0.25)  # around a peak: +-3 bandwidths, speeds at most 0.25 bandwidth apart
+_ROUNDS = 4
+#: a pole this close to the real axis (relative) is undamped: its peak is infinite
+_UNDAMPED = 1e-12
+
+
+#: undamped poles are approached to spacing 2^-_APPROACH; maxima closer than twice that are the pole's
+_APPROACH = 20
+
+
+def _undamped(pole):
+    return abs(pole.imag) <= _UNDAMPED * abs(pole.real)
+
+
+def pole_speeds(poles, start, stop, spacing):
+    """Speeds clustered around each pole (step 2 above): ``(k,)`` float, unsorted."""
+    out = []
+    for p in poles:
+        half = abs(p.imag)
+        if _undamped(p):  # an infinite peak: approach it geometrically, never solve at it
+            out.extend(p.real + spacing * np.outer([-1.0, 1.0], 0.5 ** np.arange(1, _APPROACH + 1)).ravel())
+            continue
+        out.append(p.real)
+        if half >= spacing:
+            continue
+        t = list(_INNER) + [4.0, 5.0, 6.0, 8.0]
+        while t[-1] * half < spacing:
+            t.append(1.5 * t[-1])
+        t = np.array(t)
+        out.extend(p.real - half * t)
+        out.extend(p.real + half * t)
+    s = np.array(out, dtype=float)
+    return s[(s > start) & (s < stop)]
+
+
+def _fill(speeds, regions, start, stop):
+    """Speeds to add so that each region (bandwidth, centre), narrowest first, is sampled at most
+    0.25 bandwidth apart across +-3 bandwidths: ``(k,)`` float."""
+    s = np.asarray(speeds)
+    added = []
+    for bw, c in regions:
+        reach, step = _DRAW[0] * bw, _DRAW[1] * bw
+        lo, hi = max(start, c - reach), min(stop, c + reach)
+        inside = s[(s > lo) & (s < hi)]
+        pts = np.concatenate([[lo], inside, [hi]])
+        new = [np.linspace(a, b, int(np.ceil((b - a) / step)) + 1)[1:-1] for a, b in zip(pts[:-1], pts[1:])
+               if b - a > step]
+        ends = [e for e in (lo, hi) if np.min(np.abs(s - e)) > 0.5 * step]
+        new = np.concatenate(new + [np.array(ends)]) if new or ends else np.empty(0)
+        if new.size:
+            added.append(new)
+            s = np.union1d(s, new)
+    return np.concatenate(added) if added else np.empty(0)
+
+
+class _Curve:
+    """The direct solution at every speed solved so far, with |v| and |w| at one station.
+
+    Speeds solved while root-finding the half-power points are *probes*: part of the curve, but
+    left out when local maxima are sought (clustered within a few ulps, their round-off could
+    pass for maxima at very light damping).
+    """
+
+    def __init__(self, system, Q0, at):
+        from .unbalance import direct_response
+
+        self._solve = lambda s: direct_response(system, s, Q0)
+        sl = system.slices
+        self._rows = {name: (sl[name], system.field_values(np.array([at]), name)[0]) for name in NAMES}
+        self._speeds, self._q, self._probe = [], [], []
+
+    def solve(self, speeds, probe=False):
+        """Solve at ``speeds`` (s,); returns {name: |field|} each (s,)."""
+        speeds = np.asarray(speeds, dtype=float)
+        q = self._solve(speeds)
+        self._speeds.append(speeds)
+        self._q.append(q)
+        self._probe.append(np.full(speeds.size, probe))
+        return {name: np.abs(q[:, sl] @ row) for name, (sl, row) in self._rows.items()}
+
+    def magnitude(self, speed, name):
+        return float(self.solve([speed], probe=True)[name][0])
+
+    def arrays(self, probes=True):
+        """Sorted unique speeds (s,), q (s, n) and {name: |field| (s,)} (without probes if not ``probes``)."""
+        s, idx = np.unique(np.concatenate(self._speeds), return_index=True)
+        q, probe = np.concatenate(self._q)[idx], np.concatenate(self._probe)[idx]
+        self._speeds, self._q, self._probe = [s], [q], [probe]
+        if not probes:
+            s, q = s[~probe], q[~probe]
+        return s, q, {name: np.abs(q[:, sl] @ row) for name, (sl, row) in self._rows.items()}
+
+
+def _refine(curve, brackets, rtol):
+    """Bisect each bracket [name, a, c, b, fa, fc, fb] (fc >= fa, fb) in place until converged.
+
+    Each pass halves both sides, or only the wider one while it is more than twice the other.
+    Converged: both drops fc - fa, fc - fb are at most ``rtol`` fc with the sides within a factor 2,
+    which bounds the true maximum by fc (1 + rtol) for a locally parabolic peak.
+    """
+    active = list(brackets)
+    while active:
+        trial = []
+        for br in active:
+            a, c, b = br[1:4]
+            trial.append(((a + c) / 2 if c - a >= (b - c) / 2 else None, (c + b) / 2 if b - c >= (c - a) / 2 else None))
+        speeds = [s for pair in trial for s in pair if s is not None]
+        values = curve.solve(speeds)
+        k, still = 0, []
+        for br, (left, right) in zip(active, trial):
+            name, a, c, b, fa, fc, fb = br
+            xs, fs = [a], [fa]
+            for s in (left, c, right):
+                if s is None:
+                    continue
+                xs.append(s)
+                fs.append(fc if s == c else values[name][k])
+                k += s != c
+            xs.append(b)
+            fs.append(fb)
+            i = int(np.argmax(fs[1:-1])) + 1
+            br[1:] = [xs[i - 1], xs[i], xs[i + 1], fs[i - 1], fs[i], fs[i + 1]]
+            name, a, c, b, fa, fc, fb = br
+            balanced = max(c - a, b - c) <= 2 * min(c - a, b - c)
+            converged = balanced and fc - min(fa, fb) <= rtol * fc
+            if not converged and b - a > 8 * np.spacing(c):
+                still.append(br)
+        active = still
+
+
+def _half_power(curve, speeds, m, i, name, step):
+    """The half-power speed of the peak at index ``i`` on the side ``step`` (+1 or -1), or None."""
+    from ..analysis.crossing import refine_root
+
+    level = m[i] / np.sqrt(2.0)
+    j = i + step
+    while 0 <= j < m.size and m[j] >= level:
+        if m[j] > m[j - step]:
+            return None  # the curve rises again before falling to the half-power level
+        j += step
+    if not 0 <= j < m.size:
+        return None
+    a, b = sorted((speeds[j - step], speeds[j]))
+    xtol = max(1e-6 * abs(speeds[i] - speeds[j]), 64 * np.spacing(speeds[j]))
+    return refine_root(lambda s: curve.magnitude(s, name) - level, a, b, xtol=xtol)
+
+
+def adaptive_sweep(system, Q0, start, stop, at=1.0, rtol=1e-4, coarse=101):
+    """Resolve the unbalance response over [start, stop]: ``(speeds (s,), q (s, n), peaks)``.
+
+    ``peaks``: {"v": [Peak, ...], "w": [...]} of |v| and |w| at station ``at``; ``Q0``
+    the unbalance load per unit Omega^2 (:func:`~ritzedu.response.unbalance_vector`).
+    """
+    curve = _Curve(system, Q0, at)
+    spacing = (stop - start) / (coarse - 1)
+    poles = synchronous_poles(system, start, stop)
+    curve.solve(np.concatenate([np.linspace(start, stop, coarse), pole_speeds(poles, start, stop, spacing)]))
+    found = {name: {} for name in NAMES}  # name -> {speed: Peak}
+    undamped = np.array([p.real for p in poles if _undamped(p)])
+    infinite = {name: {} for name in NAMES}
+    for _ in range(_ROUNDS):
+        s, _q, m = curve.arrays(probes=False)
+        floor = NOISE * max(float(v.max()) for v in m.values())
+        brackets = []
+        for name in NAMES:
+            for i in local_maxima(m[name], floor, PROMINENCE):
+                at_pole = undamped[((undamped > s[i - 1]) & (undamped < s[i + 1]))
+                                   | (np.abs(undamped - s[i]) <= spacing * 0.5 ** (_APPROACH - 1))]
+                if at_pole.size:
+                    infinite[name][at_pole[0]] = Peak(name, float(at), float(at_pole[0]), np.inf, refined=True)
+                elif s[i] not in found[name]:
+                    brackets.append([name, s[i - 1], s[i], s[i + 1], m[name][i - 1], m[name][i], m[name][i + 1]])
+        if not brackets:
+            break
+        _refine(curve, brackets, rtol)
+        s, _q, m = curve.arrays()
+        regions = []
+        for name, _a, c, *_ in brackets:
+            i = int(np.searchsorted(s, c))
+            lower, upper = (_half_power(curve, s, m[name], i, name, step) for step in (-1, 1))
+            peak = Peak(name, float(at), float(c), float(m[name][i]), lower, upper, True)
+            found[name][c] = peak
+            if peak.bandwidth:
+                regions.append((peak.bandwidth, c))
+        s, *_ = curve.arrays()
+        extra = _fill(s, sorted(regions), start, stop)
+        if extra.size:
+            curve.solve(extra)
+    # keep only peaks that are still local maxima of the final curve (a neighbour's speeds can
+    # reveal that a maximum belonged to a shoulder)
+    s, q, m = curve.arrays(probes=False)
+    peaks = {}
+    for name in NAMES:
+        maxima = set(s[local_maxima(m[name], 0.0, PROMINENCE)])
+        peaks[name] = [p for c, p in found[name].items() if c in maxima] + list(infinite[name].values())
+    s, q, _m = curve.arrays()
+    return s, q, peaks
