@@ -77,11 +77,12 @@ def test_undamped_conservative_rotors_have_imaginary_eigenvalues(rotor, family, 
     s = build(rotor, family, n)
     assume(s is not None)
     lam = rz.modal(s, speed).all_eigenvalues
-    # the documented round-off of the solver: 2n eps max|lambda| (ritzedu.analysis.eigen.roundoff_bound);
-    # a bound per eigenvalue (1e-9 |lambda|) failed for stiff models, whose small eigenvalues carry
-    # the round-off of the largest
-    bound = lam.size * np.finfo(float).eps * np.abs(lam).max()
-    assert np.all(np.abs(lam.real) <= bound)
+    # the documented round-off of the solver, 2n eps |B| (B the matrix handed to LAPACK; |B| ~ max|lambda|
+    # in the scaled modal form; ritzedu.analysis.eigen.roundoff_bound). A bound per eigenvalue
+    # (1e-9 |lambda|) failed for stiff models, whose small eigenvalues carry the round-off of the largest
+    from ritzedu.analysis.eigen import roundoff_bound
+
+    assert np.all(np.abs(lam.real) <= roundoff_bound(lam, s, speed))
 
 
 def eigenvalue_condition(A):

@@ -33,16 +33,24 @@ DEFECT_ANGLE = 1e-4
 TRUST_LIMIT = 1e-2
 
 
-def roundoff_bound(lam):
-    """The round-off of computed eigenvalues: ``2n eps max|lambda|`` for the 2n eigenvalues ``lam``.
+def roundoff_bound(lam, system=None, speed=0.0):
+    """The round-off of computed eigenvalues: ``2n eps max(max|lambda|, |B|)`` for the 2n
+    eigenvalues ``lam``, B the matrix handed to the solver (with ``system``; else |B| = max|lambda|).
 
     The solver works on a matrix similar to A whose undamped part is skew-symmetric
-    (:meth:`~ritzedu.assembly.RitzSystem.eigen_matrix`), so each eigenvalue is computed with an
-    error of order eps max|lambda|; the factor 2n (the state dimension) covers the
-    accumulation over the QR sweeps. A real part below this bound is zero within round-off.
+    (:meth:`~ritzedu.assembly.RitzSystem.eigen_matrix`), so |B| ~ max|lambda| and each
+    eigenvalue is computed with an error of order eps max|lambda|; the factor 2n (the state
+    dimension) covers the accumulation over the QR sweeps. When that scaling is not available
+    (rigid-body freedom, a K that is positive only to round-off) B is A itself, with
+    |A| ~ max|lambda|^2, and the bound is correspondingly larger. A real part below this bound
+    is zero within round-off.
     """
     lam = np.asarray(lam)
-    return lam.size * np.finfo(float).eps * float(np.abs(lam).max(initial=0.0))
+    scale = float(np.abs(lam).max(initial=0.0))
+    if system is not None:
+        with np.errstate(all="ignore"):
+            scale = max(scale, float(np.linalg.norm(system.eigen_matrix(speed)[0], 2)))
+    return lam.size * np.finfo(float).eps * scale
 
 
 def log_decrement(lam):
