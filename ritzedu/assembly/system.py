@@ -1,5 +1,5 @@
 """The assembled Ritz model: M, K(Omega), C(Omega), G = Omega G1 and its state-space forms
-(SPEC sections 4-5, Eqs. 8-26); built by :func:`ritzedu.assembly.assemble`.
+(theory: docs/theory/matrices.md, docs/theory/state_space.md, Eqs. 8-26); built by :func:`ritzedu.assembly.assemble`.
 
 Coordinate order (Eq. 17): q = [q_v; q_alpha; q_w; q_beta], blocks of sizes
 (n_v, n_alpha, n_w, n_beta). Row = equation (virtual displacement), column =
@@ -12,6 +12,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
+
+from .state_space import StateSpace
 
 __all__ = ["FIELDS", "ROLES", "RitzSystem", "system_field"]
 
@@ -36,7 +38,7 @@ ROLES = ("matrix", "coordinate vectors", "bases", "shared")
 
 
 @dataclass(eq=False, frozen=True, kw_only=True)
-class RitzSystem:
+class RitzSystem(StateSpace):
     """Assembled Ritz model of a rotor. Matrices are dimensionless (theory: docs/theory/matrices.md).
 
     Construction is keyword-only and the system is immutable: its matrices are read-only and
@@ -291,7 +293,7 @@ class RitzSystem:
         """K_acc with which a changing spin enters the equations: + Omega' K_acc q.
 
         With the gyroscopic kinetic energy T_g = -Omega q_t^T A q (A = Bbar in the alpha
-        rows, beta columns: SPEC section 2), Lagrange's equations give G = Omega (A^T - A)
+        rows, beta columns; theory: docs/theory/energies.md), Lagrange's equations give G = Omega (A^T - A)
         and the extra term -Omega' A q; so K_acc = -A, here the (alpha, beta) block of G1.
         """
         out = np.zeros_like(self.G1)
@@ -306,163 +308,6 @@ class RitzSystem:
     def matrices(self, speed: float = 0.0):
         """``(M, C, G, K)`` at ``speed`` for M q'' + (C + G) q' + K q = Q (Eq. 16)."""
         return self.M, self.C(speed), self.G(speed), self.K(speed)
-
-    # -- state space ------------------------------------------------------------------
-    def require_finite(self, speed: float = 0.0, force: bool = False):
-        """Raise :class:`~ritzedu.errors.AnalysisError` naming what is infinite or NaN at ``speed``
-        (a shaft matrix, a bearing's coefficients, or their sums), before LAPACK sees it.
-        With ``force`` it raises even when each part is finite (their products overflowed)."""
-        from ..errors import AnalysisError
-
-        where = []
-        for f in fields(self):
-            value = getattr(self, f.name)
-            if f.metadata.get("role") == "matrix" and value is not None and not np.all(np.isfinite(value)):
-                where.append(f"the shaft matrix {f.name}")
-        for i, model in enumerate(self.bearing_models):
-            k, c = model.coefficients(float(speed))
-            if not (np.all(np.isfinite(k)) and np.all(np.isfinite(c))):
-                where.append(f"bearings[{i}] coefficients at speed {float(speed):g}")
-        if not where:
-            with np.errstate(all="ignore"):
-                K, C = self.K(speed), self.C(speed)
-            if np.all(np.isfinite(K)) and np.all(np.isfinite(C)) and not force:
-                return
-            for i, (model, (py, pz)) in enumerate(zip(self.bearing_models, self.bearing_values)):
-                k, c = model.coefficients(float(speed))
-                with np.errstate(all="ignore"):
-                    size = max(np.abs(k).max(), np.abs(c).max()) * max(np.abs(py).max(), np.abs(pz).max()) ** 2
-                if not size < 1e300:
-                    where.append(f"bearings[{i}] coefficients (up to {max(np.abs(k).max(), np.abs(c).max()):.3g}) "
-                                 "overflow when spread over the basis functions")
-            where = where or ["the sums or products of the matrices overflow (values near the floating-point limit)"]
-        raise AnalysisError(
-            f"the model's matrices at speed {float(speed):g} are infinite or NaN ({'; '.join(where)}): its "
-            "stiffness or damping values are too large for double precision; give values of a physical size "
-            "(dimensionless stiffness and damping of order 1e-6 to 1e12)")
-
-    def has_rigid_body_freedom(self, speed: float = 0.0, rcond: float = 1e-10) -> bool:
-        """True when K is singular (too few supports): the paper's S = [[-K, 0], [0, M]]
-        cannot be used."""
-        self.require_finite(speed)
-        key = ("rigid", float(speed) if self.speed_dependent else None, rcond)
-        if key not in self._cache:
-            s = np.linalg.svd(self.K(speed), compute_uv=False)
-            self._cache[key] = bool(s[-1] <= rcond * s[0]) if s[0] > 0 else True
-        return self._cache[key]
-
-    def state_matrices(self, speed: float = 0.0, form: str = "auto"):
-        """``(S, R)`` of S X_t - R X = F, X = [q; q_t] (Eqs. 23-26).
-
-        ``form="paper"``: S = [[-K, 0], [0, M]], R = -[[0, K], [K, G + C]] (Eq. 25; K must be
-        nonsingular). ``form="identity"``: S = [[I, 0], [0, M]], R = [[0, I], [-K, -(G + C)]],
-        valid for rotors with rigid-body freedom. ``"auto"`` chooses ``"paper"`` unless K is
-        singular. Both give the same eigenvalues and right eigenvectors.
-        """
-        form = self.resolve_form(speed, form)
-        M, C, G, K = self.matrices(speed)
-        n = self.n
-        Z = np.zeros((n, n))
-        if form == "paper":
-            S = np.block([[-K, Z], [Z, M]])
-            R = -np.block([[Z, K], [K, G + C]])
-        else:
-            S = np.block([[np.eye(n), Z], [Z, M]])
-            R = np.block([[Z, np.eye(n)], [-K, -(G + C)]])
-        return S, R
-
-    def resolve_form(self, speed: float, form: str) -> str:
-        if form not in ("auto", "paper", "identity"):
-            raise ValueError(f"form = {form!r}: expected 'auto', 'paper' or 'identity'")
-        if form == "auto":
-            return "identity" if self.has_rigid_body_freedom(speed) else "paper"
-        if form == "paper" and self.has_rigid_body_freedom(speed):
-            from ..errors import AnalysisError
-
-            raise AnalysisError(
-                "form = 'paper' needs a nonsingular K, but this rotor has rigid-body freedom "
-                "(too few bearings or supports); use form='identity' or 'auto'"
-            )
-        return form
-
-    def state_matrix(self, speed: float = 0.0) -> np.ndarray:
-        """A = S^{-1} R = [[0, I], [-M^{-1} K, -M^{-1}(C + G)]], the same for both forms."""
-        minv_k, minv_c, minv_g1 = self._minv(speed)
-        n = self.n
-        A = np.zeros((2 * n, 2 * n))
-        A[:n, n:] = np.eye(n)
-        A[n:, :n] = -minv_k
-        A[n:, n:] = -(minv_c + float(speed) * minv_g1)
-        return A
-
-    def modal_scaling(self):
-        """The similarity that makes A skew-symmetric plus damping: ``(Phi0, omega0)`` or None.
-
-        Phi0, omega0^2 solve the symmetric-definite problem sym(K(0)) Phi0 = M Phi0 omega0^2
-        (Phi0^T M Phi0 = I). In the state X' = [omega0 Phi0^{-1} q; Phi0^{-1} q_t] the
-        state matrix is B = [[0, omega0], [-Phi0^T K Phi0 / omega0, -Phi0^T (C + G) Phi0]]:
-        for symmetric K and no damping, [[0, omega0], [-omega0, -G~]] is skew-symmetric, so
-        its eigenvalues are computed with round-off of order eps * max|lambda| (A itself,
-        with ||A|| ~ max|lambda|^2, loses far more digits for stiff Ritz models). None when
-        sym(K) is not positive definite beyond round-off, w0^2_min <= 2n eps w0^2_max
-        (rigid-body freedom, strong cross-coupling).
-        """
-        if "modal_scaling" not in self._cache:
-            from scipy.linalg import LinAlgError, eigh
-
-            K0 = self.K(0.0)
-            result = None
-            try:
-                w2, phi = eigh(0.5 * (K0 + K0.T), self.M)
-                # positive beyond eigh's round-off (2n eps w2_max): omega0 is meaningful
-                if w2[0] > 2 * self.n * np.finfo(float).eps * w2[-1]:
-                    result = (phi, np.sqrt(w2))
-            except (LinAlgError, ValueError):
-                result = None
-            self._cache["modal_scaling"] = result
-        return self._cache["modal_scaling"]
-
-    def eigen_matrix(self, speed: float = 0.0):
-        """The matrix handed to the eigensolver and the map back: ``(B, scaling)``.
-
-        ``B`` is similar to A (same eigenvalues); ``scaling`` is the ``(Phi0, omega0)`` of
-        :meth:`modal_scaling`, with right eigenvectors X = blockdiag(Phi0 / omega0, Phi0) X'
-        and left ones y = blockdiag(M Phi0 omega0, M Phi0) y'; None when B is A itself.
-        """
-        self.require_finite(speed)
-        scaling = None if self.has_rigid_body_freedom(speed) else self.modal_scaling()
-        if scaling is None:
-            return self.state_matrix(speed), None
-        phi, omega = scaling
-        M, C, G, K = self.matrices(speed)
-        n = self.n
-        B = np.zeros((2 * n, 2 * n))
-        B[:n, n:] = np.diag(omega)
-        B[n:, :n] = -(phi.T @ K @ phi) / omega[None, :]
-        B[n:, n:] = -(phi.T @ (C + G) @ phi)
-        return B, scaling
-
-    def _minv(self, speed):
-        if "chol" not in self._cache:
-            from scipy.linalg import cho_factor, cho_solve
-
-            factor = cho_factor(self.M)
-            self._cache["chol"] = factor
-            self._cache["minv_g1"] = cho_solve(factor, self.G1)
-            self._cache["minv_shaft"] = (cho_solve(factor, self.K_shaft), cho_solve(factor, self.C_shaft))
-            self._cache["minv_circ1"] = cho_solve(factor, self.K_circ1)
-        key = ("minv_bearings", float(speed) if self._bearings_vary else None)
-        if key not in self._cache:
-            from scipy.linalg import cho_solve
-
-            Kb, Cb = self.bearing_matrices(speed)
-            mk, mc = self._cache["minv_shaft"]
-            both = cho_solve(self._cache["chol"], np.hstack([Kb, Cb]))
-            self._cache[key] = (mk + both[:, : self.n], mc + both[:, self.n:])
-        minv_k, minv_c = self._cache[key]
-        if speed:
-            minv_k = minv_k + float(speed) * self._cache["minv_circ1"]
-        return minv_k, minv_c, self._cache["minv_g1"]
 
     # -- fields ------------------------------------------------------------------------
     def field_values(self, x, fieldname: str):

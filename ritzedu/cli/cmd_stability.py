@@ -1,4 +1,4 @@
-"""``ritzedu stability``: the onset speed of instability, its branch and whirl (SPEC section 5)."""
+"""``ritzedu stability``: the onset speed of instability, its mode and whirl (theory: docs/theory/stability.md)."""
 
 from __future__ import annotations
 
