@@ -356,8 +356,12 @@ def stability_map(model, parameter, values, speeds=None, max_speed=50.0, count=1
 
     rotor, build = _assembler(model, basis, terms, kwargs)
     apply, plabel = _setter(parameter)
+    from .budget import check_sweep
+
     values = np.asarray(values, dtype=float).ravel()
     grid = speed_grid(speeds, max_speed, count)
+    check_sweep(f"a stability map of {values.size} values x {grid.size} speeds", values.size * grid.size,
+                build(rotor).n)
     max_real = np.empty((values.size, grid.size))
     stable = np.empty((values.size, grid.size), dtype=bool)
     onset = np.full(values.size, np.nan)
