@@ -47,9 +47,10 @@ def roundoff_bound(lam, system=None, speed=0.0):
     """
     lam = np.asarray(lam)
     scale = float(np.abs(lam).max(initial=0.0))
-    if system is not None:
+    if system is not None:  # max(|B|_1, |B|_inf) >= |B|_2, without an SVD
         with np.errstate(all="ignore"):
-            scale = max(scale, float(np.linalg.norm(system.eigen_matrix(speed)[0], 2)))
+            B = np.abs(system.eigen_matrix(speed)[0])
+        scale = max(scale, float(B.sum(axis=0).max()), float(B.sum(axis=1).max()))
     return lam.size * np.finfo(float).eps * scale
 
 
@@ -135,12 +136,12 @@ def check_trust(system, speed, lam, vectors, limit=TRUST_LIMIT):
     refused with the remedy: a family whose functions keep the bearing in one of them
     (``piecewise-legendre``, bearing at a vertex) or a geometric support instead of a
     rigid bearing; damping of a physical size. Rigid-body modes and eigenvalues that are zero
-    within round-off (2n eps max|lambda|) are left out of lambda_1.
+    within round-off (:func:`roundoff_bound`) are left out of lambda_1.
     """
     eps = np.finfo(float).eps
     lam = np.asarray(lam)
     live = np.abs(lam[~rigid_body_mask(system, speed, lam, vectors)])
-    live = live[live > 2 * lam.size * eps * float(np.abs(lam).max(initial=0.0))]  # zero within round-off
+    live = live[live > 2 * roundoff_bound(lam, system, speed)]  # zero within round-off
     low = float(live.min()) if live.size else 0.0
     worst, why, remedy = 0.0, "", ""
     for i, (model, (py, pz)) in enumerate(zip(system.bearing_models, system.bearing_values)):
@@ -179,8 +180,8 @@ def rigid_body_mask(system, speed, lam, vectors):
     """Mask of rigid-body modes among ``lam`` (k,) with right eigenvectors ``vectors`` (2n, k).
 
     Only a system whose K(speed) is singular (:meth:`RitzSystem.has_rigid_body_freedom`) has
-    them. A mode is rigid-body when its eigenvalue is zero within round-off,
-    |lambda| <= b = 2n eps max|lambda| (:func:`roundoff_bound`), or when it stores no strain
+    them. A mode is rigid-body when its eigenvalue is zero within the round-off of the form
+    solved (:func:`roundoff_bound`, 2n eps |A|), or when it stores no strain
     energy: with the shaft's
     E_s = |q^H (K_shaft + Omega K_circ1) q| and the bearings' E_b, evaluated bearing by bearing
     from the displacements at the bearing (so a stiff shaft's round-off does not hide them),
@@ -212,7 +213,9 @@ def rigid_body_mask(system, speed, lam, vectors):
     eps = np.finfo(float).eps
     bound = 2 * n * eps * float(np.abs(lam).max(initial=0.0))
     fraction = RIGID_STRAIN_FRACTION * np.abs(lam) ** 2
-    zero = np.abs(lam) <= bound  # zero within round-off (its eigenvector may be noise: a Jordan block)
+    # zero within the round-off of the form solved (the A form: rigid-body freedom); its
+    # eigenvector may be noise (a Jordan block)
+    zero = np.abs(lam) <= 2 * roundoff_bound(lam, system, speed)
     return zero | ((shaft <= np.maximum(2 * n * eps * _shaft_scale(system), fraction) * mass)
                    & (bearing <= np.maximum(bound ** 2, fraction) * mass))
 
