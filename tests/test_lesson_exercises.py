@@ -79,6 +79,10 @@ PROMPT = {
     ("11", 2): [{"shape_error": const("basis family 'short' returned 3 functions, expected 4")},
                 {"shape_error": const(None)}],
     ("11", 3): [{"speeds_with": const(np.array([4.035437, 4.180503, 27.150559, 30.765365, 33.76438, 41.819308]))}],
+    ("12", 1): [{"linear_sigma": lambda sens, sigmas: np.zeros(len(sens.speeds))},
+                {"linear_sigma": lambda sens, sigmas: np.abs(sens.derivatives).sum(axis=1)}],
+    ("12", 2): [{"most_influential": const(p)} for p in
+                ("bearings[0].kyy", "bearings[1].kyy", "bearings[1].kzz", "disks[0].mass_ratio")],
     ("13", 1): [{"mass_matrix": lambda psi: __import__("sympy").eye(4 * len(psi))},
                 {"mass_matrix": lambda psi: __import__("sympy").eye(4 * len(psi)) * 1.4775}],
     ("13", 2): [{"bearing_block": lambda psi, xb, k: __import__("sympy").zeros(len(psi))},

@@ -245,26 +245,9 @@ def linear_sigma(sens, sigmas):
     return ...  # your code here
 
 # %% tags=["exercise-check"]
-def check_linear_sigma(func):
-    if func(k_sens, {p: 1.0 for p in k_sens.parameters}) is ...:
-        print("Exercise 1: not answered yet.")
-        return
-    paths = ["disks[0].mass_ratio", "bearings[1].kyy"]
-    tolerances = {"disks[0].mass_ratio": 0.004, "bearings[1].kyy": 6.0}
-    other = rz.critical_speed_sensitivity(system, paths)
-    got = np.asarray(func(other, tolerances), dtype=float)
-    study = rz.study(system, {p: f"normal({other.values[i]}, {tolerances[p]})" for i, p in enumerate(paths)},
-                     samples=200, seed=5, executor="serial", progress=False)
-    spread = study.frame[[f"critical_speed_{i + 1}" for i in range(len(other.speeds))]].std().to_numpy()
-    if got.shape != spread.shape:
-        print(f"Exercise 1: expected {spread.size} standard deviations, got shape {got.shape}.")
-    elif np.allclose(got, spread, rtol=0.15):
-        print("Exercise 1: correct! first order", np.round(got, 5), "Monte Carlo", np.round(spread, 5))
-    else:
-        print("Exercise 1: not yet - first order should be close to the Monte Carlo spread",
-              np.round(spread, 5), "; yours:", np.round(got, 5), "(hint: sum the squares of dOmega/dp * sigma_p)")
+from ritzedu.exercises import lesson12
 
-check_linear_sigma(linear_sigma)
+lesson12.ex1(linear_sigma)
 
 # %% tags=["exercise-solution"]
 def linear_sigma(sens, sigmas):
@@ -285,33 +268,7 @@ def most_influential(sens, index, tolerances):
     return ...  # your code here
 
 # %% tags=["exercise-check"]
-def check_most_influential(func):
-    from ritzedu.analysis.newton import newton_critical_speed
-
-    if func(k_sens, 0, {p: 1.0 for p in k_sens.parameters}) is ...:
-        print("Exercise 2: not answered yet.")
-        return
-    paths = ["bearings[0].kyy", "bearings[1].kyy", "bearings[1].kzz", "disks[0].mass_ratio"]
-    tolerances = {"bearings[0].kyy": 30.0, "bearings[1].kyy": 10.0, "bearings[1].kzz": 40.0,
-                  "disks[0].mass_ratio": 0.003}
-    other = rz.critical_speed_sensitivity(system, paths)
-    n = system.n
-    for index in (0, 3, 5):
-        moved = {}
-        for i, p in enumerate(paths):
-            perturbed = rz.assemble(with_parameter(rotor, p, other.values[i] + tolerances[p]), "free-free-eb", 10)
-            speed, _, _ = newton_critical_speed(perturbed, other.speeds[index], other.eigenvalues[index].real,
-                                                other.vectors[:n, index])
-            moved[p] = abs(speed - other.speeds[index])
-        truth = max(moved, key=moved.get)
-        answer = func(other, index, tolerances)
-        if answer != truth:
-            print(f"Exercise 2: not yet - for critical speed {index + 1} the largest shift comes from {truth} "
-                  f"(shifts {', '.join(f'{p}: {v:.2e}' for p, v in moved.items())}); yours: {answer!r}")
-            return
-    print("Exercise 2: correct! the first-order ranking picks the parameter that moves each speed most")
-
-check_most_influential(most_influential)
+lesson12.ex2(most_influential)
 
 # %% tags=["exercise-solution"]
 def most_influential(sens, index, tolerances):
