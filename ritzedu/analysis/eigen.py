@@ -141,7 +141,7 @@ def check_trust(system, speed, lam, vectors, limit=TRUST_LIMIT):
     eps = np.finfo(float).eps
     lam = np.asarray(lam)
     live = np.abs(lam[~rigid_body_mask(system, speed, lam, vectors)])
-    live = live[live > 2 * roundoff_bound(lam, system, speed)]  # zero within round-off
+    live = live[live > 2 * roundoff_bound(lam)]  # zero within round-off
     low = float(live.min()) if live.size else 0.0
     worst, why, remedy = 0.0, "", ""
     for i, (model, (py, pz)) in enumerate(zip(system.bearing_models, system.bearing_values)):
@@ -180,18 +180,19 @@ def rigid_body_mask(system, speed, lam, vectors):
     """Mask of rigid-body modes among ``lam`` (k,) with right eigenvectors ``vectors`` (2n, k).
 
     Only a system whose K(speed) is singular (:meth:`RitzSystem.has_rigid_body_freedom`) has
-    them. A mode is rigid-body when its eigenvalue is zero within the round-off of the form
-    solved (:func:`roundoff_bound`, 2n eps |A|), or when it stores no strain
+    them. A mode is rigid-body when its eigenvalue is zero within round-off
+    (|lambda| <= 2 :func:`roundoff_bound`), or when it stores no strain
     energy: with the shaft's
     E_s = |q^H (K_shaft + Omega K_circ1) q| and the bearings' E_b, evaluated bearing by bearing
     from the displacements at the bearing (so a stiff shaft's round-off does not hide them),
     and f = RIGID_STRAIN_FRACTION |lambda|^2,
 
-        E_s <= max(2n eps w_s^2, f) q^H M q   and   E_b <= max(b^2, f) q^H M q,
+        E_s <= max(2n eps w_s^2, f) q^H M q   and   E_b <= max(2n eps sum_b |k_b| |d_b|^2, f q^H M q)
 
     (w_s^2 the largest eigenvalue of K_shaft against M, the shaft's own scale, so that a very
-    stiff bearing does not hide real modes), i.e. zero within the round-off of the quadratic
-    forms for the
+    stiff bearing does not hide real modes; d_b the mode's displacements at bearing b, so that
+    a mode moving only along a direction a bearing does not resist, e.g. k = [[1, 1], [1, 1]],
+    counts as free), i.e. zero within the round-off of the quadratic forms for the
     zero-frequency translations and tilts, and less than 0.1 % of the mode's kinetic energy
     for the gyroscopic
     nutation of a free rotor, whose frequency grows with the speed. A mode held by a bearing,
@@ -206,18 +207,17 @@ def rigid_body_mask(system, speed, lam, vectors):
     mass = np.sum(q.conj() * real_matmul(system.M, q), axis=0).real
     shaft = np.abs(np.sum(q.conj() * real_matmul(system.K_shaft + float(speed) * system.K_circ1, q), axis=0))
     bearing = np.zeros(q.shape[1])
+    reach = np.zeros(q.shape[1])  # sum of |k_b| |d_b|^2: the bearing energy's round-off scale
     for model, (py, pz) in zip(system.bearing_models, system.bearing_values):
         k, _ = model.coefficients(float(speed))
         d = np.vstack([py @ q.real + 1j * (py @ q.imag), pz @ q.real + 1j * (pz @ q.imag)])  # (2, k)
         bearing += np.abs(np.sum(d.conj() * (np.asarray(k) @ d), axis=0))
+        reach += float(np.abs(k).max(initial=0.0)) * np.sum(np.abs(d) ** 2, axis=0)
     eps = np.finfo(float).eps
-    bound = 2 * n * eps * float(np.abs(lam).max(initial=0.0))
     fraction = RIGID_STRAIN_FRACTION * np.abs(lam) ** 2
-    # zero within the round-off of the form solved (the A form: rigid-body freedom); its
-    # eigenvector may be noise (a Jordan block)
-    zero = np.abs(lam) <= 2 * roundoff_bound(lam, system, speed)
+    zero = np.abs(lam) <= 2 * roundoff_bound(lam)  # its eigenvector may be noise (a Jordan block)
     return zero | ((shaft <= np.maximum(2 * n * eps * _shaft_scale(system), fraction) * mass)
-                   & (bearing <= np.maximum(bound ** 2, fraction) * mass))
+                   & (bearing <= np.maximum(2 * n * eps * reach, fraction * mass)))
 
 
 def _shaft_scale(system):
