@@ -1,34 +1,48 @@
-"""Small validators shared by the model, the bearings and the CLI."""
+"""Small validators shared by the model, the bearings, the analyses and the CLI.
+
+Each takes the field's name (as the user would write it, e.g. ``"disks[1].x"`` or ``"speeds"``),
+the value and the error class to raise, and returns the checked value.
+"""
 
 import math
-from numbers import Real
+from numbers import Integral, Real
 
 from .errors import ModelError
 
-__all__ = ["finite", "positive", "nonnegative", "unit_interval"]
+__all__ = ["finite", "positive", "nonnegative", "unit_interval", "at_most", "whole", "name", "text"]
 
 
 def finite(field, value, error=ModelError):
     """Return ``value`` as a float, or raise ``error`` naming ``field``."""
     if isinstance(value, bool) or not isinstance(value, Real):
-        raise error(f"{field} = {value!r}: expected a real number")
-    value = float(value)
+        raise error(f"{field} = {_show(value)}: expected a real number")
+    try:
+        value = float(value)
+    except OverflowError:  # an integer beyond the float range (e.g. 400 digits)
+        raise error(f"{field} = {_show(value)}: too large, beyond the floating-point range") from None
     if not math.isfinite(value):
         raise error(f"{field} = {value!r}: must be a finite number")
     return value
 
 
-def positive(field, value, error=ModelError):
-    value = finite(field, value, error)
+def positive(field, value, error=ModelError, maximum=None):
+    value = at_most(field, finite(field, value, error), maximum, error)
     if value <= 0.0:
         raise error(f"{field} = {value!r}: must be positive")
     return value
 
 
-def nonnegative(field, value, error=ModelError):
-    value = finite(field, value, error)
+def nonnegative(field, value, error=ModelError, maximum=None):
+    value = at_most(field, finite(field, value, error), maximum, error)
     if value < 0.0:
         raise error(f"{field} = {value!r}: must be zero or positive")
+    return value
+
+
+def at_most(field, value, maximum, error=ModelError):
+    """``value`` (a float) unless ``|value| > maximum`` (``None``: no limit)."""
+    if maximum is not None and abs(value) > maximum:
+        raise error(f"{field} = {value!r}: beyond the limit {limit_text(maximum)} (see ritzedu.limits)")
     return value
 
 
@@ -37,3 +51,54 @@ def unit_interval(field, value, error=ModelError):
     if not 0.0 <= value <= 1.0:
         raise error(f"{field} = {value!r}: must lie in [0, 1] (dimensionless position x/L)")
     return value
+
+
+def whole(field, value, minimum=None, maximum=None, error=ModelError):
+    """``value`` as an int (bool and floats such as 2.7 refused), within ``[minimum, maximum]``."""
+    if isinstance(value, bool) or not isinstance(value, Integral):
+        raise error(f"{field} = {_show(value)}: expected a whole number")
+    value = int(value)
+    if minimum is not None and value < minimum:
+        raise error(f"{field} = {value!r}: must be >= {minimum}")
+    if maximum is not None and value > maximum:
+        raise error(f"{field} = {value!r}: must be <= {maximum}")
+    return value
+
+
+def text(field, value, error=ModelError, maximum=None):
+    """``value`` if it is a printable string: no newline, tab, NUL, DEL or other control or
+    separator character (what a one-line name in a model file and a table can show)."""
+    if not isinstance(value, str):
+        raise error(f"{field} = {_show(value)}: expected a string")
+    if not value.isprintable():
+        bad = next(c for c in value if not c.isprintable())
+        raise error(f"{field} = {_show(value)}: contains the unprintable character {bad!r} "
+                    "(names are one line of printable text)")
+    if maximum is not None and len(value) > maximum:
+        raise error(f"{field}: {len(value)} characters, beyond the limit {maximum} (see ritzedu.limits)")
+    return value
+
+
+def name(field, value, error=ModelError):
+    """A rotor, disk or bearing name: printable text of at most ``limits.MAX_NAME_LENGTH`` characters."""
+    from .limits import MAX_NAME_LENGTH
+
+    return text(field, value, error, MAX_NAME_LENGTH)
+
+
+def limit_text(value) -> str:
+    """A limit as a user would write it: 10, 0.5, 1e6, 2.5e7, 1e-100."""
+    value = float(value)
+    if abs(value) >= 1e4 or 0 < abs(value) < 1e-3:
+        mantissa, exponent = f"{value:.15e}".split("e")
+        return f"{mantissa.rstrip('0').rstrip('.')}e{int(exponent)}"
+    return f"{value:g}"
+
+
+def _show(value, width=60):
+    """``repr(value)``, shortened: a 400-digit integer or a huge list stays readable in one line."""
+    try:
+        text = repr(value)
+    except (ValueError, RecursionError):  # e.g. int too large to print, or deep nesting
+        text = f"<{type(value).__name__}>"
+    return text if len(text) <= width else text[: width - 12] + f"... ({len(text)} chars)"

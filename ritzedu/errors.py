@@ -12,6 +12,9 @@ __all__ = [
     "BasisError",
     "RegistryError",
     "AnalysisError",
+    "BudgetError",
+    "UsageError",
+    "RitzeduWarning",
 ]
 
 
@@ -37,3 +40,18 @@ class RegistryError(RitzeduError, LookupError, ValueError):
 
 class AnalysisError(RitzeduError, ValueError):
     """An analysis cannot be carried out on this model (e.g. rigid-body freedom)."""
+
+
+class BudgetError(AnalysisError):
+    """A request would take more memory or work than the stated budget (the message names the
+    limit and how to raise it, see :mod:`ritzedu.analysis.budget`)."""
+
+
+class UsageError(RitzeduError, TypeError, ValueError):
+    """A public function was called wrongly: an unknown or irrelevant keyword, an argument of the
+    wrong type or shape, or an attempt to change an immutable model. Both a ``TypeError`` and a
+    ``ValueError``, so callers catching either built-in keep working."""
+
+
+class RitzeduWarning(UserWarning):
+    """A warning from ritzedu (the command line shows it as one ``ritzedu: warning: ...`` line)."""

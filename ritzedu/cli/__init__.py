@@ -1,8 +1,19 @@
 """The ``ritzedu`` command line (also ``python -m ritzedu``).
 
 Each sub-command lives in a module ``ritzedu.cli.cmd_<name>`` that defines
-``register(subparsers)``; modules are found automatically. Errors print one
-line, ``ritzedu: error: ...``, and exit with status 2; no traceback.
+``register(subparsers)``; modules are found automatically.
+
+The contract every command keeps:
+
+* success: exit status 0;
+* a bad input or request: ONE line ``ritzedu: error: ...`` on stderr, exit status 2;
+* an unexpected exception (a bug): ONE line ``ritzedu: internal error: <type>: <message>
+  (run with --traceback for the details)``, exit status 1; the global ``--traceback`` flag
+  prints the full traceback instead, for bug reports;
+* warnings are shown as one line each, ``ritzedu: warning: ...`` (never a raw Python
+  warning), after the output; none when the command ends with an error;
+* ``--json`` output is strict JSON (``null`` where a value is undefined or infinite);
+* output cut short by the reader (``ritzedu ... | head``) ends quietly.
 """
 
 from __future__ import annotations
@@ -13,7 +24,10 @@ import json
 import pkgutil
 import sys
 
-__all__ = ["main", "add_model_options", "emit_json", "CLIError"]
+__all__ = ["main", "add_model_options", "emit_json", "CLIError", "positive_int", "plot_path", "PLOT_FORMATS"]
+
+#: file extensions ``--plot`` and ``demo --out`` accept (matplotlib writes each without extra software)
+PLOT_FORMATS = ("png", "pdf", "svg", "eps", "ps", "jpg", "jpeg", "tif", "tiff", "webp")
 
 
 class CLIError(Exception):
@@ -29,18 +43,43 @@ def add_model_options(parser, speed_option=True):
     """MODEL, --basis and --terms (defaults: free-free-eb, 10), --json."""
     parser.add_argument("model", metavar="MODEL", help="a TOML model file or a built-in example name (e.g. lee2002)")
     parser.add_argument("--basis", default="free-free-eb", help="basis family (default: free-free-eb)")
-    parser.add_argument("--terms", type=_positive_int, default=10, help="terms N per series (default: 10)")
+    parser.add_argument("--terms", type=positive_int, default=10, help="terms N per series (default: 10)")
     parser.add_argument("--json", action="store_true", help="print JSON instead of a table")
 
 
-def _positive_int(text):
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {text!r}") from None
-    if value < 1:
+def positive_int(text):
+    """argparse type: a whole number >= 1 (at most 9 digits: counts, not sizes in bytes)."""
+    text = text.strip()
+    if not (text.isdigit() and text.isascii()) or len(text) > 9 or int(text) < 1:
         raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {text!r}")
-    return value
+    return int(text)
+
+
+_positive_int = positive_int
+
+
+def plot_path(text):
+    """argparse type: a figure file to write, exactly as given (nothing is appended).
+
+    Refused: an empty path, a directory, a missing folder, an extension matplotlib does not
+    write as a figure (:data:`PLOT_FORMATS` are supported).
+    """
+    from pathlib import Path
+
+    if not text.strip():
+        raise argparse.ArgumentTypeError("expected a file name such as campbell.png, got an empty path")
+    path = Path(text)
+    if path.is_dir():
+        raise argparse.ArgumentTypeError(f"{text!r} is a directory; give a file name such as "
+                                         f"{str(path / 'figure.png')!r}")
+    suffix = path.suffix.lower().lstrip(".")
+    if suffix not in PLOT_FORMATS:
+        raise argparse.ArgumentTypeError(f"{text!r}: unsupported figure format "
+                                         f"{('.' + suffix) if suffix else '(no extension)'}; "
+                                         f"supported: {', '.join('.' + f for f in PLOT_FORMATS)}")
+    if not path.parent.is_dir():
+        raise argparse.ArgumentTypeError(f"{text!r}: the folder {str(path.parent)!r} does not exist")
+    return text
 
 
 def nonnegative_float(text):
@@ -61,8 +100,10 @@ def positive_float(text):
 
 
 def emit_json(data):
-    json.dump(data, sys.stdout, indent=2, allow_nan=True)
-    sys.stdout.write("\n")
+    """Print ``data`` as strict JSON (:func:`ritzedu.results.jsonable`: NaN and inf become null)."""
+    from ..results import jsonable
+
+    sys.stdout.write(json.dumps(jsonable(data), indent=2, allow_nan=False) + "\n")
 
 
 def build_system(args):
@@ -77,6 +118,8 @@ def _parser():
     from .. import __version__
 
     parser.add_argument("--version", action="version", version=f"ritzedu {__version__}")
+    parser.add_argument("--traceback", action="store_true",
+                        help="on an error, print the full Python traceback (for bug reports)")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
     for info in sorted(pkgutil.iter_modules(__path__), key=lambda m: m.name):
@@ -86,22 +129,20 @@ def _parser():
 
 
 def main(argv=None) -> int:
+    """Run the command line with ``argv`` (default ``sys.argv[1:]``); returns the exit status."""
     import os
 
     # ritzedu's matrices are small: threaded BLAS only fights over the cores (several times slower
     # on a 2-core machine). Set before numpy loads; a user's own setting wins.
     for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS"):
         os.environ.setdefault(var, "1")
-    from ..errors import RitzeduError
+    argv = sys.argv[1:] if argv is None else [str(a) for a in argv]
+    from ._contract import run
 
-    try:
-        args = _parser().parse_args(argv)
-        return int(args.func(args) or 0)
-    except CLIError as exc:
-        print(f"ritzedu: error: {exc}", file=sys.stderr)
-    except (RitzeduError, ValueError, LookupError, OSError) as exc:
-        print(f"ritzedu: error: {exc}", file=sys.stderr)
-    except KeyboardInterrupt:
-        print("ritzedu: interrupted", file=sys.stderr)
-        return 130
-    return 2
+    return run(lambda: _dispatch(argv), traceback="--traceback" in argv)
+
+
+def _dispatch(argv):
+    # --traceback is global: accepted anywhere on the line (read by main before parsing)
+    args = _parser().parse_args([a for a in argv if a != "--traceback"])
+    return int(args.func(args) or 0)

@@ -49,6 +49,7 @@ import tomllib
 from importlib import resources
 from pathlib import Path
 
+from .._validate import _show
 from ..errors import ModelError, ModelFileError
 from .rotor import Bearing, Disk, EndSupport, Rotor, Scales, Shaft, Supports, located
 
@@ -74,11 +75,11 @@ def load(source) -> Rotor:
     """A :class:`Rotor` from a TOML path or a built-in example name (see :func:`examples`)."""
     if isinstance(source, Rotor):
         return source
+    if not isinstance(source, (str, Path)):
+        raise ModelFileError(f"model = {_show(source)}: expected a Rotor, a TOML file path or an example name")
     path = Path(source)
     if path.suffix == ".toml" or path.exists():
-        if not path.is_file():
-            raise ModelFileError(f"model file {str(path)!r} does not exist")
-        return loads(path.read_text(encoding="utf-8"), source=str(path), folder=path.parent)
+        return loads(_read(path), source=str(path), folder=path.parent)
     name = str(source)
     if name in examples():
         text = (resources.files("ritzedu.model") / "examples" / f"{name}.toml").read_text(encoding="utf-8")
@@ -88,13 +89,42 @@ def load(source) -> Rotor:
     )
 
 
+def _read(path: Path) -> str:
+    """The text of a model file (UTF-8, a leading byte-order mark allowed), or a ModelFileError."""
+    if path.is_dir():
+        raise ModelFileError(f"model file {str(path)!r} is a directory, not a TOML file")
+    if not path.is_file():
+        raise ModelFileError(f"model file {str(path)!r} does not exist")
+    try:
+        data = path.read_bytes()
+    except OSError as exc:
+        raise ModelFileError(f"model file {str(path)!r} cannot be read: {exc.strerror or exc}") from None
+    if len(data) > _MAX_FILE_BYTES:
+        raise ModelFileError(f"model file {str(path)!r}: {len(data)} bytes, beyond the limit of "
+                             f"{_MAX_FILE_BYTES} bytes for a model file")
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line = data[: exc.start].count(b"\n") + 1
+        raise ModelFileError(f"model file {str(path)!r}: not UTF-8 text (byte {data[exc.start]:#04x} on line "
+                             f"{line}); save it with UTF-8 encoding") from None
+
+
+#: a model file is a few kilobytes; a 10,000-disk model is under 1 MB
+_MAX_FILE_BYTES = 10_000_000
+
+
 def loads(text: str, source: str = "<string>", folder=None) -> Rotor:
     """A :class:`Rotor` from TOML text; relative file paths in it are read from ``folder``
-    (default: the working directory)."""
+    (default: the working directory). A leading byte-order mark is ignored."""
+    if not isinstance(text, str):
+        raise ModelFileError(f"{source}: expected TOML text (str), got {type(text).__name__}")
     try:
-        data = tomllib.loads(text)
+        data = tomllib.loads(text.removeprefix("\ufeff"))
     except tomllib.TOMLDecodeError as exc:
         raise ModelFileError(f"{source}: not valid TOML: {exc}") from None
+    except RecursionError:
+        raise ModelFileError(f"{source}: not a model file: arrays or tables nested too deeply") from None
     try:
         _resolve_paths(data.get("bearings", []), folder)
         return _from_dict(data)
@@ -212,12 +242,21 @@ def _value(v) -> str:
             raise ModelError(f"cannot write non-finite value {v!r}")
         return repr(v)  # shortest repr that round-trips exactly
     if isinstance(v, str):
-        return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
+        return '"' + "".join(_ESCAPES.get(c) or (f"\\u{ord(c):04x}" if _control(c) else c) for c in v) + '"'
     if isinstance(v, (list, tuple)):
         return "[" + ", ".join(_value(x) for x in v) + "]"
     if isinstance(v, dict):
         return "{" + ", ".join(f"{k} = {_value(x)}" for k, x in v.items()) + "}"
     raise ModelError(f"cannot write value {v!r} to TOML")
+
+
+_ESCAPES = {"\\": "\\\\", '"': '\\"', "\b": "\\b", "\t": "\\t", "\n": "\\n", "\f": "\\f",
+            "\r": "\\r"}
+
+
+def _control(c):
+    """Characters a TOML basic string must escape: U+0000-U+001F and DEL."""
+    return ord(c) < 0x20 or ord(c) == 0x7F
 
 
 def _end(end: EndSupport):

@@ -8,16 +8,24 @@ the dimensional scales, when known, so results can also be reported in rad/s,
 Hz and rpm.
 
 All classes are frozen dataclasses validated on construction: a bad value
-raises :class:`~ritzedu.errors.ModelError` naming the field.
+raises :class:`~ritzedu.errors.ModelError` naming the field. Every number has a
+documented range (:mod:`ritzedu.limits`); names are one line of printable text.
+Models are immutable and hashable: bearing parameters are a read-only mapping
+(:class:`~ritzedu.model.frozen.FrozenDict`); change a model by building a copy
+(:meth:`Rotor.replace`, :meth:`Rotor.with_bearing`).
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 
-from .._validate import nonnegative, positive, unit_interval
+from .. import limits
+from .._validate import _show, limit_text, nonnegative, positive, unit_interval
+from .._validate import name as _name
 from ..errors import ModelError
+from .frozen import FrozenDict
 
 __all__ = ["Shaft", "Disk", "Bearing", "EndSupport", "Supports", "Scales", "Rotor", "END_CONDITIONS", "located"]
 
@@ -28,19 +36,23 @@ END_CONDITIONS = ("free", "pinned", "clamped", "guided")
 class Shaft:
     """Uniform Timoshenko shaft on [0, 1], with an optional dissipation model (SPEC section 2).
 
-    kappa_prime : kappa G A L^2 / (E I) (Eq. 5), the dimensionless shear stiffness.
+    kappa_prime : kappa G A L^2 / (E I) (Eq. 5), the dimensionless shear stiffness;
+        0 < kappa_prime <= limits.MAX_KAPPA_PRIME (1e12).
     radius : r, the cross-section radius of gyration scaled so that rotary inertia per
-        length is r^2/4 and polar inertia r^2/2 (for a solid circle, r = radius/L).
+        length is r^2/4 and polar inertia r^2/2 (for a solid circle, r = radius/L);
+        0 < r <= limits.MAX_RADIUS (1).
     external_damping : c_e >= 0, viscous damping per unit length on the shaft's
         translations in the fixed frame (e.g. a surrounding fluid): the force per
         length is -c_e (v_t, w_t). Scaled: c_e = c_E tau / (rho A), c_E in N s/m^2.
-        Adds c_e Int psi psi^T to the v and w blocks of C. Default 0.
+        Adds c_e Int psi psi^T to the v and w blocks of C. Default 0; at most
+        limits.MAX_EXTERNAL_DAMPING (1e6).
     internal_damping : eta >= 0, the retardation time of a Kelvin-Voigt shaft material
         (stress = E (strain + eta strain_t), G likewise) scaled by tau. The damping
         acts on the strain rate seen in the rotating shaft; in the fixed frame it adds
         eta K_shaft to C and the circulatory, skew-symmetric Omega K_circ1 to K, which
         destabilises forward whirl above a critical speed (see
-        :mod:`ritzedu.assembly.dissipation`). Default 0.
+        :mod:`ritzedu.assembly.dissipation`). Default 0; at most
+        limits.MAX_INTERNAL_DAMPING (10).
     """
 
     kappa_prime: float
@@ -49,10 +61,12 @@ class Shaft:
     internal_damping: float = 0.0
 
     def __post_init__(self):
-        object.__setattr__(self, "kappa_prime", positive("shaft.kappa_prime", self.kappa_prime))
-        object.__setattr__(self, "radius", positive("shaft.radius", self.radius))
-        for name in ("external_damping", "internal_damping"):
-            object.__setattr__(self, name, nonnegative(f"shaft.{name}", getattr(self, name)))
+        object.__setattr__(self, "kappa_prime", positive("shaft.kappa_prime", self.kappa_prime,
+                                                         maximum=limits.MAX_KAPPA_PRIME))
+        object.__setattr__(self, "radius", positive("shaft.radius", self.radius, maximum=limits.MAX_RADIUS))
+        for name, top in (("external_damping", limits.MAX_EXTERNAL_DAMPING),
+                          ("internal_damping", limits.MAX_INTERNAL_DAMPING)):
+            object.__setattr__(self, name, nonnegative(f"shaft.{name}", getattr(self, name), maximum=top))
 
     @property
     def damped(self) -> bool:
@@ -62,8 +76,9 @@ class Shaft:
 
 @dataclass(frozen=True)
 class Disk:
-    """Rigid disk at x: mass ratio mu = m/(rho A L), polar (r_L) and transverse (r_T)
-    radii of gyration scaled by L (Eq. 3)."""
+    """Rigid disk at x in [0, 1]: mass ratio mu = m/(rho A L) (0 < mu <= limits.MAX_MASS_RATIO,
+    1e6), polar (r_L) and transverse (r_T) radii of gyration scaled by L (Eq. 3; 0 to
+    limits.MAX_GYRATION, 10); ``name``: printable text (limits.MAX_NAME_LENGTH characters)."""
 
     x: float
     mass_ratio: float
@@ -76,11 +91,12 @@ class Disk:
 
     def _check(self, where):
         object.__setattr__(self, "x", unit_interval(f"{where}.x", self.x))
-        object.__setattr__(self, "mass_ratio", positive(f"{where}.mass_ratio", self.mass_ratio))
-        object.__setattr__(self, "polar_gyration", nonnegative(f"{where}.polar_gyration", self.polar_gyration))
-        object.__setattr__(
-            self, "transverse_gyration", nonnegative(f"{where}.transverse_gyration", self.transverse_gyration)
-        )
+        object.__setattr__(self, "mass_ratio", positive(f"{where}.mass_ratio", self.mass_ratio,
+                                                        maximum=limits.MAX_MASS_RATIO))
+        for key in ("polar_gyration", "transverse_gyration"):
+            object.__setattr__(self, key, nonnegative(f"{where}.{key}", getattr(self, key),
+                                                      maximum=limits.MAX_GYRATION))
+        _name(f"{where}.name", self.name)
 
 
 @dataclass(frozen=True)
@@ -88,7 +104,10 @@ class Bearing:
     """Bearing at x with a registered model name and its dimensionless parameters.
 
     ``params`` are completed with the model's defaults and checked on
-    construction; :meth:`model_instance` gives the :class:`BearingModel`.
+    construction, and kept as a read-only mapping; every number in them is at most
+    limits.MAX_COEFFICIENT (1e12) in magnitude (a rigid support is an end condition,
+    not a huge bearing). :meth:`model_instance` gives the :class:`BearingModel`.
+    ``name``: printable text (limits.MAX_NAME_LENGTH characters).
     """
 
     x: float
@@ -103,8 +122,20 @@ class Bearing:
         object.__setattr__(self, "x", unit_interval(f"{where}.x", self.x))
         if not isinstance(self.model, str) or not self.model:
             raise ModelError(f"{where}.model = {self.model!r}: expected a registered bearing model name")
+        _name(f"{where}.name", self.name)
+        if not isinstance(self.params, Mapping):
+            raise ModelError(f"{where}.params = {_show(self.params)}: expected a mapping of parameter names "
+                             "to values")
         cls = self.model_class()
-        object.__setattr__(self, "params", cls.validate(dict(self.params), f"{where} (model {self.model!r})"))
+        label = f"{where} (model {self.model!r})"
+        params = cls.validate(dict(self.params), label)
+        for key, value in params.items():
+            for i, v in enumerate(value if isinstance(value, tuple) else (value,)):
+                if isinstance(v, (int, float)) and not isinstance(v, bool) and abs(v) > limits.MAX_COEFFICIENT:
+                    at = f"{key}[{i}]" if isinstance(value, tuple) else key
+                    raise ModelError(f"{label}: {at} = {v!r}: beyond the limit {limit_text(limits.MAX_COEFFICIENT)} "
+                                     "(see ritzedu.limits; for a rigid support use a pinned or clamped end)")
+        object.__setattr__(self, "params", FrozenDict(params))
 
     def model_class(self):
         from ..registry import bearings
@@ -159,6 +190,14 @@ class Supports:
         return getattr(self.left, plane), getattr(self.right, plane)
 
 
+def _scale(field_name, value):
+    low, high = limits.SCALE_RANGE
+    value = positive(field_name, value, maximum=high)
+    if value < low:
+        raise ModelError(f"{field_name} = {value!r}: below the limit {limit_text(low)} (see ritzedu.limits)")
+    return value
+
+
 def _end_support(field_name, value):
     if isinstance(value, EndSupport):
         return value
@@ -181,18 +220,17 @@ def _end_support(field_name, value):
 class Scales:
     """Dimensional scales: tau = sqrt(rho A L^4/(E I)) in s; length L in m and
     flexural rigidity E I in N m^2 when known (needed to convert forces and
-    displacements; speeds need tau only)."""
+    displacements; speeds need tau only). Each lies in limits.SCALE_RANGE (1e-100 to 1e100)."""
 
     tau: float
     length: float | None = None
     flexural_rigidity: float | None = None
 
     def __post_init__(self):
-        object.__setattr__(self, "tau", positive("scales.tau", self.tau))
-        for name in ("length", "flexural_rigidity"):
+        for name in ("tau", "length", "flexural_rigidity"):
             value = getattr(self, name)
-            if value is not None:
-                object.__setattr__(self, name, positive(f"scales.{name}", value))
+            if value is not None or name == "tau":
+                object.__setattr__(self, name, _scale(f"scales.{name}", value))
 
     def rad_per_s(self, omega):
         """Dimensionless speed or frequency -> rad/s."""
@@ -223,8 +261,11 @@ class Rotor:
     def __post_init__(self):
         if not isinstance(self.shaft, Shaft):
             raise ModelError(f"shaft = {self.shaft!r}: expected a Shaft(kappa_prime, radius)")
-        object.__setattr__(self, "disks", tuple(self.disks))
-        object.__setattr__(self, "bearings", tuple(self.bearings))
+        for key in ("disks", "bearings"):
+            value = getattr(self, key)
+            if isinstance(value, (str, bytes, Mapping)) or not hasattr(value, "__iter__"):
+                raise ModelError(f"{key} = {_show(value)}: expected a sequence of {key[:-1].capitalize()}s")
+            object.__setattr__(self, key, tuple(value))
         for i, d in enumerate(self.disks):
             if not isinstance(d, Disk):
                 raise ModelError(f"disks[{i}] = {d!r}: expected a Disk")
@@ -237,8 +278,7 @@ class Rotor:
             raise ModelError(f"supports = {self.supports!r}: expected Supports(left, right)")
         if self.scales is not None and not isinstance(self.scales, Scales):
             raise ModelError(f"scales = {self.scales!r}: expected Scales(tau, length, flexural_rigidity)")
-        if not isinstance(self.name, str):
-            raise ModelError(f"name = {self.name!r}: expected a string")
+        _name("name", self.name)
 
     # convenience -------------------------------------------------------------
     def replace(self, **changes) -> "Rotor":

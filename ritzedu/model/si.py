@@ -20,10 +20,10 @@ def section_properties(diameter: float, inner_diameter: float = 0.0):
 
 def rotor_from_si(
     *,
-    length,
-    diameter,
-    youngs_modulus,
-    density,
+    length=None,
+    diameter=None,
+    youngs_modulus=None,
+    density=None,
     shear_modulus=None,
     poisson_ratio=None,
     shear_coefficient=None,
@@ -54,7 +54,17 @@ def rotor_from_si(
 
     Scaling (SPEC section 1): tau = sqrt(rho A L^4/(E I)), kappa' = kappa G A L^2/(E I),
     r = 2 sqrt(I/A)/L, mu = m/(rho A L), r_L = sqrt(I_p/m)/L, r_T = sqrt(I_T/m)/L.
+
+    length, diameter, youngs_modulus and density are required (a missing one raises
+    :class:`~ritzedu.errors.ModelError` naming it); each SI number must lie within
+    ``ritzedu.limits.SCALE_RANGE`` so that the scales stay finite.
     """
+    for key, value in (("length", length), ("diameter", diameter), ("youngs_modulus", youngs_modulus),
+                       ("density", density)):
+        if value is None:
+            raise ModelError(f"shaft: missing required field {key!r}")
+    disks = _items("disks", disks)
+    bearings = _items("bearings", bearings)
     L = positive("shaft.length", length)
     d = positive("shaft.diameter", diameter)
     di = nonnegative("shaft.inner_diameter", inner_diameter)
@@ -76,9 +86,13 @@ def rotor_from_si(
         kappa = 6.0 * (1.0 + nu) / (7.0 + 6.0 * nu)
     else:
         kappa = positive("shaft.shear_coefficient", shear_coefficient)
-    A, I = section_properties(d, di)
-    EI = E * I
-    tau = math.sqrt(rho * A * L**4 / EI)
+    try:
+        A, I = section_properties(d, di)
+        EI = E * I
+        tau = math.sqrt(rho * A * L**4 / EI)
+    except (OverflowError, ZeroDivisionError):
+        raise ModelError(f"shaft: length = {L!r}, diameter = {d!r}: the scales tau and E I overflow the "
+                         "floating-point range") from None
     scales = Scales(tau=tau, length=L, flexural_rigidity=EI)
     shaft = Shaft(kappa_prime=kappa * G * A * L**2 / EI, radius=2.0 * math.sqrt(I / A) / L,
                   external_damping=nonnegative("shaft.external_damping", external_damping) * tau / (rho * A),
@@ -113,6 +127,21 @@ def rotor_from_si(
 
     sup = Supports() if supports is None else _supports(supports)
     return Rotor(shaft, tuple(disk_objs), tuple(bearing_objs), sup, name, scales)
+
+
+def _items(key, value):
+    """``value`` as a list of dicts (the disks or bearings of an SI model), or a ModelError."""
+    from collections.abc import Mapping
+
+    from .._validate import _show
+
+    if isinstance(value, (str, bytes, Mapping)) or not hasattr(value, "__iter__"):
+        raise ModelError(f"{key} = {_show(value)}: expected a list of tables ({key[:-1]} fields)")
+    value = list(value)
+    for i, spec in enumerate(value):
+        if not isinstance(spec, Mapping):
+            raise ModelError(f"{key}[{i}] = {_show(spec)}: expected a table of {key[:-1]} fields")
+    return value
 
 
 def _required(where, spec, key, pop=False):
