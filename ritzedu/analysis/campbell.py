@@ -43,30 +43,11 @@ def _match(system, previous, lam_prev, vectors, lam):
 
 
 def speed_grid(spec=None, max_speed=50.0, count=201):
-    """Speeds from ``"START:STOP:COUNT"`` or a sequence; default ``linspace(0, max_speed, count)``."""
-    from ..errors import AnalysisError
+    """Speeds from ``"START:STOP:COUNT"`` or a sequence; default ``linspace(0, max_speed, count)``
+    (checked against the speed limit and the sweep budget: :func:`ritzedu._api.speed_grid`)."""
+    from .._api import speed_grid as grid
 
-    if spec is None:
-        return np.linspace(0.0, float(max_speed), int(count))
-    if isinstance(spec, str):
-        parts = spec.split(":")
-        try:
-            if len(parts) != 3:
-                raise ValueError
-            start, stop, num = float(parts[0]), float(parts[1]), int(parts[2])
-        except ValueError:
-            raise AnalysisError(f"speeds = {spec!r}: expected START:STOP:COUNT, e.g. 0:50:101") from None
-        if num < 2 or not (0 <= start < stop) or not np.isfinite(stop):
-            raise AnalysisError(
-                f"speeds = {spec!r}: need 0 <= START < STOP and COUNT >= 2"
-            )
-        return np.linspace(start, stop, num)
-    speeds = np.asarray(spec, dtype=float).ravel()
-    if speeds.size < 1 or not np.all(np.isfinite(speeds)) or np.any(speeds < 0):
-        raise AnalysisError("speeds: expected finite, non-negative speeds")
-    if np.any(np.diff(speeds) <= 0):
-        raise AnalysisError("speeds: expected strictly increasing speeds")
-    return speeds
+    return grid(spec, max_speed, count)
 
 
 class CampbellResult(EigenvalueQuantities):
@@ -151,9 +132,13 @@ def campbell(model, speeds=None, basis="free-free-eb", terms=10, max_speed=50.0,
     """
     from .modal import as_system
 
+    from .._budget import check_memory, sweep_bytes
+
     system = as_system(model, basis, terms, **kwargs)
     grid = speed_grid(speeds, max_speed, count)
     n = system.n
+    check_memory(sweep_bytes(n, grid.size, points=system.nodes.size), f"a Campbell sweep of {grid.size} speeds "
+                 f"({system.label}, {system.nodes.size} quadrature points)", "use fewer speeds or terms")
     lam_out = np.empty((grid.size, n), dtype=complex)
     vec_out = np.empty((grid.size, 2 * n, n), dtype=complex)
     prev_vec = prev_lam = None

@@ -7,6 +7,7 @@ from functools import cached_property
 import numpy as np
 
 from ..tables import html_table, text_table
+from .._api import as_system  # the one model -> system conversion (keywords checked there)
 from .eigen import EigenvalueQuantities, classify_modes, eigensolve, half_spectrum, left_vectors
 
 __all__ = ["ModalResult", "modal", "as_system", "convert"]
@@ -25,16 +26,6 @@ def convert(values, scales, unit: str):
     if unit not in table:
         raise AnalysisError(f"unit = {unit!r}: expected 'dimensionless', 'rad/s', 'Hz' or 'rpm'")
     return table[unit](np.asarray(values, dtype=float))
-
-
-def as_system(model, basis="free-free-eb", terms=10, **kwargs):
-    """A :class:`~ritzedu.assembly.RitzSystem` from a system, a Rotor, a file or an example name."""
-    from ..assembly import RitzSystem, assemble
-    from ..model import load
-
-    if isinstance(model, RitzSystem):
-        return model
-    return assemble(load(model), basis=basis, terms=terms, **kwargs)
 
 
 class ModalResult(EigenvalueQuantities):
@@ -155,8 +146,7 @@ class ModalResult(EigenvalueQuantities):
 
 def modal(model, speed, basis="free-free-eb", terms=10, form="auto", **kwargs) -> ModalResult:
     """Eigen-analysis of ``model`` (system, Rotor, file or example name) at ``speed``."""
-    from .._validate import nonnegative
-    from ..errors import AnalysisError
+    from .._api import speed as checked_speed
 
-    speed = nonnegative("speed", speed, AnalysisError)
+    speed = checked_speed(speed)
     return ModalResult(as_system(model, basis, terms, **kwargs), speed, form)

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..bases import get_family
-from ..errors import BasisError
+from ..errors import BasisError, UsageError
 from . import dissipation
 from . import integrands as ig
 from .quadrature import composite_rule
@@ -36,6 +36,16 @@ def _bases(rotor, basis, terms, rotation_basis, rotation_terms):
     return out, names
 
 
+def _check_budget(rotor, bases, points):
+    """Refuse, before allocating, an assembly beyond the memory budget (ritzedu._budget)."""
+    from .._budget import assembly_bytes, check_memory
+
+    n = sum(b.n for b in bases.values())
+    stations = len(rotor.disks) + len(rotor.bearings)
+    check_memory(assembly_bytes(points, n), f"assembling {n} coordinates on {points} quadrature points "
+                 f"({stations} disks and bearings)", "use fewer terms, or fewer disks and bearings")
+
+
 def assemble(rotor, basis="free-free-eb", terms: int = 10, rotation_basis=None, rotation_terms=None,
              points=None) -> RitzSystem:
     """Assemble the Ritz model of ``rotor`` (SPEC section 4).
@@ -58,7 +68,7 @@ def assemble(rotor, basis="free-free-eb", terms: int = 10, rotation_basis=None, 
     from ..model import Rotor
 
     if not isinstance(rotor, Rotor):
-        raise TypeError(f"rotor = {rotor!r}: expected a ritzedu Rotor (see ritzedu.load)")
+        raise UsageError(f"rotor = {rotor!r}: expected a ritzedu Rotor (see ritzedu.load)")
     for name, value in (("terms", terms), ("rotation_terms", rotation_terms)):
         if value is None and name == "rotation_terms":
             continue
@@ -70,6 +80,7 @@ def assemble(rotor, basis="free-free-eb", terms: int = 10, rotation_basis=None, 
     for b in bases.values():
         breaks.update(b.breakpoints)
     m = points or max(b.quadrature_points for b in bases.values())
+    _check_budget(rotor, bases, m * (len(breaks) + 1))
     x, w = composite_rule(m, sorted(breaks))
     vals = {f: bases[f](x) for f in FIELDS}  # (values, slopes), each (m, n_f)
 

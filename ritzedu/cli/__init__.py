@@ -120,6 +120,10 @@ def _parser():
     parser.add_argument("--version", action="version", version=f"ritzedu {__version__}")
     parser.add_argument("--traceback", action="store_true",
                         help="on an error, print the full Python traceback (for bug reports)")
+    parser.add_argument("--max-memory", metavar="SIZE",
+                        help="memory budget of one analysis, e.g. 500M or 8G (default: RITZEDU_MAX_MEMORY or 2G)")
+    parser.add_argument("--max-speeds", metavar="N", type=positive_int,
+                        help="speeds per sweep (default: RITZEDU_MAX_SPEEDS or 200000)")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
     for info in sorted(pkgutil.iter_modules(__path__), key=lambda m: m.name):
@@ -142,7 +146,30 @@ def main(argv=None) -> int:
     return run(lambda: _dispatch(argv), traceback="--traceback" in argv)
 
 
+def _set_budgets(args):
+    """--max-memory and --max-speeds override the environment for this run (ritzedu._budget)."""
+    import os
+
+    from .._budget import parse_size
+
+    if args.max_memory is not None:
+        os.environ["RITZEDU_MAX_MEMORY"] = str(parse_size(args.max_memory))
+    if args.max_speeds is not None:
+        os.environ["RITZEDU_MAX_SPEEDS"] = str(max(2, args.max_speeds))
+
+
 def _dispatch(argv):
     # --traceback is global: accepted anywhere on the line (read by main before parsing)
+    import os
+
     args = _parser().parse_args([a for a in argv if a != "--traceback"])
-    return int(args.func(args) or 0)
+    saved = {k: os.environ.get(k) for k in ("RITZEDU_MAX_MEMORY", "RITZEDU_MAX_SPEEDS")}
+    try:
+        _set_budgets(args)
+        return int(args.func(args) or 0)
+    finally:  # main() called in-process (tests, notebooks) leaves the environment as it was
+        for key, value in saved.items():
+            if value is None:
+                os.environ.pop(key, None)
+            else:
+                os.environ[key] = value

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from . import add_model_options, build_system, emit_json, nonnegative_float, positive_float
+from . import add_model_options, build_system, emit_json, nonnegative_float, plot_path, positive_float, positive_int
 
 
 def register(sub):
@@ -17,14 +17,15 @@ def register(sub):
     p = sub.add_parser("campbell", help="Campbell diagram: tracked whirl-frequency branches against speed")
     add_model_options(p)
     p.add_argument("--speeds", default="0:50:201", help="START:STOP:COUNT (default: 0:50:201)")
-    p.add_argument("--branches", type=int, default=12, help="branches to report (default: 12)")
-    p.add_argument("--plot", metavar="FILE.png", help="write the diagram with the 1X line to a PNG")
+    p.add_argument("--branches", type=positive_int, default=12, help="branches to report (default: 12)")
+    p.add_argument("--plot", metavar="FILE.png", type=plot_path,
+                   help="write the diagram with the 1X line to this file (.png, .pdf, .svg, ...)")
     p.set_defaults(func=run_campbell)
 
     p = sub.add_parser("modal", help="modes at one spin speed")
     add_model_options(p)
     p.add_argument("--speed", type=nonnegative_float, required=True, help="spin speed (dimensionless)")
-    p.add_argument("--modes", type=int, default=12, help="modes to report (default: 12)")
+    p.add_argument("--modes", type=positive_int, default=12, help="modes to report (default: 12)")
     p.set_defaults(func=run_modal)
 
 

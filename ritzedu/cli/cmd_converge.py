@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from . import CLIError, emit_json, positive_float
+from . import CLIError, emit_json, plot_path, positive_float, positive_int
 
 
 def register(sub):
@@ -12,14 +12,14 @@ def register(sub):
                    help="comma-separated basis families (default: free-free-eb)")
     p.add_argument("--terms", default="4:20", help="START:STOP[:STEP], STOP included (default: 4:20)")
     p.add_argument("--max-speed", type=positive_float, default=50.0, help="largest spin speed (default: 50)")
-    p.add_argument("--count", type=int, default=101, help="speeds on the search grid (default: 101)")
+    p.add_argument("--count", type=positive_int, default=101, help="speeds on the search grid (default: 101)")
     p.add_argument("--reference", metavar="FAMILY:N",
                    help="compute reference critical speeds with this family and size, e.g. piecewise-legendre:30")
     p.add_argument("--fem", metavar="E1,E2,...",
                    help="also the reference finite-element model with these numbers of elements, e.g. 5,10,20,40")
     p.add_argument("--estimate", action="store_true",
                    help="error estimates of each family's critical speeds at its largest N, from one assembly")
-    p.add_argument("--plot", metavar="FILE.png", help="write the error (or speed) against N plot to a PNG "
+    p.add_argument("--plot", metavar="FILE.png", type=plot_path, help="write the error (or speed) against N plot to a PNG "
                    "(with --fem: error against degrees of freedom, Ritz families and FE on one plot)")
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
     p.set_defaults(func=run)

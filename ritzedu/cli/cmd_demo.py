@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+from . import plot_path
+
 
 def register(sub):
     p = sub.add_parser("demo", help="reproduce the paper's Table 1 and Fig. 3 (lee2002, free-free-eb, N=10)")
-    p.add_argument("--out", default="lee2002-campbell.png", help="PNG for the critical speed map "
+    p.add_argument("--out", default="lee2002-campbell.png", type=plot_path, help="PNG for the critical speed map "
                    "(default: lee2002-campbell.png)")
     p.set_defaults(func=run)
 

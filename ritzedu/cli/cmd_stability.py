@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from . import add_model_options, build_system, emit_json, positive_float
+from . import add_model_options, build_system, emit_json, positive_float, positive_int
 
 
 def register(sub):
@@ -14,7 +14,7 @@ def register(sub):
                     "whirl: forward|backward|mixed|null, frequency, crossings: [...]}.")
     add_model_options(p)
     p.add_argument("--max-speed", type=positive_float, default=50.0, help="largest spin speed (default: 50)")
-    p.add_argument("--count", type=int, default=None,
+    p.add_argument("--count", type=positive_int, default=None,
                    help="speeds in the grid (default: at least 201, no wider than 0.25 apart)")
     p.set_defaults(func=run)
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from . import CLIError, add_model_options, build_system, emit_json, nonnegative_float, positive_float
+from . import CLIError, add_model_options, build_system, emit_json, nonnegative_float, plot_path, positive_float
 
 
 def register(sub):
@@ -16,7 +16,7 @@ def register(sub):
                    help="multiply the damping matrix by F (0.01: the paper's 1 %% case; default 1)")
     p.add_argument("--method", choices=("modal", "direct"), default="direct",
                    help="direct frequency response (Eq. 37, default) or modal sum (Eq. 34)")
-    p.add_argument("--plot", metavar="FILE.png", help="write magnitude and phase of v and w to a PNG")
+    p.add_argument("--plot", metavar="FILE.png", type=plot_path, help="write magnitude and phase of v and w to a PNG")
     p.set_defaults(func=run_unbalance)
 
 
@@ -45,7 +45,9 @@ def run_unbalance(args):
         axes = plot_unbalance_response([result], x=args.at)
         fig = axes[0, 0].figure
         fig.tight_layout()
-        fig.savefig(args.plot, dpi=120)
+        from ..plotting.figures import write_figure
+
+        write_figure(fig, args.plot)
     if args.json:
         emit_json(result.to_dict(args.at))
     else:

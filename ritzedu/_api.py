@@ -1,0 +1,172 @@
+"""The checks at the top of every public analysis function: one model -> system conversion,
+keywords, speeds, stations and indices.
+
+* :func:`as_system` turns a RitzSystem, a Rotor, a TOML path or an example name into the
+  system an analysis works on. Keywords it does not know are refused (a misspelt
+  ``unbalance=`` for ``unbalances=`` must never be dropped silently), and so are assembly
+  keywords (``basis``, ``terms``, ``rotation_terms``, ...) when the model is already an
+  assembled system that they cannot change.
+* :func:`speed_grid` reads ``"START:STOP:COUNT"``, a 1-D increasing sequence or the default
+  ``linspace(0, max_speed, count)``, with every speed in [0, ``limits.MAX_SPEED``] and the
+  count within the sweep budget (:mod:`ritzedu._budget`), checked before allocating.
+* :func:`station` and :func:`index` check a position x in [0, 1] and a 0-based branch or
+  mode index.
+
+Errors are :class:`~ritzedu.errors.UsageError` (a ``TypeError`` and a ``ValueError``) for a
+wrong keyword, type or shape, and :class:`~ritzedu.errors.AnalysisError` for a value out of
+range; each names the argument and what would be right.
+"""
+
+from __future__ import annotations
+
+import difflib
+import sys
+
+import numpy as np
+
+from ._validate import _show, finite, limit_text, whole
+from .errors import AnalysisError, UsageError
+from .results import DEFAULT_BASIS, DEFAULT_TERMS
+
+__all__ = ["as_system", "check_keywords", "speed_grid", "speed", "station", "index", "ASSEMBLY_KEYWORDS"]
+
+#: keywords of :func:`ritzedu.assemble` besides the rotor (they only apply when assembling)
+ASSEMBLY_KEYWORDS = ("basis", "terms", "rotation_basis", "rotation_terms", "points")
+
+
+def _entry(depth):
+    """(public function name, its parameter names) of the outermost ritzedu function on the
+    call stack above ``depth``: the one the user called, whose keywords are the valid ones."""
+    frame = sys._getframe(depth)
+    name, params = None, set()
+    while frame is not None:
+        module = frame.f_globals.get("__name__", "")
+        if not module.startswith("ritzedu.") or module.startswith(("ritzedu.cli", "ritzedu.widgets")):
+            break
+        code = frame.f_code
+        args = code.co_varnames[: code.co_argcount + code.co_kwonlyargcount]
+        params.update(a for a in args if not a.startswith("_") and a not in ("self", "cls", "model"))
+        if not code.co_name.startswith("_"):
+            name = code.co_qualname
+        frame = frame.f_back
+    return name, params
+
+
+def check_keywords(kwargs: dict, allowed=(), depth: int = 2) -> None:
+    """Refuse keywords not in ``allowed``, naming the function the user called and its keywords."""
+    unknown = [k for k in kwargs if k not in allowed]
+    if not unknown:
+        return
+    name, params = _entry(depth + 1)
+    valid = sorted(params | set(allowed))
+    key = unknown[0]
+    close = difflib.get_close_matches(key, valid, n=1)
+    hint = f" (did you mean {close[0]!r}?)" if close else ""
+    raise UsageError(f"{name or 'this function'}() got an unexpected keyword {key!r}{hint}; "
+                     f"valid keywords: {', '.join(valid)}")
+
+
+def as_system(model, basis=DEFAULT_BASIS, terms=DEFAULT_TERMS, **assembly):
+    """The :class:`~ritzedu.assembly.RitzSystem` of ``model`` (a system, a Rotor, a TOML path or an
+    example name), assembled with ``basis``, ``terms`` and the other :func:`~ritzedu.assemble`
+    keywords. A system passed in is returned as it is; assembly keywords that would change it
+    are refused, as is any keyword :func:`~ritzedu.assemble` does not take."""
+    from .assembly import RitzSystem, assemble
+    from .model import Rotor, load
+
+    check_keywords(assembly, ASSEMBLY_KEYWORDS[2:], depth=2)
+    if isinstance(model, RitzSystem):
+        given = dict(assembly)
+        if basis != DEFAULT_BASIS and basis not in set(model.basis_names.values()):
+            given["basis"] = basis
+        if terms != DEFAULT_TERMS and terms != model.sizes.get("v"):
+            given["terms"] = terms
+        if given:
+            key = next(iter(given))
+            raise UsageError(f"{key} = {_show(given[key])}: does not apply, the model is already an assembled "
+                             f"RitzSystem ({model.label}); pass the Rotor (or its file) to assemble it "
+                             "differently, or call ritzedu.assemble yourself")
+        return model
+    if isinstance(model, (str, bytes)) or hasattr(model, "__fspath__") or isinstance(model, Rotor):
+        return assemble(load(model), basis=basis, terms=terms, **assembly)
+    raise UsageError(f"model = {_show(model)}: expected a RitzSystem, a Rotor, a TOML file path or an example "
+                     "name (e.g. 'lee2002')")
+
+
+def speed(value, field="speed"):
+    """A spin speed Omega: a finite number in [0, limits.MAX_SPEED] (dimensionless)."""
+    from .limits import MAX_SPEED
+
+    value = finite(field, value, AnalysisError)
+    if not 0.0 <= value <= MAX_SPEED:
+        raise AnalysisError(f"{field} = {value!r}: expected a speed from 0 to {limit_text(MAX_SPEED)} "
+                            "(dimensionless; see ritzedu.limits.MAX_SPEED)")
+    return value
+
+
+def speed_grid(spec=None, max_speed=50.0, count=201):
+    """Speeds (1-D float array) from ``"START:STOP:COUNT"``, an increasing 1-D sequence, or (``spec``
+    None) ``linspace(0, max_speed, count)``. Every speed lies in [0, limits.MAX_SPEED]; the count is
+    checked against the sweep budget before the grid is made."""
+    from ._budget import check_speeds
+
+    if spec is None:
+        top = speed(max_speed, "max_speed")
+        if top <= 0:
+            raise AnalysisError(f"max_speed = {top!r}: must be positive")
+        num = whole("count", count, 2, error=AnalysisError)
+        check_speeds(num, "count")
+        return np.linspace(0.0, top, num)
+    if isinstance(spec, str):
+        parts = spec.split(":")
+        try:
+            if len(parts) != 3:
+                raise ValueError
+            start, stop, num = float(parts[0]), float(parts[1]), int(parts[2])
+        except (ValueError, OverflowError):
+            raise AnalysisError(f"speeds = {spec!r}: expected START:STOP:COUNT, e.g. 0:50:101") from None
+        start, stop = speed(start, "speeds START"), speed(stop, "speeds STOP")
+        if num < 2 or not start < stop:
+            raise AnalysisError(f"speeds = {spec!r}: need 0 <= START < STOP and COUNT >= 2")
+        check_speeds(num, f"speeds = {spec!r}")
+        return np.linspace(start, stop, num)
+    if isinstance(spec, (bytes, dict)) or not hasattr(spec, "__len__"):
+        raise UsageError(f"speeds = {_show(spec)}: expected 'START:STOP:COUNT' or a 1-D sequence of speeds")
+    check_speeds(len(spec), "speeds")
+    try:
+        speeds = np.asarray(spec, dtype=float)
+    except (TypeError, ValueError):
+        raise UsageError(f"speeds = {_show(spec)}: expected a 1-D sequence of numbers") from None
+    if speeds.ndim != 1:
+        raise UsageError(f"speeds: expected a 1-D sequence of speeds, got an array of shape {speeds.shape}")
+    if speeds.size < 1 or not np.all(np.isfinite(speeds)) or np.any(speeds < 0):
+        raise AnalysisError("speeds: expected finite, non-negative speeds")
+    if speeds.max() > _max_speed():
+        raise AnalysisError(f"speeds: {speeds.max()!r} is beyond the limit {limit_text(_max_speed())} "
+                            "(dimensionless; see ritzedu.limits.MAX_SPEED)")
+    if np.any(np.diff(speeds) <= 0):
+        raise AnalysisError("speeds: expected strictly increasing speeds")
+    return speeds
+
+
+def _max_speed():
+    from .limits import MAX_SPEED
+
+    return MAX_SPEED
+
+
+def station(x, field="x"):
+    """A station x = X/L in [0, 1]."""
+    value = finite(field, x, AnalysisError)
+    if not 0.0 <= value <= 1.0:
+        raise AnalysisError(f"{field} = {value!r}: expected a station in [0, 1] (dimensionless position x/L)")
+    return value
+
+
+def index(value, size, field="index", what="entries"):
+    """A 0-based index into ``size`` entries (negative indices refused: they would count from the end)."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+        raise UsageError(f"{field} = {_show(value)}: expected a whole number from 0 to {size - 1}")
+    if not 0 <= value < size:
+        raise AnalysisError(f"{field} = {value!r}: expected 0 to {size - 1} (there are {size} {what})")
+    return int(value)
