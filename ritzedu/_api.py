@@ -28,7 +28,8 @@ from ._validate import _show, finite, limit_text, whole
 from .errors import AnalysisError, UsageError
 from .results import DEFAULT_BASIS, DEFAULT_TERMS
 
-__all__ = ["as_system", "check_keywords", "speed_grid", "speed", "station", "index", "ASSEMBLY_KEYWORDS"]
+__all__ = ["as_system", "check_keywords", "speed_grid", "speed", "station", "stations", "index",
+           "ASSEMBLY_KEYWORDS"]
 
 #: keywords of :func:`ritzedu.assemble` besides the rotor (they only apply when assembling)
 ASSEMBLY_KEYWORDS = ("basis", "terms", "rotation_basis", "rotation_terms", "points")
@@ -161,6 +162,19 @@ def station(x, field="x"):
     if not 0.0 <= value <= 1.0:
         raise AnalysisError(f"{field} = {value!r}: expected a station in [0, 1] (dimensionless position x/L)")
     return value
+
+
+def stations(x, field="x"):
+    """Stations x = X/L in [0, 1]: a float array of ``x``'s shape (a scalar gives a 0-d array)."""
+    try:
+        values = np.asarray(x, dtype=float)
+    except (TypeError, ValueError):
+        raise UsageError(f"{field} = {_show(x)}: expected a station in [0, 1] or an array of them") from None
+    bad = ~((values >= 0.0) & (values <= 1.0))
+    if np.any(bad):
+        raise AnalysisError(f"{field} = {values[bad].flat[0]!r}: expected stations in [0, 1] "
+                            "(dimensionless position x/L)")
+    return values
 
 
 def index(value, size, field="index", what="entries"):

@@ -27,7 +27,7 @@ class ModelError(RitzeduError, ValueError):
 
 
 class ModelFileError(ModelError):
-    """A model file cannot be read: bad TOML, unknown or misspelt keys, wrong types."""
+    """A model file cannot be read (bad TOML, unknown or misspelt keys, wrong types) or written."""
 
 
 class BasisError(RitzeduError, ValueError):

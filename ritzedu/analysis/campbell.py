@@ -76,6 +76,9 @@ class CampbellResult(EigenvalueQuantities):
 
     def branch_whirl(self, k):
         """Dominant whirl label of branch k over the speed range (majority of speeds > 0)."""
+        from .._api import index
+
+        k = index(k, self.n_branches, "branch", "branches")
         labels = list(self.whirl[self.speeds > 0, k]) or list(self.whirl[:, k])
         return max(("forward", "backward", "mixed"), key=labels.count)
 
@@ -86,7 +89,10 @@ class CampbellResult(EigenvalueQuantities):
         return critical_speeds(self, orders=orders, branches=branches, xtol=xtol)
 
     def to_dict(self, branches=None):
-        ks = range(self.n_branches) if branches is None else branches
+        from .._api import index
+
+        ks = range(self.n_branches) if branches is None else [
+            index(k, self.n_branches, "branches", "branches") for k in branches]
         return {
             "speeds": self.speeds.tolist(),
             "branches": [

@@ -123,7 +123,12 @@ def critical_speeds(result, orders=(1,), branches=None, xtol=1e-10) -> CriticalS
     system = result.system
     speeds = result.speeds
     found = []
-    ks = range(result.n_branches) if branches is None else branches
+    from .._api import index
+
+    ks = range(result.n_branches) if branches is None else [
+        index(k, result.n_branches, "branches", "branches") for k in np.atleast_1d(branches).tolist()]
+    if isinstance(orders, (str, bytes)) or not hasattr(orders, "__iter__"):
+        raise AnalysisError(f"orders = {orders!r}: expected a sequence of whole numbers >= 1, e.g. (1,) or (1, 2)")
     for order in orders:
         if isinstance(order, bool) or not isinstance(order, (int, np.integer)) or order < 1:
             raise AnalysisError(f"order = {order!r}: expected a whole number >= 1 (1 for the 1X line)")

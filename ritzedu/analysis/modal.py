@@ -6,8 +6,10 @@ from functools import cached_property
 
 import numpy as np
 
+from ..errors import AnalysisError
+
 from ..tables import html_table, text_table
-from .._api import as_system  # the one model -> system conversion (keywords checked there)
+from .._api import as_system  # noqa: F401 - the one model -> system conversion (keywords checked there)
 from .eigen import EigenvalueQuantities, classify_modes, eigensolve, half_spectrum, left_vectors
 
 __all__ = ["ModalResult", "modal", "as_system", "convert"]
@@ -107,6 +109,10 @@ class ModalResult(EigenvalueQuantities):
 
     # -- presentation -----------------------------------------------------------------
     def rows(self, count=None):
+        from .._validate import whole
+
+        if count is not None:
+            whole("count", count, 1, error=AnalysisError)
         k = len(self.eigenvalues) if count is None else min(count, len(self.eigenvalues))
         return [
             {

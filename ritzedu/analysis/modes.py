@@ -33,6 +33,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..errors import AnalysisError
+
 from ..assembly.system import FIELDS
 from ..tables import html_table, text_table
 from .eigen import classify_modes
@@ -84,7 +86,9 @@ def mode_functions(system, vectors, x):
     part is used); ``x`` shape ``(m,)``. Returns a dict field -> complex array of
     shape ``(m,)`` or ``(m, k)``.
     """
-    x = np.atleast_1d(np.asarray(x, dtype=float))
+    from .._api import stations
+
+    x = np.atleast_1d(stations(x))
     sl = system.slices
     return {f: system.field_values(x, f) @ np.asarray(vectors)[sl[f]] for f in FIELDS}
 
@@ -96,7 +100,7 @@ def _reference_x(system):
 def _normalising_factor(system, q, normalize):
     """Complex c such that c q satisfies the stated normalisation (see module docstring)."""
     if normalize not in NORMALIZATIONS:
-        raise ValueError(f"normalize = {normalize!r}: expected one of {', '.join(NORMALIZATIONS)}")
+        raise AnalysisError(f"normalize = {normalize!r}: expected one of {', '.join(NORMALIZATIONS)}")
     f = mode_functions(system, q, _reference_x(system))
     a, _, _ = ellipse_parameters(f["v"], f["w"])
     k = int(np.argmax(a))
@@ -147,7 +151,9 @@ class ModeShape:
         self.whirl_ratio, self.whirl = float(ratio[0]), str(whirl[0])
         q = vector[: system.n]
         self.q = q * _normalising_factor(system, q, normalize)
-        self.x = np.linspace(0.0, 1.0, 101) if x is None else np.atleast_1d(np.asarray(x, dtype=float))
+        from .._api import stations
+
+        self.x = np.linspace(0.0, 1.0, 101) if x is None else np.atleast_1d(stations(x))
         self.fields = mode_functions(system, self.q, self.x)
         self.a, self.b, self.theta = ellipse_parameters(self.fields["v"], self.fields["w"])
         which = "mode" if mode is None else f"mode {mode + 1}"
@@ -191,7 +197,7 @@ class ModeShape:
             return pm.plot_mode_3d(self, ax=ax, **kwargs)
         if kind == "orbits":
             return pm.plot_mode_orbits(self, ax=ax, **kwargs)
-        raise ValueError(f"kind = {kind!r}: expected 'ellipse', '3d' or 'orbits'")
+        raise AnalysisError(f"kind = {kind!r}: expected 'ellipse', '3d' or 'orbits'")
 
     _HEAD = ["x", "a", "b", "theta (deg)"]
 
@@ -241,7 +247,10 @@ def critical_mode_shapes(critical, which=None, x=None, normalize="peak"):
     from .modal import modal
 
     system = critical.system
-    idx = range(len(critical)) if which is None else which
+    from .._api import index
+
+    idx = range(len(critical)) if which is None else [
+        index(i, len(critical), "which", "critical speeds") for i in np.atleast_1d(which).tolist()]
     out = []
     for i in idx:
         c = critical[i]

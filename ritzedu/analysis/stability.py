@@ -199,6 +199,10 @@ def stability(model, max_speed=50.0, count=201, speeds=None, basis="free-free-eb
     Branches are tracked over ``speeds`` (default ``linspace(0, max_speed, count)``);
     each sign change of Re(lambda) is refined to ``xtol`` by Brent's method.
     """
+    from .._validate import nonnegative
+    from ..errors import AnalysisError
+
+    tolerance = nonnegative("tolerance", tolerance, AnalysisError)
     result = campbell(model, speeds=speeds, basis=basis, terms=terms, max_speed=max_speed, count=count,
                       **kwargs)
     system, grid, lam = result.system, result.speeds, result.eigenvalues
@@ -334,7 +338,12 @@ def stability_map(model, parameter, values, speeds=None, max_speed=50.0, count=1
 
     rotor, build = _assembler(model, basis, terms, kwargs)
     apply, plabel = _setter(parameter)
-    values = np.asarray(values, dtype=float).ravel()
+    try:
+        values = np.asarray(values, dtype=float).ravel()
+    except (TypeError, ValueError):
+        from ..errors import AnalysisError
+
+        raise AnalysisError(f"values = {values!r}: expected a sequence of numbers for {plabel}") from None
     grid = speed_grid(speeds, max_speed, count)
     max_real = np.empty((values.size, grid.size))
     stable = np.empty((values.size, grid.size), dtype=bool)

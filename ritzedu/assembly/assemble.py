@@ -47,7 +47,7 @@ def _check_budget(rotor, bases, points):
 
 
 def assemble(rotor, basis="free-free-eb", terms: int = 10, rotation_basis=None, rotation_terms=None,
-             points=None) -> RitzSystem:
+             points=None, **unknown) -> RitzSystem:
     """Assemble the Ritz model of ``rotor`` (SPEC section 4).
 
     Parameters
@@ -65,8 +65,13 @@ def assemble(rotor, basis="free-free-eb", terms: int = 10, rotation_basis=None, 
     enough points per segment to integrate every product exactly (polynomials)
     or to round-off (transcendental functions).
     """
+    from .._api import check_keywords
     from ..model import Rotor
 
+    check_keywords(unknown)
+    if points is not None and (isinstance(points, bool) or not isinstance(points, (int, np.integer))
+                               or not 1 <= points <= 1000):
+        raise BasisError(f"points = {points!r}: expected a whole number of Gauss points per segment, 1 to 1000")
     if not isinstance(rotor, Rotor):
         raise UsageError(f"rotor = {rotor!r}: expected a ritzedu Rotor (see ritzedu.load)")
     for name, value in (("terms", terms), ("rotation_terms", rotation_terms)):

@@ -13,6 +13,8 @@ from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
 
+from ..errors import AnalysisError
+
 __all__ = ["FIELDS", "ROLES", "RitzSystem", "system_field"]
 
 #: the four Ritz fields in the order of Eq. 17
@@ -119,7 +121,7 @@ class RitzSystem:
         sl = self.slices
         for f in FIELDS:
             if f not in sizes or not 1 <= int(sizes[f]) <= self.sizes[f]:
-                raise ValueError(f"sizes[{f!r}] = {sizes.get(f)!r}: expected a whole number from 1 to "
+                raise AnalysisError(f"sizes[{f!r}] = {sizes.get(f)!r}: expected a whole number from 1 to "
                                  f"{self.sizes[f]}")
         return np.concatenate([np.arange(sl[f].start, sl[f].start + int(sizes[f])) for f in FIELDS])
 
@@ -160,7 +162,6 @@ class RitzSystem:
         the size-N basis are the size-n basis, so this equals a direct assembly at
         ``terms``; ``check`` raises :class:`~ritzedu.errors.AnalysisError` otherwise.
         """
-        from ..errors import AnalysisError
 
         if check:
             self.check_hierarchical()
@@ -335,11 +336,10 @@ class RitzSystem:
 
     def resolve_form(self, speed: float, form: str) -> str:
         if form not in ("auto", "paper", "identity"):
-            raise ValueError(f"form = {form!r}: expected 'auto', 'paper' or 'identity'")
+            raise AnalysisError(f"form = {form!r}: expected 'auto', 'paper' or 'identity'")
         if form == "auto":
             return "identity" if self.has_rigid_body_freedom(speed) else "paper"
         if form == "paper" and self.has_rigid_body_freedom(speed):
-            from ..errors import AnalysisError
 
             raise AnalysisError(
                 "form = 'paper' needs a nonsingular K, but this rotor has rigid-body freedom "
@@ -425,8 +425,12 @@ class RitzSystem:
 
     # -- fields ------------------------------------------------------------------------
     def field_values(self, x, fieldname: str):
-        """Basis values of ``fieldname`` at ``x``: shape ``np.shape(x) + (n_field,)``."""
-        return self.bases[fieldname].values(x)
+        """Basis values of ``fieldname`` at ``x`` (stations in [0, 1]): shape ``np.shape(x) + (n_field,)``."""
+        from .._api import stations
+
+        if fieldname not in self.bases:
+            raise AnalysisError(f"field = {fieldname!r}: expected one of {', '.join(self.bases)}")
+        return self.bases[fieldname].values(stations(x))
 
     def __repr__(self):
         return f"<RitzSystem {self.rotor.name!r}: {self.label}, {self.n} coordinates>"

@@ -265,6 +265,10 @@ def _end(end: EndSupport):
 
 def dumps(rotor: Rotor) -> str:
     """TOML text of the dimensionless model (with ``[scales]`` when known)."""
+    if not isinstance(rotor, Rotor):
+        from ..errors import UsageError
+
+        raise UsageError(f"rotor = {_show(rotor)}: expected a ritzedu Rotor (see ritzedu.load)")
     lines = [f"name = {_value(rotor.name)}", "", "[shaft]",
              f"kappa_prime = {_value(rotor.shaft.kappa_prime)}", f"radius = {_value(rotor.shaft.radius)}",
              *(f"{k} = {_value(getattr(rotor.shaft, k))}" for k in _SHAFT_DAMPING if getattr(rotor.shaft, k)),
@@ -295,6 +299,10 @@ def dumps(rotor: Rotor) -> str:
 
 def save(rotor: Rotor, path) -> Path:
     """Write ``rotor`` to ``path`` as TOML (see :func:`dumps`); returns the path."""
+    text = dumps(rotor)
     path = Path(path)
-    path.write_text(dumps(rotor), encoding="utf-8")
+    try:
+        path.write_text(text, encoding="utf-8")
+    except OSError as exc:
+        raise ModelFileError(f"cannot write model file {str(path)!r}: {exc.strerror or exc}") from None
     return path

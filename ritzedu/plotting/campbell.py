@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..errors import AnalysisError
+
 __all__ = ["plot_campbell", "WHIRL_COLORS"]
 
 WHIRL_COLORS = {"forward": "tab:red", "backward": "tab:blue", "mixed": "tab:gray"}
@@ -29,11 +31,11 @@ def plot_campbell(result, ax=None, orders=(1,), max_frequency=None, branches=Non
     if units == "rpm":
         scales = result.system.rotor.scales
         if scales is None:
-            raise ValueError("units = 'rpm': this rotor has no scales (tau); plot in dimensionless units")
+            raise AnalysisError("units = 'rpm': this rotor has no scales (tau); plot in dimensionless units")
         sx, sy = scales.rpm(1.0), scales.hz(1.0)
         xlabel, ylabel = "spin speed (rpm)", "whirl frequency (Hz)"
     elif units != "dimensionless":
-        raise ValueError(f"units = {units!r}: expected 'dimensionless' or 'rpm'")
+        raise AnalysisError(f"units = {units!r}: expected 'dimensionless' or 'rpm'")
     top = max_frequency if max_frequency is not None else 1.1 * max(orders) * speeds[-1]
     ks = range(result.n_branches) if branches is None else branches
     seen = set()

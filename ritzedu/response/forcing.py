@@ -71,7 +71,7 @@ def disk_unbalances(rotor, eccentricity: float = 1e-3, phase: float = 0.0) -> tu
 
 def unbalance_vector(system, unbalances):
     """Q0, shape ``(n,)`` complex: the unbalance load per unit Omega^2 (Qhat = Omega^2 Q0)."""
-    unbalances = tuple(unbalances)
+    unbalances = tuple(unbalances) if hasattr(unbalances, "__iter__") else ()
     if not unbalances or not all(isinstance(u, Unbalance) for u in unbalances):
         raise AnalysisError("unbalances: expected one or more Unbalance(x, mass_ratio, eccentricity, phase)")
     sl = system.slices
