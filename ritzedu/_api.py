@@ -35,30 +35,30 @@ __all__ = ["as_system", "check_keywords", "speed_grid", "speed", "station", "sta
 ASSEMBLY_KEYWORDS = ("basis", "terms", "rotation_basis", "rotation_terms", "points")
 
 
-def _entry(depth):
-    """(public function name, its parameter names) of the outermost ritzedu function on the
-    call stack above ``depth``: the one the user called, whose keywords are the valid ones."""
-    frame = sys._getframe(depth)
+def _entry(frame):
+    """(name, parameter names) of the outermost public ritzedu function on the call stack from
+    ``frame`` up: the one the user called; its keywords (and those of the public functions it
+    passes its keywords on to) are the valid ones."""
     name, params = None, set()
     while frame is not None:
         module = frame.f_globals.get("__name__", "")
         if not module.startswith("ritzedu.") or module.startswith(("ritzedu.cli", "ritzedu.widgets")):
             break
         code = frame.f_code
-        args = code.co_varnames[: code.co_argcount + code.co_kwonlyargcount]
-        params.update(a for a in args if not a.startswith("_") and a not in ("self", "cls", "model"))
         if not code.co_name.startswith("_"):
+            args = code.co_varnames[: code.co_argcount + code.co_kwonlyargcount]
+            params.update(a for a in args if not a.startswith("_") and a not in ("self", "cls", "model"))
             name = code.co_qualname
         frame = frame.f_back
     return name, params
 
 
-def check_keywords(kwargs: dict, allowed=(), depth: int = 2) -> None:
+def check_keywords(kwargs: dict, allowed=()) -> None:
     """Refuse keywords not in ``allowed``, naming the function the user called and its keywords."""
     unknown = [k for k in kwargs if k not in allowed]
     if not unknown:
         return
-    name, params = _entry(depth + 1)
+    name, params = _entry(sys._getframe(1))
     valid = sorted(params | set(allowed))
     key = unknown[0]
     close = difflib.get_close_matches(key, valid, n=1)
@@ -75,7 +75,7 @@ def as_system(model, basis=DEFAULT_BASIS, terms=DEFAULT_TERMS, **assembly):
     from .assembly import RitzSystem, assemble
     from .model import Rotor, load
 
-    check_keywords(assembly, ASSEMBLY_KEYWORDS[2:], depth=2)
+    check_keywords(assembly, ASSEMBLY_KEYWORDS[2:])
     if isinstance(model, RitzSystem):
         given = dict(assembly)
         if basis != DEFAULT_BASIS and basis not in set(model.basis_names.values()):
@@ -172,7 +172,7 @@ def stations(x, field="x"):
         raise UsageError(f"{field} = {_show(x)}: expected a station in [0, 1] or an array of them") from None
     bad = ~((values >= 0.0) & (values <= 1.0))
     if np.any(bad):
-        raise AnalysisError(f"{field} = {values[bad].flat[0]!r}: expected stations in [0, 1] "
+        raise AnalysisError(f"{field} = {float(values[bad].flat[0])!r}: expected stations in [0, 1] "
                             "(dimensionless position x/L)")
     return values
 

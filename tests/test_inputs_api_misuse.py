@@ -1,0 +1,158 @@
+"""Misuse of the public API raises ritzedu's own errors, naming the argument (issue 11, "API").
+
+Each case was found raising a foreign exception (TypeError, IndexError, KeyError, numpy's
+errors, AttributeError) or being accepted silently; each must now raise a
+:class:`~ritzedu.errors.RitzeduError` subclass (which also subclasses the matching built-in)
+whose message names the argument.
+"""
+
+import pickle
+
+import matplotlib
+import pytest
+
+import ritzedu as rz
+from ritzedu.errors import RitzeduError, UsageError
+
+matplotlib.use("Agg")
+
+
+@pytest.fixture(scope="module")
+def ctx():
+    rotor = rz.load("lee2002")
+    system = rz.assemble(rotor, "free-free-eb", 6)
+    camp = rz.campbell(system, count=21, max_speed=10.0)
+    return {"rotor": rotor, "shaft": rotor.shaft, "system": system, "camp": camp,
+            "cs": camp.critical_speeds(), "resp": rz.unbalance_response(system, [1.0, 2.0]),
+            "modal": rz.modal(system, 1.0), "u": rz.Unbalance(1.0, 0.4775, 1e-2)}
+
+
+# (id, call on the context, text the message must contain)
+CASES = [
+    # the model
+    ("Shaft kappa_prime text", lambda c: rz.Shaft("a", 0.02), "kappa_prime"),
+    ("Shaft radius beyond limit", lambda c: rz.Shaft(2738.0, 5.0), "radius"),
+    ("Shaft external_damping 1e308", lambda c: rz.Shaft(2738.0, 0.02, external_damping=1e308), "external_damping"),
+    ("Shaft 400-digit integer", lambda c: rz.Shaft(10**400, 0.02), "kappa_prime"),
+    ("Disk name 5", lambda c: rz.Disk(0.5, 1.0, name=5), "name"),
+    ("Disk name list", lambda c: rz.Disk(0.5, 1.0, name=[1, 2]), "name"),
+    ("Disk mass_ratio 1e300", lambda c: rz.Disk(0.5, 1e300), "mass_ratio"),
+    ("Bearing name list", lambda c: rz.Bearing(0.5, "linear", {"kyy": 1.0}, name=[1, 2]), "name"),
+    ("Bearing params list", lambda c: rz.Bearing(0.5, "linear", [1, 2]), "params"),
+    ("Bearing params None", lambda c: rz.Bearing(0.5, "linear", None), "params"),
+    ("Bearing kyy 1e18", lambda c: rz.Bearing(0.5, "linear", {"kyy": 1e18}), "kyy"),
+    ("Bearing model 5", lambda c: rz.Bearing(0.5, 5), "model"),
+    ("Rotor disks 5", lambda c: rz.Rotor(c["shaft"], disks=5), "disks"),
+    ("Rotor disks [5]", lambda c: rz.Rotor(c["shaft"], disks=[5]), "disks[0]"),
+    ("Rotor bearings 5", lambda c: rz.Rotor(c["shaft"], bearings=5), "bearings"),
+    ("Rotor name 5", lambda c: rz.Rotor(c["shaft"], name=5), "name"),
+    ("Scales length text", lambda c: rz.Scales(0.001, length="a"), "length"),
+    ("Scales tau 1e300", lambda c: rz.Scales(1e300), "tau"),
+    ("from_si bearings 5", lambda c: rz.Rotor.from_si(length=1.0, diameter=0.05, youngs_modulus=2.1e11,
+                                                     density=7800.0, poisson_ratio=0.3, bearings=5), "bearings"),
+    ("from_si disks [5]", lambda c: rz.Rotor.from_si(length=1.0, diameter=0.05, youngs_modulus=2.1e11,
+                                                    density=7800.0, poisson_ratio=0.3, disks=[5]), "disks[0]"),
+    ("from_si without density", lambda c: rz.Rotor.from_si(length=1.0, diameter=0.05, youngs_modulus=2.1e11,
+                                                          poisson_ratio=0.3), "density"),
+    ("with_bearing index 5", lambda c: c["rotor"].with_bearing(5, kyy=1.0), "index"),
+    ("with_bearing index -1", lambda c: c["rotor"].with_bearing(-1, kyy=1.0), "index"),
+    ("with_bearing index text", lambda c: c["rotor"].with_bearing("a", kyy=1.0), "index"),
+    ("replace misspelt field", lambda c: c["rotor"].replace(disk=()), "'disk' (did you mean 'disks'?)"),
+    ("params are read-only", lambda c: c["rotor"].bearings[0].params.__setitem__("kyy", -1e6), "read-only"),
+    ("params update refused", lambda c: c["rotor"].bearings[0].params.update(kyy=-1e6), "read-only"),
+    # files
+    ("load an integer", lambda c: rz.load(5), "model = 5"),
+    ("loads bytes", lambda c: rz.loads(b"name = 'x'"), "TOML text"),
+    ("save into a missing folder", lambda c: rz.save(c["rotor"], "/nonexistent-dir/x.toml"), "/nonexistent-dir/x.toml"),
+    ("dumps a string", lambda c: rz.dumps("rotor"), "rotor"),
+    # assembly
+    ("assemble a name", lambda c: rz.assemble("lee2002"), "rotor"),
+    ("assemble terms 2.5", lambda c: rz.assemble(c["rotor"], terms=2.5), "terms"),
+    ("assemble points -1", lambda c: rz.assemble(c["rotor"], points=-1), "points"),
+    ("assemble misspelt keyword", lambda c: rz.assemble(c["rotor"], term=4), "'term' (did you mean 'terms'?)"),
+    # keywords with a RitzSystem
+    ("unbalance= for unbalances=", lambda c: rz.unbalance_response(c["system"], [1.0, 2.0], unbalance=[c["u"]]),
+     "'unbalance' (did you mean 'unbalances'?)"),
+    ("campbell basis with a system", lambda c: rz.campbell(c["system"], basis="legendre", count=3), "basis"),
+    ("modal terms with a system", lambda c: rz.modal(c["system"], 1.0, terms=8), "terms"),
+    ("modal rotation_terms with a system", lambda c: rz.modal(c["system"], 1.0, rotation_terms=3), "rotation_terms"),
+    ("modal unknown keyword", lambda c: rz.modal(c["system"], 1.0, sped=2.0), "'sped'"),
+    ("find_critical_speeds unknown keyword", lambda c: rz.find_critical_speeds(c["system"], max_speeds=5), "max_speeds"),
+    ("modal of an integer", lambda c: rz.modal(5, 1.0), "model"),
+    # speeds
+    ("modal speed text", lambda c: rz.modal(c["system"], "fast"), "speed"),
+    ("modal speed 1e300", lambda c: rz.modal(c["system"], 1e300), "speed"),
+    ("modal form", lambda c: rz.modal(c["system"], 1.0, form="x"), "form"),
+    ("campbell max_speed -5", lambda c: rz.campbell(c["system"], max_speed=-5), "max_speed"),
+    ("campbell count 1", lambda c: rz.campbell(c["system"], count=1), "count"),
+    ("campbell count 2.7", lambda c: rz.campbell(c["system"], count=2.7), "count"),
+    ("campbell 2-D speeds", lambda c: rz.campbell(c["system"], speeds=[[0.0, 1.0], [2.0, 3.0]]), "speeds"),
+    ("campbell speeds 0:1e300:5", lambda c: rz.campbell(c["system"], speeds="0:1e300:5"), "STOP"),
+    ("campbell text speeds", lambda c: rz.campbell(c["system"], speeds=["a", "b"]), "speeds"),
+    ("campbell speeds integer", lambda c: rz.campbell(c["system"], speeds=5), "speeds"),
+    ("campbell count beyond budget", lambda c: rz.campbell(c["system"], count=10**8), "RITZEDU_MAX_SPEEDS"),
+    ("stability tolerance text", lambda c: rz.stability(c["system"], tolerance="x", count=5), "tolerance"),
+    ("stability_map values text", lambda c: rz.stability_map(c["rotor"], "bearings[0].kyy", "ab", count=5,
+                                                            terms=4), "values"),
+    # indices and stations
+    ("critical_speeds orders text", lambda c: c["camp"].critical_speeds(orders="1"), "orders"),
+    ("critical_speeds branch 99", lambda c: c["camp"].critical_speeds(branches=[99]), "branches"),
+    ("critical_speeds branch -1", lambda c: c["camp"].critical_speeds(branches=[-1]), "branches"),
+    ("campbell to_dict branch -3", lambda c: c["camp"].to_dict(branches=[-3]), "branches"),
+    ("branch_whirl 99", lambda c: c["camp"].branch_whirl(99), "branch"),
+    ("modal table -1", lambda c: c["modal"].table(-1), "count"),
+    ("mode_shape x 1.5", lambda c: rz.mode_shape(c["system"], 1.0, x=1.5), "x = 1.5"),
+    ("mode_shape x text", lambda c: rz.mode_shape(c["system"], 1.0, x="a"), "x"),
+    ("mode_shape normalize", lambda c: rz.mode_shape(c["system"], 1.0, normalize="x"), "normalize"),
+    ("mode_shape at 1.5", lambda c: rz.mode_shape(c["system"], 1.0).at(1.5), "x = 1.5"),
+    ("mode_shape plot kind", lambda c: rz.mode_shape(c["system"], 1.0).plot(kind="x"), "kind"),
+    ("critical_mode_shapes which 99", lambda c: rz.critical_mode_shapes(c["cs"], which=99), "which"),
+    ("critical_mode_shapes which -1", lambda c: rz.critical_mode_shapes(c["cs"], which=-1), "which"),
+    ("unbalances integer", lambda c: rz.unbalance_response(c["system"], [1.0, 2.0], unbalances=5), "unbalances"),
+    ("response to_dict x 1.5", lambda c: c["resp"].to_dict(1.5), "x = 1.5"),
+    ("response magnitude x 1.5", lambda c: c["resp"].magnitude(1.5), "x = 1.5"),
+    ("response plot x 1.5", lambda c: c["resp"].plot(x=1.5), "x = 1.5"),
+    ("response field name", lambda c: c["resp"].magnitude(1.0, name="q"), "field"),
+    ("campbell plot units", lambda c: c["camp"].plot(units="furlong"), "units"),
+    ("convergence_study unknown keyword", lambda c: rz.convergence_study(c["rotor"], terms=[4], foo=1), "'foo'"),
+]
+
+
+def test_there_are_at_least_45_misuse_cases():
+    assert len(CASES) >= 45
+
+
+@pytest.mark.parametrize("call, named", [c[1:] for c in CASES], ids=[c[0] for c in CASES])
+def test_misuse_raises_a_ritzedu_error_naming_the_argument(ctx, call, named):
+    with pytest.raises(RitzeduError) as info:
+        call(ctx)
+    assert named in str(info.value)
+    assert "\n" not in str(info.value)
+
+
+def test_a_misspelt_keyword_is_also_a_type_error_as_python_would_raise():
+    system = rz.assemble(rz.load("lee2002"), "free-free-eb", 4)
+    with pytest.raises(TypeError, match="valid keywords: .*unbalances"):
+        rz.unbalance_response(system, [1.0, 2.0], unbalance=[rz.Unbalance(1.0, 0.4775, 1e-2)])
+
+
+def test_keywords_that_match_the_system_passed_are_accepted():
+    system = rz.assemble(rz.load("lee2002"), "legendre", 6)
+    assert rz.modal(system, 1.0, basis="legendre", terms=6).system is system
+
+
+def test_models_are_immutable_and_hashable_values():
+    rotor = rz.load("lee2002")
+    with pytest.raises(TypeError):
+        rotor.bearings[0].params["kyy"] = -1e6
+    assert rotor.bearings[0].params["kyy"] == 407.4
+    assert hash(rotor) == hash(rz.load("lee2002")) and {rotor: 1}[rz.load("lee2002")] == 1
+    changed = rotor.with_bearing(0, kyy=500.0)
+    assert changed.bearings[0].params["kyy"] == 500.0 and rotor.bearings[0].params["kyy"] == 407.4
+    assert hash(changed) != hash(rotor)
+    copy = pickle.loads(pickle.dumps(rotor))
+    assert copy == rotor and hash(copy) == hash(rotor)
+
+
+def test_usage_errors_are_both_type_and_value_errors():
+    assert issubclass(UsageError, TypeError) and issubclass(UsageError, ValueError)
