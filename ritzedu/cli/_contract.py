@@ -29,12 +29,14 @@ def one_line(exc) -> str:
 
 
 def format_warning(message, category, module: str = "") -> str:
-    """The text after ``ritzedu: warning: `` for a warning: ritzedu's own as they are, others
-    (numpy's RuntimeWarning, ...) with their category and origin."""
+    """The text after ``ritzedu: warning: `` for a warning: ritzedu's own (a category defined in
+    ritzedu, e.g. :class:`~ritzedu.errors.RitzeduWarning` or the registry's PluginWarning) as
+    they are; others (numpy's RuntimeWarning, ...) with their category and the module that
+    raised them."""
     from ..errors import RitzeduWarning
 
     text = one_line(message)
-    if issubclass(category, RitzeduWarning) or module.startswith("ritzedu"):
+    if issubclass(category, RitzeduWarning) or category.__module__.startswith("ritzedu"):
         return text
     origin = f" (in {module})" if module else ""
     return f"{category.__name__}: {text}{origin}"

@@ -1,0 +1,236 @@
+"""The command-line contract, one test per class of break in issue 11 ("Inputs (CLI and API)"):
+exit 0; or ONE ``ritzedu: error: ...`` line and exit 2; or, for a bug, ONE ``ritzedu: internal
+error: ...`` line and exit 1 (``--traceback`` for the details); warnings as one formatted line;
+strict JSON; quiet when the reader stops early."""
+
+import json
+import subprocess
+import sys
+import warnings
+
+import pytest
+
+from ritzedu.cli import main
+
+LEE = """name = "lee2002"
+[shaft]
+kappa_prime = 2738.0
+radius = 0.02499
+{shaft}
+[[disks]]
+x = 1.0
+mass_ratio = 0.4775
+polar_gyration = 0.07303
+transverse_gyration = 0.05164
+[[bearings]]
+x = 0.0
+kyy = {k}
+kzz = 651.9
+[[bearings]]
+x = 0.5
+kyy = 407.4
+kzz = 651.9
+"""
+
+SI = """units = "SI"
+[shaft]
+length = 1.0
+diameter = 0.05
+youngs_modulus = 2.1e11
+density = 7800.0
+poisson_ratio = 0.3
+[[bearings]]
+x = 0.0
+kyy = 1e6
+kzz = 1e6
+"""
+
+
+def strict(text):
+    def refuse(name):
+        raise ValueError(f"not strict JSON: {name}")
+    return json.loads(text, parse_constant=refuse)
+
+
+def run(capsys, *argv):
+    code = main([str(a) for a in argv])
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def refused(capsys, *argv, named=""):
+    code, out, err = run(capsys, *argv)
+    assert code == 2, (code, err)
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("ritzedu: error: "), err
+    assert named in lines[0], lines[0]
+    return lines[0]
+
+
+@pytest.fixture
+def model(tmp_path):
+    def write(text, name="model.toml"):
+        path = tmp_path / name
+        path.write_bytes(text if isinstance(text, bytes) else text.encode())
+        return path
+    return write
+
+
+# -- tracebacks that reached users ------------------------------------------------------------
+def test_a_400_digit_integer_is_refused_naming_the_item(capsys, model):
+    refused(capsys, "critical", model(LEE.format(shaft="", k="1" + "0" * 400)), named="bearings[0]")
+
+
+def test_a_5000_deep_array_is_refused(capsys, model):
+    path = model(LEE.format(shaft="", k="[" * 5000 + "]" * 5000))
+    refused(capsys, "critical", path, named="nested too deeply")
+
+
+@pytest.mark.parametrize("key", ["length", "density", "diameter", "youngs_modulus"])
+def test_an_si_file_missing_a_required_shaft_field_names_it(capsys, model, key):
+    text = "\n".join(line for line in SI.splitlines() if not line.startswith(key + " "))
+    refused(capsys, "critical", model(text), named=f"missing required field {key!r}")
+
+
+def test_si_bearings_given_as_an_integer_are_refused(capsys, model):
+    refused(capsys, "critical", model(SI.split("[[bearings]]")[0].replace('units = "SI"', 'units = "SI"\nbearings = 5')),
+            named="bearings")
+
+
+# -- files -------------------------------------------------------------------------------------
+def test_a_file_that_is_not_utf8_is_named(capsys, model):
+    path = model(LEE.format(shaft="", k="407.4").replace("lee2002", "lee\xe9").encode("latin-1"))
+    line = refused(capsys, "critical", path, named=str(path))
+    assert "UTF-8" in line
+
+
+def test_a_utf8_byte_order_mark_is_accepted(capsys, model):
+    code, out, err = run(capsys, "critical", model(b"\xef\xbb\xbf" + LEE.format(shaft="", k="407.4").encode()))
+    assert code == 0 and err == ""
+
+
+def test_a_directory_is_reported_as_a_directory(capsys, tmp_path):
+    refused(capsys, "critical", tmp_path, named="is a directory")
+
+
+# -- silently wrong answers: values refused with the item and the limit named ----------------------
+@pytest.mark.parametrize("shaft, k, named", [
+    ("external_damping = 1e308", "407.4", "shaft.external_damping = 1e+308: beyond the limit 1e6"),
+    ("", "1e18", "kyy = 1e+18: beyond the limit 1e12"),
+    ("internal_damping = 1e30", "407.4", "internal_damping"),
+])
+def test_values_that_overflow_are_refused_naming_item_and_limit(capsys, model, shaft, k, named):
+    refused(capsys, "critical", model(LEE.format(shaft=shaft, k=k)), named=named)
+
+
+def test_speeds_beyond_the_stated_maximum_are_refused(capsys):
+    line = refused(capsys, "campbell", "lee2002", "--speeds", "0:1e300:5", named="STOP")
+    assert "1e6" in line and "MAX_SPEED" in line
+
+
+# -- budgets ---------------------------------------------------------------------------------
+@pytest.mark.parametrize("argv", [
+    ("critical", "lee2002", "--max-speed", "1e6"),
+    ("campbell", "lee2002", "--speeds", "0:10:10000000"),
+    ("unbalance", "lee2002", "--at", "1", "--speeds", "0:10:100000000"),
+])
+def test_sweeps_beyond_the_speed_budget_are_refused_before_allocating(capsys, argv):
+    line = refused(capsys, *argv, named="beyond the budget of 200000 speeds")
+    assert "RITZEDU_MAX_SPEEDS" in line
+
+
+def test_a_model_with_10000_disks_is_refused_by_the_memory_budget(capsys, model):
+    head, tail = LEE.format(shaft="", k="407.4").split("[[bearings]]", 1)
+    disks = "".join(f"[[disks]]\nx = {i / 10000!r}\nmass_ratio = 0.01\n" for i in range(10000))
+    line = refused(capsys, "critical", model(head + disks + "[[bearings]]" + tail), named="memory budget")
+    assert "RITZEDU_MAX_MEMORY" in line and "--max-memory" in line
+
+
+def test_the_budgets_can_be_raised_or_lowered(capsys, monkeypatch):
+    refused(capsys, "--max-speeds", "10", "campbell", "lee2002", "--speeds", "0:1:11", named="10 speeds")
+    monkeypatch.setenv("RITZEDU_MAX_SPEEDS", "5")
+    refused(capsys, "campbell", "lee2002", "--speeds", "0:1:11", named="budget of 5 speeds")
+    code, _, err = run(capsys, "--max-speeds", "20", "campbell", "lee2002", "--speeds", "0:1:11")
+    assert code == 0 and err == ""
+    refused(capsys, "--max-memory", "1K", "modal", "lee2002", "--speed", "1", named="memory budget of 1 KiB")
+
+
+# -- --plot and counts ------------------------------------------------------------------------------
+@pytest.mark.parametrize("target, named", [
+    ("DIR", "is a directory"), ("", "empty path"), ("DIR/fig", "unsupported figure format (no extension)"),
+    ("DIR/missing/f.png", "does not exist"), ("DIR/f.xyz", "supported: .png, .pdf, .svg"),
+])
+def test_plot_paths_that_cannot_be_written_are_refused(capsys, tmp_path, target, named):
+    target = target.replace("DIR", str(tmp_path))
+    refused(capsys, "campbell", "lee2002", "--speeds", "0:5:3", "--plot", target, named=named)
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("name", ["f.png", "f.svg", "f.pdf"])
+def test_plot_writes_exactly_the_path_given(capsys, tmp_path, name):
+    code, out, _ = run(capsys, "campbell", "lee2002", "--speeds", "0:5:3", "--plot", tmp_path / name)
+    assert code == 0 and [p.name for p in tmp_path.iterdir()] == [name]
+    assert out.strip().endswith(f"wrote {tmp_path / name}")
+
+
+@pytest.mark.parametrize("argv", [
+    ("modal", "lee2002", "--speed", "1", "--modes", "-1"),
+    ("modal", "lee2002", "--speed", "1", "--modes", "0"),
+    ("campbell", "lee2002", "--speeds", "0:5:3", "--branches", "-3"),
+    ("stability", "lee2002", "--count", "0"),
+])
+def test_counts_below_one_are_refused(capsys, argv):
+    refused(capsys, *argv, named="expected a whole number >= 1")
+
+
+# -- the last line of defence --------------------------------------------------------------------
+def test_an_unexpected_exception_is_one_internal_error_line_exit_1(capsys, monkeypatch):
+    import ritzedu.cli.cmd_analysis as cmd
+
+    def bug(args):
+        raise ZeroDivisionError("float division by zero")
+    monkeypatch.setattr(cmd, "run_modal", bug)
+    code, out, err = run(capsys, "modal", "lee2002", "--speed", "1")
+    assert code == 1 and out == ""
+    assert err == ("ritzedu: internal error: ZeroDivisionError: float division by zero "
+                   "(run with --traceback for the details)\n")
+    code, _, err = run(capsys, "--traceback", "modal", "lee2002", "--speed", "1")
+    assert code == 1 and "Traceback (most recent call last)" in err and "ZeroDivisionError" in err
+
+
+def test_warnings_are_one_formatted_line_each(capsys, monkeypatch):
+    import ritzedu.cli.cmd_analysis as cmd
+    from ritzedu.errors import RitzeduWarning
+
+    def noisy(args):
+        import numpy as np
+
+        warnings.warn("name 'x' is provided by two plugins", RitzeduWarning)
+        warnings.warn("name 'x' is provided by two plugins", RitzeduWarning)
+        np.float64(1e308) * 10  # numpy's RuntimeWarning: overflow (raised here, in the tests)
+        print("result")
+        return 0
+    monkeypatch.setattr(cmd, "run_modal", noisy)
+    code, out, err = run(capsys, "modal", "lee2002", "--speed", "1")
+    assert code == 0 and out == "result\n"
+    assert err.splitlines() == ["ritzedu: warning: name 'x' is provided by two plugins",
+                                "ritzedu: warning: RuntimeWarning: overflow encountered in scalar multiply"]
+
+
+# -- strict JSON ---------------------------------------------------------------------------------
+@pytest.mark.parametrize("argv", [
+    ("campbell", "MODEL", "--speeds", "0:5:3", "--json"),
+    ("modal", "MODEL", "--speed", "1", "--json"),
+    ("critical", "MODEL", "--max-speed", "5", "--json"),
+])
+def test_json_of_a_free_shaft_is_strict(capsys, model, argv):
+    path = model('name = "free"\n[shaft]\nkappa_prime = 2738.0\nradius = 0.025\n')
+    code, out, err = run(capsys, *[path if a == "MODEL" else a for a in argv])
+    assert code == 0, err
+    strict(out)
+
+
+def test_output_cut_short_by_the_reader_ends_quietly():
+    cmd = f"{sys.executable} -m ritzedu campbell lee2002 --speeds 0:50:501 --json | head -c 100 >/dev/null"
+    p = subprocess.run(["bash", "-o", "pipefail", "-c", cmd], capture_output=True, text=True, timeout=120)
+    assert p.stderr == "" and p.returncode == 0
