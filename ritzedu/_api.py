@@ -116,7 +116,7 @@ def speed_grid(spec=None, max_speed=50.0, count=201):
         if top <= 0:
             raise AnalysisError(f"max_speed = {top!r}: must be positive")
         num = whole("count", count, 2, error=AnalysisError)
-        check_speeds(num, "count")
+        check_speeds(num, f"count = {num} (a grid from 0 to max_speed = {top:g})")
         return np.linspace(0.0, top, num)
     if isinstance(spec, str):
         parts = spec.split(":")
