@@ -90,7 +90,7 @@ CASES = [
     ("campbell speeds 0:1e300:5", lambda c: rz.campbell(c["system"], speeds="0:1e300:5"), "STOP"),
     ("campbell text speeds", lambda c: rz.campbell(c["system"], speeds=["a", "b"]), "speeds"),
     ("campbell speeds integer", lambda c: rz.campbell(c["system"], speeds=5), "speeds"),
-    ("campbell count beyond budget", lambda c: rz.campbell(c["system"], count=10**8), "RITZEDU_MAX_SPEEDS"),
+    ("campbell count beyond budget", lambda c: rz.campbell(c["system"], count=10**8), "RITZEDU_SPEEDS_LIMIT"),
     ("stability tolerance text", lambda c: rz.stability(c["system"], tolerance="x", count=5), "tolerance"),
     ("stability_map values text", lambda c: rz.stability_map(c["rotor"], "bearings[0].kyy", "ab", count=5,
                                                             terms=4), "values"),

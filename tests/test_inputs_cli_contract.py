@@ -135,24 +135,24 @@ def test_speeds_beyond_the_stated_maximum_are_refused(capsys):
     ("unbalance", "lee2002", "--at", "1", "--speeds", "0:10:100000000"),
 ])
 def test_sweeps_beyond_the_speed_budget_are_refused_before_allocating(capsys, argv):
-    line = refused(capsys, *argv, named="beyond the budget of 200000 speeds")
-    assert "RITZEDU_MAX_SPEEDS" in line
+    line = refused(capsys, *argv, named="beyond the limit of 200000 speeds")
+    assert "RITZEDU_SPEEDS_LIMIT" in line
 
 
 def test_a_model_with_10000_disks_is_refused_by_the_memory_budget(capsys, model):
     head, tail = LEE.format(shaft="", k="407.4").split("[[bearings]]", 1)
     disks = "".join(f"[[disks]]\nx = {i / 10000!r}\nmass_ratio = 0.01\n" for i in range(10000))
-    line = refused(capsys, "critical", model(head + disks + "[[bearings]]" + tail), named="memory budget")
-    assert "RITZEDU_MAX_MEMORY" in line and "--max-memory" in line
+    line = refused(capsys, "critical", model(head + disks + "[[bearings]]" + tail), named="memory limit")
+    assert "RITZEDU_MEMORY_LIMIT" in line and "--max-memory" in line
 
 
 def test_the_budgets_can_be_raised_or_lowered(capsys, monkeypatch):
     refused(capsys, "--max-speeds", "10", "campbell", "lee2002", "--speeds", "0:1:11", named="10 speeds")
-    monkeypatch.setenv("RITZEDU_MAX_SPEEDS", "5")
-    refused(capsys, "campbell", "lee2002", "--speeds", "0:1:11", named="budget of 5 speeds")
+    monkeypatch.setenv("RITZEDU_SPEEDS_LIMIT", "5")
+    refused(capsys, "campbell", "lee2002", "--speeds", "0:1:11", named="limit of 5 speeds")
     code, _, err = run(capsys, "--max-speeds", "20", "campbell", "lee2002", "--speeds", "0:1:11")
     assert code == 0 and err == ""
-    refused(capsys, "--max-memory", "1K", "modal", "lee2002", "--speed", "1", named="memory budget of 1 KiB")
+    refused(capsys, "--max-memory", "1K", "modal", "lee2002", "--speed", "1", named="memory limit of 1 KiB")
 
 
 # -- --plot and counts ------------------------------------------------------------------------------

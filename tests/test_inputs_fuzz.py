@@ -154,7 +154,7 @@ def run_main(capsys, argv):
 
 @pytest.fixture(autouse=True)
 def small_budget(monkeypatch):
-    monkeypatch.setenv("RITZEDU_MAX_SPEEDS", "300")
+    monkeypatch.setenv("RITZEDU_SPEEDS_LIMIT", "300")
 
 
 @FUZZ

@@ -121,9 +121,11 @@ def _parser():
     parser.add_argument("--traceback", action="store_true",
                         help="on an error, print the full Python traceback (for bug reports)")
     parser.add_argument("--max-memory", metavar="SIZE",
-                        help="memory budget of one analysis, e.g. 500M or 8G (default: RITZEDU_MAX_MEMORY or 2G)")
+                        help="memory limit of one analysis, e.g. 500M or 8G (default: RITZEDU_MEMORY_LIMIT or 2G)")
+    parser.add_argument("--max-work", metavar="FLOPS", type=positive_float,
+                        help="work limit in floating-point operations (default: RITZEDU_WORK_LIMIT or 2e12)")
     parser.add_argument("--max-speeds", metavar="N", type=positive_int,
-                        help="speeds per sweep (default: RITZEDU_MAX_SPEEDS or 200000)")
+                        help="speeds per sweep (default: RITZEDU_SPEEDS_LIMIT or 200000)")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
     for info in sorted(pkgutil.iter_modules(__path__), key=lambda m: m.name):
@@ -146,16 +148,22 @@ def main(argv=None) -> int:
     return run(lambda: _dispatch(argv), traceback="--traceback" in argv)
 
 
+_BUDGET_VARIABLES = ("RITZEDU_MEMORY_LIMIT", "RITZEDU_WORK_LIMIT", "RITZEDU_SPEEDS_LIMIT")
+
+
 def _set_budgets(args):
-    """--max-memory and --max-speeds override the environment for this run (ritzedu._budget)."""
+    """--max-memory, --max-work and --max-speeds override the environment for this run
+    (ritzedu.analysis.budget and ritzedu._budget read it)."""
     import os
 
     from .._budget import parse_size
 
     if args.max_memory is not None:
-        os.environ["RITZEDU_MAX_MEMORY"] = str(parse_size(args.max_memory))
+        os.environ["RITZEDU_MEMORY_LIMIT"] = str(parse_size(args.max_memory))
+    if args.max_work is not None:
+        os.environ["RITZEDU_WORK_LIMIT"] = repr(args.max_work)
     if args.max_speeds is not None:
-        os.environ["RITZEDU_MAX_SPEEDS"] = str(max(2, args.max_speeds))
+        os.environ["RITZEDU_SPEEDS_LIMIT"] = str(max(2, args.max_speeds))
 
 
 def _dispatch(argv):
@@ -163,7 +171,7 @@ def _dispatch(argv):
     import os
 
     args = _parser().parse_args([a for a in argv if a != "--traceback"])
-    saved = {k: os.environ.get(k) for k in ("RITZEDU_MAX_MEMORY", "RITZEDU_MAX_SPEEDS")}
+    saved = {k: os.environ.get(k) for k in _BUDGET_VARIABLES}
     try:
         _set_budgets(args)
         return int(args.func(args) or 0)

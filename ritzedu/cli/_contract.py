@@ -92,7 +92,7 @@ def run(command, traceback: bool = False) -> int:
         except MemoryError:
             _trace(traceback)
             _say("ritzedu: error: out of memory: use fewer terms or speeds, or a smaller model "
-                 "(the memory budget is set by RITZEDU_MAX_MEMORY)")
+                 "(the memory limit is set by RITZEDU_MEMORY_LIMIT or ritzedu --max-memory)")
             return 2
         except (CLIError, RitzeduError, ValueError, LookupError, OSError) as exc:
             _trace(traceback)
