@@ -11,7 +11,7 @@ for a very heavy disk, model the disk as the structure and the shaft as the atta
 """
 
 __all__ = ["MAX_SPEED", "MAX_KAPPA_PRIME", "MAX_RADIUS", "MAX_EXTERNAL_DAMPING", "MAX_INTERNAL_DAMPING",
-           "MAX_MASS_RATIO", "MAX_GYRATION", "MAX_COEFFICIENT", "SCALE_RANGE", "MAX_NAME_LENGTH"]
+           "MAX_MASS_RATIO", "MAX_GYRATION", "MAX_COEFFICIENT", "SCALE_RANGE", "MAX_NAME_LENGTH", "MAX_STATIONS"]
 
 #: largest spin speed Omega (units of 1/tau) of any analysis; the lee2002 critical speeds lie below 50
 MAX_SPEED = 1e6
@@ -34,3 +34,7 @@ MAX_COEFFICIENT = 1e12
 SCALE_RANGE = (1e-100, 1e100)
 #: longest name of a rotor, disk or bearing (characters)
 MAX_NAME_LENGTH = 200
+#: most disks and bearings of one rotor (together): each splits the quadrature, and the work of every
+#: eigen-solution's mode classification grows with the number of segments (1000 disks: about 40 s for
+#: ``ritzedu critical``; lee2002 has 3)
+MAX_STATIONS = 1000

@@ -89,7 +89,12 @@ class Result:
 
     # -- derived ---------------------------------------------------------------
     def table(self, rows: int | None = None) -> str:
-        """The result as a plain-text table (all rows, or the first ``rows``)."""
+        """The result as a plain-text table (all rows, or the first ``rows`` >= 0)."""
+        if rows is not None:
+            from ._validate import whole
+            from .errors import UsageError
+
+            rows = whole("rows", rows, 0, error=UsageError)
         body = self._rows()
         return text_table(self._columns(), body if rows is None else body[:rows])
 

@@ -100,7 +100,7 @@ CASES = [
     ("critical_speeds branch -1", lambda c: c["camp"].critical_speeds(branches=[-1]), "branches"),
     ("campbell to_dict branch -3", lambda c: c["camp"].to_dict(branches=[-3]), "branches"),
     ("branch_whirl 99", lambda c: c["camp"].branch_whirl(99), "branch"),
-    ("modal table -1", lambda c: c["modal"].table(-1), "count"),
+    ("modal table -1", lambda c: c["modal"].table(-1), "rows"),
     ("mode_shape x 1.5", lambda c: rz.mode_shape(c["system"], 1.0, x=1.5), "x = 1.5"),
     ("mode_shape x text", lambda c: rz.mode_shape(c["system"], 1.0, x="a"), "x"),
     ("mode_shape normalize", lambda c: rz.mode_shape(c["system"], 1.0, normalize="x"), "normalize"),

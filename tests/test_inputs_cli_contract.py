@@ -139,10 +139,14 @@ def test_sweeps_beyond_the_speed_budget_are_refused_before_allocating(capsys, ar
     assert "RITZEDU_SPEEDS_LIMIT" in line
 
 
-def test_a_model_with_10000_disks_is_refused_by_the_memory_budget(capsys, model):
+def test_a_model_with_10000_disks_is_refused_naming_the_limit(capsys, model):
     head, tail = LEE.format(shaft="", k="407.4").split("[[bearings]]", 1)
     disks = "".join(f"[[disks]]\nx = {i / 10000!r}\nmass_ratio = 0.01\n" for i in range(10000))
-    line = refused(capsys, "critical", model(head + disks + "[[bearings]]" + tail), named="memory limit")
+    refused(capsys, "critical", model(head + disks + "[[bearings]]" + tail), named="limit of 1000 together")
+
+
+def test_an_assembly_beyond_the_memory_limit_is_refused_before_allocating(capsys):
+    line = refused(capsys, "--max-memory", "100K", "modal", "lee2002", "--speed", "1", named="memory limit")
     assert "RITZEDU_MEMORY_LIMIT" in line and "--max-memory" in line
 
 

@@ -266,6 +266,9 @@ class Rotor:
             if isinstance(value, (str, bytes, Mapping)) or not hasattr(value, "__iter__"):
                 raise ModelError(f"{key} = {_show(value)}: expected a sequence of {key[:-1].capitalize()}s")
             object.__setattr__(self, key, tuple(value))
+        if len(self.disks) + len(self.bearings) > limits.MAX_STATIONS:
+            raise ModelError(f"disks and bearings: {len(self.disks)} disks and {len(self.bearings)} bearings, "
+                             f"beyond the limit of {limits.MAX_STATIONS} together (see ritzedu.limits.MAX_STATIONS)")
         for i, d in enumerate(self.disks):
             if not isinstance(d, Disk):
                 raise ModelError(f"disks[{i}] = {d!r}: expected a Disk")
