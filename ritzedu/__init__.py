@@ -63,7 +63,7 @@ _LAZY = {
     "Parameter": "ritzedu.bearings",
 }
 _SUBMODULES = {"model", "bases", "bearings", "assembly", "analysis", "response", "plotting", "registry",
-               "errors", "cli", "tables", "testing", "widgets", "fem"}
+               "errors", "cli", "tables", "testing", "widgets", "fem", "limits"}
 
 __all__ = sorted(_LAZY) + ["__version__"]
 
