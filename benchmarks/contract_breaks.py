@@ -37,6 +37,7 @@ transverse_gyration = 0.05164
 {disk_extra}
 [[bearings]]
 x = 0.0
+model = "linear"
 kyy = {k}
 kzz = 651.9
 cyy = 5.093
@@ -44,6 +45,7 @@ czz = 5.093
 {bearing_extra}
 [[bearings]]
 x = 0.5
+model = "linear"
 kyy = 407.4
 kzz = 651.9
 """
@@ -53,6 +55,7 @@ SI = """units = "SI"
 {shaft}
 [[bearings]]
 x = 0.0
+model = "linear"
 kyy = 1e6
 kzz = 1e6
 """
@@ -90,7 +93,7 @@ def cases(tmp: Path):
     yield "SI bearings = 5", ["critical", "MODEL"], si().split("[[bearings]]")[0].replace(
         'units = "SI"', 'units = "SI"\nbearings = 5'), "refused"
     yield "tabulated file = 5", ["critical", "MODEL"], lee(bearing_extra="")[:0] + lee().replace(
-        "x = 0.5\n", 'x = 0.5\nmodel = "tabulated"\nfile = 5\n', 1), "refused"
+        'x = 0.5\nmodel = "linear"\n', 'x = 0.5\nmodel = "tabulated"\nfile = 5\n', 1), "refused"
     yield "non-UTF-8 file", ["critical", "MODEL"], lee().replace("lee2002", "lee\xe9").encode("latin-1"), "names-file"
     yield "UTF-8 BOM", ["critical", "MODEL"], b"\xef\xbb\xbf" + lee().encode(), "ok"
     yield "directory as model", ["critical", str(tmp)], None, "says-directory"

@@ -24,10 +24,12 @@ polar_gyration = 0.07303
 transverse_gyration = 0.05164
 [[bearings]]
 x = 0.0
+model = "linear"
 kyy = {k}
 kzz = 651.9
 [[bearings]]
 x = 0.5
+model = "linear"
 kyy = 407.4
 kzz = 651.9
 """
@@ -41,6 +43,7 @@ density = 7800.0
 poisson_ratio = 0.3
 [[bearings]]
 x = 0.0
+model = "linear"
 kyy = 1e6
 kzz = 1e6
 """

@@ -32,7 +32,7 @@ EXAMPLES["si.toml"] = {"units": "SI", "name": "si",
                        "shaft": {"length": 1.0, "diameter": 0.05, "youngs_modulus": 2.1e11, "density": 7800.0,
                                  "poisson_ratio": 0.3},
                        "disks": [{"x": 0.5, "mass": 5.0, "polar_inertia": 0.01, "transverse_inertia": 0.005}],
-                       "bearings": [{"x": 0.0, "kyy": 1e6, "kzz": 1e6}, {"x": 1.0, "model": "isotropic", "k": 1e6}]}
+                       "bearings": [{"x": 0.0, "model": "linear", "kyy": 1e6, "kzz": 1e6}, {"x": 1.0, "model": "isotropic", "k": 1e6}]}
 
 FUZZ = settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow,
                                                                         HealthCheck.function_scoped_fixture])

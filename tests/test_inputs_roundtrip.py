@@ -111,7 +111,7 @@ def test_names_that_no_file_line_can_hold_are_refused_where_they_are_given(name,
 @pytest.mark.parametrize("table", ["disks", "bearings"])
 def test_a_name_that_is_not_text_is_refused_in_a_model_file(text, table):
     body = "[shaft]\nkappa_prime = 2738.0\nradius = 0.025\n"
-    item = "[[disks]]\nx = 0.5\nmass_ratio = 1.0\n" if table == "disks" else "[[bearings]]\nx = 0.5\nkyy = 1.0\n"
+    item = "[[disks]]\nx = 0.5\nmass_ratio = 1.0\n" if table == "disks" else "[[bearings]]\nx = 0.5\nmodel = 'linear'\nkyy = 1.0\n"
     with pytest.raises(rz.errors.ModelFileError, match=rf"{table}\[0\]\.name = .*expected a string"):
         rz.loads(body + item + text + "\n")
 
