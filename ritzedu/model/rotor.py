@@ -111,7 +111,7 @@ class Bearing:
     """
 
     x: float
-    model: str = "linear"
+    model: str = None  # required: a registered name (checked below), never silently "linear"
     params: dict = field(default_factory=dict)
     name: str = ""
 
@@ -119,14 +119,14 @@ class Bearing:
         self._check("bearing")
 
     def _check(self, where):
+        from ..bearings import resolve
+
         object.__setattr__(self, "x", unit_interval(f"{where}.x", self.x))
-        if not isinstance(self.model, str) or not self.model:
-            raise ModelError(f"{where}.model = {self.model!r}: expected a registered bearing model name")
         _name(f"{where}.name", self.name)
         if not isinstance(self.params, Mapping):
             raise ModelError(f"{where}.params = {_show(self.params)}: expected a mapping of parameter names "
                              "to values")
-        cls = self.model_class()
+        cls = resolve(where, self.model)
         label = f"{where} (model {self.model!r})"
         params = cls.validate(dict(self.params), label)
         for key, value in params.items():
