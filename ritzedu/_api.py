@@ -26,6 +26,7 @@ import numpy as np
 
 from ._validate import _show, finite, limit_text, whole
 from .errors import AnalysisError, UsageError
+from .limits import MAX_SPEED
 from .results import DEFAULT_BASIS, DEFAULT_TERMS
 
 __all__ = ["as_system", "check_keywords", "speed_grid", "speed", "station", "stations", "index",
@@ -96,8 +97,6 @@ def as_system(model, basis=DEFAULT_BASIS, terms=DEFAULT_TERMS, **assembly):
 
 def speed(value, field="speed"):
     """A spin speed Omega: a finite number in [0, limits.MAX_SPEED] (dimensionless)."""
-    from .limits import MAX_SPEED
-
     value = finite(field, value, AnalysisError)
     if not 0.0 <= value <= MAX_SPEED:
         raise AnalysisError(f"{field} = {value!r}: expected a speed from 0 to {limit_text(MAX_SPEED)} "
@@ -105,11 +104,17 @@ def speed(value, field="speed"):
     return value
 
 
-def speed_grid(spec=None, max_speed=50.0, count=201):
+def speed_grid(spec=None, max_speed=50.0, count=201, before=None):
     """Speeds (1-D float array) from ``"START:STOP:COUNT"``, an increasing 1-D sequence, or (``spec``
-    None) ``linspace(0, max_speed, count)``. Every speed lies in [0, limits.MAX_SPEED]; the count is
-    checked against the sweep budget before the grid is made."""
-    from ._budget import check_speeds
+    None) ``linspace(0, max_speed, count)``. Every speed lies in [0, limits.MAX_SPEED]; before the
+    grid is made its count is passed to ``before(count)`` (e.g. the analysis's own memory and work
+    check), then checked against the speeds-per-sweep budget."""
+    from ._budget import check_speeds as budget
+
+    def check_speeds(num, what):
+        if before is not None:
+            before(num)
+        budget(num, what)
 
     if spec is None:
         top = speed(max_speed, "max_speed")
@@ -142,18 +147,12 @@ def speed_grid(spec=None, max_speed=50.0, count=201):
         raise UsageError(f"speeds: expected a 1-D sequence of speeds, got an array of shape {speeds.shape}")
     if speeds.size < 1 or not np.all(np.isfinite(speeds)) or np.any(speeds < 0):
         raise AnalysisError("speeds: expected finite, non-negative speeds")
-    if speeds.max() > _max_speed():
-        raise AnalysisError(f"speeds: {speeds.max()!r} is beyond the limit {limit_text(_max_speed())} "
+    if speeds.max() > MAX_SPEED:
+        raise AnalysisError(f"speeds: {float(speeds.max())!r} is beyond the limit {limit_text(MAX_SPEED)} "
                             "(dimensionless; see ritzedu.limits.MAX_SPEED)")
     if np.any(np.diff(speeds) <= 0):
         raise AnalysisError("speeds: expected strictly increasing speeds")
     return speeds
-
-
-def _max_speed():
-    from .limits import MAX_SPEED
-
-    return MAX_SPEED
 
 
 def station(x, field="x"):

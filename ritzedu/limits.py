@@ -28,8 +28,10 @@ MAX_MASS_RATIO = 1e6
 #: largest disk radius of gyration (polar or transverse) scaled by L
 MAX_GYRATION = 10.0
 #: largest magnitude of any number a bearing model takes (stiffness k L^3/EI, damping c L^3/(tau EI),
-#: speeds and the rest); lee2002's bearings are about 400 to 650
-MAX_COEFFICIENT = 1e12
+#: speeds and the rest); lee2002's bearings are about 400 to 650. Below this limit the matrices stay
+#: finite; whether their eigen-solution can be trusted (a stiff bearing with a global basis loses the
+#: shaft's terms in round-off) is checked by the analysis, which names the remedy
+MAX_COEFFICIENT = 1e20
 #: (smallest, largest) dimensional scale tau [s], length [m], flexural rigidity [N m^2]
 SCALE_RANGE = (1e-100, 1e100)
 #: longest name of a rotor, disk or bearing (characters)

@@ -197,19 +197,20 @@ def test_absurd_damping_is_refused_not_reported(c_e, capfd):
     DLASCL message or numpy's RuntimeWarning on the terminal."""
     import warnings
 
-    rotor = with_internal_damping(rz.load("lee2002"), eta=0.0, c_e=c_e)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        with pytest.raises(rz.errors.AnalysisError, match="damping|infinite"):
+        # refused where the value is given (ritzedu.limits: ModelError naming the field), or by the analysis
+        with pytest.raises((rz.errors.ModelError, rz.errors.AnalysisError), match="damping|infinite"):
+            rotor = with_internal_damping(rz.load("lee2002"), eta=0.0, c_e=c_e)
             rz.campbell(rz.assemble(rotor, "free-free-eb", 10), max_speed=50.0, count=11)
     out, err = capfd.readouterr()
     assert "DLASCL" not in out + err and "RuntimeWarning" not in err
 
 
 def test_non_finite_matrices_are_named_before_lapack(capfd):
-    system = rz.assemble(stiff_bearings(1e308), "free-free-eb", 6)
-    with pytest.raises(rz.errors.AnalysisError, match=r"bearings\[0\]"):
-        rz.modal(system, 1.0)
+    # refused where the value is given (ritzedu.limits: ModelError naming the parameter), or by the analysis
+    with pytest.raises((rz.errors.ModelError, rz.errors.AnalysisError), match=r"bearings\[0\]|kyy = 1e\+308"):
+        rz.modal(rz.assemble(stiff_bearings(1e308), "free-free-eb", 6), 1.0)
     out, err = capfd.readouterr()
     assert "DLASCL" not in out + err
 

@@ -119,7 +119,8 @@ def test_a_directory_is_reported_as_a_directory(capsys, tmp_path):
 # -- silently wrong answers: values refused with the item and the limit named ----------------------
 @pytest.mark.parametrize("shaft, k, named", [
     ("external_damping = 1e308", "407.4", "shaft.external_damping = 1e+308: beyond the limit 1e6"),
-    ("", "1e18", "kyy = 1e+18: beyond the limit 1e12"),
+    ("", "1e22", "kyy = 1e+22: beyond the limit 1e20"),
+    ("", "1e18", "piecewise-legendre"),  # finite matrices, but an untrustworthy eigen-solution (the core)
     ("internal_damping = 1e30", "407.4", "internal_damping"),
 ])
 def test_values_that_overflow_are_refused_naming_item_and_limit(capsys, model, shaft, k, named):
@@ -138,8 +139,9 @@ def test_speeds_beyond_the_stated_maximum_are_refused(capsys):
     ("unbalance", "lee2002", "--at", "1", "--speeds", "0:10:100000000"),
 ])
 def test_sweeps_beyond_the_speed_budget_are_refused_before_allocating(capsys, argv):
-    line = refused(capsys, *argv, named="beyond the limit of 200000 speeds")
-    assert "RITZEDU_SPEEDS_LIMIT" in line
+    # the analysis's memory and work limits, or the speeds-per-sweep limit, whichever is met first
+    line = refused(capsys, *argv, named="beyond the")
+    assert any(v in line for v in ("RITZEDU_MEMORY_LIMIT", "RITZEDU_WORK_LIMIT", "RITZEDU_SPEEDS_LIMIT"))
 
 
 def test_a_model_with_10000_disks_is_refused_naming_the_limit(capsys, model):

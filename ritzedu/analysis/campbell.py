@@ -37,10 +37,11 @@ def speed_grid(spec=None, max_speed=50.0, count=201, system=None):
     from .._api import speed_grid as grid
     from .budget import check_sweep
 
-    speeds = grid(spec, max_speed, count)
-    if system is not None:
-        check_sweep(f"a sweep of {speeds.size} speeds on {system.n} coordinates", speeds.size, system.n)
-    return speeds
+    def check(num):
+        if system is not None:
+            check_sweep(f"a sweep of {num} speeds on {system.n} coordinates", num, system.n)
+
+    return grid(spec, max_speed, count, before=check)
 
 
 class CampbellResult(Result, EigenvalueQuantities):

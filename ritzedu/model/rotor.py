@@ -105,7 +105,7 @@ class Bearing:
 
     ``params`` are completed with the model's defaults and checked on
     construction, and kept as a read-only mapping; every number in them is at most
-    limits.MAX_COEFFICIENT (1e12) in magnitude (a rigid support is an end condition,
+    limits.MAX_COEFFICIENT (1e20) in magnitude (a rigid support is an end condition,
     not a huge bearing). :meth:`model_instance` gives the :class:`BearingModel`.
     ``name``: printable text (limits.MAX_NAME_LENGTH characters).
     """
