@@ -9,9 +9,8 @@ expects a ritzedu error (or, for the round trips, equality).
     OPENBLAS_NUM_THREADS=1 python benchmarks/contract_breaks.py [-v] [--api]
 
 Measured (61 cases: 35 CLI, 26 API): at bdf1e1c (before issue 11) 48 breaks (CLI 28, API 20);
-on branch inputs 1 (the API ``ModalResult.to_dict`` of a free shaft, issue 10 item 4, whose fix
-is the analysis core's; its CLI JSON is strict). To measure another tree, run the script from
-that tree's folder with ``PYTHONPATH`` pointing at it.
+on branch inputs (merged with core, plugins and main) 0. To measure another tree, run the
+script from that tree's folder with ``PYTHONPATH`` pointing at it.
 """
 
 from __future__ import annotations
