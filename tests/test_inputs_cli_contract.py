@@ -127,8 +127,11 @@ def test_values_that_overflow_are_refused_naming_item_and_limit(capsys, model, s
     refused(capsys, "critical", model(LEE.format(shaft=shaft, k=k)), named=named)
 
 
-def test_speeds_beyond_the_stated_maximum_are_refused(capsys):
-    line = refused(capsys, "campbell", "lee2002", "--speeds", "0:1e300:5", named="STOP")
+@pytest.mark.parametrize("argv", [("campbell", "lee2002", "--speeds", "0:1e300:5"),
+                                  ("unbalance", "lee2002", "--at", "1", "--speeds", "0:1e300"),
+                                  ("unbalance", "lee2002", "--at", "1", "--speeds", "0:1e300:5")])
+def test_speeds_beyond_the_stated_maximum_are_refused(capsys, argv):
+    line = refused(capsys, *argv, named="STOP")
     assert "1e6" in line and "MAX_SPEED" in line
 
 

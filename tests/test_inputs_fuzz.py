@@ -6,7 +6,8 @@ numbers, odd strings, deep nesting, broken bytes) and random argument lists, run
 * exit 0 or 2, or 1 only with "ritzedu: internal error: ...";
 * stderr: lines that all start with "ritzedu: ", at most one of them not a warning, and exactly
   one line (the error) when the exit status is not 0; never a traceback;
-* with --json and exit 0, stdout is strict JSON (no NaN or Infinity).
+* with exit 0, no numpy RuntimeWarning (overflow, invalid value) was raised on the way, and with
+  --json stdout is strict JSON (no NaN or Infinity).
 
 Bounded in time: small models (N <= 6), small sweeps, and a sweep budget of 300 speeds so that a
 huge request is refused at once; the number of examples is capped.
@@ -137,6 +138,8 @@ def check_contract(code, out, err, argv):
     assert all(line.startswith("ritzedu: ") for line in lines), err
     assert len([ln for ln in lines if not ln.startswith("ritzedu: warning: ")]) <= 1, err
     if code == 0:
+        # numerical trouble (overflow, NaN) in an answer given with exit 0 is a silently wrong answer
+        assert "RuntimeWarning" not in err, err
         if "--json" in argv:
             json.loads(out, parse_constant=lambda c: pytest.fail(f"not strict JSON: {c}"))
     elif code == 2:
@@ -170,7 +173,7 @@ def test_malformed_model_files_keep_the_contract(tmp_path, capsys, text, command
 ARGUMENTS = st.sampled_from([
     "lee2002", "crosscoupled", "nope", "", "-", "--json", "--terms", "0", "-1", "3", "6", "1e9", "abc",
     "--basis", "legendre", "piecewise-legendre", "nope", "--speeds", "0:5:3", "5:0:3", "0:1e300:5", "a:b:c",
-    "0:5:1", "0:5:10000000", "0:5", "--speed", "nan", "inf", "1e300", "2", "--max-speed", "1e6", "--modes",
+    "0:5:1", "0:5:10000000", "0:5", "0:1e300", "1e300:1e301", "--speed", "nan", "inf", "1e300", "2", "--max-speed", "1e6", "--modes",
     "--branches", "--count", "--at", "1.5", "0.5", "--plot", "/nonexistent/x.png", "--orders", "0", "1,2", "x",
     "--method", "modal", "--eccentricity", "--scale-damping", "--estimate", "--max-memory",
     "1K", "--max-speeds", "--help", "--version", "\x00", "é",
