@@ -250,12 +250,11 @@ def _adaptive_range(speeds):
         start, stop = (finite("speeds", s, AnalysisError) for s in speeds)
     else:
         return None
+    if not (0 <= start < stop) or not np.isfinite(stop):
+        raise AnalysisError(f"speeds = {speeds!r}: an adaptive sweep needs 0 <= start < stop")
     from .._api import speed
 
-    start, stop = speed(start, "speeds START"), speed(stop, "speeds STOP")  # within limits.MAX_SPEED
-    if not start < stop:
-        raise AnalysisError(f"speeds = {speeds!r}: an adaptive sweep needs 0 <= start < stop")
-    return start, stop
+    return speed(start, "speeds START"), speed(stop, "speeds STOP")  # within limits.MAX_SPEED
 
 
 def unbalance_response(model, speeds, unbalances=None, eccentricity=1e-3, method="direct", modes=None,
