@@ -70,7 +70,7 @@ def run_critical(args):
         cs = amplification_from_response(cs, at=args.at)
         sources = amplification_sources(cs)
     if args.estimate:
-        from ..analysis.estimate import estimate_critical_speeds
+        from ..convergence.estimate import estimate_critical_speeds
 
         cs = estimate_critical_speeds(system, cs)
     if args.json:
