@@ -19,12 +19,9 @@ range; each names the argument and what would be right.
 
 from __future__ import annotations
 
-import difflib
-import sys
-
 import numpy as np
 
-from ._validate import _show, finite, limit_text, whole
+from ._validate import _show, check_keywords, finite, index, limit_text, stations, whole  # noqa: F401
 from .errors import AnalysisError, UsageError
 from .limits import MAX_SPEED
 from .results import DEFAULT_BASIS, DEFAULT_TERMS
@@ -34,38 +31,6 @@ __all__ = ["as_system", "check_keywords", "speed_grid", "speed", "station", "sta
 
 #: keywords of :func:`ritzedu.assemble` besides the rotor (they only apply when assembling)
 ASSEMBLY_KEYWORDS = ("basis", "terms", "rotation_basis", "rotation_terms", "points")
-
-
-def _entry(frame):
-    """(name, parameter names) of the outermost public ritzedu function on the call stack from
-    ``frame`` up: the one the user called; its keywords (and those of the public functions it
-    passes its keywords on to) are the valid ones."""
-    name, params = None, set()
-    while frame is not None:
-        module = frame.f_globals.get("__name__", "")
-        if not module.startswith("ritzedu.") or module.startswith(("ritzedu.cli", "ritzedu.widgets")):
-            break
-        code = frame.f_code
-        if not code.co_name.startswith("_"):
-            args = code.co_varnames[: code.co_argcount + code.co_kwonlyargcount]
-            params.update(a for a in args if not a.startswith("_") and a not in ("self", "cls", "model"))
-            name = code.co_qualname
-        frame = frame.f_back
-    return name, params
-
-
-def check_keywords(kwargs: dict, allowed=()) -> None:
-    """Refuse keywords not in ``allowed``, naming the function the user called and its keywords."""
-    unknown = [k for k in kwargs if k not in allowed]
-    if not unknown:
-        return
-    name, params = _entry(sys._getframe(1))
-    valid = sorted(params | set(allowed))
-    key = unknown[0]
-    close = difflib.get_close_matches(key, valid, n=1)
-    hint = f" (did you mean {close[0]!r}?)" if close else ""
-    raise UsageError(f"{name or 'this function'}() got an unexpected keyword {key!r}{hint}; "
-                     f"valid keywords: {', '.join(valid)}")
 
 
 def as_system(model, basis=DEFAULT_BASIS, terms=DEFAULT_TERMS, **assembly):
@@ -161,25 +126,3 @@ def station(x, field="x"):
     if not 0.0 <= value <= 1.0:
         raise AnalysisError(f"{field} = {value!r}: expected a station in [0, 1] (dimensionless position x/L)")
     return value
-
-
-def stations(x, field="x"):
-    """Stations x = X/L in [0, 1]: a float array of ``x``'s shape (a scalar gives a 0-d array)."""
-    try:
-        values = np.asarray(x, dtype=float)
-    except (TypeError, ValueError):
-        raise UsageError(f"{field} = {_show(x)}: expected a station in [0, 1] or an array of them") from None
-    bad = ~((values >= 0.0) & (values <= 1.0))
-    if np.any(bad):
-        raise AnalysisError(f"{field} = {float(values[bad].flat[0])!r}: expected stations in [0, 1] "
-                            "(dimensionless position x/L)")
-    return values
-
-
-def index(value, size, field="index", what="entries"):
-    """A 0-based index into ``size`` entries (negative indices refused: they would count from the end)."""
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
-        raise UsageError(f"{field} = {_show(value)}: expected a whole number from 0 to {size - 1}")
-    if not 0 <= value < size:
-        raise AnalysisError(f"{field} = {value!r}: expected 0 to {size - 1} (there are {size} {what})")
-    return int(value)

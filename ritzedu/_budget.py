@@ -1,6 +1,5 @@
-"""Cost checks made by the input layer before it allocates: assembly memory and speeds per sweep.
-
-The limits are those of :mod:`ritzedu.analysis.budget` (one place for them):
+"""The budgets (one place for the limits) and the cost checks of the input layer: assembly memory
+and speeds per sweep. :mod:`ritzedu.analysis.budget` estimates and checks the sweeps themselves.
 
 * memory: ``MEMORY_LIMIT`` (2 GiB; environment variable ``RITZEDU_MEMORY_LIMIT`` in bytes,
   ``ritzedu --max-memory 8G`` on the command line, or ``budget.set_limits(memory=...)``);
@@ -18,8 +17,43 @@ import os
 
 from .errors import BudgetError
 
-__all__ = ["DEFAULT_SPEEDS_LIMIT", "max_memory", "max_speeds", "check_memory", "check_speeds", "parse_size",
-           "format_size", "assembly_bytes"]
+__all__ = ["MEMORY_LIMIT", "WORK_LIMIT", "limits", "set_limits", "DEFAULT_SPEEDS_LIMIT", "max_memory", "max_speeds",
+           "check_memory", "check_speeds", "parse_size", "format_size", "assembly_bytes"]
+
+#: memory limit of one analysis, bytes (2 GiB; RITZEDU_MEMORY_LIMIT)
+MEMORY_LIMIT = 2 * 2 ** 30
+#: work limit of one analysis, floating-point operations (a few minutes on one core; RITZEDU_WORK_LIMIT)
+WORK_LIMIT = 2e12
+_session = {}
+
+
+def _env(name, default):
+    text = os.environ.get(name)
+    if text is None:
+        return default
+    try:
+        value = float(text)
+    except ValueError:
+        raise BudgetError(f"environment variable {name} = {text!r}: expected a number") from None
+    if not value > 0:
+        raise BudgetError(f"environment variable {name} = {text!r}: expected a number > 0")
+    return value
+
+
+def limits():
+    """``(memory bytes, work flops)`` in force: :func:`set_limits`, else the environment, else the defaults."""
+    return (_session.get("memory", _env("RITZEDU_MEMORY_LIMIT", MEMORY_LIMIT)),
+            _session.get("work", _env("RITZEDU_WORK_LIMIT", WORK_LIMIT)))
+
+
+def set_limits(memory=None, work=None):
+    """Set the session's limits (bytes, flops); ``None`` keeps the current one."""
+    for key, value in (("memory", memory), ("work", work)):
+        if value is not None:
+            if not float(value) > 0:
+                raise BudgetError(f"{key} = {value!r}: expected a number > 0")
+            _session[key] = float(value)
+
 
 #: speeds of one sweep (a Campbell diagram, a response curve, a critical-speed search grid)
 DEFAULT_SPEEDS_LIMIT = 200_000
@@ -48,9 +82,7 @@ def format_size(nbytes: float) -> str:
 
 
 def max_memory() -> float:
-    """The memory budget in bytes (:func:`ritzedu.analysis.budget.limits`)."""
-    from .analysis.budget import limits
-
+    """The memory budget in bytes (:func:`limits`)."""
     return limits()[0]
 
 

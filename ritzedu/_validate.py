@@ -4,12 +4,15 @@ Each takes the field's name (as the user would write it, e.g. ``"disks[1].x"`` o
 the value and the error class to raise, and returns the checked value.
 """
 
+import difflib
 import math
+import sys
 from numbers import Integral, Real
 
-from .errors import ModelError
+from .errors import AnalysisError, ModelError, UsageError
 
-__all__ = ["finite", "positive", "nonnegative", "unit_interval", "at_most", "whole", "name", "text"]
+__all__ = ["finite", "positive", "nonnegative", "unit_interval", "at_most", "whole", "name", "text",
+           "check_keywords", "stations", "index"]
 
 
 def finite(field, value, error=ModelError):
@@ -102,3 +105,61 @@ def _show(value, width=60):
     except (ValueError, RecursionError):  # e.g. int too large to print, or deep nesting
         text = f"<{type(value).__name__}>"
     return text if len(text) <= width else text[: width - 12] + f"... ({len(text)} chars)"
+
+
+def _entry(frame):
+    """(name, parameter names) of the outermost public ritzedu function on the call stack from
+    ``frame`` up: the one the user called; its keywords (and those of the public functions it
+    passes its keywords on to) are the valid ones."""
+    name, params = None, set()
+    while frame is not None:
+        module = frame.f_globals.get("__name__", "")
+        if not module.startswith("ritzedu.") or module.startswith(("ritzedu.cli", "ritzedu.widgets")):
+            break
+        code = frame.f_code
+        if not code.co_name.startswith("_"):
+            args = code.co_varnames[: code.co_argcount + code.co_kwonlyargcount]
+            params.update(a for a in args if not a.startswith("_") and a not in ("self", "cls", "model"))
+            name = code.co_qualname
+        frame = frame.f_back
+    return name, params
+
+
+def check_keywords(kwargs: dict, allowed=()) -> None:
+    """Refuse keywords not in ``allowed``, naming the function the user called and its keywords."""
+    unknown = [k for k in kwargs if k not in allowed]
+    if not unknown:
+        return
+    name, params = _entry(sys._getframe(1))
+    valid = sorted(params | set(allowed))
+    key = unknown[0]
+    close = difflib.get_close_matches(key, valid, n=1)
+    hint = f" (did you mean {close[0]!r}?)" if close else ""
+    raise UsageError(f"{name or 'this function'}() got an unexpected keyword {key!r}{hint}; "
+                     f"valid keywords: {', '.join(valid)}")
+
+
+def stations(x, field="x"):
+    """Stations x = X/L in [0, 1]: a float array of ``x``'s shape (a scalar gives a 0-d array)."""
+    import numpy as np
+
+    try:
+        values = np.asarray(x, dtype=float)
+    except (TypeError, ValueError):
+        raise UsageError(f"{field} = {_show(x)}: expected a station in [0, 1] or an array of them") from None
+    bad = ~((values >= 0.0) & (values <= 1.0))
+    if np.any(bad):
+        raise AnalysisError(f"{field} = {float(values[bad].flat[0])!r}: expected stations in [0, 1] "
+                            "(dimensionless position x/L)")
+    return values
+
+
+def index(value, size, field="index", what="entries"):
+    """A 0-based index into ``size`` entries (negative indices refused: they would count from the end)."""
+    import numpy as np
+
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+        raise UsageError(f"{field} = {_show(value)}: expected a whole number from 0 to {size - 1}")
+    if not 0 <= value < size:
+        raise AnalysisError(f"{field} = {value!r}: expected 0 to {size - 1} (there are {size} {what})")
+    return int(value)

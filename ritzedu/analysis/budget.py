@@ -15,47 +15,16 @@ or :func:`set_limits` in a session. Argument validators may import these names.
 
 from __future__ import annotations
 
-import os
-
+# the limits themselves live below every layer (ritzedu._budget), so that the input checks of the
+# model and assembly layers read the same numbers without importing the analysis layer
+from .._budget import MEMORY_LIMIT, WORK_LIMIT, limits, set_limits  # noqa: F401
 from ..errors import BudgetError  # one class for every budget refusal (also ritzedu._budget)
 
 __all__ = ["MEMORY_LIMIT", "WORK_LIMIT", "EIG_FLOPS", "BudgetError", "limits", "set_limits",
            "check_memory", "check_work", "check_sweep", "sweep_bytes", "sweep_flops"]
 
-MEMORY_LIMIT = 2 * 2 ** 30
-WORK_LIMIT = 2e12
 #: flops of one dense nonsymmetric eigen-decomposition of size m with vectors, per m^3
 EIG_FLOPS = 25.0
-
-_session = {}
-
-
-def _env(name, default):
-    text = os.environ.get(name)
-    if text is None:
-        return default
-    try:
-        value = float(text)
-    except ValueError:
-        raise BudgetError(f"environment variable {name} = {text!r}: expected a number") from None
-    if not value > 0:
-        raise BudgetError(f"environment variable {name} = {text!r}: expected a number > 0")
-    return value
-
-
-def limits():
-    """``(memory bytes, work flops)`` in force: :func:`set_limits`, else the environment, else the defaults."""
-    return (_session.get("memory", _env("RITZEDU_MEMORY_LIMIT", MEMORY_LIMIT)),
-            _session.get("work", _env("RITZEDU_WORK_LIMIT", WORK_LIMIT)))
-
-
-def set_limits(memory=None, work=None):
-    """Set the session's limits (bytes, flops); ``None`` keeps the current one."""
-    for key, value in (("memory", memory), ("work", work)):
-        if value is not None:
-            if not float(value) > 0:
-                raise BudgetError(f"{key} = {value!r}: expected a number > 0")
-            _session[key] = float(value)
 
 
 def check_memory(what, nbytes):

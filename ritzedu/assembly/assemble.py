@@ -66,7 +66,7 @@ def assemble(rotor, basis=DEFAULT_BASIS, terms: int = DEFAULT_TERMS, rotation_ba
     enough points per segment to integrate every product exactly (polynomials)
     or to round-off (transcendental functions).
     """
-    from .._api import check_keywords
+    from .._validate import check_keywords
     from ..model import Rotor
 
     check_keywords(unknown)

@@ -465,7 +465,7 @@ class RitzSystem:
     # -- fields ------------------------------------------------------------------------
     def field_values(self, x, fieldname: str):
         """Basis values of ``fieldname`` at ``x`` (stations in [0, 1]): shape ``np.shape(x) + (n_field,)``."""
-        from .._api import stations
+        from .._validate import stations
 
         if fieldname not in self.bases:
             raise AnalysisError(f"field = {fieldname!r}: expected one of {', '.join(self.bases)}")

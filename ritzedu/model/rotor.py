@@ -288,14 +288,14 @@ class Rotor:
         """A copy with some fields changed (``dataclasses.replace``)."""
         from dataclasses import fields
 
-        from .._api import check_keywords
+        from .._validate import check_keywords
 
         check_keywords(changes, [f.name for f in fields(self)])
         return replace(self, **changes)
 
     def with_bearing(self, index: int, **params) -> "Rotor":
         """A copy with bearing ``index``'s (0-based) parameters updated."""
-        from .._api import index as checked
+        from .._validate import index as checked
 
         index = checked(index, len(self.bearings), "index", "bearings")
         bearings = list(self.bearings)
