@@ -73,7 +73,7 @@ _LAZY = {
     "StudyResult": "ritzedu.studies",
 }
 _SUBMODULES = {"model", "bases", "bearings", "assembly", "analysis", "response", "plotting", "registry",
-               "errors", "cli", "tables", "testing", "widgets", "fem", "convergence", "studies"}
+               "errors", "cli", "tables", "testing", "widgets", "fem", "convergence", "studies", "limits"}
 
 __all__ = sorted(_LAZY) + ["__version__"]
 

@@ -227,15 +227,15 @@ def test_a_session_name_shadowing_an_installed_plugin_warns_once_and_keeps_it_re
     assert reg.entry("cheb").distribution == registry.SESSION
 
 
-def test_the_cli_prints_ritzedu_warnings_as_one_line(capsys, monkeypatch):
-    from ritzedu.cli._warnings import one_line_warnings
+def test_the_cli_prints_ritzedu_warnings_as_one_line(capsys):
+    from ritzedu.cli._contract import run
 
-    others = []
-    with warnings.catch_warnings():
-        warnings.simplefilter("always")
-        monkeypatch.setattr(warnings, "showwarning", lambda message, category, *a, **k: others.append(category))
-        with one_line_warnings():
-            warnings.warn("bearing model 'x' is also registered by 'd'", registry.PluginWarning)
-            warnings.warn("not ours", UserWarning)
-    assert capsys.readouterr().err.splitlines() == ["ritzedu: warning: bearing model 'x' is also registered by 'd'"]
-    assert others == [UserWarning]  # other packages' warnings keep their usual display
+    def command():
+        warnings.warn("bearing model 'x' is also registered by 'd'", registry.PluginWarning)
+        warnings.warn("not ours", UserWarning)
+        return 0
+
+    assert run(command) == 0
+    # every warning is one line; other packages' warnings name their category (never Python's two lines)
+    assert capsys.readouterr().err.splitlines() == ["ritzedu: warning: bearing model 'x' is also registered by 'd'",
+                                                    "ritzedu: warning: UserWarning: not ours"]

@@ -28,40 +28,20 @@ __all__ = ["mac", "CampbellResult", "campbell", "speed_grid"]
 def speed_grid(spec=None, max_speed=50.0, count=201, system=None):
     """Speeds from ``"START:STOP:COUNT"`` or a sequence; default ``linspace(0, max_speed, count)``.
 
+
     With ``system``, a sweep of that many speeds is checked against the budget
-    (:func:`ritzedu.analysis.budget.check_sweep`) before the grid is built.
+    (:func:`ritzedu.analysis.budget.check_sweep`). The speeds themselves are read and checked
+    (every speed within ``ritzedu.limits.MAX_SPEED``, the count within the sweep budget, before
+    the grid is built) by :func:`ritzedu._api.speed_grid`.
     """
-    from ..errors import AnalysisError
+    from .._api import speed_grid as grid
     from .budget import check_sweep
 
     def check(num):
         if system is not None:
             check_sweep(f"a sweep of {num} speeds on {system.n} coordinates", num, system.n)
 
-    if spec is None:
-        check(int(count))
-        return np.linspace(0.0, float(max_speed), int(count))
-    if isinstance(spec, str):
-        parts = spec.split(":")
-        try:
-            if len(parts) != 3:
-                raise ValueError
-            start, stop, num = float(parts[0]), float(parts[1]), int(parts[2])
-        except ValueError:
-            raise AnalysisError(f"speeds = {spec!r}: expected START:STOP:COUNT, e.g. 0:50:101") from None
-        if num < 2 or not (0 <= start < stop) or not np.isfinite(stop):
-            raise AnalysisError(
-                f"speeds = {spec!r}: need 0 <= START < STOP and COUNT >= 2"
-            )
-        check(num)
-        return np.linspace(start, stop, num)
-    speeds = np.asarray(spec, dtype=float).ravel()
-    if speeds.size < 1 or not np.all(np.isfinite(speeds)) or np.any(speeds < 0):
-        raise AnalysisError("speeds: expected finite, non-negative speeds")
-    if np.any(np.diff(speeds) <= 0):
-        raise AnalysisError("speeds: expected strictly increasing speeds")
-    check(speeds.size)
-    return speeds
+    return grid(spec, max_speed, count, before=check)
 
 
 class CampbellResult(Result, EigenvalueQuantities):
@@ -106,6 +86,9 @@ class CampbellResult(Result, EigenvalueQuantities):
 
     def branch_whirl(self, k):
         """Dominant whirl label of branch k over the speed range (majority of speeds > 0)."""
+        from .._api import index
+
+        k = index(k, self.n_branches, "branch", "branches")
         labels = list(self.whirl[self.speeds > 0, k]) or list(self.whirl[:, k])
         return max(("forward", "backward", "mixed"), key=labels.count)
 
@@ -121,7 +104,10 @@ class CampbellResult(Result, EigenvalueQuantities):
         infinite: a non-oscillating mode), whirl and rigid_body."""
         from ..results import jsonable
 
-        ks = range(self.n_branches) if branches is None else branches
+        from .._api import index
+
+        ks = range(self.n_branches) if branches is None else [
+            index(k, self.n_branches, "branches", "branches") for k in branches]
         return jsonable({
             "speeds": self.speeds,
             "branches": [

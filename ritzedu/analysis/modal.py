@@ -6,6 +6,8 @@ from functools import cached_property
 
 import numpy as np
 
+from .._api import as_system  # noqa: F401 - the one model -> system conversion (keywords checked there)
+from ..errors import AnalysisError
 from ..results import DEFAULT_BASIS, DEFAULT_TERMS, Result, freeze
 from .eigen import (EigenvalueQuantities, check_trust, classify_modes, eigensolve, half_spectrum, left_vectors,
                     rigid_body_mask)
@@ -26,16 +28,6 @@ def convert(values, scales, unit: str):
     if unit not in table:
         raise AnalysisError(f"unit = {unit!r}: expected 'dimensionless', 'rad/s', 'Hz' or 'rpm'")
     return table[unit](np.asarray(values, dtype=float))
-
-
-def as_system(model, basis=DEFAULT_BASIS, terms=DEFAULT_TERMS, **kwargs):
-    """A :class:`~ritzedu.assembly.RitzSystem` from a system, a Rotor, a file or an example name."""
-    from ..assembly import RitzSystem, assemble
-    from ..model import load
-
-    if isinstance(model, RitzSystem):
-        return model
-    return assemble(load(model), basis=basis, terms=terms, **kwargs)
 
 
 class ModalResult(Result, EigenvalueQuantities):
@@ -114,6 +106,10 @@ class ModalResult(Result, EigenvalueQuantities):
 
     # -- presentation -----------------------------------------------------------------
     def rows(self, count=None):
+        from .._validate import whole
+
+        if count is not None:
+            whole("count", count, 1, error=AnalysisError)
         k = len(self.eigenvalues) if count is None else min(count, len(self.eigenvalues))
         return [
             {
@@ -160,8 +156,7 @@ class ModalResult(Result, EigenvalueQuantities):
 
 def modal(model, speed, basis=DEFAULT_BASIS, terms=DEFAULT_TERMS, form="auto", **kwargs) -> ModalResult:
     """Eigen-analysis of ``model`` (system, Rotor, file or example name) at ``speed``."""
-    from .._validate import nonnegative
-    from ..errors import AnalysisError
+    from .._api import speed as checked_speed
 
-    speed = nonnegative("speed", speed, AnalysisError)
+    speed = checked_speed(speed)
     return ModalResult(as_system(model, basis, terms, **kwargs), speed, form)

@@ -227,6 +227,10 @@ def stability(model, max_speed=50.0, count=201, speeds=None, basis=DEFAULT_BASIS
     each sign change of Re(lambda) is refined to ``xtol`` by Brent's method
     (:func:`~ritzedu.analysis.crossing.onset_crossing`). Rigid-body branches are skipped.
     """
+    from .._validate import nonnegative
+    from ..errors import AnalysisError
+
+    tolerance = nonnegative("tolerance", tolerance, AnalysisError)
     result = campbell(model, speeds=speeds, basis=basis, terms=terms, max_speed=max_speed, count=count,
                       **kwargs)
     system, grid, lam = result.system, result.speeds, result.eigenvalues
@@ -358,7 +362,12 @@ def stability_map(model, parameter, values, speeds=None, max_speed=50.0, count=1
     apply, plabel = _setter(parameter)
     from .budget import check_sweep
 
-    values = np.asarray(values, dtype=float).ravel()
+    try:
+        values = np.asarray(values, dtype=float).ravel()
+    except (TypeError, ValueError):
+        from ..errors import AnalysisError
+
+        raise AnalysisError(f"values = {values!r}: expected a sequence of numbers for {plabel}") from None
     grid = speed_grid(speeds, max_speed, count)
     check_sweep(f"a stability map of {values.size} values x {grid.size} speeds", values.size * grid.size,
                 build(rotor).n)

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..bases import get_family
-from ..errors import BasisError
+from ..errors import BasisError, UsageError
 from ..results import DEFAULT_BASIS, DEFAULT_TERMS
 from . import dissipation
 from . import integrands as ig
@@ -37,8 +37,18 @@ def _bases(rotor, basis, terms, rotation_basis, rotation_terms):
     return out, names
 
 
+def _check_budget(rotor, bases, points):
+    """Refuse, before allocating, an assembly beyond the memory budget (ritzedu._budget)."""
+    from .._budget import assembly_bytes, check_memory
+
+    n = sum(b.n for b in bases.values())
+    stations = len(rotor.disks) + len(rotor.bearings)
+    check_memory(assembly_bytes(points, n), f"assembling {n} coordinates on {points} quadrature points "
+                 f"({stations} disks and bearings)", "use fewer terms, or fewer disks and bearings")
+
+
 def assemble(rotor, basis=DEFAULT_BASIS, terms: int = DEFAULT_TERMS, rotation_basis=None, rotation_terms=None,
-             points=None) -> RitzSystem:
+             points=None, **unknown) -> RitzSystem:
     """Assemble the Ritz model of ``rotor`` (SPEC section 4).
 
     Parameters
@@ -56,10 +66,15 @@ def assemble(rotor, basis=DEFAULT_BASIS, terms: int = DEFAULT_TERMS, rotation_ba
     enough points per segment to integrate every product exactly (polynomials)
     or to round-off (transcendental functions).
     """
+    from .._validate import check_keywords
     from ..model import Rotor
 
+    check_keywords(unknown)
+    if points is not None and (isinstance(points, bool) or not isinstance(points, (int, np.integer))
+                               or not 1 <= points <= 1000):
+        raise BasisError(f"points = {points!r}: expected a whole number of Gauss points per segment, 1 to 1000")
     if not isinstance(rotor, Rotor):
-        raise TypeError(f"rotor = {rotor!r}: expected a ritzedu Rotor (see ritzedu.load)")
+        raise UsageError(f"rotor = {rotor!r}: expected a ritzedu Rotor (see ritzedu.load)")
     for name, value in (("terms", terms), ("rotation_terms", rotation_terms)):
         if value is None and name == "rotation_terms":
             continue
@@ -71,6 +86,7 @@ def assemble(rotor, basis=DEFAULT_BASIS, terms: int = DEFAULT_TERMS, rotation_ba
     for b in bases.values():
         breaks.update(b.breakpoints)
     m = points or max(b.quadrature_points for b in bases.values())
+    _check_budget(rotor, bases, m * (len(breaks) + 1))
     x, w = composite_rule(m, sorted(breaks))
     vals = {f: bases[f](x) for f in FIELDS}  # (values, slopes), each (m, n_f)
 

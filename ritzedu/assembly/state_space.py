@@ -86,7 +86,9 @@ class StateSpace:
 
     def resolve_form(self, speed: float, form: str) -> str:
         if form not in ("auto", "paper", "identity"):
-            raise ValueError(f"form = {form!r}: expected 'auto', 'paper' or 'identity'")
+            from ..errors import AnalysisError
+
+            raise AnalysisError(f"form = {form!r}: expected 'auto', 'paper' or 'identity'")
         if form == "auto":
             return "identity" if self.has_rigid_body_freedom(speed) else "paper"
         if form == "paper" and self.has_rigid_body_freedom(speed):

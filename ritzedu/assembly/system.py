@@ -13,6 +13,7 @@ from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
 
+from ..errors import AnalysisError
 from .state_space import StateSpace
 
 __all__ = ["FIELDS", "ROLES", "RitzSystem", "system_field"]
@@ -121,7 +122,7 @@ class RitzSystem(StateSpace):
         sl = self.slices
         for f in FIELDS:
             if f not in sizes or not 1 <= int(sizes[f]) <= self.sizes[f]:
-                raise ValueError(f"sizes[{f!r}] = {sizes.get(f)!r}: expected a whole number from 1 to "
+                raise AnalysisError(f"sizes[{f!r}] = {sizes.get(f)!r}: expected a whole number from 1 to "
                                  f"{self.sizes[f]}")
         return np.concatenate([np.arange(sl[f].start, sl[f].start + int(sizes[f])) for f in FIELDS])
 
@@ -162,7 +163,6 @@ class RitzSystem(StateSpace):
         the size-N basis are the size-n basis, so this equals a direct assembly at
         ``terms``; ``check`` raises :class:`~ritzedu.errors.AnalysisError` otherwise.
         """
-        from ..errors import AnalysisError
 
         if check:
             self.check_hierarchical()
@@ -311,8 +311,12 @@ class RitzSystem(StateSpace):
 
     # -- fields ------------------------------------------------------------------------
     def field_values(self, x, fieldname: str):
-        """Basis values of ``fieldname`` at ``x``: shape ``np.shape(x) + (n_field,)``."""
-        return self.bases[fieldname].values(x)
+        """Basis values of ``fieldname`` at ``x`` (stations in [0, 1]): shape ``np.shape(x) + (n_field,)``."""
+        from .._validate import stations
+
+        if fieldname not in self.bases:
+            raise AnalysisError(f"field = {fieldname!r}: expected one of {', '.join(self.bases)}")
+        return self.bases[fieldname].values(stations(x))
 
     def __repr__(self):
         return f"<RitzSystem {self.rotor.name!r}: {self.label}, {self.n} coordinates>"

@@ -252,7 +252,9 @@ def _adaptive_range(speeds):
         return None
     if not (0 <= start < stop) or not np.isfinite(stop):
         raise AnalysisError(f"speeds = {speeds!r}: an adaptive sweep needs 0 <= start < stop")
-    return float(start), float(stop)
+    from .._api import speed
+
+    return speed(start, "speeds START"), speed(stop, "speeds STOP")  # within limits.MAX_SPEED
 
 
 def unbalance_response(model, speeds, unbalances=None, eccentricity=1e-3, method="direct", modes=None,
