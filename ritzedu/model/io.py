@@ -50,18 +50,20 @@ from importlib import resources
 from pathlib import Path
 
 from ..errors import ModelError, ModelFileError
+from . import schema
 from .rotor import Bearing, Disk, EndSupport, Rotor, Scales, Shaft, Supports, located
 
 __all__ = ["load", "loads", "save", "dumps", "examples"]
 
-_TOP = {"name", "units", "shaft", "supports", "scales", "disks", "bearings"}
+# allowed keys: declared once in ritzedu.model.schema (also the documentation's source)
+_TOP = schema.names("top")
 _SHAFT_DAMPING = ("external_damping", "internal_damping")
-_SHAFT = {"kappa_prime", "radius", *_SHAFT_DAMPING}
-_SHAFT_SI = {"length", "diameter", "inner_diameter", "youngs_modulus", "shear_modulus",
-             "poisson_ratio", "density", "shear_coefficient", *_SHAFT_DAMPING}
-_DISK = {"x", "mass_ratio", "polar_gyration", "transverse_gyration", "name"}
-_DISK_SI = {"x", "mass", "polar_inertia", "transverse_inertia", "name"}
-_SCALES = {"tau", "length", "flexural_rigidity"}
+_SHAFT = schema.names("shaft", "dimensionless")
+_SHAFT_SI = schema.names("shaft", "SI")
+_DISK = schema.names("disks", "dimensionless")
+_DISK_SI = schema.names("disks", "SI")
+_SCALES = schema.names("scales", "dimensionless")
+_SUPPORTS = schema.names("supports")
 
 
 def examples() -> list[str]:
@@ -197,7 +199,7 @@ def _from_si(name, shaft, disks, bearings, supports, data):
 
 
 def _supports(table) -> Supports:
-    _check_keys("[supports]", table, {"left", "right"})
+    _check_keys("[supports]", table, _SUPPORTS)
     return Supports(table.get("left", "free"), table.get("right", "free"))
 
 

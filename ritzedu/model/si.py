@@ -6,6 +6,7 @@ import math
 
 from .._validate import finite, nonnegative, positive
 from ..errors import ModelError
+from . import schema
 from .rotor import Bearing, Disk, Rotor, Scales, Shaft, Supports, located
 
 __all__ = ["rotor_from_si", "section_properties"]
@@ -89,7 +90,7 @@ def rotor_from_si(
     for i, spec in enumerate(disks):
         spec = dict(spec)
         where = f"disks[{i}]"
-        _check_keys(where, spec, {"x", "mass", "polar_inertia", "transverse_inertia", "name"})
+        _check_keys(where, spec, schema.names("disks", "SI"))
         x = finite(f"{where}.x", _required(where, spec, "x"))
         m = positive(f"{where}.mass", _required(where, spec, "mass"))
         ip = nonnegative(f"{where}.polar_inertia", spec.get("polar_inertia", 0.0))

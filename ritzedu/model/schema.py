@@ -1,0 +1,161 @@
+"""The model-file schema: every TOML key, in both forms, declared once.
+
+The TOML loader (:mod:`ritzedu.model.io`) and the SI constructor (:mod:`ritzedu.model.si`) take
+their lists of allowed keys from here, and the documentation's model-file reference is generated
+from it, so the three cannot disagree (``tests/test_docs_schema.py`` checks that every key
+declared here is accepted and every key the loader accepts is declared).
+
+A file is either *dimensionless* (the default) or ``units = "SI"``. Dimensionless values use the
+scales of the theory (theory: docs/theory/scaling.md): x = X/L, time by
+tau = sqrt(rho A L^4/(E I)), stiffness by EI/L^3, damping by tau EI/L^3, masses by rho A L,
+lengths by L. Bearing parameters are declared by each bearing model
+(:class:`ritzedu.bearings.Parameter`); :func:`bearing_parameters` lists them from the registry.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+__all__ = ["Key", "REQUIRED", "FORMS", "TABLES", "KEYS", "keys", "names", "bearing_parameters"]
+
+FORMS = ("dimensionless", "SI")
+
+
+class _Required:
+    def __repr__(self):
+        return "REQUIRED"
+
+
+#: the default of a key that must be given
+REQUIRED = _Required()
+
+
+@dataclass(frozen=True)
+class Key:
+    """One key of a model file.
+
+    table : where it lives: ``"top"``, ``"shaft"``, ``"supports"``, ``"scales"``, ``"disks"``
+        (each ``[[disks]]`` table) or ``"bearings"`` (each ``[[bearings]]`` table).
+    name : the TOML key.
+    meaning : what it is, in a sentence.
+    unit : its unit (``"-"`` for a pure number or a text).
+    default : the value when it is left out; :data:`REQUIRED` when it must be given.
+    allowed : allowed values or range, as text.
+    forms : the file forms that accept it (:data:`FORMS`).
+    """
+
+    table: str
+    name: str
+    meaning: str
+    unit: str = "-"
+    default: object = REQUIRED
+    allowed: str = ""
+    forms: tuple = FORMS
+
+
+_D, _SI = ("dimensionless",), ("SI",)
+_END = '"free", "pinned", "clamped", "guided", or per plane {y = ..., z = ...}'
+
+#: (table, description) in the order a file is written
+TABLES = (
+    ("top", "top level of the file"),
+    ("shaft", "[shaft]: the uniform Timoshenko shaft"),
+    ("supports", "[supports]: geometric end conditions of the shaft"),
+    ("scales", "[scales]: the dimensional scales, to report results in s, rad/s and rpm"),
+    ("disks", "[[disks]]: one table per rigid disk"),
+    ("bearings", "[[bearings]]: one table per bearing; further keys are the model's parameters"),
+)
+
+KEYS = (
+    # top level
+    Key("top", "name", "name of the model, shown in results", default="rotor", allowed="text"),
+    Key("top", "units", "which form the file is in", default="dimensionless",
+        allowed='"dimensionless" or "SI"'),
+    Key("top", "shaft", "the shaft table", allowed="a table [shaft]"),
+    Key("top", "supports", "the end-conditions table", default="both ends free",
+        allowed="a table [supports]"),
+    Key("top", "scales", "the scales table (an SI file derives its scales from [shaft])",
+        default="none (results dimensionless only)", allowed="a table [scales]", forms=_D),
+    Key("top", "disks", "the disks", default="none", allowed="an array of tables [[disks]]"),
+    Key("top", "bearings", "the bearings", default="none", allowed="an array of tables [[bearings]]"),
+    # shaft, dimensionless
+    Key("shaft", "kappa_prime", "shear stiffness kappa' = kappa G A L^2/(E I) (Eq. 5)", allowed="> 0",
+        forms=_D),
+    Key("shaft", "radius", "r: rotary inertia r^2/4 and polar inertia r^2/2 per unit length "
+        "(a solid circle: its radius / L)", allowed="> 0", forms=_D),
+    Key("shaft", "external_damping", "viscous damping c_e = c_E tau/(rho A) on v_t, w_t per unit length",
+        default=0.0, allowed=">= 0", forms=_D),
+    Key("shaft", "internal_damping", "Kelvin-Voigt retardation time eta = t_r/tau of the rotating "
+        "shaft material (adds eta K_shaft to C and a circulatory term to K)", default=0.0,
+        allowed=">= 0", forms=_D),
+    # shaft, SI
+    Key("shaft", "length", "shaft length L", unit="m", allowed="> 0", forms=_SI),
+    Key("shaft", "diameter", "outer diameter", unit="m", allowed="> 0", forms=_SI),
+    Key("shaft", "inner_diameter", "inner diameter of a hollow shaft", unit="m", default=0.0,
+        allowed=">= 0 and < diameter", forms=_SI),
+    Key("shaft", "youngs_modulus", "Young's modulus E", unit="Pa", allowed="> 0", forms=_SI),
+    Key("shaft", "shear_modulus", "shear modulus G (give it or poisson_ratio, not both)", unit="Pa",
+        default="from poisson_ratio", allowed="> 0", forms=_SI),
+    Key("shaft", "poisson_ratio", "Poisson's ratio nu (give it or shear_modulus, not both)",
+        default="from shear_modulus", allowed="in (-1, 0.5)", forms=_SI),
+    Key("shaft", "density", "density rho", unit="kg/m^3", allowed="> 0", forms=_SI),
+    Key("shaft", "shear_coefficient", "Timoshenko shear coefficient kappa",
+        default="Cowper's 6(1+nu)/(7+6nu)", allowed="> 0", forms=_SI),
+    Key("shaft", "external_damping", "viscous damping c_E per unit length on the translations",
+        unit="N s/m^2", default=0.0, allowed=">= 0", forms=_SI),
+    Key("shaft", "internal_damping", "Kelvin-Voigt retardation time t_r of the shaft material",
+        unit="s", default=0.0, allowed=">= 0", forms=_SI),
+    # supports
+    Key("supports", "left", "end condition at x = 0", default="free", allowed=_END),
+    Key("supports", "right", "end condition at x = 1 (x = L)", default="free", allowed=_END),
+    # scales (dimensionless files only)
+    Key("scales", "tau", "time scale tau = sqrt(rho A L^4/(E I))", unit="s", allowed="> 0", forms=_D),
+    Key("scales", "length", "shaft length L", unit="m", default="unknown", allowed="> 0", forms=_D),
+    Key("scales", "flexural_rigidity", "E I", unit="N m^2", default="unknown", allowed="> 0", forms=_D),
+    # disks, dimensionless
+    Key("disks", "x", "position x = X/L", allowed="in [0, 1]", forms=_D),
+    Key("disks", "mass_ratio", "mu = m/(rho A L)", allowed="> 0", forms=_D),
+    Key("disks", "polar_gyration", "polar radius of gyration r_L (the paper's r_P) / L", default=0.0,
+        allowed=">= 0", forms=_D),
+    Key("disks", "transverse_gyration", "transverse radius of gyration r_T / L", default=0.0,
+        allowed=">= 0", forms=_D),
+    Key("disks", "name", "label in results", default='""', allowed="text"),
+    # disks, SI
+    Key("disks", "x", "position X from the left end", unit="m", allowed="in [0, length]", forms=_SI),
+    Key("disks", "mass", "disk mass m", unit="kg", allowed="> 0", forms=_SI),
+    Key("disks", "polar_inertia", "polar mass moment of inertia I_P", unit="kg m^2", default=0.0,
+        allowed=">= 0", forms=_SI),
+    Key("disks", "transverse_inertia", "transverse (diametral) mass moment of inertia I_T",
+        unit="kg m^2", default=0.0, allowed=">= 0", forms=_SI),
+    # bearings (the model's own parameters follow; see bearing_parameters())
+    Key("bearings", "x", "position x = X/L", allowed="in [0, 1]", forms=_D),
+    Key("bearings", "x", "position X from the left end", unit="m", allowed="in [0, length]", forms=_SI),
+    Key("bearings", "model", "bearing model, a name registered in the entry-point group "
+        "ritzedu.bearings", default="linear", allowed="a registered name (`ritzedu bearings`)"),
+    Key("bearings", "name", "label in results", default='""', allowed="text"),
+)
+
+
+def keys(table: str, form: str | None = None) -> tuple[Key, ...]:
+    """The declared keys of ``table`` for ``form`` (``None``: either form), in file order."""
+    if table not in {t for t, _ in TABLES}:
+        raise KeyError(f"unknown model-file table {table!r}; expected one of {', '.join(t for t, _ in TABLES)}")
+    if form is not None and form not in FORMS:
+        raise KeyError(f"unknown model-file form {form!r}; expected one of {', '.join(FORMS)}")
+    return tuple(k for k in KEYS if k.table == table and (form is None or form in k.forms))
+
+
+def names(table: str, form: str | None = None) -> frozenset[str]:
+    """The key names of ``table`` allowed in ``form`` (``None``: either form)."""
+    return frozenset(k.name for k in keys(table, form))
+
+
+def bearing_parameters() -> dict:
+    """``{model name: (model class, its declared Parameters)}`` for every registered bearing model."""
+    from ..registry import bearings
+
+    out = {}
+    for name in bearings.names():
+        cls = bearings.get(name)
+        out[name] = (cls, tuple(cls.parameters))
+    return out
