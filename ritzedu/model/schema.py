@@ -34,14 +34,23 @@ REQUIRED = _Required()
 class Key:
     """One key of a model file.
 
-    table : where it lives: ``"top"``, ``"shaft"``, ``"supports"``, ``"scales"``, ``"disks"``
+    Attributes
+    ----------
+    table : str
+        Where it lives: ``"top"``, ``"shaft"``, ``"supports"``, ``"scales"``, ``"disks"``
         (each ``[[disks]]`` table) or ``"bearings"`` (each ``[[bearings]]`` table).
-    name : the TOML key.
-    meaning : what it is, in a sentence.
-    unit : its unit (``"-"`` for a pure number or a text).
-    default : the value when it is left out; :data:`REQUIRED` when it must be given.
-    allowed : allowed values or range, as text.
-    forms : the file forms that accept it (:data:`FORMS`).
+    name : str
+        The TOML key.
+    meaning : str
+        What it is, in a sentence.
+    unit : str
+        Its unit (``"-"`` for a pure number or a text).
+    default : object
+        The value when it is left out; :data:`REQUIRED` when it must be given.
+    allowed : str
+        Allowed values or range, as text.
+    forms : tuple of str
+        The file forms that accept it (:data:`FORMS`).
     """
 
     table: str

@@ -1,0 +1,61 @@
+"""Bring the lessons into the book: ../lessons/NN_*.ipynb -> docs/lessons/NN_*.ipynb.
+
+Each copy gets two cells on top: a note with a download link to the notebook (as stored, without
+outputs) and how to open it in JupyterLab; and a hidden cell that moves the kernel into the real
+``lessons/`` folder, so a lesson's relative paths (``../plugins/...``) mean what they mean when a
+student runs it. A copy is rewritten only when it would change, so Sphinx and the execution cache
+(myst-nb ``nb_execution_mode = "cache"``) re-run only lessons whose code changed.
+"""
+
+import json
+from pathlib import Path
+
+PATTERN = "[0-9][0-9]_*.ipynb"
+
+
+def _note(name):
+    return (
+        "```{admonition} Run this lesson yourself\n"
+        ":class: tip\n"
+        f"{{download}}`Download {name} <../../lessons/{name}>` (stored without outputs), or from a clone\n"
+        "of the repository, after the set-up in the README:\n\n"
+        f"    jupyter lab lessons/{name}\n\n"
+        "then *Run → Run All Cells*. The page below was executed when the book was built.\n"
+        "```\n"
+    )
+
+
+def lesson_copy(source: Path) -> dict:
+    nb = json.loads(source.read_text(encoding="utf-8"))
+    cells = nb["cells"]
+    # the note goes after the title cell, so the page keeps the lesson's own title
+    head = 1 if cells and cells[0]["cell_type"] == "markdown" else 0
+    note = {"cell_type": "markdown", "metadata": {}, "source": _note(source.name)}
+    chdir = {"cell_type": "code", "execution_count": None, "metadata": {"tags": ["remove-cell"]},
+             "outputs": [], "source": "import os\nos.chdir(os.path.join('..', '..', 'lessons'))"}
+    if (nb.get("nbformat"), nb.get("nbformat_minor", 0)) >= (4, 5):
+        note["id"], chdir["id"] = "ritzedu-docs-note", "ritzedu-docs-chdir"
+    nb["cells"] = [chdir] + cells[:head] + [note] + cells[head:]
+    return nb
+
+
+def sync_lessons(app, config=None):
+    src = Path(app.srcdir)
+    lessons = src.parent / "lessons"
+    out = src / "lessons"
+    out.mkdir(exist_ok=True)
+    wanted = set()
+    for source in sorted(lessons.glob(PATTERN)):
+        target = out / source.name
+        wanted.add(target.name)
+        text = json.dumps(lesson_copy(source), indent=1, ensure_ascii=False) + "\n"
+        if not target.exists() or target.read_text(encoding="utf-8") != text:
+            target.write_text(text, encoding="utf-8")
+    for stale in out.glob(PATTERN):
+        if stale.name not in wanted:
+            stale.unlink()
+
+
+def setup(app):
+    app.connect("config-inited", sync_lessons)  # before Sphinx lists the sources
+    return {"parallel_read_safe": True, "parallel_write_safe": True}

@@ -1,0 +1,87 @@
+"""Sphinx configuration for the ritzedu course book.
+
+Build (warnings are errors):  python -m sphinx -W -b html docs docs/_build/html
+The lessons are taken from ../lessons/*.ipynb, executed during the build and cached
+(jupyter-cache in docs/_build/.jupyter_cache), so a second build only re-runs changed lessons.
+"""
+
+import os
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE / "_ext"))
+# the lessons and the API examples run on one BLAS thread: the matrices are small and the machine shared
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+os.environ.setdefault("MPLBACKEND", "Agg")
+
+import ritzedu  # noqa: E402
+
+project = "ritzedu"
+author = "the ritzedu authors"
+copyright = "2026, the ritzedu authors"
+release = ritzedu.__version__
+version = release
+
+extensions = [
+    "myst_nb",
+    "sphinx.ext.autodoc",
+    "sphinx.ext.autosummary",
+    "sphinx.ext.mathjax",
+    "numpydoc",
+    "sphinx_copybutton",
+    "rz_lessons",     # copies ../lessons/*.ipynb in, with a download/open note on top
+    "rz_api",         # writes api/generated.md from ritzedu.__all__
+    "rz_cli",         # .. ritzedu-cli:: renders every sub-command's help from the parser
+    "rz_schema",      # .. ritzedu-model-schema:: renders ritzedu.model.schema
+    "rz_validation",  # .. ritzedu-validation:: runs the validation cases the tests check
+]
+
+source_suffix = {".rst": "restructuredtext", ".md": "myst-nb", ".ipynb": "myst-nb"}
+exclude_patterns = ["_build", "**.ipynb_checkpoints", "README.md"]
+templates_path = ["_templates"]
+
+# MyST: $$ ... $$ (label) numbered equations, {eq} references, dollar math, colon fences
+myst_enable_extensions = ["dollarmath", "amsmath", "colon_fence", "deflist"]
+myst_dmath_double_inline = True
+myst_heading_anchors = 3
+math_number_all = False
+math_eqref_format = "Eq. ({number})"
+math_numfig = True
+numfig = True
+
+# myst-nb: execute the lessons, cached between builds
+nb_execution_mode = "cache"
+nb_execution_cache_path = str(HERE / "_build" / ".jupyter_cache")
+nb_execution_timeout = 180
+nb_execution_raise_on_error = True
+nb_execution_show_tb = True
+nb_merge_streams = True
+nb_execution_excludepatterns = []
+
+# API reference
+autosummary_generate = True
+autosummary_imported_members = True
+# module pages leave out what the top-level list already documents (no duplicate descriptions)
+autosummary_context = {"toplevel": sorted(n for n in ritzedu.__all__ if not n.startswith("_"))}
+autodoc_default_options = {"members": True, "inherited-members": False}
+autodoc_typehints = "none"
+numpydoc_show_class_members = False
+numpydoc_class_members_toctree = False
+numpydoc_validation_checks = set()
+numpydoc_xref_param_type = False
+
+html_theme = "pydata_sphinx_theme"
+html_title = "ritzedu"
+html_theme_options = {
+    "navigation_depth": 3,
+    "show_toc_level": 2,
+    "secondary_sidebar_items": ["page-toc"],
+}
+html_static_path = []
+copybutton_prompt_text = r">>> |\.\.\. |\$ "
+copybutton_prompt_is_regexp = True
+
+nitpicky = False
+suppress_warnings = ["myst.header"]
