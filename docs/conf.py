@@ -14,7 +14,9 @@ sys.path.insert(0, str(HERE / "_ext"))
 # the lessons and the API examples run on one BLAS thread: the matrices are small and the machine shared
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
-os.environ.setdefault("MPLBACKEND", "Agg")
+# the lesson kernels inherit this environment and must draw with the inline backend (a test run
+# sets MPLBACKEND=Agg, which would leave every lesson page without its figures)
+os.environ.pop("MPLBACKEND", None)
 
 import ritzedu  # noqa: E402
 

@@ -1,0 +1,131 @@
+"""The course book builds with warnings as errors, and its generated pages cover what they claim.
+
+The full build (``python -m sphinx -W -b html docs docs/_build/html``, lessons executed and cached)
+runs in ``.ci/run``; here the book is built once without executing the lessons (they have their own
+test, tests/test_lessons.py), into a temporary folder, and the generated references are checked
+against the code they come from: every public name of ``ritzedu.__all__`` and the result classes on
+the API page, every sub-command of the parser on the CLI page, every schema key on the model-file
+page, every validation case on the validation page, a download link on every lesson page.
+"""
+
+import html
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("sphinx")
+pytest.importorskip("myst_nb")
+pytest.importorskip("numpydoc")
+pytest.importorskip("pydata_sphinx_theme")
+
+ROOT = Path(__file__).resolve().parent.parent
+DOCS = ROOT / "docs"
+sys.path.insert(0, str(DOCS / "_ext"))
+
+THEORY = ["scaling", "energies", "ritz_series", "matrices", "state_space", "mode_functions", "unbalance",
+          "example", "lagrange", "whirl", "paper_slips", "convergence", "stability"]
+
+
+@pytest.fixture(scope="module")
+def built(tmp_path_factory):
+    out = tmp_path_factory.mktemp("html")
+    doctrees = tmp_path_factory.mktemp("doctrees")
+    cmd = [sys.executable, "-m", "sphinx", "-W", "--keep-going", "-q", "-b", "html", "-d", str(doctrees),
+           "-D", "nb_execution_mode=off", str(DOCS), str(out)]
+    run = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, f"sphinx -W failed:\n{run.stderr[-4000:]}"
+    return out
+
+
+def _text(path):
+    return html.unescape(re.sub(r"<[^>]+>", " ", path.read_text(encoding="utf-8")))
+
+
+@pytest.mark.slow
+def test_every_theory_page_the_code_cites_is_built(built):
+    for name in THEORY + ["index"]:
+        assert (built / "theory" / f"{name}.html").is_file(), name
+
+
+@pytest.mark.slow
+def test_api_page_documents_the_public_api_and_every_result_class(built):
+    import rz_api
+
+    import ritzedu
+
+    page = _text(built / "api" / "index.html")
+    for name in rz_api.public_names():
+        assert f"ritzedu.{name}" in page, name
+        assert (built / "api" / "generated" / f"ritzedu.{name}.html").is_file(), name
+    for qualified in rz_api.result_classes():
+        cls = qualified.rsplit(".", 1)[1]
+        assert cls in page, qualified
+    for required in ("assemble", "modal", "campbell", "stability", "unbalance_response", "convergence_study"):
+        doc = _text(built / "api" / "generated" / f"ritzedu.{required}.html")
+        first_line = (getattr(ritzedu, required).__doc__ or "").strip().splitlines()[0]
+        assert first_line.split()[0] in doc, required
+
+
+@pytest.mark.slow
+def test_cli_page_shows_every_subcommand_from_the_parser(built):
+    import rz_cli
+
+    from ritzedu.cli import _parser
+
+    page = _text(built / "reference" / "cli.html")
+    names = [name for name, _, _ in rz_cli.subcommands(_parser())]
+    assert len(names) >= 8
+    for name in names:
+        assert f"ritzedu {name}" in page, name
+        assert f"usage: ritzedu {name}" in page, name
+
+
+@pytest.mark.slow
+def test_model_file_page_lists_every_schema_key_and_bearing_parameter(built):
+    from ritzedu.model import schema
+
+    page = _text(built / "reference" / "model_files.html")
+    for key in schema.KEYS:
+        assert key.name in page, key
+    for name, (_, params) in schema.bearing_parameters().items():
+        assert f'model = "{name}"' in page, name
+        for p in params:
+            assert p.name in page, (name, p.name)
+
+
+@pytest.mark.slow
+def test_validation_page_shows_every_case(built):
+    from ritzedu import validation
+
+    page = _text(built / "validation.html")
+    for case in validation.CASES:
+        assert case.quantity in page, case.id
+    assert "FAIL" not in page
+
+
+@pytest.mark.slow
+def test_every_lesson_page_links_its_notebook(built):
+    lessons = sorted((ROOT / "lessons").glob("[0-9][0-9]_*.ipynb"))
+    assert lessons
+    for nb in lessons:
+        page = (built / "lessons" / f"{nb.stem}.html").read_text(encoding="utf-8")
+        assert re.search(rf'href="[^"]*_downloads/[^"]*/{re.escape(nb.name)}"', page), nb.name
+        assert f"jupyter lab lessons/{nb.name}" in page, nb.name
+
+
+def test_lesson_copies_keep_the_lesson_and_add_the_note_and_the_working_folder():
+    import json
+
+    import rz_lessons
+
+    source = sorted((ROOT / "lessons").glob("[0-9][0-9]_*.ipynb"))[0]
+    original = json.loads(source.read_text(encoding="utf-8"))
+    copy = rz_lessons.lesson_copy(source)
+    assert len(copy["cells"]) == len(original["cells"]) + 2
+    assert copy["cells"][0]["metadata"]["tags"] == ["remove-cell"]
+    assert "lessons" in copy["cells"][0]["source"]
+    assert source.name in copy["cells"][2]["source"]
+    assert [c["source"] for c in copy["cells"][1:2] + copy["cells"][3:]] == [c["source"] for c in original["cells"]]
