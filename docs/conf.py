@@ -86,4 +86,6 @@ copybutton_prompt_text = r">>> |\.\.\. |\$ "
 copybutton_prompt_is_regexp = True
 
 nitpicky = False
+# primes (kappa', v') and quoted TOML values must stay as typed
+smartquotes = False
 suppress_warnings = ["myst.header"]

@@ -41,7 +41,8 @@ def built(tmp_path_factory):
 
 
 def _text(path):
-    return html.unescape(re.sub(r"<[^>]+>", " ", path.read_text(encoding="utf-8")))
+    text = html.unescape(re.sub(r"<[^>]+>", "", path.read_text(encoding="utf-8")))
+    return " ".join(text.split())
 
 
 @pytest.mark.slow

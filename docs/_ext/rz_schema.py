@@ -64,7 +64,7 @@ def render_bearings():
               "force": "EI/L^2", "viscosity": "tau EI/L^4", "angle": "deg", "dimensionless": "-"}
     lines = []
     for name, (cls, params) in sorted(schema.bearing_parameters().items()):
-        title = f"model = \"{name}\""
+        title = f"``model = \"{name}\"``"
         lines += [title, "~" * len(title), ""]
         doc = (cls.description or (cls.__doc__ or "").strip().split("\n\n")[0]).strip()
         where = f"``{cls.__module__}.{cls.__qualname__}``"
