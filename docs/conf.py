@@ -49,9 +49,10 @@ myst_enable_extensions = ["dollarmath", "amsmath", "colon_fence", "deflist"]
 myst_dmath_double_inline = True
 myst_heading_anchors = 3
 math_number_all = False
-math_eqref_format = "Eq. ({number})"
+math_eqref_format = "({number})"
 math_numfig = True
 numfig = True
+numfig_secnum_depth = 1  # equations (4.3): page 4 of the numbered theory part, third equation
 
 # myst-nb: execute the lessons, cached between builds
 nb_execution_mode = "cache"
