@@ -104,7 +104,9 @@ def write_api_page(app, config=None):
 def setup(app):
     # before Sphinx lists the source files and autosummary scans them for its directives
     app.connect("config-inited", write_api_page)
-    app.connect("autodoc-process-docstring", escape_pipes)
+    # after numpydoc (priority 500) has turned its sections into rST
+    app.connect("autodoc-process-docstring", plain_field_lists, priority=900)
+    app.connect("autodoc-process-docstring", escape_pipes, priority=901)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
 
 
@@ -121,3 +123,38 @@ def escape_pipes(app, what, name, obj, options, lines):
             continue
         parts = _LITERAL.split(line)
         lines[i] = "".join(p if p.startswith("``") else p.replace("|", r"\|") for p in parts)
+
+
+_FIELD = re.compile(r"^(?P<ind>\s*)(?P<name>[A-Za-z_][\w]*(?:, [A-Za-z_][\w]*)*) : (?P<rest>\S.*)$")
+
+
+def _indent(line):
+    return len(line) - len(line.lstrip())
+
+
+def plain_field_lists(app, what, name, obj, options, lines):
+    """Docstrings that list fields as ``name : text`` with indented continuation lines (outside a
+    numpydoc section) become rST definition lists: ``name`` as the term, the text as its definition.
+    As plain text they read the same; as rST they would be a paragraph with an unexpected indent."""
+    out, i, n = [], 0, len(lines)
+    while i < n:
+        m = _FIELD.match(lines[i])
+        nxt = next((l for l in lines[i + 1:] if l.strip()), "")
+        if not m or not (_indent(nxt) > len(m["ind"]) or (_FIELD.match(nxt) and _indent(nxt) == len(m["ind"]))):
+            out.append(lines[i])
+            i += 1
+            continue
+        ind = m["ind"]
+        if out and out[-1].strip():
+            out.append("")
+        while i < n:
+            m = _FIELD.match(lines[i])
+            if m and m["ind"] == ind:
+                out += [f"{ind}{m['name']}", f"{ind}    {m['rest']}"]
+            elif lines[i].strip() and _indent(lines[i]) > len(ind):
+                out.append(lines[i])
+            else:
+                break
+            i += 1
+        out.append("")
+    lines[:] = out

@@ -28,20 +28,14 @@ END_CONDITIONS = ("free", "pinned", "clamped", "guided")
 class Shaft:
     """Uniform Timoshenko shaft on [0, 1], with an optional dissipation model (SPEC section 2).
 
-    Attributes
-    ----------
-    kappa_prime : float
-        kappa G A L^2 / (E I) (Eq. 5), the dimensionless shear stiffness.
-    radius : float
-        r, the cross-section radius of gyration scaled so that rotary inertia per
+    kappa_prime : kappa G A L^2 / (E I) (Eq. 5), the dimensionless shear stiffness.
+    radius : r, the cross-section radius of gyration scaled so that rotary inertia per
         length is r^2/4 and polar inertia r^2/2 (for a solid circle, r = radius/L).
-    external_damping : float
-        c_e >= 0, viscous damping per unit length on the shaft's
+    external_damping : c_e >= 0, viscous damping per unit length on the shaft's
         translations in the fixed frame (e.g. a surrounding fluid): the force per
         length is -c_e (v_t, w_t). Scaled: c_e = c_E tau / (rho A), c_E in N s/m^2.
         Adds c_e Int psi psi^T to the v and w blocks of C. Default 0.
-    internal_damping : float
-        eta >= 0, the retardation time of a Kelvin-Voigt shaft material
+    internal_damping : eta >= 0, the retardation time of a Kelvin-Voigt shaft material
         (stress = E (strain + eta strain_t), G likewise) scaled by tau. The damping
         acts on the strain rate seen in the rotating shaft; in the fixed frame it adds
         eta K_shaft to C and the circulatory, skew-symmetric Omega K_circ1 to K, which
