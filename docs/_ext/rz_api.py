@@ -104,6 +104,7 @@ def write_api_page(app, config=None):
 def setup(app):
     # before Sphinx lists the source files and autosummary scans them for its directives
     app.connect("config-inited", write_api_page)
+    app.connect("autodoc-process-docstring", qualified_section_headers, priority=400)  # before numpydoc
     # after numpydoc (priority 500) has turned its sections into rST
     app.connect("autodoc-process-docstring", plain_field_lists, priority=900)
     app.connect("autodoc-process-docstring", escape_pipes, priority=901)
@@ -158,3 +159,21 @@ def plain_field_lists(app, what, name, obj, options, lines):
             i += 1
         out.append("")
     lines[:] = out
+
+
+_SECTIONS = ("Parameters", "Attributes", "Returns", "Yields", "Raises", "Warns", "Other Parameters",
+             "See Also", "Notes", "References", "Examples", "Methods")
+_QUALIFIED = re.compile(rf"^(?P<ind>\s*)(?P<name>{'|'.join(_SECTIONS)})\s*\((?P<note>[^)]*)\)\s*$")
+
+
+def qualified_section_headers(app, what, name, obj, options, lines):
+    """A numpydoc section header with a remark, ``Attributes (arrays read-only)``, becomes the plain
+    header with the remark as a sentence above it (numpydoc knows only the plain names)."""
+    for i in range(len(lines) - 1):
+        m = _QUALIFIED.match(lines[i])
+        if m and set(lines[i + 1].strip()) == {"-"}:
+            note = m["note"].strip()
+            lines[i] = f"{m['ind']}{m['name']}"
+            lines[i + 1] = f"{m['ind']}{'-' * len(m['name'])}"
+            lines[i:i] = [f"{m['ind']}{m['name']}: {note}.", ""]
+            return qualified_section_headers(app, what, name, obj, options, lines)
