@@ -38,10 +38,11 @@ extensions = [
     "rz_cli",         # .. ritzedu-cli:: renders every sub-command's help from the parser
     "rz_schema",      # .. ritzedu-model-schema:: renders ritzedu.model.schema
     "rz_validation",  # .. ritzedu-validation:: runs the validation cases the tests check
+    "rz_bench",       # .. ritzedu-benchmarks:: each benchmark's docstring and its recorded output
 ]
 
 source_suffix = {".rst": "restructuredtext", ".md": "myst-nb", ".ipynb": "myst-nb"}
-exclude_patterns = ["_build", "**.ipynb_checkpoints", "README.md"]
+exclude_patterns = ["_build", "**.ipynb_checkpoints", "README.md", "benchmarks/results"]
 templates_path = ["_templates"]
 
 # MyST: $$ ... $$ (label) numbered equations, {eq} references, dollar math, colon fences

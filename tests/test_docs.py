@@ -130,3 +130,12 @@ def test_lesson_copies_keep_the_lesson_and_add_the_note_and_the_working_folder()
     assert "lessons" in copy["cells"][0]["source"]
     assert source.name in copy["cells"][2]["source"]
     assert [c["source"] for c in copy["cells"][1:2] + copy["cells"][3:]] == [c["source"] for c in original["cells"]]
+
+
+@pytest.mark.slow
+def test_benchmarks_page_describes_every_benchmark_with_a_recorded_run(built):
+    page = _text(built / "benchmarks.html")
+    for script in sorted((ROOT / "benchmarks").glob("bench_*.py")):
+        assert f"benchmarks/{script.name}" in page, script.name
+        assert (DOCS / "benchmarks" / "results" / f"{script.stem}.txt").is_file(), script.name
+    assert "Xeon" in page or "cores" in page
