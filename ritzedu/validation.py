@@ -247,6 +247,22 @@ def _fe_deviations():
     return dev
 
 
+def _last_coordinates():
+    """Largest |q_j| of the last two coordinates of a field over the field's largest, worst field and
+    worst of the six critical modes (free-free-eb, N = 10)."""
+    import ritzedu as rz
+
+    system = rz.assemble(rz.load("lee2002"), "free-free-eb", 10)
+    worst = 0.0
+    for c in _lee_critical():
+        modal = rz.modal(system, c.speed)
+        q = modal.vectors[: system.n, int(np.argmin(np.abs(modal.frequencies - c.speed)))]
+        for field in ("v", "alpha", "w", "beta"):
+            a = np.abs(q[system.slices[field]])
+            worst = max(worst, float(a[-2:].max() / a.max()))
+    return worst
+
+
 def _max_error(basis, terms, reference=("piecewise-legendre", 18)):
     ref = _speeds(_lee_critical(*reference))
     return _max_rel(_speeds(_lee_critical(basis, terms)), ref)
@@ -298,6 +314,10 @@ CASES = (
     Case("paper-fe-one-at-2.5-percent", "paper", "largest deviation from the FE critical speeds",
          "Sec. 5: one critical speed at 2.5 %", lambda: (0.015, 0.035),
          lambda: float(_fe_deviations()[-1]), "range"),
+    Case("paper-last-coordinates", "paper",
+         "last two generalized coordinates over the largest (worst field, worst of the six modes)",
+         "Sec. 6, Fig. 5: at N = 10 the last coordinates are about two orders of magnitude below the first",
+         lambda: (0.0, 0.05), _last_coordinates, "range"),
     Case("fem-against-ritz", "fem", "six critical speeds of lee2002: 32 Timoshenko elements",
          "converged Ritz series (piecewise-legendre, N = 16)", lambda: _speeds(_lee_critical("piecewise-legendre", 16)),
          lambda: _speeds(_lee_fem_critical()), "rel", 1e-4),
