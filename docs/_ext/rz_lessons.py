@@ -13,14 +13,17 @@ from pathlib import Path
 PATTERN = "[0-9][0-9]_*.ipynb"
 
 
-def _note(name):
+def _note(name, source=None):
+    origin = (f" The notebook is generated from its source `lessons/src/{source}` (a jupytext percent "
+              "file); edit that, not the notebook." if source else "")
     return (
         "```{admonition} Run this lesson yourself\n"
         ":class: tip\n"
         f"{{download}}`Download {name} <../../lessons/{name}>` (stored without outputs), or from a clone\n"
         "of the repository, after the set-up in the README:\n\n"
         f"    jupyter lab lessons/{name}\n\n"
-        "then *Run → Run All Cells*. The page below was executed when the book was built.\n"
+        "then *Run → Run All Cells*. The page below was executed when the book was built; the\n"
+        f"interactive explorers need a running kernel.{origin}\n"
         "```\n"
     )
 
@@ -30,7 +33,8 @@ def lesson_copy(source: Path) -> dict:
     cells = nb["cells"]
     # the note goes after the title cell, so the page keeps the lesson's own title
     head = 1 if cells and cells[0]["cell_type"] == "markdown" else 0
-    note = {"cell_type": "markdown", "metadata": {}, "source": _note(source.name)}
+    src = source.parent / "src" / f"{source.stem}.py"
+    note = {"cell_type": "markdown", "metadata": {}, "source": _note(source.name, src.name if src.is_file() else None)}
     chdir = {"cell_type": "code", "execution_count": None, "metadata": {"tags": ["remove-cell"]},
              "outputs": [], "source": "import os\nos.chdir(os.path.join('..', '..', 'lessons'))"}
     if (nb.get("nbformat"), nb.get("nbformat_minor", 0)) >= (4, 5):
