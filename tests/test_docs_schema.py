@@ -112,6 +112,27 @@ def test_an_undeclared_key_is_refused_and_named(form, table):
         rz.loads(_toml(doc))
 
 
+REQUIRED_CASES = [(form, key.table, key.name) for form in schema.FORMS for key in schema.keys("top") + tuple(
+    k for t, _ in schema.TABLES if t != "top" for k in schema.keys(t)) if form in key.forms
+    and key.default is schema.REQUIRED and key.table != "top"]
+
+
+@pytest.mark.parametrize("form, table, key", REQUIRED_CASES, ids=[f"{f}-{t}.{k}" for f, t, k in REQUIRED_CASES])
+def test_a_key_the_schema_calls_required_is_required(form, table, key):
+    doc = _document(form)
+    target = doc["disks"][0] if table == "disks" else doc["bearings"][0] if table == "bearings" else doc[table]
+    del target[key]
+    with pytest.raises(ModelFileError, match=key):
+        rz.loads(_toml(doc))
+
+
+def test_the_shaft_table_is_required():
+    doc = _document("dimensionless")
+    del doc["shaft"]
+    with pytest.raises(ModelFileError, match="shaft"):
+        rz.loads(_toml(doc))
+
+
 def test_scales_are_refused_in_an_si_file():
     doc = _document("SI")
     doc["scales"] = {"tau": 0.002}

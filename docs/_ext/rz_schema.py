@@ -84,8 +84,9 @@ def render_bearings():
             if p.choices:
                 bounds.append("one of " + ", ".join(_literal(repr(c)) for c in p.choices))
             kind = p.type if p.type != "number" else "number"
-            rows.append([_literal(p.name), p.meaning, f"{p.kind} ({kind})", scaled.get(p.kind, "-"),
-                         SI_UNITS.get(p.kind, "-"), default, "; ".join(bounds) or "any"])
+            unit = getattr(p, "si_unit", None) or SI_UNITS.get(p.kind, "-")
+            rows.append([_literal(p.name), p.meaning, f"{p.kind} ({kind})", scaled.get(p.kind, "its own si_scale"),
+                         unit, default, "; ".join(bounds) or "any"])
         lines += list_table(["key", "meaning", "kind (type)", "scaled by", "SI unit", "default", "allowed"],
                             rows, [12, 34, 14, 10, 8, 10, 12])
     return lines

@@ -196,6 +196,9 @@ def _from_si(name, shaft, disks, bearings, supports, data):
     if "scales" in data:
         raise ModelFileError("[scales]: not allowed in an SI file (the scales follow from [shaft])")
     _check_keys("[shaft]", shaft, _SHAFT_SI)
+    for key in schema.keys("shaft", "SI"):  # a missing one is a ModelFileError, not a TypeError
+        if key.default is schema.REQUIRED:
+            _require("[shaft]", shaft, key.name)
     for i, d in enumerate(disks):
         _check_keys(f"disks[{i}]", d, _DISK_SI)
     return rotor_from_si(disks=disks, bearings=bearings, supports=supports, name=name, **shaft)

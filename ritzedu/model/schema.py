@@ -140,7 +140,7 @@ KEYS = (
     Key("bearings", "x", "position x = X/L", allowed="in [0, 1]", forms=_D),
     Key("bearings", "x", "position X from the left end", unit="m", allowed="in [0, length]", forms=_SI),
     Key("bearings", "model", "bearing model, a name registered in the entry-point group "
-        "ritzedu.bearings", default="linear", allowed="a registered name (`ritzedu bearings`)"),
+        "ritzedu.bearings", allowed='a registered name, or "DISTRIBUTION:NAME" (`ritzedu bearings` lists them)'),
     Key("bearings", "name", "label in results", default='""', allowed="text"),
 )
 
