@@ -133,9 +133,14 @@ def test_lesson_copies_keep_the_lesson_and_add_the_note_and_the_working_folder()
 
 
 @pytest.mark.slow
-def test_benchmarks_page_describes_every_benchmark_with_a_recorded_run(built):
+def test_benchmarks_page_describes_every_benchmark_and_shows_the_recorded_runs(built):
     page = _text(built / "benchmarks.html")
     for script in sorted((ROOT / "benchmarks").glob("bench_*.py")):
         assert f"benchmarks/{script.name}" in page, script.name
-        assert (DOCS / "benchmarks" / "results" / f"{script.stem}.txt").is_file(), script.name
-    assert "Xeon" in page or "cores" in page
+        recorded = DOCS / "benchmarks" / "results" / f"{script.stem}.txt"
+        if recorded.is_file():
+            first = recorded.read_text(encoding="utf-8").strip().splitlines()[0]
+            assert " ".join(first.split()) in page, script.name
+        else:
+            assert f"run.py {script.stem}" in page, script.name
+    assert "cores" in page

@@ -1,7 +1,8 @@
 """``.. ritzedu-benchmarks::``: one section per benchmarks/bench_*.py, with what it measures (its own
 docstring, read without importing it) and the output recorded by docs/benchmarks/run.py.
 
-A benchmark without a recorded run is a build warning (an error under -W): record it with
+A benchmark without a recorded run is listed with a note saying so (not a build error: a benchmark
+merged after the last recording must not break the book); record it with
 ``python docs/benchmarks/run.py bench_NAME``.
 """
 
@@ -42,6 +43,7 @@ def render(root: Path, results: Path):
             lines += [""]
         else:
             missing.append(name)
+            lines += [f"*No recorded run yet*: ``python docs/benchmarks/run.py {name}`` records one.", ""]
     return lines, missing
 
 
@@ -52,8 +54,7 @@ class BenchmarksDirective(SphinxDirective):
         root = Path(self.env.srcdir).parent
         lines, missing = render(root, Path(self.env.srcdir) / "benchmarks" / "results")
         for name in missing:
-            logger.warning(f"benchmark {name!r} has no recorded run: python docs/benchmarks/run.py {name}",
-                           location=(self.env.docname, self.lineno))
+            logger.info(f"benchmark {name!r} has no recorded run: python docs/benchmarks/run.py {name}")
         for path in (Path(self.env.srcdir) / "benchmarks" / "results").glob("*.txt"):
             self.env.note_dependency(str(path))
         container = nodes.section()
