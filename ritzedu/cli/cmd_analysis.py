@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from . import add_model_options, build_system, emit_json, nonnegative_float, positive_float
+from .cmd_unbalance import station
 
 
 def register(sub):
@@ -12,6 +13,16 @@ def register(sub):
     p.add_argument("--orders", default="1", help="comma-separated nX orders (default: 1)")
     p.add_argument("--estimate", action="store_true",
                    help="attach an a-posteriori error estimate to each critical speed (hierarchical families)")
+    p.add_argument("--amplification", choices=("damping", "response"), default="damping",
+                   help="amplification factor (API 684) of each critical speed: 'damping' (default) 1/(2 zeta); "
+                        "'response' from the half-power points of the resolved unbalance response (eccentricity "
+                        "1e-3 on every disk, seen at --at), 1/(2 zeta) where no resolved peak belongs to a 1X "
+                        "critical speed or the rotor has no disks. The JSON and a line under the table name the "
+                        "source of each value.")
+    p.add_argument("--at", type=station, default=None, metavar="X",
+                   help="station x of the response for --amplification response (default: the first disk)")
+    p.add_argument("--all-modes", action="store_true",
+                   help="also list overdamped modes (damping ratio >= 0.9), which are not critical speeds")
     p.set_defaults(func=run_critical)
 
     p = sub.add_parser("campbell", help="Campbell diagram: tracked whirl-frequency branches against speed")
@@ -51,7 +62,12 @@ def run_critical(args):
     orders = _orders(args.orders)
     system = build_system(args)
     result = campbell(system, max_speed=args.max_speed, count=_grid_count(args.max_speed * max(orders)))
-    cs = result.critical_speeds(orders=orders)
+    cs = result.critical_speeds(orders=orders, all_modes=args.all_modes)
+    if args.amplification == "response":
+        from ..response.amplification import amplification_from_response, amplification_sources
+
+        cs = amplification_from_response(cs, at=args.at)
+        sources = amplification_sources(cs)
     if args.estimate:
         from ..analysis.estimate import estimate_critical_speeds
 
@@ -61,6 +77,8 @@ def run_critical(args):
                    "critical_speeds": cs.to_dict()})
     else:
         print(cs)
+        if args.amplification == "response":
+            print(sources)
     return 0
 
 
@@ -89,5 +107,5 @@ def run_modal(args):
     if args.json:
         emit_json(result.to_dict(args.modes))
     else:
-        print(str(result.__str__()) if args.modes == 12 else result.table(args.modes))
+        print(result._title() + "\n" + result.table(args.modes))
     return 0
