@@ -18,7 +18,13 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
 # sets MPLBACKEND=Agg, which would leave every lesson page without its figures)
 os.environ.pop("MPLBACKEND", None)
 
+import warnings  # noqa: E402
+
 import ritzedu  # noqa: E402
+
+# numpydoc parses each docstring once more for the signature, before our docstring hooks (rz_api)
+# have turned "Attributes (arrays read-only)" into a plain section header; it only grumbles then
+warnings.filterwarnings("ignore", message="potentially wrong underline length", category=UserWarning)
 
 project = "ritzedu"
 author = "the ritzedu authors"

@@ -4,9 +4,12 @@ Each copy gets two cells on top: a note with a download link to the notebook (as
 outputs) and how to open it in JupyterLab; and a hidden cell that moves the kernel into the real
 ``lessons/`` folder, so a lesson's relative paths (``../plugins/...``) mean what they mean when a
 student runs it. A copy is rewritten only when it would change, so Sphinx and the execution cache
-(myst-nb ``nb_execution_mode = "cache"``) re-run only lessons whose code changed.
+(myst-nb ``nb_execution_mode = "cache"``) re-run only lessons whose code changed, or all of them when
+the ritzedu package itself changed (its hash is in the hidden cell).
 """
 
+import functools
+import hashlib
 import json
 from pathlib import Path
 
@@ -28,6 +31,18 @@ def _note(name, source=None):
     )
 
 
+@functools.lru_cache(maxsize=None)
+def package_hash(package: Path) -> str:
+    """A hash of the package's Python sources and data files: part of each copy's hidden cell, so
+    that the execution cache (keyed on the notebook's code) re-runs the lessons when ritzedu changes."""
+    digest = hashlib.sha256()
+    for path in sorted(package.rglob("*")):
+        if path.is_file() and path.suffix in (".py", ".toml", ".csv") and "__pycache__" not in path.parts:
+            digest.update(path.relative_to(package).as_posix().encode())
+            digest.update(path.read_bytes())
+    return digest.hexdigest()[:16]
+
+
 def lesson_copy(source: Path) -> dict:
     nb = json.loads(source.read_text(encoding="utf-8"))
     cells = nb["cells"]
@@ -36,7 +51,8 @@ def lesson_copy(source: Path) -> dict:
     src = source.parent / "src" / f"{source.stem}.py"
     note = {"cell_type": "markdown", "metadata": {}, "source": _note(source.name, src.name if src.is_file() else None)}
     chdir = {"cell_type": "code", "execution_count": None, "metadata": {"tags": ["remove-cell"]},
-             "outputs": [], "source": "import os\nos.chdir(os.path.join('..', '..', 'lessons'))"}
+             "outputs": [], "source": "import os\nos.chdir(os.path.join('..', '..', 'lessons'))\n"
+                                      f"# ritzedu sources {package_hash(source.parent.parent / 'ritzedu')}"}
     if (nb.get("nbformat"), nb.get("nbformat_minor", 0)) >= (4, 5):
         note["id"], chdir["id"] = "ritzedu-docs-note", "ritzedu-docs-chdir"
     nb["cells"] = [chdir] + cells[:head] + [note] + cells[head:]
