@@ -1,0 +1,223 @@
+"""A-posteriori error estimates of critical speeds and eigenvalues from one assembly.
+
+The paper's Section 6 claim: a Ritz series shows its own convergence. For a
+hierarchical family the size-n models, n < N, are leading blocks of the size-N
+matrices (:mod:`ritzedu.convergence.leading`), so one assembly gives the whole
+sequence Omega_n, n = 4, ..., N, of a critical speed (each continued from the
+size-N mode by its eigenvector). The error of Omega_N is the sum of the
+increments still to come; :func:`ritzedu.convergence.tail.tail_estimate`
+fits how the observed increments decay - algebraically (global families) or
+geometrically (piecewise families), as the basis family declares
+(``BasisFamily.convergence``) - and extrapolates that decay beyond N, with a
+safety factor (theory: docs/theory/convergence.md). When the fields use
+different families, the slower law (algebraic) is assumed.
+
+On the rotors and families it was checked on (tests/test_estimate.py,
+benchmarks/bench_estimates.py) the estimate is never below the true error and
+is a few times larger in the median; the earlier rule (the largest increment
+times n^2/N, i.e. assuming the slowest rate 1/N everywhere) overestimated by 25
+times in the median and by up to 10^6 for the piecewise family.
+
+The generalized coordinates are the second, independent indicator (the
+paper's Fig. 5): ``tail`` is the largest of the last two relative coordinate
+magnitudes of the mode (worst field, :mod:`ritzedu.convergence.coordinates`).
+The estimate is infinite (reported as unresolved, never a number that could
+mislead) when the last coordinates are not below TAIL_UNRESOLVED = 0.1 of the
+largest (the series does not resolve the mode), when too few sizes remain once
+the smaller series have lost the mode, or for N < 7 (see
+:mod:`ritzedu.convergence.tail`).
+
+Eigenvalues at one speed (:func:`eigenvalues_with_errors`) use the same rule
+on the complex sequence lambda_n. Non-hierarchical families have no leading
+blocks; asking for an estimate raises :class:`~ritzedu.errors.AnalysisError`
+naming the family (assemble each size separately and compare instead).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import AnalysisError
+from ..analysis.critical import CriticalSpeeds
+from ..results import DEFAULT_BASIS, DEFAULT_TERMS
+from .tail import FIRST_SIZE, convergence_of, tail_estimate
+
+__all__ = ["TAIL_UNRESOLVED", "format_with_error", "convergence_law", "CriticalSpeedEstimate",
+           "CriticalSpeedEstimates", "estimate_critical_speeds", "critical_speeds_with_errors",
+           "eigenvalues_with_errors"]
+
+TAIL_UNRESOLVED = 0.1
+
+
+def format_with_error(value: float, error: float) -> str:
+    """``"30.71 +/- 0.05"``: the error rounded up to one significant digit, the value to match."""
+    if not math.isfinite(error):
+        return f"{value:.6g} +/- ? (unresolved)"
+    if error <= 0:
+        return f"{value:.10g} +/- 0"
+    exponent = math.floor(math.log10(error))
+    digit = math.ceil(error / 10 ** exponent - 1e-9)
+    if digit == 10:
+        digit, exponent = 1, exponent + 1
+    decimals = max(0, -exponent)
+    return f"{value:.{decimals}f} +/- {digit * 10.0 ** exponent:.{decimals}f}"
+
+
+def convergence_law(system) -> str:
+    """The convergence law of ``system``'s series: ``"geometric"`` only when every field's family
+    declares it, else ``"algebraic"`` (the slower law governs)."""
+    from ..bases import get_family
+
+    laws = {convergence_of(get_family(name)) for name in system.basis_names.values()}
+    return "geometric" if laws == {"geometric"} else "algebraic"
+
+
+@dataclass(frozen=True)
+class CriticalSpeedEstimate:
+    """A critical speed (dimensionless) with an error estimate of the same units.
+
+    ``critical`` is the :class:`~ritzedu.analysis.critical.CriticalSpeed`;
+    ``history`` the (terms, speed) pairs of the smaller series used; ``tail``
+    the largest relative magnitude of the mode's last generalized coordinates;
+    ``law`` and ``rate`` the convergence law assumed and its fitted rate (p of
+    N^-p, or rho of rho^N; NaN when unresolved).
+    """
+
+    speed: float
+    error: float
+    critical: object
+    history: tuple
+    tail: float
+    law: str = "algebraic"
+    rate: float = math.nan
+
+    @property
+    def relative_error(self) -> float:
+        return self.error / abs(self.speed) if self.speed else math.inf
+
+    @property
+    def resolved(self) -> bool:
+        return math.isfinite(self.error)
+
+    def __str__(self):
+        return format_with_error(self.speed, self.error)
+
+    def __format__(self, spec):
+        return format(str(self), spec)
+
+
+class CriticalSpeedEstimates(CriticalSpeeds):
+    """The :class:`CriticalSpeedEstimate` of one system, in ascending speed: a read-only sequence
+    with the result protocol, as :class:`~ritzedu.analysis.critical.CriticalSpeeds` (``speeds``,
+    ``speeds_in(unit)``, ``scales``) plus ``errors``, (c,) dimensionless.
+    """
+
+    @property
+    def errors(self):
+        return np.array([e.error for e in self], dtype=float)
+
+    # -- the result protocol ------------------------------------------------------
+    def _title(self):
+        return f"Critical speeds of {self.system.rotor.name!r} with error estimates ({self.system.label})"
+
+    def _columns(self):
+        return ["#", "critical speed +/- error", "rel. error", "log dec.", "whirl", "last coords", "law"]
+
+    def _rows(self):
+        return [[i + 1, str(e), f"{e.relative_error:.1e}" if e.resolved else "?",
+                 f"{e.critical.log_decrement:.3g}", e.critical.whirl, f"{e.tail:.1e}", e.law]
+                for i, e in enumerate(self)]
+
+    def __repr__(self):
+        return f"<CriticalSpeedEstimates {[str(e) for e in self]}>"
+
+    def _data(self):
+        out = []
+        for e in self:
+            c = e.critical
+            row = {"speed": e.speed, "error": e.error, "relative_error": e.relative_error,
+                   "log_decrement": c.log_decrement, "damping_ratio": c.damping_ratio, "whirl": c.whirl,
+                   "amplification_factor": getattr(c, "amplification_factor", None), "tail": e.tail,
+                   "law": e.law, "rate": e.rate,
+                   "history": [{"terms": int(n), "speed": float(s)} for n, s in e.history]}
+            if c.order != 1:
+                row["order"] = c.order
+            if self.scales is not None:
+                row["speed_rpm"] = float(self.scales.rpm(e.speed))
+            out.append(row)
+        return out
+
+
+def _tails(system, critical):
+    from .leading import mode_at
+    from .coordinates import FIELDS, mode_coordinates
+
+    out = []
+    for c in critical:
+        _, vec, _ = mode_at(system, c.speed, eigenvalue=c.eigenvalue)
+        mags = mode_coordinates(system, vec[: system.n], "field")
+        out.append(max(float(np.max(mags[f][-2:])) for f in FIELDS if np.all(np.isfinite(mags[f]))))
+    return out
+
+
+def estimate_critical_speeds(system, critical) -> CriticalSpeedEstimates:
+    """Error estimates for the critical speeds ``critical`` of ``system`` (one assembly)."""
+    from .leading import check_hierarchical, follow_critical_speeds
+
+    check_hierarchical(system)
+    law = convergence_law(system)
+    n = system.sizes["v"]
+    smaller = range(min(FIRST_SIZE, n), n)
+    ns, speeds, _ = follow_critical_speeds(system, critical, smaller)
+    ns, speeds = ns[::-1], speeds[::-1]  # increasing n
+    out = []
+    for j, (c, tail) in enumerate(zip(critical, _tails(system, critical))):
+        seq = np.append(speeds[:, j], c.speed)
+        fit = tail_estimate(seq, n, law)
+        error = fit.error if tail <= TAIL_UNRESOLVED else math.inf
+        rate = fit.rate if math.isfinite(error) else math.nan
+        history = tuple((int(k), float(s)) for k, s in zip(ns, speeds[:, j]) if np.isfinite(s))
+        out.append(CriticalSpeedEstimate(c.speed, error, c, history, tail, law, rate))
+    return CriticalSpeedEstimates(out, system)
+
+
+def critical_speeds_with_errors(model, basis=DEFAULT_BASIS, terms=DEFAULT_TERMS, max_speed=50.0, count=201,
+                                orders=(1,), **kwargs) -> CriticalSpeedEstimates:
+    """Critical speeds of ``model`` up to ``max_speed``, each with an error estimate.
+
+    ``model`` is a RitzSystem, Rotor, TOML path or example name; one assembly
+    with ``basis`` and ``terms`` (a hierarchical family) serves all sizes.
+    """
+    from ..analysis.campbell import campbell
+    from .leading import check_hierarchical
+    from ..analysis.modal import as_system
+
+    system = as_system(model, basis, terms, **kwargs)
+    check_hierarchical(system)
+    critical = campbell(system, max_speed=max_speed, count=count).critical_speeds(orders=orders)
+    return estimate_critical_speeds(system, critical)
+
+
+def eigenvalues_with_errors(model, speed, basis=DEFAULT_BASIS, terms=DEFAULT_TERMS, modes=None, **kwargs):
+    """Eigenvalues at ``speed`` with error estimates: ``(eigenvalues (k,), errors (k,))``.
+
+    The same rule as for critical speeds, on the complex lambda_n of each mode
+    followed down the leading-block models; errors bound |lambda_N - lambda_exact|
+    (inf where unresolved). ``modes`` are indices into the half spectrum (ascending
+    frequency), default all.
+    """
+    from .leading import follow_eigenvalues
+    from ..analysis.modal import as_system
+
+    system = as_system(model, basis, terms, **kwargs)
+    law = convergence_law(system)
+    n = system.sizes["v"]
+    ns, lams = follow_eigenvalues(system, speed, range(min(FIRST_SIZE, n), n + 1), modes)
+    lams = lams[::-1]  # increasing n, last row = size N
+    if not np.all(np.isfinite(lams[-1])):
+        raise AnalysisError("eigenvalues_with_errors: a mode of the full model was not found")
+    errors = np.array([tail_estimate(lams[:, j], n, law).error for j in range(lams.shape[1])])
+    return lams[-1], errors
