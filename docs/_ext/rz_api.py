@@ -99,6 +99,11 @@ def write_api_page(app, config=None):
     text = render()
     if not target.exists() or target.read_text(encoding="utf-8") != text:
         target.write_text(text, encoding="utf-8")
+    # stubs of names that moved or went away would be documents of a module that no longer exists
+    listed = set(re.findall(r"^   (ritzedu[\w.]*)$", text, re.M))
+    for stub in (target.parent / "generated").glob("*.rst"):
+        if stub.stem not in listed:
+            stub.unlink()
 
 
 def setup(app):
