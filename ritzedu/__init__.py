@@ -9,11 +9,11 @@ Quick start::
 
     import ritzedu as rz
     rotor = rz.load("lee2002")                     # the paper's Fig. 2 rotor
-    system = rz.assemble(rotor, "free-free-eb", 10)  # M, K, C, G1 (SPEC section 4)
+    system = rz.assemble(rotor, "free-free-eb", 10)  # M, K, C, G1 (theory: docs/theory/matrices.md)
     rz.modal(system, speed=4.0)                     # whirl frequencies, log decrements
     rz.campbell(system).critical_speeds()           # Table 1
 
-Everything is dimensionless (SPEC section 1) unless a result says otherwise.
+Everything is dimensionless (theory: docs/theory/scaling.md) unless a result says otherwise.
 ``import ritzedu`` stays light: submodules, matplotlib, ipywidgets and plugins
 load only when used.
 """

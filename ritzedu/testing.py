@@ -14,7 +14,7 @@ the same ones::
 pytest then collects ``test_shapes``, ``test_derivatives``, ``test_end_conditions``,
 ``test_independence``, ``test_hierarchical``, ``test_unsupported_raise`` and
 ``test_smoke_assembly``. Each loops over every (field, left, right) combination
-the family says it supports (SPEC section 3) and names the failing one. The
+the family says it supports (theory: docs/theory/ritz_series.md) and names the failing one. The
 plain functions (``check_shapes(family, field, left, right, n)``, ...) can be
 parametrised directly; ``check_family(family)`` runs everything.
 
@@ -147,7 +147,7 @@ def check_derivatives(family, field, left, right, n=6, rotor=None, rtol=1e-6):
 
 
 def check_end_conditions(family, field, left, right, n=6, rotor=None, atol=1e-10):
-    """Functions vanish where the field is held and do not all vanish where it is not (SPEC section 3)."""
+    """Functions vanish where the field is held and do not all vanish where it is not (theory: docs/theory/ritz_series.md)."""
     from .bases import holds_displacement, holds_rotation
 
     fam = _family(family)

@@ -1,4 +1,4 @@
-"""Assembled matrices have the structure of SPEC section 4."""
+"""Assembled matrices have the structure of docs/theory/matrices.md."""
 
 import numpy as np
 import pytest
@@ -24,7 +24,7 @@ def test_structure_of_lee2002(lee_system):
 
 
 def test_entries_against_independent_integration(lee2002):
-    """A few entries recomputed with scipy.integrate.quad from the SPEC formulas."""
+    """A few entries recomputed with scipy.integrate.quad from the formulas of docs/theory/matrices.md."""
     s = rz.assemble(lee2002, "free-free-eb", 6)
     sl = s.slices
     psi = s.bases["v"]

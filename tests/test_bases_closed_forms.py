@@ -1,13 +1,13 @@
 """Ritz frequencies of bare shafts against closed forms computed here from their formulas.
 
-ritzedu's dimensionless Timoshenko shaft (SPEC sections 1-2), rho = r^2/4:
+ritzedu's dimensionless Timoshenko shaft (theory: docs/theory/scaling.md, docs/theory/energies.md), rho = r^2/4:
   T = 1/2 Int (v_t^2 + rho alpha_t^2),  V = 1/2 Int (alpha'^2 + kappa' (v' - alpha)^2)
 gives  v_tt = kappa' (v'' - alpha')  and  rho alpha_tt = alpha'' + kappa' (v' - alpha).
 
 * Pinned-pinned: v = a sin(k x), alpha = b cos(k x), k = n pi, turn the equations
   into (kappa' k^2 - w^2) a - kappa' k b = 0 and -kappa' k a + (k^2 + kappa' - rho w^2) b = 0,
   whose determinant is the quadratic  rho w^4 - (rho kappa' k^2 + k^2 + kappa') w^2 + kappa' k^4 = 0.
-* Spinning at Omega (SPEC section 2: T gains -r^2 Omega alpha_t beta, polar inertia r^2/2 = 2 rho):
+* Spinning at Omega (docs/theory/energies.md: T gains -r^2 Omega alpha_t beta, polar inertia r^2/2 = 2 rho):
   with zeta = v + i w, gamma = alpha - i beta and zeta = a sin(kx) e^{i w t} (w > 0 forward, w < 0
   backward), gamma = b cos(kx) e^{i w t}, the alpha equation gains +2 rho Omega w b, so
   (kappa' k^2 - w^2)(k^2 + kappa' - rho w^2 + 2 rho Omega w) - kappa'^2 k^2 = 0, a quartic in w.

@@ -3,7 +3,7 @@
 The contract (ritzedu.testing) is run on every (field, left, right) combination
 each built-in supports. The family-specific checks compare with formulas
 computed here: numpy's Legendre series, the Euler-Bernoulli frequency
-equations, the geometric end conditions of SPEC section 3.
+equations, the geometric end conditions of docs/theory/ritz_series.md.
 """
 
 import numpy as np

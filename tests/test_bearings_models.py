@@ -1,4 +1,5 @@
-"""Bearing models (SPEC sections 1, 2, 4): the contract, the tabulated model, bad input.
+"""Bearing models: the contract, the tabulated model, bad input
+(theory: docs/theory/scaling.md, docs/theory/energies.md, docs/theory/matrices.md).
 
 Every registered built-in goes through the same contract checks. Reference values
 for the tabulated bearing are the table rows and straight-line interpolation

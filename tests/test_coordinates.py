@@ -1,6 +1,6 @@
 """Generalized-coordinate study (the paper's Section 6, Fig. 5).
 
-The paper's statement (SPEC section 8): at N = 10 on lee2002 with free-free
+The paper's statement (theory: docs/theory/example.md): at N = 10 on lee2002 with free-free
 Euler-Bernoulli modes, the last generalized coordinates are about two orders of
 magnitude below the first ones. With too few terms they are not.
 """

@@ -1,4 +1,4 @@
-"""State-space eigen-analysis (SPEC section 5): structure, closed forms and the paper's rotor."""
+"""State-space eigen-analysis (theory: docs/theory/state_space.md): structure, closed forms and the paper's rotor."""
 
 import numpy as np
 import pytest
@@ -100,7 +100,7 @@ def test_state_matrices_paper_form(lee_system):
     assert np.allclose(S @ A, R, atol=1e-9 * np.abs(R).max())
 
 
-# --- the paper's statements about lee2002 (SPEC section 8) -------------------------------
+# --- the paper's statements about lee2002 (theory: docs/theory/example.md) -------------------------------
 def test_lee2002_six_critical_speeds_as_the_paper_describes(lee_campbell):
     cs = lee_campbell.critical_speeds()
     speeds = cs.speeds

@@ -34,7 +34,7 @@ def thick_shaft(supports="pinned", radius=0.1):
 
 
 def timoshenko_frequencies(kappa, r, k, speed=0.0):
-    """Whirl frequencies of sin/cos(kx) modes of the spinning Timoshenko shaft (SPEC sections 1-2).
+    """Whirl frequencies of sin/cos(kx) modes of the spinning Timoshenko shaft (theory: docs/theory/scaling.md, docs/theory/energies.md).
 
     Field equations (y plane, z plane with gamma = -beta, as in the element):
     v_tt - kappa'(v'' - alpha') = 0, (r^2/4) alpha_tt - (r^2/2) Omega beta_t - alpha'' - kappa'(v' - alpha) = 0,
@@ -186,7 +186,7 @@ def test_slender_cantilever_tends_to_euler_bernoulli():
 
 
 def test_spinning_thick_shaft_splits_into_the_closed_form_forward_and_backward_whirls():
-    """Checks the gyroscopic signs in both planes: the forward whirl stiffens (SPEC section 2)."""
+    """Checks the gyroscopic signs in both planes: the forward whirl stiffens (theory: docs/theory/energies.md)."""
     rotor = thick_shaft("pinned")
     speed = 40.0
     forward, backward = timoshenko_frequencies(rotor.shaft.kappa_prime, 0.1, np.pi, speed)

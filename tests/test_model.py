@@ -9,7 +9,7 @@ from ritzedu.errors import ModelError, ModelFileError
 
 
 def test_lee2002_is_the_papers_rotor(lee2002):
-    # SPEC section 8: Fig. 2 of the paper
+    # docs/theory/example.md: Fig. 2 of the paper
     assert lee2002.shaft.kappa_prime == 2738.0
     assert [b.x for b in lee2002.bearings] == [0.0, 0.5]
     (disk,) = lee2002.disks
@@ -45,7 +45,7 @@ def test_round_trip_per_plane_supports_and_awkward_floats(tmp_path):
 
 
 def test_si_constructor_scales():
-    # independent hand computation of SPEC section 1 and Eq. 5
+    # independent hand computation of docs/theory/scaling.md and Eq. 5
     L, d, E, rho, nu, kappa = 1.2, 0.05, 2.0e11, 7800.0, 0.3, 0.9
     rotor = rz.Rotor.from_si(
         length=L, diameter=d, youngs_modulus=E, density=rho, poisson_ratio=nu, shear_coefficient=kappa,

@@ -1,4 +1,4 @@
-"""Mode functions (Eq. 30) and whirl ellipses a, b, theta (SPEC section 6)."""
+"""Mode functions (Eq. 30) and whirl ellipses a, b, theta (theory: docs/theory/mode_functions.md)."""
 
 import numpy as np
 import pytest

@@ -1,4 +1,4 @@
-"""Property-based tests: the structure of SPEC sections 4-5 holds for random rotors."""
+"""Property-based tests: the structure of docs/theory/matrices.md, docs/theory/state_space.md holds for random rotors."""
 
 import numpy as np
 from hypothesis import HealthCheck, assume, given, settings

@@ -1,4 +1,4 @@
-"""Shaft dissipation (SPEC section 2): viscous external damping and internal (rotating) damping.
+"""Shaft dissipation (theory: docs/theory/energies.md): viscous external damping and internal (rotating) damping.
 
 Closed form for the check of record: a uniform, slender (r -> 0), shear-stiff
 (kappa' -> infinity) shaft, pinned at both ends (here by very stiff bearings),

@@ -1,4 +1,4 @@
-"""Stability (SPEC section 5): onset speeds, stability maps, ``ritzedu stability``.
+"""Stability (theory: docs/theory/state_space.md): onset speeds, stability maps, ``ritzedu stability``.
 
 Reference values are closed forms computed here from their formulas:
 

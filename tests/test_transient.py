@@ -1,4 +1,4 @@
-"""Time integration of M q'' + (C + G(Omega(t))) q' + K q = Q(t) (SPEC section 7)."""
+"""Time integration of M q'' + (C + G(Omega(t))) q' + K q = Q(t) (theory: docs/theory/unbalance.md)."""
 
 import numpy as np
 import pytest

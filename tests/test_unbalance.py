@@ -1,4 +1,4 @@
-"""Steady unbalance response (SPEC section 7, Eqs. 31-38) and the paper's Fig. 9 (SPEC section 8)."""
+"""Steady unbalance response (theory: docs/theory/unbalance.md, Eqs. 31-38) and the paper's Fig. 9 (theory: docs/theory/example.md)."""
 
 import json
 
@@ -28,7 +28,7 @@ def mass_norm(system, q):
 
 
 def test_unbalance_load_rotates_forward(lee):
-    """Qhat^v = psi(x_d) mu eps e^{i phase}, Qhat^w = -i Qhat^v: Q^v ~ cos, Q^w ~ sin (SPEC section 7)."""
+    """Qhat^v = psi(x_d) mu eps e^{i phase}, Qhat^w = -i Qhat^v: Q^v ~ cos, Q^w ~ sin (theory: docs/theory/unbalance.md)."""
     u = Unbalance(1.0, 0.4775, 2e-3, phase=0.3)
     Q0 = unbalance_vector(lee, [u])
     psi = lee.bases["v"].values(np.array([1.0]))[0]
@@ -55,7 +55,7 @@ def test_modal_and_direct_routes_agree_with_all_modes(lee, lee_critical):
 
 @pytest.mark.parametrize("form", ["paper", "identity"])
 def test_modal_route_is_the_same_in_either_state_space_form(lee, form):
-    """S = [[-K, 0], [0, M]] or S = diag(I, M): F = [0; Q] either way (SPEC section 5)."""
+    """S = [[-K, 0], [0, M]] or S = diag(I, M): F = [0; Q] either way (theory: docs/theory/state_space.md)."""
     speeds = np.array([4.1, 20.0, 42.0])
     Q0 = unbalance_vector(lee, disk_unbalances(lee.rotor))
     q = modal_response(lee, speeds, Q0, form=form)
@@ -122,7 +122,7 @@ def test_damping_scale_scales_the_whole_damping_matrix(lee):
 
 
 def test_lee2002_peaks_at_the_first_two_critical_speeds_and_rises_near_the_sixth(lee, lee_critical):
-    """SPEC section 8: peaks at x = 1 at the first two critical speeds; a rise near the sixth."""
+    """docs/theory/example.md: peaks at x = 1 at the first two critical speeds; a rise near the sixth."""
     near = unbalance_response(lee, np.linspace(3.6, 4.6, 401))
     a = near.ellipse(1.0)[0]
     peaks = near.speeds[find_peaks(np.log10(a), prominence=0.05)[0]]
@@ -136,7 +136,7 @@ def test_lee2002_peaks_at_the_first_two_critical_speeds_and_rises_near_the_sixth
 
 
 def test_lee2002_one_percent_damping_shows_four_resonances_between_25_and_45(lee):
-    """SPEC section 8 / Fig. 9: damping cut to 1 % -> four resonances in 25..45 at the critical
+    """docs/theory/example.md / Fig. 9: damping cut to 1 % -> four resonances in 25..45 at the critical
     speeds of the lightly damped rotor; the backward ones smaller than the forward one."""
     r = unbalance_response(lee, np.linspace(25.0, 45.0, 401), damping_scale=0.01)
     critical = rz.campbell(r.system, speeds=np.linspace(20, 50, 31)).critical_speeds()

@@ -1,4 +1,4 @@
-"""Whirl direction from the orbits along the whole shaft (SPEC section 6)."""
+"""Whirl direction from the orbits along the whole shaft (theory: docs/theory/mode_functions.md)."""
 
 import numpy as np
 import pytest

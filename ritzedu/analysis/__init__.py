@@ -1,4 +1,4 @@
-"""Eigen-analysis, Campbell diagrams and critical speeds (SPEC section 5)."""
+"""Eigen-analysis, Campbell diagrams and critical speeds (theory: docs/theory/state_space.md)."""
 
 from .campbell import CampbellResult, campbell, mac, speed_grid
 from .critical import CriticalSpeed, CriticalSpeeds, critical_speeds, find_critical_speeds

@@ -1,4 +1,4 @@
-"""Left and right eigenproblems of the state-space form (SPEC section 5, Eqs. 23-29).
+"""Left and right eigenproblems of the state-space form (theory: docs/theory/state_space.md, Eqs. 23-29).
 
 With X = [q; q_t], S X_t - R X = F (Eq. 24), the right and left problems are
 R Phi_j = lambda_j S Phi_j and R^T PhiL_j = lambda_j S^T PhiL_j (Eq. 27). Both

@@ -1,4 +1,4 @@
-"""Modal analysis at one spin speed: the result object of SPEC section 5."""
+"""Modal analysis at one spin speed: the result object of docs/theory/state_space.md."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Natural mode functions along the shaft (Eq. 30) and their whirl ellipses (SPEC section 6).
+"""Natural mode functions along the shaft (Eq. 30) and their whirl ellipses (theory: docs/theory/mode_functions.md).
 
 Mode functions (Eq. 30): for the right eigenvector Phi of a mode (state [q; q_t]),
 Psi_v(x) = sum_j psi_j(x) Phi_(j), Psi_alpha(x) = sum_j phi_j(x) Phi_(N+j), and

@@ -1,7 +1,7 @@
 """Newton refinement of a critical speed in the second-order form (Eq. 16).
 
 A critical speed of order m is a spin speed Omega with an eigenvalue
-lambda = s + i m Omega (SPEC section 5): the whirl frequency equals m Omega.
+lambda = s + i m Omega (theory: docs/theory/state_space.md): the whirl frequency equals m Omega.
 With P(lambda, Omega) = lambda^2 M + lambda (C(Omega) + Omega G1) + K(Omega),
 the unknowns (q, s, Omega) solve
 

@@ -1,4 +1,4 @@
-"""Stability: the onset speed of instability, and a stability map (SPEC section 5).
+"""Stability: the onset speed of instability, and a stability map (theory: docs/theory/state_space.md).
 
 An eigenvalue with Re(lambda) > 0 is a growing motion: the rotor is unstable.
 Nonconservative forces - cross-coupled bearing stiffness (k_yz != k_zy), the

@@ -1,4 +1,4 @@
-"""Forward and backward whirl from a mode's orbits along the shaft (SPEC section 6).
+"""Forward and backward whirl from a mode's orbits along the shaft (theory: docs/theory/mode_functions.md).
 
 At each x the complex amplitudes V, W (v = Re(V e^{i w t}), w = Re(W e^{i w t}),
 w > 0) split into a forward circle r_f = (V + i W)/2 turning from +Y to +Z

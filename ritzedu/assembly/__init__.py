@@ -1,4 +1,4 @@
-"""Assembly of the Ritz matrices (SPEC section 4)."""
+"""Assembly of the Ritz matrices (theory: docs/theory/matrices.md)."""
 
 from .assemble import assemble
 from .system import FIELDS, RitzSystem

@@ -1,4 +1,4 @@
-"""Assembly of M, K, C and G = Omega G1 from a rotor and its bases (SPEC section 4, Eqs. 8-21).
+"""Assembly of M, K, C and G = Omega G1 from a rotor and its bases (theory: docs/theory/matrices.md, Eqs. 8-21).
 
 Coordinate order (Eq. 17): q = [q_v; q_alpha; q_w; q_beta]; the result is a
 :class:`~ritzedu.assembly.system.RitzSystem`. Physics integrands are in
@@ -39,7 +39,7 @@ def _bases(rotor, basis, terms, rotation_basis, rotation_terms):
 
 def assemble(rotor, basis=DEFAULT_BASIS, terms: int = DEFAULT_TERMS, rotation_basis=None, rotation_terms=None,
              points=None) -> RitzSystem:
-    """Assemble the Ritz model of ``rotor`` (SPEC section 4).
+    """Assemble the Ritz model of ``rotor`` (theory: docs/theory/matrices.md).
 
     Parameters
     ----------
@@ -127,7 +127,7 @@ def assemble(rotor, basis=DEFAULT_BASIS, terms: int = DEFAULT_TERMS, rotation_ba
     M = 0.5 * (M + M.T)
     K = 0.5 * (K + K.T)
 
-    # shaft dissipation (SPEC section 2; assembly/dissipation.py)
+    # shaft dissipation (theory: docs/theory/energies.md; assembly/dissipation.py)
     shaft = rotor.shaft
     C_shaft = np.zeros((n, n))
     K_circ1 = np.zeros((n, n))

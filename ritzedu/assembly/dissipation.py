@@ -1,4 +1,4 @@
-"""Shaft dissipation (SPEC section 2): viscous external damping and internal (rotating) damping.
+"""Shaft dissipation (theory: docs/theory/energies.md): viscous external damping and internal (rotating) damping.
 
 External damping acts on the translations in the fixed frame, force per unit
 length -c_e (v_t, w_t):

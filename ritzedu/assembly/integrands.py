@@ -1,4 +1,4 @@
-"""The physics of SPEC section 4 as small named integrands (Eqs. 9-15, 19).
+"""The physics of docs/theory/matrices.md as small named integrands (Eqs. 9-15, 19).
 
 Each function returns an ``(n_i, n_j)`` block. Arguments are the basis values
 (``f``, ``g``) or slopes (``df``, ``dg``) at the quadrature nodes, shape
@@ -44,7 +44,7 @@ def rotary_inertia(f, w, r):
 
 
 def polar_inertia(fa, fb, w, r):
-    """Shaft part of Bbar (Eq. 11, SPEC sec. 4): (r^2/2) Int phi_j^(alpha) phi_n^(beta) dx."""
+    """Shaft part of Bbar (Eq. 11, theory: docs/theory/matrices.md): (r^2/2) Int phi_j^(alpha) phi_n^(beta) dx."""
     return 0.5 * r * r * gram(fa, fb, w)
 
 

@@ -1,5 +1,5 @@
 """The assembled Ritz model: M, K(Omega), C(Omega), G = Omega G1 and its state-space forms
-(SPEC sections 4-5, Eqs. 8-26); built by :func:`ritzedu.assembly.assemble`.
+(theory: docs/theory/matrices.md, docs/theory/state_space.md, Eqs. 8-26); built by :func:`ritzedu.assembly.assemble`.
 
 Coordinate order (Eq. 17): q = [q_v; q_alpha; q_w; q_beta], blocks of sizes
 (n_v, n_alpha, n_w, n_beta). Row = equation (virtual displacement), column =
@@ -291,7 +291,7 @@ class RitzSystem:
         """K_acc with which a changing spin enters the equations: + Omega' K_acc q.
 
         With the gyroscopic kinetic energy T_g = -Omega q_t^T A q (A = Bbar in the alpha
-        rows, beta columns: SPEC section 2), Lagrange's equations give G = Omega (A^T - A)
+        rows, beta columns: docs/theory/energies.md), Lagrange's equations give G = Omega (A^T - A)
         and the extra term -Omega' A q; so K_acc = -A, here the (alpha, beta) block of G1.
         """
         out = np.zeros_like(self.G1)

@@ -1,4 +1,4 @@
-"""Basis families: Ritz functions for displacement and rotation (SPEC section 3).
+"""Basis families: Ritz functions for displacement and rotation (theory: docs/theory/ritz_series.md).
 
 Families are plugins of the entry-point group ``ritzedu.bases``; look one up
 with :func:`get_family` and list them with :func:`available`.

@@ -1,12 +1,12 @@
 """The basis-family interface: what the assembler asks of a set of Ritz functions.
 
-Conventions (SPEC section 3, Eq. 7)
+Conventions (theory: docs/theory/ritz_series.md, Eq. 7)
 -----------------------------------
 * Coordinates are dimensionless, x = X/L in [0, 1]; no hidden domain mapping.
 * A :class:`Basis` is ``n`` functions of x. Calling it with points ``x`` returns
   ``(values, slopes)``, each of shape ``x.shape + (n,)``: ``values[..., j]`` is
   f_j(x) and ``slopes[..., j]`` is df_j/dx.
-* Geometric end conditions (SPEC section 3): *pinned* holds the displacement,
+* Geometric end conditions (theory: docs/theory/ritz_series.md): *pinned* holds the displacement,
   *clamped* holds displacement and rotation, *guided* holds the rotation, *free*
   holds nothing. A displacement basis must vanish where the displacement is held,
   a rotation basis where the rotation is held.

@@ -1,6 +1,6 @@
 """Legendre polynomials on [0, 1], adapted to the geometric end conditions.
 
-Free (nothing held at either end, SPEC section 3): the orthonormal shifted
+Free (nothing held at either end, theory: docs/theory/ritz_series.md): the orthonormal shifted
 Legendre polynomials f_j(x) = sqrt(2j - 1) P_{j-1}(2x - 1), j = 1..N, so that
 Int_0^1 f_j f_k dx = delta_jk.
 
@@ -84,7 +84,7 @@ def integrated_legendre(x, n: int, left_held: bool, right_held: bool):
 
 
 def held_ends(field: str, left: str, right: str):
-    """``(left_held, right_held)``: whether ``field`` must vanish at each end (SPEC section 3)."""
+    """``(left_held, right_held)``: whether ``field`` must vanish at each end (theory: docs/theory/ritz_series.md)."""
     holds = holds_displacement if field == "displacement" else holds_rotation
     return holds(left), holds(right)
 

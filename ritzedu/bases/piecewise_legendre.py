@@ -9,7 +9,7 @@ kink is represented exactly and convergence is again exponential.
 Functions on elements e = [x_e, x_{e+1}], local t = 2 (x - x_e)/h_e - 1:
 
 * one *hat* per vertex (linear on the two neighbouring elements, 1 at its
-  vertex), leaving out the vertex at a held end (SPEC section 3: the field must
+  vertex), leaving out the vertex at a held end (docs/theory/ritz_series.md: the field must
   vanish there, and only there);
 * *bubbles* b_k = (P_k(t) - P_{k-2}(t)) / sqrt(2 (2k - 1)), k = 2, 3, ..., zero at
   both ends of their element, added degree by degree, element by element.

@@ -1,8 +1,8 @@
-"""The bearing-model interface (SPEC sections 1 and 2, Eq. 6).
+"""The bearing-model interface (theory: docs/theory/scaling.md, docs/theory/energies.md, Eq. 6).
 
 Conventions
 -----------
-A bearing at x_b exerts on the shaft the force (dimensionless, SPEC section 2)
+A bearing at x_b exerts on the shaft the force (dimensionless, theory: docs/theory/energies.md)
 
   F_y = -(k_yy v + k_yz w + c_yy v_t + c_yz w_t),
   F_z = -(k_zy v + k_zz w + c_zy v_t + c_zz w_t),
@@ -46,7 +46,7 @@ TYPES = ("number", "array", "text", "path")
 
 
 def si_factors(scales) -> dict:
-    """Multiplier taking an SI value of each kind to its dimensionless value (SPEC section 1).
+    """Multiplier taking an SI value of each kind to its dimensionless value (theory: docs/theory/scaling.md).
 
     stiffness L^3/EI, damping L^3/(tau EI), speed tau, length 1/L, force L^2/EI,
     viscosity L^4/(tau EI) (so that mu Omega R L_b^3/(c^2 W) keeps its value).
@@ -285,7 +285,7 @@ class BearingModel(ABC):
     def coefficients(self, speed: float) -> tuple[np.ndarray, np.ndarray]:
         """Dimensionless ``(K, C)`` at spin speed ``speed``, each a (2, 2) float array.
 
-        ``K[0, 1]`` is k_yz: the y-force per unit w displacement (SPEC section 2).
+        ``K[0, 1]`` is k_yz: the y-force per unit w displacement (theory: docs/theory/energies.md).
         """
 
     @classmethod

@@ -1,7 +1,7 @@
 """A tabulated bearing: the eight coefficients given at a list of spin speeds, interpolated.
 
 Measured or computed bearing coefficients usually come as a table against speed
-(SPEC section 1: "a bearing's coefficients may depend on Omega"). In a model file
+(docs/theory/scaling.md: "a bearing's coefficients may depend on Omega"). In a model file
 the table is given inline (dimensionless, or SI in an SI file)::
 
     [[bearings]]

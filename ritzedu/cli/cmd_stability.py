@@ -1,4 +1,4 @@
-"""``ritzedu stability``: the onset speed of instability, its branch and whirl (SPEC section 5)."""
+"""``ritzedu stability``: the onset speed of instability, its branch and whirl (theory: docs/theory/state_space.md)."""
 
 from __future__ import annotations
 

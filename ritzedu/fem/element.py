@@ -14,7 +14,7 @@ Phi = 12 EI / (kappa G A h^2) = 12 / (kappa' h^2) in ritzedu's variables
 and (v' - alpha)' = 0 exactly, so a shaft without inertia is solved exactly and
 the element does not lock as Phi -> 0 or grows large.
 
-Element matrices are the integrals of SPEC section 4 over the element with these
+Element matrices are the integrals of docs/theory/matrices.md over the element with these
 shape functions in place of the Ritz functions (4-point Gauss, exact for their
 degree-6 products), using the integrands of :mod:`ritzedu.assembly.integrands`:
 
@@ -23,12 +23,12 @@ degree-6 products), using the integrands of :mod:`ritzedu.assembly.integrands`:
   gamma = N_v' - N_alpha the shear strain,
 * polar (Eq. 11): (r^2/2) Int N_alpha^T N_beta ds, from the y-plane dofs (rows) to the
   z-plane dofs (columns);
-* shaft dissipation (SPEC section 2, :mod:`ritzedu.assembly.dissipation`): the
+* shaft dissipation (theory: docs/theory/energies.md, :mod:`ritzedu.assembly.dissipation`): the
   translational gram Int N_v^T N_v ds (external damping c_e) and the strain cross
   term Int kappa_y^T kappa_z + kappa' gamma_y^T gamma_z ds (internal damping), with the
   fixed-frame strain vectors curvature (alpha', -beta') and shear (v' - alpha, w' + beta).
 
-The z plane (w, beta) has the shear strain w' + beta (SPEC section 2), so beta ~ -w':
+The z plane (w, beta) has the shear strain w' + beta (theory: docs/theory/energies.md), so beta ~ -w':
 with D = diag(1, -1, 1, -1), N_w = N_v D and N_beta = -N_alpha D on the dofs
 ``(w_1, beta_1, w_2, beta_2)``, and its mass and stiffness are D M D and D K D.
 
@@ -109,7 +109,7 @@ def element_matrices(h: float, kappa: float, radius: float):
     ``"mass_y"``, ``"stiffness_y"`` over ``(v_1, alpha_1, v_2, alpha_2)``;
     ``"mass_z"``, ``"stiffness_z"`` over ``(w_1, beta_1, w_2, beta_2)``;
     ``"polar"`` = (r^2/2) Int N_alpha^T N_beta ds, rows y-plane dofs, columns z-plane
-    dofs (the element's part of Bbar; G1 = A^T - A over the full q, SPEC Eq. 19).
+    dofs (the element's part of Bbar; G1 = A^T - A over the full q, theory: docs/theory/matrices.md, Eq. 19).
     ``"translation_y"``, ``"translation_z"`` = Int N^T N ds of the displacement alone;
     ``"strain_cross"`` = Int kappa_y^T kappa_z + kappa' gamma_y^T gamma_z ds, rows y-plane,
     columns z-plane dofs (K_circ1 = eta (X - X^T) over the full q).

@@ -3,7 +3,8 @@
 :func:`assemble_fem` builds the rotor's M, K_shaft, C_shaft and G1 from the
 Timoshenko elements of :mod:`ritzedu.fem.element` on a mesh with a node at each
 end, disk and bearing (:mod:`ritzedu.fem.mesh`), in the variables and sign
-conventions of SPEC sections 1-4. The result is a :class:`FEMSystem`, a
+conventions of the theory pages (docs/theory/scaling.md, docs/theory/energies.md,
+docs/theory/ritz_series.md, docs/theory/matrices.md). The result is a :class:`FEMSystem`, a
 :class:`~ritzedu.assembly.RitzSystem` whose generalized coordinates are nodal
 values, so ``ritzedu.modal``, ``ritzedu.campbell(...).critical_speeds()`` and
 ``ritzedu.response.unbalance_response`` run on it unchanged.
@@ -16,7 +17,7 @@ rotation; guided: rotation; free: none), which are eliminated.
 Disks are point inertias at their nodes (Eqs. 9-11): mu_d on v and w, mu_d r_T^2
 on alpha and beta, mu_d r_L^2 in Bbar. Bearings act through the unit vectors of
 their nodes' v and w dofs (Eqs. 15, 20-21). The gyroscopic matrix is
-G1 = A^T - A with A = (r^2/2) Int alpha beta dx + disks (SPEC section 4), from
+G1 = A^T - A with A = (r^2/2) Int alpha beta dx + disks (theory: docs/theory/matrices.md), from
 T = ... - (r^2/2) Omega Int alpha_t beta dx; because the element's rotation
 depends on its nodal displacements too, G1 also couples v and w dofs.
 Shaft dissipation follows :mod:`ritzedu.assembly.dissipation`: C_shaft =
@@ -118,7 +119,7 @@ def assemble_fem(rotor, elements: int = DEFAULT_ELEMENTS) -> FEMSystem:
         disks and bearings); they are shared among the segments by length.
 
     Returns a :class:`FEMSystem` with ``n = 4 (elements + 1)`` coordinates less
-    the held end dofs; all matrices are dimensionless (SPEC section 4).
+    the held end dofs; all matrices are dimensionless (theory: docs/theory/matrices.md).
     """
     from ..model import Rotor
 
@@ -143,7 +144,7 @@ def assemble_fem(rotor, elements: int = DEFAULT_ELEMENTS) -> FEMSystem:
     n = keep.size
     sub = np.ix_(keep, keep)
     M, K, G1 = M[sub], K[sub], (A.T - A)[sub]
-    # shaft dissipation (SPEC section 2, as in ritzedu.assembly.dissipation)
+    # shaft dissipation (theory: docs/theory/energies.md, as in ritzedu.assembly.dissipation)
     C_shaft = shaft.external_damping * full["T"][sub] + shaft.internal_damping * K
     K_circ1 = shaft.internal_damping * (full["X"] - full["X"].T)[sub]
 

@@ -1,6 +1,6 @@
 """Model files: TOML in, TOML out, with a lossless round trip.
 
-Dimensionless schema (SPEC section 1 scalings)::
+Dimensionless schema (the scalings of docs/theory/scaling.md)::
 
     name = "lee2002"
     [shaft]

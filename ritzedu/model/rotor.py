@@ -1,6 +1,6 @@
-"""The rotor model: shaft, disks, bearings, end supports and scales (SPEC section 1).
+"""The rotor model: shaft, disks, bearings, end supports and scales (theory: docs/theory/scaling.md).
 
-Everything is dimensionless (SPEC section 1): positions x = X/L in [0, 1], the
+Everything is dimensionless (theory: docs/theory/scaling.md): positions x = X/L in [0, 1], the
 shaft radius r scaled by L, disk masses scaled by rho A L, radii of gyration by
 L, bearing stiffness by EI/L^3 and damping by tau EI/L^3, time by
 tau = sqrt(rho A L^4 / (E I)), spin speed Omega by 1/tau. :class:`Scales` keeps
@@ -26,7 +26,7 @@ END_CONDITIONS = ("free", "pinned", "clamped", "guided")
 
 @dataclass(frozen=True)
 class Shaft:
-    """Uniform Timoshenko shaft on [0, 1], with an optional dissipation model (SPEC section 2).
+    """Uniform Timoshenko shaft on [0, 1], with an optional dissipation model (theory: docs/theory/energies.md).
 
     kappa_prime : kappa G A L^2 / (E I) (Eq. 5), the dimensionless shear stiffness.
     radius : r, the cross-section radius of gyration scaled so that rotary inertia per
@@ -207,7 +207,7 @@ class Scales:
 
 @dataclass(frozen=True)
 class Rotor:
-    """A shaft with disks and bearings, the seed paper's system (SPEC sections 1-2).
+    """A shaft with disks and bearings, the seed paper's system (theory: docs/theory/scaling.md, docs/theory/energies.md).
 
     Use :meth:`from_si` to build one from SI quantities; :func:`ritzedu.load`
     reads a TOML file or a built-in example by name.

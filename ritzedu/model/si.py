@@ -1,4 +1,4 @@
-"""The dimensional (SI) constructor: scales of SPEC section 1 and Eq. 5."""
+"""The dimensional (SI) constructor: scales of docs/theory/scaling.md and Eq. 5."""
 
 from __future__ import annotations
 
@@ -53,7 +53,7 @@ def rotor_from_si(
         parameters convert by their declared kind (N/m, N s/m, rad/s).
     supports : as for :class:`Supports` (a name, or ``{"left": ..., "right": ...}``).
 
-    Scaling (SPEC section 1): tau = sqrt(rho A L^4/(E I)), kappa' = kappa G A L^2/(E I),
+    Scaling (theory: docs/theory/scaling.md): tau = sqrt(rho A L^4/(E I)), kappa' = kappa G A L^2/(E I),
     r = 2 sqrt(I/A)/L, mu = m/(rho A L), r_L = sqrt(I_p/m)/L, r_T = sqrt(I_T/m)/L.
     """
     L = positive("shaft.length", length)

@@ -1,4 +1,4 @@
-"""Stability plots: growth rates against speed, and the stability map (SPEC section 5)."""
+"""Stability plots: growth rates against speed, and the stability map (theory: docs/theory/state_space.md)."""
 
 from __future__ import annotations
 

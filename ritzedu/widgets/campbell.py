@@ -1,8 +1,7 @@
 """The Campbell explorer: bearings, number of terms and basis family against the Fig. 3 map.
 
 Sliders for the direct stiffness and damping coefficients the rotor's bearing
-model declares (for ``linear``: k_yy, k_zz, c_yy, c_zz; dimensionless, SPEC
-section 1), the number of terms N (Eq. 7) and a basis-family dropdown filled
+model declares (for ``linear``: k_yy, k_zz, c_yy, c_zz; dimensionless, theory: docs/theory/scaling.md), the number of terms N (Eq. 7) and a basis-family dropdown filled
 from the ``ritzedu.bases`` registry. On every change the branches, the 1X line,
 the critical-speed markers and the critical-speed table are updated in place.
 The curves come from a modal reduction, the table from the full Ritz model

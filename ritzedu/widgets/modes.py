@@ -3,7 +3,7 @@
 Controls: spin speed Omega, mode number (1 = lowest whirl frequency at that
 speed, as in :func:`ritzedu.modal`), the stations whose orbits are drawn
 (text, e.g. ``"0, 0.5, 1"``). Each mode is normalised so that its largest
-semi-major axis on the shaft is a = 1 (SPEC section 6; see
+semi-major axis on the shaft is a = 1 (theory: docs/theory/mode_functions.md; see
 :mod:`ritzedu.analysis.modes`): a, b (> 0 forward whirl) and the tilt theta of
 the major axis along x (Eq. 30), and the orbit (v, w) of the cross-section over
 one period at each station (a dot marks t = 0).
