@@ -36,7 +36,11 @@ EQUATION_PAGES = ((1, 6, "energies"), (7, 7, "ritz_series"), (8, 22, "matrices")
 GENERATED = ("docs/_build", "docs/api", "docs/lessons")
 SELF = Path(__file__).resolve()
 
-_OLD_WORD = re.compile(rf"\b{OLD}(?:\.md)?\b")
+# a citation: "<old>.md", "<old> section 4", "<old> §2", "<old> sec. 4", "<old> Eq. 19", "the <old> formulas",
+# "(<old>)"; not a metavar such as PATH=<OLD> in a command-line help text
+_OLD_WORD = re.compile(
+    rf"\b{OLD}(?:\.md\b|\s*(?:§|sections?\b|sec\.|Eqs?\.|formulas?\b|conventions?\b|'s\b))"
+    rf"|\b(?:the|see|in|per|from)\s+{OLD}\b|\({OLD}\)|(?<![=\w]){OLD}(?=[,;:.]?\s*$)")
 _SHARED = re.compile(r"(?:\.\./|/work/)shared\b")
 _DOCS_PATH = re.compile(r"(?<![\w/.-])docs/[\w./-]*[\w/]")
 
@@ -185,9 +189,11 @@ def test_a_missing_docs_path_is_an_offender(tmp_path):
     (tmp_path / "docs" / "theory").mkdir(parents=True)
     (tmp_path / "docs" / "theory" / "matrices.md").write_text("# M\n")
     (tmp_path / "a.py").write_text("ok: docs/theory/matrices.md\nbad: docs/theory/nowhere.md\n"
-                                   f"old: {OLD} section 2\nbuilt: docs/_build/html/index.html\n")
+                                   f"old: {OLD} section 2\nbuilt: docs/_build/html/index.html\n"
+                                   f"metavar: --vary PATH={OLD} is not a citation\nbad: see {OLD}.md\n"
+                                   f"bad: from the {OLD} formulas\n")
     found = offenders(tmp_path)
-    assert [(p, n) for p, n, _ in found] == [("a.py", 2), ("a.py", 3)]
+    assert [(p, n) for p, n, _ in found] == [("a.py", 2), ("a.py", 3), ("a.py", 6), ("a.py", 7)]
 
 
 if __name__ == "__main__":

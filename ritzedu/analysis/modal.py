@@ -1,4 +1,4 @@
-"""Modal analysis at one spin speed: the result object of docs/theory/state_space.md."""
+"""Modal analysis at one spin speed: the result object of the state-space eigenproblem (theory: docs/theory/state_space.md)."""
 
 from __future__ import annotations
 

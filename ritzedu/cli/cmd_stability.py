@@ -1,4 +1,4 @@
-"""``ritzedu stability``: the onset speed of instability, its branch and whirl (theory: docs/theory/state_space.md)."""
+"""``ritzedu stability``: the onset speed of instability, its mode and whirl (theory: docs/theory/stability.md)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Stability plots: growth rates against speed, and the stability map (theory: docs/theory/state_space.md)."""
+"""Stability plots: growth rates against speed, and the stability map (theory: docs/theory/stability.md)."""
 
 from __future__ import annotations
 
