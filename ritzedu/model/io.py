@@ -1,6 +1,6 @@
 """Model files: TOML in, TOML out, with a lossless round trip.
 
-Dimensionless schema (SPEC section 1 scalings)::
+Dimensionless schema (the scalings of docs/theory/scaling.md)::
 
     name = "lee2002"
     [shaft]
@@ -53,18 +53,20 @@ from pathlib import Path
 from .._validate import _show
 from ..bearings import resolve
 from ..errors import ModelError, ModelFileError
+from . import schema
 from .rotor import Bearing, Disk, EndSupport, Rotor, Scales, Shaft, Supports, located
 
 __all__ = ["load", "loads", "save", "dumps", "examples"]
 
-_TOP = {"name", "units", "shaft", "supports", "scales", "disks", "bearings"}
+# allowed keys: declared once in ritzedu.model.schema (also the documentation's source)
+_TOP = schema.names("top")
 _SHAFT_DAMPING = ("external_damping", "internal_damping")
-_SHAFT = {"kappa_prime", "radius", *_SHAFT_DAMPING}
-_SHAFT_SI = {"length", "diameter", "inner_diameter", "youngs_modulus", "shear_modulus",
-             "poisson_ratio", "density", "shear_coefficient", *_SHAFT_DAMPING}
-_DISK = {"x", "mass_ratio", "polar_gyration", "transverse_gyration", "name"}
-_DISK_SI = {"x", "mass", "polar_inertia", "transverse_inertia", "name"}
-_SCALES = {"tau", "length", "flexural_rigidity"}
+_SHAFT = schema.names("shaft", "dimensionless")
+_SHAFT_SI = schema.names("shaft", "SI")
+_DISK = schema.names("disks", "dimensionless")
+_DISK_SI = schema.names("disks", "SI")
+_SCALES = schema.names("scales", "dimensionless")
+_SUPPORTS = schema.names("supports")
 
 
 def examples() -> list[str]:
@@ -224,13 +226,16 @@ def _from_si(name, shaft, disks, bearings, supports, data):
     if "scales" in data:
         raise ModelFileError("[scales]: not allowed in an SI file (the scales follow from [shaft])")
     _check_keys("[shaft]", shaft, _SHAFT_SI)
+    for key in schema.keys("shaft", "SI"):  # a missing one is a ModelFileError, not a TypeError
+        if key.default is schema.REQUIRED:
+            _require("[shaft]", shaft, key.name)
     for i, d in enumerate(disks):
         _check_keys(f"disks[{i}]", d, _DISK_SI)
     return rotor_from_si(disks=disks, bearings=bearings, supports=supports, name=name, **shaft)
 
 
 def _supports(table) -> Supports:
-    _check_keys("[supports]", table, {"left", "right"})
+    _check_keys("[supports]", table, _SUPPORTS)
     return Supports(table.get("left", "free"), table.get("right", "free"))
 
 

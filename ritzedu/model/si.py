@@ -1,4 +1,4 @@
-"""The dimensional (SI) constructor: scales of SPEC section 1 and Eq. 5."""
+"""The dimensional (SI) constructor: scales of docs/theory/scaling.md and Eq. 5."""
 
 from __future__ import annotations
 
@@ -6,6 +6,7 @@ import math
 
 from .._validate import finite, nonnegative, positive
 from ..errors import ModelError
+from . import schema
 from .rotor import Bearing, Disk, Rotor, Scales, Shaft, Supports, located
 
 __all__ = ["rotor_from_si", "section_properties"]
@@ -52,7 +53,7 @@ def rotor_from_si(
         parameters convert by their declared kind (N/m, N s/m, rad/s).
     supports : as for :class:`Supports` (a name, or ``{"left": ..., "right": ...}``).
 
-    Scaling (SPEC section 1): tau = sqrt(rho A L^4/(E I)), kappa' = kappa G A L^2/(E I),
+    Scaling (theory: docs/theory/scaling.md): tau = sqrt(rho A L^4/(E I)), kappa' = kappa G A L^2/(E I),
     r = 2 sqrt(I/A)/L, mu = m/(rho A L), r_L = sqrt(I_p/m)/L, r_T = sqrt(I_T/m)/L.
 
     length, diameter, youngs_modulus and density are required (a missing one raises
@@ -103,7 +104,7 @@ def rotor_from_si(
     for i, spec in enumerate(disks):
         spec = dict(spec)
         where = f"disks[{i}]"
-        _check_keys(where, spec, {"x", "mass", "polar_inertia", "transverse_inertia", "name"})
+        _check_keys(where, spec, schema.names("disks", "SI"))
         x = finite(f"{where}.x", _required(where, spec, "x"))
         m = positive(f"{where}.mass", _required(where, spec, "mass"))
         ip = nonnegative(f"{where}.polar_inertia", spec.get("polar_inertia", 0.0))
