@@ -114,4 +114,8 @@ def test_bi_orthonormality_for_any_rotor(rotor, family, n, speed):
         assert "defective" in str(exc)
         assert eigenvalue_condition(system.state_matrix(speed)) > 0.1 / DEFECT_ANGLE
     else:
-        assert residual <= 1e-9
+        # the residual is scaled by sqrt(c_i c_j) once; what is left of the round-off grows like
+        # eps * max c_j (c_j the eigenvalue condition numbers), so nearly defective systems that are
+        # not refused (c ~ 5e6: equal kyy = kzz with one-sided kzy at speed 0) sit above 1e-9
+        bound = max(1e-9, 100 * np.finfo(float).eps * eigenvalue_condition(system.state_matrix(speed)))
+        assert residual <= bound

@@ -42,7 +42,7 @@ def test_workers_give_the_serial_rows(capsys):
     ("rotor.kyy=1", "expected shaft.NAME"),
     ("bearings[0].kyy=normall(407,20)", "unknown distribution"),
     ("bearings[0].kyy=normal(407;20)", "expected numbers"),
-    ("bearings[0].kyy", "expected PATH=SPEC"),
+    ("bearings[0].kyy", "expected PATH=DIST"),
     ("bearings[0].kyy=-5,10", "outside the parameter's range"),
     ("shaft.radius=uniform(-0.01,0.02)", "outside the parameter's range"),
 ])

@@ -9,12 +9,12 @@ from . import add_model_options, positive_float
 def register(sub):
     p = sub.add_parser(
         "study", help="parameter study: vary model parameters, one row of outputs per sample",
-        description="Sample the parameters given by --vary PATH=SPEC (SPEC: normal(MEAN,SD), uniform(LOW,HIGH), "
+        description="Sample the parameters given by --vary PATH=DIST (DIST: normal(MEAN,SD), uniform(LOW,HIGH), "
                     "truncnormal(MEAN,SD,LOW,HIGH), triangular(LOW,MODE,HIGH), lognormal(MEDIAN,SIGMA), "
                     "linspace(START,STOP,COUNT) or V1,V2,...) and run --analysis on each sample. Prints a table, "
                     "writes --csv FILE, or prints JSON {design, seed, analysis, parameters, outputs, nominal, rows}.")
     add_model_options(p)
-    p.add_argument("--vary", action="append", required=True, metavar="PATH=SPEC",
+    p.add_argument("--vary", action="append", required=True, metavar="PATH=DIST",
                    help="a parameter path and its distribution or values, e.g. 'bearings[0].kyy=normal(407.4,20)'")
     p.add_argument("--samples", type=_count, default=100, help="samples (grid: points per distribution; default 100)")
     p.add_argument("--design", choices=("monte-carlo", "latin-hypercube", "grid"), default="monte-carlo")
@@ -35,7 +35,7 @@ def _vary(items):
     for item in items:
         path, sep, spec = item.partition("=")
         if not sep or not path.strip() or not spec.strip():
-            raise CLIError(f"--vary {item!r}: expected PATH=SPEC, e.g. 'bearings[0].kyy=normal(407.4,20)'")
+            raise CLIError(f"--vary {item!r}: expected PATH=DIST, e.g. 'bearings[0].kyy=normal(407.4,20)'")
         if path.strip() in out:
             raise CLIError(f"--vary {item!r}: {path.strip()} is varied twice")
         out[path.strip()] = spec.strip()
