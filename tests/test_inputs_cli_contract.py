@@ -92,7 +92,7 @@ def test_a_5000_deep_array_is_refused(capsys, model):
 @pytest.mark.parametrize("key", ["length", "density", "diameter", "youngs_modulus"])
 def test_an_si_file_missing_a_required_shaft_field_names_it(capsys, model, key):
     text = "\n".join(line for line in SI.splitlines() if not line.startswith(key + " "))
-    refused(capsys, "critical", model(text), named=f"missing required field {key!r}")
+    refused(capsys, "critical", model(text), named=f"[shaft]: missing required key {key!r}")
 
 
 def test_si_bearings_given_as_an_integer_are_refused(capsys, model):
