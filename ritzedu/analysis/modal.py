@@ -143,10 +143,6 @@ class ModalResult(Result, EigenvalueQuantities):
 
     _display_rows = 12
 
-    def table(self, count=None) -> str:
-        """The modes as a text table (all, or the first ``count``)."""
-        return super().table(count)
-
     def _title(self):
         return f"Modes of {self.system.rotor.name!r} at speed {self.speed:g} ({self.system.label})"
 
