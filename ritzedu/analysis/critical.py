@@ -116,18 +116,20 @@ class CriticalSpeeds(Result, Sequence):
 
         return convert(self.speeds, self.scales, unit)
 
+    def _row(self, c, speed=None):
+        """One critical speed's JSON row (``speed`` overrides ``c.speed``, e.g. by an estimate's)."""
+        speed = c.speed if speed is None else speed
+        row = {"speed": speed, "log_decrement": c.log_decrement, "damping_ratio": c.damping_ratio,
+               "whirl": c.whirl, "amplification_factor": c.amplification_factor,
+               "amplification_source": c.amplification_source}
+        if c.order != 1:
+            row["order"] = c.order
+        if self.scales is not None:
+            row["speed_rpm"] = float(self.scales.rpm(speed))
+        return row
+
     def _data(self):
-        out = []
-        for c in self:
-            row = {"speed": c.speed, "log_decrement": c.log_decrement, "damping_ratio": c.damping_ratio,
-                   "whirl": c.whirl, "amplification_factor": c.amplification_factor,
-                   "amplification_source": c.amplification_source}
-            if c.order != 1:
-                row["order"] = c.order
-            if self.scales is not None:
-                row["speed_rpm"] = float(self.scales.rpm(c.speed))
-            out.append(row)
-        return out
+        return [self._row(c) for c in self]
 
     def to_dict(self):
         """The rows as strict JSON data: a list of dicts (speed, log_decrement, damping_ratio,

@@ -137,16 +137,9 @@ class CriticalSpeedEstimates(CriticalSpeeds):
     def _data(self):
         out = []
         for e in self:
-            c = e.critical
-            row = {"speed": e.speed, "error": e.error, "relative_error": e.relative_error,
-                   "log_decrement": c.log_decrement, "damping_ratio": c.damping_ratio, "whirl": c.whirl,
-                   "amplification_factor": getattr(c, "amplification_factor", None), "tail": e.tail,
-                   "law": e.law, "rate": e.rate,
-                   "history": [{"terms": int(n), "speed": float(s)} for n, s in e.history]}
-            if c.order != 1:
-                row["order"] = c.order
-            if self.scales is not None:
-                row["speed_rpm"] = float(self.scales.rpm(e.speed))
+            row = self._row(e.critical, speed=e.speed)
+            row.update(error=e.error, relative_error=e.relative_error, tail=e.tail, law=e.law, rate=e.rate,
+                       history=[{"terms": int(n), "speed": float(s)} for n, s in e.history])
             out.append(row)
         return out
 
