@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 import ritzedu as rz
-from ritzedu.assembly.rotor_modes import CONDITIONS, FINE_TOL, MAX_TERMS, RotorModes, fine_model
+from ritzedu.assembly.rotor_modes import CONDITIONS, FINE_TOL, MAX_TERMS, STRONG, WEAK_AFTER, RotorModes, fine_model
 from ritzedu.errors import BasisError
 from ritzedu.model import Bearing, Disk, Rotor, Shaft
 from ritzedu.testing import BasisFamilyContract
@@ -306,6 +306,16 @@ def test_a_seal_is_a_station_with_a_force_correction_and_its_added_mass_in_the_m
     rotor = rz.load("lee2002")
     rotor = rotor.replace(bearings=rotor.bearings + (seal,))
     system = rz.assemble(rotor, "rotor-modes", 10)
-    assert "force at x=0.3" in system.bases["v"].info["sources"][:3]
+    # 30 against the bearings' 651.9: a weak station (below STRONG = 0.1 of the strongest), so its
+    # correction follows the first WEAK_AFTER pairs of modes (and their gyroscopic corrections)
+    assert STRONG * 651.9 > 30.0
+    sources = rz.assemble(rotor, "rotor-modes", 30).bases["v"].info["sources"]
+    assert sources[:2] == ("force at x=0", "force at x=0.5")
+    weak = sources.index("force at x=0.3 (weak station)")
+    assert sources.index(f"mode {2 * WEAK_AFTER}") < weak < sources.index(f"mode {2 * WEAK_AFTER + 1}")
+    # as strong as the bearings: its correction comes with theirs, before the modes
+    strong = Bearing(0.3, "linear", {"kyy": 400.0, "kzz": 400.0}, "", "seal")
+    sources = rz.assemble(rotor.replace(bearings=rotor.bearings[:2] + (strong,)), "rotor-modes", 6).bases["v"].info["sources"]
+    assert sources[:3] == ("force at x=0", "force at x=0.3", "force at x=0.5")
     # the fine model's M has the seal's added mass, as the assembly's does: still the identity
     assert system.M == pytest.approx(np.eye(system.n), abs=1e-11)

@@ -69,9 +69,25 @@ a rotor bouncing on its bearings: a mode of the supported rotor at frequency ome
 combination of (K - omega^2 M)^-1 f_b, which a small shift approaches. A load an end holds (a
 force at a pinned end) does nothing; its correction is zero and is dropped.
 
-Order and orthonormalisation (hierarchical): the candidates are the bearing-force corrections
-(by station), then the modes by frequency two at a time, each pair followed by its two
-gyroscopic corrections. Each field takes its part of the candidates in that fixed order and
+Order and orthonormalisation (hierarchical): the candidates are the force corrections at the
+*strong* stations (by station), then the modes by frequency two at a time, each pair followed by
+its two gyroscopic corrections, with the force corrections at the *weak* stations after the first
+WEAK_AFTER = 4 pairs. A station is strong when its largest stiffness coefficient |k_ij| (at rest,
+or anywhere in a tabulated model's speeds) is at least STRONG = 0.1 of the strongest station's;
+on a rotor whose stations are all alike (two bearings: every rotor above) all are strong and the
+order is the bearing corrections, then the modes. A weak support (a seal 100 times softer than
+the bearings) changes the low modes little, so its correction is worth a function only once the
+modes that the lowest whirl frequencies need are in. Measured on ROSS's compressor (2 bearings,
+12 seals, the strongest of which, the balance piston at k = 518, counts as strong with the
+bearings; largest relative error of the two critical speeds below 1500 rad/s and of the first 8
+whirl frequencies at 0 and 1500 rad/s, against piecewise-legendre at N = 200,
+benchmarks/bench_ross.py):
+
+  N                          12      16      20      24      30      36
+  every station first        3.8     1.1e-1  2.5e-3  -       2.6e-6  -
+  strong first, weak after   4.1e-3  1.6e-4  9.4e-6  7.4e-6  2.6e-6  6.9e-7
+
+(every station first: 14 corrections before the first mode, so N = 12 holds no mode at all.) Each field takes its part of the candidates in that fixed order and
 orthonormalises them by Gram-Schmidt (classical, twice, for round-off) in the fine model's
 mass of that field (M_vv with the disk masses, M_alpha_alpha with the disks' transverse inertia),
 so the reduced inertia matrix of the shaft and disks is the identity. A candidate whose part in
@@ -113,10 +129,14 @@ import numpy as np
 from ..errors import BasisError
 from ..bases import Basis, BasisFamily
 
-__all__ = ["SHIFT", "DEPENDENT", "FINE_TOL", "CHECK_MODES", "CONDITIONS", "FineModel", "fine_model", "RotorModes"]
+__all__ = ["SHIFT", "STRONG", "WEAK_AFTER", "DEPENDENT", "FINE_TOL", "CHECK_MODES", "CONDITIONS", "FineModel", "fine_model", "RotorModes"]
 
 #: shift s of the attachment stiffness K_shaft + s M (omega^2 units; s > 0 makes it definite)
 SHIFT = 1.0
+#: a station is strong when its largest stiffness is at least this fraction of the strongest's
+STRONG = 0.1
+#: the weak stations' force corrections follow this many pairs of modes
+WEAK_AFTER = 4
 #: a candidate is dropped from a field when its residual is below this fraction of its mass norm
 DEPENDENT = 1e-7
 #: relative change of the lowest CHECK_MODES frequencies that accepts the fine model's degree
@@ -152,19 +172,21 @@ def _fine_sizes(elements, need):
 class FineModel:
     """The fine piecewise-Legendre model of one plane and its orthonormalised candidates.
 
-    ``shaft``, ``disks``, ``stations`` (of the bearings), ``left``, ``right`` and ``supported``
+    ``shaft``, ``disks``, ``stations`` (of the bearings), ``left``, ``right``, ``supported``
     (a tuple of (x, k, m): direct stiffness and added mass at rest for "as-supported", empty for
-    free-free) identify it.
+    free-free) and ``strong`` (per station, whether its correction comes before the modes; all
+    by default) identify it.
     ``omega2`` are its eigenvalues omega^2 (ascending; the rigid-body ones zero to round-off),
     ``functions[field]`` the fine coefficients of the field's first MAX_TERMS functions
     (columns, M-orthonormal) and ``sources[field]`` the candidate behind each.
     """
 
-    def __init__(self, shaft, disks, stations, left, right, supported=()):
+    def __init__(self, shaft, disks, stations, left, right, supported=(), strong=None):
         from ..model import Bearing, Rotor, Supports
         from ..bases.piecewise_legendre import element_vertices
 
         self.stations = tuple(stations)
+        self.strong = tuple(bool(s) for s in strong) if strong is not None else (True,) * len(self.stations)
         self.left, self.right = left, right
         rotor = Rotor(shaft, disks=disks, bearings=tuple(Bearing(x, "linear", {}) for x in self.stations),
                       supports=Supports(left, right), name="rotor-modes fine model")
@@ -225,9 +247,14 @@ class FineModel:
         loads[nv:, len(self.stations):] = -system.G1[a, b] @ modes[nv:]
         static = cho_solve(cho_factor(shifted), loads)
         forces, gyroscopic = static[:, :len(self.stations)], static[:, len(self.stations):]
-        columns = [forces]
-        names = [f"force at x={x:g}" for x in self.stations]
+        strong = [i for i, s in enumerate(self.strong) if s]
+        weak = [i for i, s in enumerate(self.strong) if not s]
+        columns = [forces[:, strong]]
+        names = [f"force at x={self.stations[i]:g}" for i in strong]
         for j in range(0, modes.shape[1], 2):  # modes two at a time, then their gyroscopic corrections
+            if j == 2 * WEAK_AFTER and weak:
+                columns.append(forces[:, weak])
+                names += [f"force at x={self.stations[i]:g} (weak station)" for i in weak]
             pair = range(j, min(j + 2, modes.shape[1]))
             columns += [modes[:, pair], gyroscopic[:, pair]]
             names += [f"mode {k + 1}" for k in pair] + [f"gyroscopic correction of mode {k + 1}" for k in pair]
@@ -276,14 +303,33 @@ class FineModel:
 
 
 @lru_cache(maxsize=64)
-def fine_model(shaft, disks, stations, left, right, supported=()) -> FineModel:
+def fine_model(shaft, disks, stations, left, right, supported=(), strong=None) -> FineModel:
     """The cached :class:`FineModel` of one plane (arguments are hashable model parts)."""
-    return FineModel(shaft, disks, stations, left, right, supported)
+    return FineModel(shaft, disks, stations, left, right, supported, strong)
 
 
 def _stations(rotor):
     """Sorted distinct bearing stations (seals included: ``rotor.bearings`` holds both roles)."""
     return tuple(sorted({float(b.x) for b in rotor.bearings}))
+
+
+def _strong_stations(rotor, stations):
+    """Per station (sorted, as :func:`_stations`): is its largest |k_ij| at least STRONG times the
+    strongest station's? Coefficients at rest and at a tabulated model's speeds; a model that
+    fails there counts as 0 (weak), unless every station does (then all are strong)."""
+    strength = dict.fromkeys(stations, 0.0)
+    for i, b in enumerate(rotor.bearings):
+        model = b.model_instance(f"bearings[{i}]")
+        speeds = {0.0, *np.ravel(np.asarray(getattr(model, "params", {}).get("speeds", ()) or (), dtype=float))}
+        for speed in speeds:
+            try:
+                k = float(np.max(np.abs(np.asarray(model.coefficients(float(speed))[0], dtype=float))))
+            except Exception:  # noqa: BLE001 - a model undefined there gives no strength
+                continue
+            if np.isfinite(k):
+                strength[float(b.x)] = max(strength[float(b.x)], k)
+    top = max(strength.values(), default=0.0)
+    return tuple(top == 0.0 or strength[x] >= STRONG * top for x in stations)
 
 
 def _supported_stiffness(rotor):
@@ -333,7 +379,9 @@ class RotorModes(BasisFamily):
         supported = _supported_stiffness(rotor) if self.condition == "as-supported" else ()
         # the shaft's dissipation does not enter K_shaft or M: one fine model for every damping
         shaft = replace(rotor.shaft, external_damping=0.0, internal_damping=0.0)
-        return fine_model(shaft, tuple(rotor.disks), _stations(rotor), left, right, supported)
+        stations = _stations(rotor)
+        return fine_model(shaft, tuple(rotor.disks), stations, left, right, supported,
+                          _strong_stations(rotor, stations))
 
     def _basis(self, model, n, field):
         label = f"{self.name} ({field}, {model.left}-{model.right}, N={n}, N_fine={model.n_fine})"

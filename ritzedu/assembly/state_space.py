@@ -27,6 +27,9 @@ class StateSpace:
         With ``force`` it raises even when each part is finite (their products overflowed)."""
         from ..errors import AnalysisError
 
+        key = ("finite", float(speed) if self.speed_dependent else None)
+        if not force and key in self._cache:
+            return
         where = []
         for f in fields(self):
             value = getattr(self, f.name)
@@ -40,6 +43,7 @@ class StateSpace:
             with np.errstate(all="ignore"):
                 K, C = self.K(speed), self.C(speed)
             if np.all(np.isfinite(K)) and np.all(np.isfinite(C)) and not force:
+                self._cache[key] = True
                 return
             for i, (model, (py, pz)) in enumerate(zip(self.bearing_models, self.bearing_values)):
                 k, c = model.coefficients(float(speed))
@@ -56,12 +60,27 @@ class StateSpace:
 
     def has_rigid_body_freedom(self, speed: float = 0.0, rcond: float = 1e-10) -> bool:
         """True when K is singular (too few supports): the paper's S = [[-K, 0], [0, M]]
-        cannot be used."""
+        cannot be used.
+
+        The test is sigma_min(K) <= ``rcond`` sigma_max(K) (singular values). It is first tried
+        the cheap way: when sym(K) - t I with t = rcond ||K||_F is positive definite (one Cholesky
+        factorisation), sigma_min(K) >= lambda_min(sym K) > t >= rcond sigma_max(K), so K is
+        not singular (the same answer as the singular values, at a twelfth of their cost, per
+        speed of a Campbell sweep); otherwise the singular values decide."""
         self.require_finite(speed)
         key = ("rigid", float(speed) if self.speed_dependent else None, rcond)
         if key not in self._cache:
-            s = np.linalg.svd(self.K(speed), compute_uv=False)
-            self._cache[key] = bool(s[-1] <= rcond * s[0]) if s[0] > 0 else True
+            K = self.K(speed)
+            t = rcond * np.linalg.norm(K)
+            try:
+                np.linalg.cholesky(0.5 * (K + K.T) - t * np.eye(K.shape[0]))
+                rigid = False if t > 0 else None
+            except np.linalg.LinAlgError:
+                rigid = None
+            if rigid is None:
+                s = np.linalg.svd(K, compute_uv=False)
+                rigid = bool(s[-1] <= rcond * s[0]) if s[0] > 0 else True
+            self._cache[key] = rigid
         return self._cache[key]
 
     def state_matrices(self, speed: float = 0.0, form: str = "auto"):

@@ -317,9 +317,20 @@ class Tabulated(BearingModel):
 
     # -- interpolation -----------------------------------------------------------------
     def _row(self, speed: float) -> np.ndarray:
-        """All twelve columns (order of :data:`ALL_COLUMNS`) at ``speed``, by the ``outside`` policy."""
-        s = self._speeds
+        """All twelve columns (order of :data:`ALL_COLUMNS`) at ``speed``, by the ``outside`` policy.
+
+        The rows of the last few speeds are remembered (a sweep asks for the same speed several
+        times: the stiffness, the damping, the added mass, the checks); a copy is returned."""
         speed = float(speed)
+        memo = self.__dict__.setdefault("_memo", {})
+        if speed not in memo:
+            if len(memo) >= 8:
+                memo.pop(next(iter(memo)))
+            memo[speed] = self._evaluate(speed)
+        return memo[speed].copy()
+
+    def _evaluate(self, speed: float) -> np.ndarray:
+        s = self._speeds
         if s[0] <= speed <= s[-1]:
             return self._curve(speed)
         policy = self.params["outside"]
