@@ -137,9 +137,13 @@ plt.show()
 # A family built for such machines is `rotor-modes` (the last row): the rotor's own modes at rest
 # (computed once from a fine piecewise model, here about 500 functions per field, a few seconds) with
 # static corrections at the bearings, seals and disks. It carries every kink in its functions, so a few
-# tens of terms suffice where the piecewise family needs a hundred and fifty; its first functions are
-# the corrections at this machine's 14 bearing and seal stations, which is why $N = 10$ is still far
-# off. On `stepped_rig` it is within about a part in a million at $N = 10$ (exercise 2 shows it).
+# tens of terms suffice where the piecewise family needs a hundred and fifty. Its first functions are
+# the corrections at the stiff stations (the two bearings and the balance-piston seal), then the modes;
+# the corrections at the eleven soft seals, ten to a thousand times softer than the bearings, come only
+# after the first eight modes, since a soft support barely changes the low modes (the family's
+# docstring, `help(ritzedu.assembly.rotor_modes)`, has the rule and the table). So $N = 10$ is already
+# a few parts in ten thousand off, and each ten more terms gain a factor of about fifty. On
+# `stepped_rig` it is within about a part in a million at $N = 10$ (exercise 2 shows it).
 #
 # **Try changing** the speed, or add `"timoshenko"` and `"eb-modes"` to `runs`. Then run the same
 # comparison on `rz.load("stepped_rig")` with terms up to 50.
