@@ -64,16 +64,19 @@ def test_spline_is_scipys_univariate_spline_with_its_default_smoothing():
     b = Tabulated(**table, interpolation="spline", outside="extrapolate")
     for name, entry in (("kyy", (0, 0)), ("kzz", (1, 1))):
         ref = UnivariateSpline(table["speeds"], table[name])  # ROSS's call: cubic, s = number of rows
-        for s in np.linspace(0.0, 50.0, 41):
-            assert b.coefficients(s)[0][entry] == float(ref(s))
+        # the same cubic pieces, re-expressed as one piecewise polynomial of every column: equal to
+        # round-off, inside the table and beyond it (extrapolated by the end pieces)
+        for s in np.linspace(-10.0, 60.0, 57):
+            assert b.coefficients(s)[0][entry] == pytest.approx(float(ref(s)), rel=1e-13)
     ref_c = UnivariateSpline(table["speeds"], table["cyy"])
     ref_m = UnivariateSpline(table["speeds"], table["myy"])
     for s in (0.0, 7.5, 33.0, 45.0):
-        assert b.coefficients(s)[1][0, 0] == float(ref_c(s)) and b.mass(s)[0, 0] == float(ref_m(s))
+        assert b.coefficients(s)[1][0, 0] == pytest.approx(float(ref_c(s)), rel=1e-13)
+        assert b.mass(s)[0, 0] == pytest.approx(float(ref_m(s)), rel=1e-13)
     # a smoothing spline need not pass through the rows (s = 6 on values of order 400)
     zero = Tabulated(**table, interpolation="spline", smoothing=[0.0, 0.0, 0.0])
     exact = UnivariateSpline(table["speeds"], table["kyy"], s=0.0)
-    assert zero.coefficients(17.0)[0][0, 0] == float(exact(17.0))
+    assert zero.coefficients(17.0)[0][0, 0] == pytest.approx(float(exact(17.0)), rel=1e-13)
     np.testing.assert_allclose([zero.coefficients(s)[0][0, 0] for s in SPEEDS], table["kyy"], rtol=1e-12)
 
 
@@ -159,7 +162,8 @@ def test_outside_policies_and_the_default_refusal():
         end, before = inner.coefficients(40.0)[0][0, 0], inner.coefficients(31.0)[0][0, 0]
         assert line.coefficients(49.0)[0][0, 0] == pytest.approx(end + (end - before), rel=1e-12)
     spline = Tabulated(**table, interpolation="spline", outside="extrapolate")
-    assert spline.coefficients(55.0)[0][0, 0] == float(UnivariateSpline(table["speeds"], table["kyy"])(55.0))
+    assert spline.coefficients(55.0)[0][0, 0] == pytest.approx(
+        float(UnivariateSpline(table["speeds"], table["kyy"])(55.0)), rel=1e-13)
 
 
 def test_a_speed_outside_a_seal_table_is_refused_in_the_analysis_naming_the_seal():
@@ -289,9 +293,12 @@ def test_sensitivity_to_an_added_mass_is_the_basis_outer_product():
 
     central = [(eigenvalues(0.1 + h)[:4] - eigenvalues(0.1 - h)[:4]) / (2 * h) for h in (2e-4, 1e-4)]
     fd = (4 * central[1] - central[0]) / 3
+    # the differences' round-off: eigenvalues of |lambda| ~ 35 to about 1e-13 relative, over 2h = 2e-4,
+    # a few 1e-9 (measured up to 1.2e-9: the real parts, exactly 0 here, come out as 1e-10 to 7e-10);
+    # larger steps do not help: at h = 1e-3 the truncation error is already 3e-5 relative
     for k, lam in enumerate(eigenvalues(0.1)[:4]):
         got = result.derivatives[np.argmin(np.abs(result.eigenvalues - lam)), 0]
-        assert got == pytest.approx(fd[k], rel=1e-6, abs=1e-9)
+        assert got == pytest.approx(fd[k], rel=1e-6, abs=5e-9)
 
 
 # -- [[seals]] in model files, SI kg, round trips ------------------------------------------------------

@@ -244,16 +244,26 @@ class RitzSystem(StateSpace):
         return Kb, Cb
 
     def _add_bearings(self, speed, Kb, Cb):
-        for model, (py, pz) in zip(self.bearing_models, self.bearing_values):
+        """Kb += P^T blockdiag(k_b) P (Cb likewise), P the rows psi_y(x_b), psi_z(x_b) of every bearing."""
+        if not self.bearing_models:
+            return
+        if "bearing_rows" not in self._cache:
+            self._cache["bearing_rows"] = np.array([row for pair in self.bearing_values for row in pair])
+        P = self._cache["bearing_rows"]
+        nb = len(self.bearing_models)
+        k_blocks, c_blocks = np.zeros((2 * nb, 2 * nb)), np.zeros((2 * nb, 2 * nb))
+        for b, model in enumerate(self.bearing_models):
             k, c = model.coefficients(speed)
-            rows = (py, pz)
-            for i in range(2):
-                for j in range(2):
-                    outer = np.outer(rows[i], rows[j])
-                    if k[i, j]:
-                        Kb += k[i, j] * outer
-                    if c[i, j]:
-                        Cb += c[i, j] * outer
+            k_blocks[2 * b:2 * b + 2, 2 * b:2 * b + 2] = k
+            c_blocks[2 * b:2 * b + 2, 2 * b:2 * b + 2] = c
+        for blocks, out in ((k_blocks, Kb), (c_blocks, Cb)):
+            # symmetric and skew parts apart, each made exactly so: a symmetric bearing gives an
+            # exactly symmetric matrix (what the checks for conservative systems look at)
+            sym = P.T @ (0.5 * (blocks + blocks.T)) @ P
+            out += 0.5 * (sym + sym.T)
+            if np.any(blocks != blocks.T):
+                skew = P.T @ (0.5 * (blocks - blocks.T)) @ P
+                out += 0.5 * (skew - skew.T)
 
     @property
     def speed_dependent(self) -> bool:

@@ -169,6 +169,10 @@ def _interpolant(speeds, table, method, smoothing, constant):
 
         from scipy.interpolate import UnivariateSpline
 
+        from math import factorial
+
+        from scipy.interpolate import PPoly
+
         fits = {}
         for j, name in enumerate(ALL_COLUMNS):
             if constant[j]:
@@ -177,10 +181,21 @@ def _interpolant(speeds, table, method, smoothing, constant):
             with warnings.catch_warnings():  # as ROSS: FITPACK's notes on s do not change the fit
                 warnings.simplefilter("ignore")
                 fits[j] = UnivariateSpline(speeds, table[:, j], k=3, s=s)
+        columns = list(fits)
+        if not columns:
+            return lambda speed: table[0].copy()
+        # the same cubic pieces as one piecewise polynomial of all the columns (one call per speed,
+        # not one per column): on the union of the fits' knots, each piece's Taylor coefficients at
+        # its left end; beyond the table it continues the end pieces, as FITPACK's splev does
+        breaks = np.unique(np.concatenate([fit.get_knots() for fit in fits.values()]))
+        coef = np.empty((4, breaks.size - 1, len(columns)))
+        for m in range(4):
+            coef[3 - m] = np.column_stack([fits[j].derivative(m)(breaks[:-1]) if m else fits[j](breaks[:-1])
+                                           for j in columns]) / factorial(m)
+        pieces = PPoly(coef, breaks, extrapolate=True)
 
         def fn(speed):
-            return np.array([fit(speed) for fit in fits.values()], dtype=float)
-        columns = list(fits)
+            return pieces(speed)
     elif method == "spline" or (method == "pchip" and n > 2):
         from scipy.interpolate import PchipInterpolator, interp1d
 
