@@ -285,6 +285,18 @@ class FineModel:
                 break
         return Q, tuple(sources)
 
+    def _fine_values(self, field, x):
+        """The fine functions and slopes at ``x``, remembered for the last few point sets (every
+        size, both planes and the quadrature of each assembly ask for the same points)."""
+        x = np.asarray(x, dtype=float)
+        memo = self.__dict__.setdefault("_memo", {})
+        key = (field, x.shape, x.tobytes())
+        if key not in memo:
+            if len(memo) >= 8:
+                memo.pop(next(iter(memo)))
+            memo[key] = tuple(np.asarray(a) for a in self.bases[field].function(x))
+        return memo[key]
+
     def basis(self, field, n, label):
         coef = np.ascontiguousarray(self.functions[field][:, :n])
         if coef.shape[1] < n:  # cannot happen with N_fine >= MAX_TERMS + stations + 2; kept as a guard
@@ -293,7 +305,7 @@ class FineModel:
         fine = self.bases[field]
 
         def evaluate(x):
-            values, slopes = fine.function(x)
+            values, slopes = self._fine_values(field, x)
             return values @ coef, slopes @ coef
 
         info = {"n_fine": self.n_fine, "degree": self.degree, "elements": self.elements,

@@ -158,6 +158,22 @@ def read_table(path, label="bearing 'tabulated'") -> dict:
     return out
 
 
+_INTERPOLANTS: dict = {}
+
+
+def _cached_interpolant(speeds, table, method, smoothing):
+    """:func:`_interpolant`, built once per table (a model is instantiated for every analysis; the
+    fit is a pure function of the rows, so equal tables share it; the 64 latest are kept)."""
+    smoothing = tuple(float(v) for v in smoothing) if smoothing else None
+    key = (speeds.tobytes(), table.shape, table.tobytes(), method, smoothing)
+    if key not in _INTERPOLANTS:
+        if len(_INTERPOLANTS) >= 64:
+            _INTERPOLANTS.pop(next(iter(_INTERPOLANTS)))
+        constant = np.all(table == table[0], axis=0)
+        _INTERPOLANTS[key] = _interpolant(speeds, table, method, smoothing, constant)
+    return _INTERPOLANTS[key]
+
+
 def _interpolant(speeds, table, method, smoothing, constant):
     """``curve(speed) -> (12,)``: the columns of ``table`` (rows at ``speeds``) by ``method``,
     continued beyond the table by the interpolant itself; constant columns stay exact."""
@@ -247,7 +263,7 @@ class Tabulated(BearingModel):
         self._table = np.column_stack([np.asarray(p[c], dtype=float) if p[c] else np.zeros(n)
                                        for c in ALL_COLUMNS])  # (n, 12)
         self._constant = np.all(self._table == self._table[0], axis=0)
-        self._curve = _interpolant(self._speeds, self._table, p["interpolation"], p["smoothing"], self._constant)
+        self._curve = _cached_interpolant(self._speeds, self._table, p["interpolation"], p["smoothing"])
 
     # -- validation ------------------------------------------------------------------
     @classmethod
