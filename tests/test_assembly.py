@@ -97,3 +97,26 @@ def test_bad_requests():
     pinned = rotor.replace(supports=rz.Supports("pinned", "free"))
     with pytest.raises(BasisError, match="cannot build displacement functions"):
         rz.assemble(pinned, "free-free-eb", 5)
+
+
+def test_bearing_matrices_are_the_sum_of_outer_products_of_eqs_15_20_21():
+    """Kb = sum_b sum_ij k_ij psi_i(x_b) psi_j(x_b)^T (Cb likewise), written out term by term here,
+    on three anisotropic, cross-coupled (skew and symmetric), damped bearings."""
+    from ritzedu.model import Bearing
+
+    params = ({"kyy": 400.0, "kzz": 650.0, "kyz": 80.0, "kzy": -80.0, "cyy": 5.0, "czz": 3.0, "cyz": 1.0},
+              {"kyy": 10.0, "kzz": 20.0, "kyz": 3.0, "kzy": 3.0, "czy": -2.0},
+              {"kyy": 1e3, "kzz": 2e3, "cyy": 0.5, "czz": 0.7})
+    rotor = rz.load("lee2002").replace(bearings=tuple(Bearing(x, "linear", p) for x, p in zip((0.0, 0.45, 0.9), params)))
+    for basis in ("free-free-eb", "piecewise-legendre"):
+        system = rz.assemble(rotor, basis, 8)
+        Kb, Cb = system.bearing_matrices(0.0)
+        K_ref, C_ref = np.zeros_like(Kb), np.zeros_like(Cb)
+        for model, pair in zip(system.bearing_models, system.bearing_values):
+            k, c = model.coefficients(0.0)
+            for i in range(2):
+                for j in range(2):
+                    K_ref += k[i, j] * np.outer(pair[i], pair[j])
+                    C_ref += c[i, j] * np.outer(pair[i], pair[j])
+        np.testing.assert_allclose(Kb, K_ref, rtol=0, atol=1e-12 * np.abs(K_ref).max())
+        np.testing.assert_allclose(Cb, C_ref, rtol=0, atol=1e-12 * np.abs(C_ref).max())

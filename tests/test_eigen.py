@@ -123,3 +123,19 @@ def test_lee2002_rezoning_has_converged_by_n10(lee2002):
     # the paper: converged by N = 10; ours within 3 % of the N = 16 values, the first two far closer
     assert np.all(np.abs(at10 / at16 - 1) < 0.03)
     assert np.all(np.abs(at10[:2] / at16[:2] - 1) < 1e-3)
+
+
+@pytest.mark.parametrize("k", [0.0, 1e-12, 1e-9, 1e-6, 1e-3, 1.0, 400.0, 1e6])
+@pytest.mark.parametrize("cross", [0.0, 0.5])
+@pytest.mark.parametrize("basis", ["free-free-eb", "piecewise-legendre"])
+def test_the_rigid_body_test_agrees_with_the_singular_values(k, cross, basis):
+    """The cheap test (one Cholesky factorisation of sym(K) - t I) decides only where it is sure;
+    its answer equals the definition, sigma_min(K) <= 1e-10 sigma_max(K), computed here directly
+    (soft to stiff bearings, with and without cross-coupling k_yz = -k_zy = cross k)."""
+    from ritzedu.model import Bearing
+
+    bearings = tuple(Bearing(x, "linear", {"kyy": k, "kzz": 1.5 * k, "kyz": cross * k, "kzy": -cross * k})
+                     for x in (0.0, 0.6))
+    system = rz.assemble(rz.load("lee2002").replace(bearings=bearings), basis, 10)
+    s = np.linalg.svd(system.K(0.0), compute_uv=False)
+    assert system.has_rigid_body_freedom() == bool(s[-1] <= 1e-10 * s[0])

@@ -1,7 +1,7 @@
 """Run every benchmark (benchmarks/bench_*.py) and record its output for the benchmarks page.
 
     python docs/benchmarks/run.py            # all of them, a few minutes
-    python docs/benchmarks/run.py bench_core # one
+    python docs/benchmarks/run.py bench_core # one (its result file then names its own machine and load)
 
 Each benchmark runs in its own process with one BLAS thread, as the README asks; its output goes to
 docs/benchmarks/results/<name>.txt and the machine (CPU, cores, memory, load, Python, numpy, date)
@@ -56,7 +56,12 @@ def run(name: str) -> None:
 
 if __name__ == "__main__":
     RESULTS.mkdir(exist_ok=True)
-    (RESULTS / "machine.txt").write_text(machine() + "\n", encoding="utf-8")
     names = sys.argv[1:] or sorted(p.stem for p in (ROOT / "benchmarks").glob("bench_*.py"))
+    if not sys.argv[1:]:  # all of them: one machine line for the page
+        (RESULTS / "machine.txt").write_text(machine() + "\n", encoding="utf-8")
     for name in names:
+        here = machine()
         run(name)
+        if sys.argv[1:]:  # some of them, later than the rest: each says where and when it ran
+            with (RESULTS / f"{name}.txt").open("a", encoding="utf-8") as out:
+                out.write(f"(recorded apart from the others: {here})\n")
