@@ -43,7 +43,7 @@ SPEEDS = np.linspace(0.0, 1500.0, 100)  # rad/s
 BRANCHES = 12
 TOL = 1e-4
 N_REF = 200  # piecewise-legendre terms per field of the reference answer (800 dof; N = 300 moves it by 4e-8)
-SIZES = {"rotor-modes": (8, 12, 16, 20, 24, 30, 40), "piecewise-legendre": (100, 150)}
+SIZES = {"rotor-modes": (8, 12, 16, 18, 20, 24, 30, 40), "piecewise-legendre": (100, 150)}
 WINDOW = np.linspace(950.0, 1100.0, 7)  # rad/s: holds the compressor's two critical speeds below 1500
 
 
