@@ -17,6 +17,15 @@ ROSS's own file, ``ross/tests/data/compressor_example.toml`` (55 nodes, 91 shaft
   builds), so the table's times leave it out; the last rows, a new rotor each, show what it costs
   (about 2 s on the compressor).
 
+Then the reduced sweep (``ritzedu.analysis.reduced.sweep``, what the Campbell explorer draws):
+the same assembled model projected on its non-spinning modes at 0 and 1500 rad/s, pooled, up to
+twice the 12th frequency (CUTOFF), the 100 speeds solved on that reduced model in one batched call,
+and the critical speeds refined by Newton's method on the full model. Timed: assembly, the two
+full-model solutions that find the 12th frequency, the sweep and the critical speeds. Its error is
+measured like the full diagram's (critical speeds, and the first 8 frequencies of the reduced
+model at 0 and 1500 rad/s, against the reference), and its 12 branches against the full model's
+own diagram at every speed (untimed).
+
 Then how ritzedu's cost grows with the number of basis functions N and with the number of
 sections (the compressor's sections each split into 2 and 4 equal parts: the same rotor).
 """
@@ -81,6 +90,39 @@ def ritz_run(rotor, basis, n, speeds=SPEEDS):
     out = figures(system, WINDOW)  # the 0 and 1500 rad/s frequencies (not timed)
     out["crit"] = crit
     out["dof"] = system.M.shape[0]
+    return out, seconds
+
+
+CUTOFF = 2.0
+REDUCED_SIZES = (16, 20, 24)
+
+
+def underdamped(lam, count):
+    """The lowest ``count`` positive frequencies of modes with damping ratio below 0.9."""
+    f = np.sort(lam.imag[(lam.imag > 0) & (np.abs(lam.real) < 0.9 * np.abs(lam))])
+    return f[:count]
+
+
+def reduced_run(rotor, basis, n, speeds=SPEEDS):
+    """Assembly, the reduced sweep (12 branches) and its full-model critical speeds: (figures, seconds).
+    The 0 and 1500 rad/s frequencies are the reduced model's (its first and last speeds)."""
+    from ritzedu.analysis.reduced import sweep
+
+    tau = rotor.scales.tau
+    t0 = time.perf_counter()
+    system = rz.assemble(rotor, basis, n)
+    top = max(underdamped(rz.modal(system, speed=s * tau).eigenvalues, BRANCHES)[-1] for s in (speeds[0], speeds[-1]))
+    sw = sweep(system, speeds * tau, top=top, cutoff=CUTOFF)
+    crit = np.array([c.speed for c in sw.critical]) / tau
+    seconds = time.perf_counter() - t0
+    out = {"crit": crit, "dof": sw.reduced.m, "f0": underdamped(sw.eigenvalues[0], 8) / tau,
+           "f1": underdamped(sw.eigenvalues[-1], 8) / tau}
+    out["crit_error"] = lambda ref: float(np.max(np.abs(crit / ref["crit"] - 1))) if crit.shape == ref["crit"].shape else np.inf
+    full = rz.campbell(system, speeds=speeds * tau)  # untimed: the full diagram, to compare the branches
+    worst = 0.0
+    for lam, reduced in zip(full.eigenvalues, sw.frequencies):
+        worst = max(worst, max(np.min(np.abs(reduced - f)) / f for f in underdamped(lam, BRANCHES)))
+    out["branches"] = worst
     return out, seconds
 
 
@@ -158,6 +200,17 @@ def main():
     print(f"\nritzedu {basis} N = {n}: {dof} dof (ROSS {rotor.ndof}; target <= {rotor.ndof / 10:g}), "
           f"{seconds:.1f} s, error {err:.1e}")
     print(f"speed-up: ROSS {ross_s:.1f} s / ritzedu {seconds:.1f} s = {ross_s / seconds:.2g}x (target >= 50x)")
+
+    # --- the reduced sweep: the same model, the diagram from a modal reduction of it
+    print(f"\nthe reduced sweep (ritzedu.analysis.reduced.sweep, cutoff {CUTOFF:g}: the non-spinning modes at the "
+          "first and last speed up to the cutoff times the 12th frequency, pooled; critical speeds refined on "
+          "the full model):")
+    for m_terms in REDUCED_SIZES:
+        out, secs = reduced_run(model, basis, m_terms)
+        err = error(out, ref)
+        print(f"  N = {m_terms:3d} ({4 * m_terms} dof) reduced to {out['dof']} dof: {secs:5.2f} s, max rel. error "
+              f"{err:.1e} (critical speeds {out['crit_error'](ref):.1e}), branches against the full model's "
+              f"diagram {out['branches']:.1e}; ROSS / ritzedu = {ross_s / secs:.0f}x", flush=True)
 
     # --- cost growth: one Campbell speed (assembly apart)
     print("\ncost of one speed (eigenvalues, vectors, tracking; the mean of 3) against N, 55 sections:")

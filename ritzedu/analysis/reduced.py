@@ -7,7 +7,10 @@ cannot be redone per slider move. This module splits the work in two:
 * **The diagram** is drawn from a modal reduction of the Ritz model: the
   undamped, non-spinning modes of ``K(0) u = w^2 M u`` (a Ritz subspace of the
   Ritz subspace) with ``w`` up to ``cutoff`` times the top of the plot are kept
-  (``Phi^T M Phi = I``), and M, C, G1, K are projected onto them. The reduced
+  (``Phi^T M Phi = I``), and M, C, G1, K are projected onto them. When the bearings change with
+  speed, the modes of sym K at the first and at the last speed of the sweep are pooled (a
+  fluid-film bearing that stiffens tenfold moves the modes out of the span of those at rest:
+  on such a rotor, tests/test_reduced.py, the pooled basis follows the branches 50 times better). The reduced
   state matrix A_r = [[0, I], [-K_r, -(C_r + Omega G_r)]] (theory: docs/theory/state_space.md) is
   small, so the sweep over all speeds is cheap. Branches are followed by mode
   identity (:func:`ritzedu.analysis.tracking.match` on the reduced displacement
@@ -55,12 +58,31 @@ class ReducedModel:
     G1: np.ndarray
 
     @classmethod
-    def of(cls, system, top: float, cutoff: float = 4.0, minimum: int = 8) -> "ReducedModel":
-        """Keep the modes with w <= ``cutoff * top`` (at least ``minimum`` of them)."""
-        w2, phi = eigh(system.K(0.0), system.M)
-        keep = max(int(np.sum(w2 <= (cutoff * top) ** 2)), min(minimum, system.n))
-        basis = phi[:, :keep]
-        return cls(system, basis, *cls._project(system, basis, 0.0), basis.T @ system.G1 @ basis)
+    def of(cls, system, top: float, cutoff: float = 4.0, minimum: int = 8, at=(0.0,)) -> "ReducedModel":
+        """Keep the modes with w <= ``cutoff * top`` (at least ``minimum`` of them).
+
+        ``at``: the speeds whose undamped, non-spinning modes, of sym(K(speed)) u = w^2 M u, are
+        pooled (for speed-dependent bearings, the ends of a sweep: a bearing that stiffens tenfold
+        over the range changes the modes more than the modes of one speed can follow). The pool is
+        made M-orthonormal again (eigenvectors of its Gram matrix, twice; directions whose Gram
+        eigenvalue is below 1e-10 of the largest, already held by the others, are dropped), so
+        ``basis.T @ M @ basis = I`` still holds. One speed: its modes as they are.
+        """
+        at = tuple(float(a) for a in np.atleast_1d(np.asarray(at, dtype=float)))
+        pool = []
+        for speed in at:
+            K = system.K(speed)
+            w2, phi = eigh(0.5 * (K + K.T), system.M)
+            keep = max(int(np.sum(w2 <= (cutoff * top) ** 2)), min(minimum, system.n))
+            pool.append(phi[:, :keep])
+        basis = pool[0]
+        if len(pool) > 1:
+            basis = np.hstack(pool)
+            for _ in range(2):  # twice: the first pass leaves eps / (smallest kept Gram eigenvalue)
+                gram, vectors = eigh(basis.T @ system.M @ basis)
+                kept = gram > 1e-10 * gram[-1]
+                basis = basis @ (vectors[:, kept] / np.sqrt(gram[kept]))
+        return cls(system, basis, *cls._project(system, basis, at[0]), basis.T @ system.G1 @ basis)
 
     @staticmethod
     def _project(system, basis, speed):
@@ -120,7 +142,9 @@ class CampbellSweep:
         self.system = system
         self.speeds = np.asarray(speeds, dtype=float)
         self.top = float(top if top is not None else 1.1 * self.speeds[-1])
-        self.reduced = ReducedModel.of(system, self.top, cutoff)
+        # speed-dependent bearings: the modes at both ends of the sweep (see ReducedModel.of)
+        at = (self.speeds[0], self.speeds[-1]) if system.speed_dependent and self.speeds.size > 1 else (0.0,)
+        self.reduced = ReducedModel.of(system, self.top, cutoff, at=at)
         self._xtol = xtol
         self._track()
         self.critical = CriticalSpeeds(self._critical(), system)
