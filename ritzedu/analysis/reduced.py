@@ -86,7 +86,28 @@ class ReducedModel:
 
     @staticmethod
     def _project(system, basis, speed):
-        return basis.T @ system.K(speed) @ basis, basis.T @ system.C(speed) @ basis
+        """basis^T K(speed) basis and basis^T C(speed) basis; for a system whose bearings change
+        with speed, the shaft parts are projected once and the bearings through their rows
+        (P basis)^T blockdiag(k_b) (P basis), without forming the full K(speed)."""
+        if not (system.speed_dependent and hasattr(system, "bearing_blocks")):
+            return basis.T @ system.K(speed) @ basis, basis.T @ system.C(speed) @ basis
+        from ..assembly.system import spread
+
+        key = ("reduced shaft", basis.shape, basis.tobytes())
+        cache = system._cache
+        if key not in cache:
+            if len([k for k in cache if isinstance(k, tuple) and k[0] == "reduced shaft"]) >= 4:
+                for stale in [k for k in cache if isinstance(k, tuple) and k[0] == "reduced shaft"]:
+                    del cache[stale]
+            cache[key] = (basis.T @ system.K_shaft @ basis, basis.T @ system.K_circ1 @ basis,
+                          basis.T @ system.C_shaft @ basis, system.bearing_rows @ basis)
+        k_shaft, k_circ, c_shaft, rows = cache[key]
+        K, C = k_shaft + float(speed) * k_circ, c_shaft.copy()
+        if system.bearing_models:
+            k_blocks, c_blocks = system.bearing_blocks(speed)
+            K = K + spread(rows, k_blocks)
+            C = C + spread(rows, c_blocks)
+        return K, C
 
     @property
     def m(self) -> int:

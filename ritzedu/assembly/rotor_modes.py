@@ -292,7 +292,7 @@ class FineModel:
         memo = self.__dict__.setdefault("_memo", {})
         key = (field, x.shape, x.tobytes())
         if key not in memo:
-            if len(memo) >= 8:
+            if len(memo) >= 64:  # the quadrature points and each station and disk of a few rotors
                 memo.pop(next(iter(memo)))
             memo[key] = tuple(np.asarray(a) for a in self.bases[field].function(x))
         return memo[key]
@@ -390,7 +390,9 @@ class RotorModes(BasisFamily):
             return fine_model(Shaft(*DEFAULT_SHAFT), (), (), left, right)
         supported = _supported_stiffness(rotor) if self.condition == "as-supported" else ()
         # the shaft's dissipation does not enter K_shaft or M: one fine model for every damping
-        shaft = replace(rotor.shaft, external_damping=0.0, internal_damping=0.0)
+        shaft = rotor.shaft
+        if shaft.external_damping or shaft.internal_damping:
+            shaft = replace(shaft, external_damping=0.0, internal_damping=0.0)
         stations = _stations(rotor)
         return fine_model(shaft, tuple(rotor.disks), stations, left, right, supported,
                           _strong_stations(rotor, stations))

@@ -247,23 +247,29 @@ class RitzSystem(StateSpace):
         """Kb += P^T blockdiag(k_b) P (Cb likewise), P the rows psi_y(x_b), psi_z(x_b) of every bearing."""
         if not self.bearing_models:
             return
+        k_blocks, c_blocks = self.bearing_blocks(speed)
+        P = self.bearing_rows
+        Kb += spread(P, k_blocks)
+        Cb += spread(P, c_blocks)
+
+    @property
+    def bearing_rows(self) -> np.ndarray:
+        """``P``, (2 n_bearings, n): the rows psi_y(x_b), psi_z(x_b) of every bearing in turn."""
         if "bearing_rows" not in self._cache:
-            self._cache["bearing_rows"] = np.array([row for pair in self.bearing_values for row in pair])
-        P = self._cache["bearing_rows"]
+            rows = [row for pair in self.bearing_values for row in pair]
+            self._cache["bearing_rows"] = np.array(rows).reshape(len(rows), self.n)
+        return self._cache["bearing_rows"]
+
+    def bearing_blocks(self, speed: float = 0.0):
+        """blockdiag(k_b) and blockdiag(c_b) at ``speed``: two (2 n_bearings, 2 n_bearings) arrays
+        (rows and columns in the order of :attr:`bearing_rows`), so that Kb = P^T blockdiag(k_b) P."""
         nb = len(self.bearing_models)
         k_blocks, c_blocks = np.zeros((2 * nb, 2 * nb)), np.zeros((2 * nb, 2 * nb))
         for b, model in enumerate(self.bearing_models):
-            k, c = model.coefficients(speed)
+            k, c = model.coefficients(float(speed))
             k_blocks[2 * b:2 * b + 2, 2 * b:2 * b + 2] = k
             c_blocks[2 * b:2 * b + 2, 2 * b:2 * b + 2] = c
-        for blocks, out in ((k_blocks, Kb), (c_blocks, Cb)):
-            # symmetric and skew parts apart, each made exactly so: a symmetric bearing gives an
-            # exactly symmetric matrix (what the checks for conservative systems look at)
-            sym = P.T @ (0.5 * (blocks + blocks.T)) @ P
-            out += 0.5 * (sym + sym.T)
-            if np.any(blocks != blocks.T):
-                skew = P.T @ (0.5 * (blocks - blocks.T)) @ P
-                out += 0.5 * (skew - skew.T)
+        return k_blocks, c_blocks
 
     @property
     def speed_dependent(self) -> bool:
@@ -343,6 +349,17 @@ class _ScaledDamping:
     def coefficients(self, speed):
         k, c = self.model.coefficients(speed)
         return k, self.factor * np.asarray(c)
+
+
+def spread(P, blocks):
+    """P^T blocks P with its symmetric and skew parts each made exactly so (a symmetric bearing
+    gives an exactly symmetric matrix, which the checks for conservative systems look at)."""
+    sym = P.T @ (0.5 * (blocks + blocks.T)) @ P
+    out = 0.5 * (sym + sym.T)
+    if np.any(blocks != blocks.T):
+        skew = P.T @ (0.5 * (blocks - blocks.T)) @ P
+        out += 0.5 * (skew - skew.T)
+    return out
 
 
 def scaling_note(rotor) -> str:

@@ -187,8 +187,6 @@ def _interpolant(speeds, table, method, smoothing, constant):
 
         from math import factorial
 
-        from scipy.interpolate import PPoly
-
         fits = {}
         for j, name in enumerate(ALL_COLUMNS):
             if constant[j]:
@@ -208,10 +206,13 @@ def _interpolant(speeds, table, method, smoothing, constant):
         for m in range(4):
             coef[3 - m] = np.column_stack([fits[j].derivative(m)(breaks[:-1]) if m else fits[j](breaks[:-1])
                                            for j in columns]) / factorial(m)
-        pieces = PPoly(coef, breaks, extrapolate=True)
+        last = breaks.size - 2
 
-        def fn(speed):
-            return pieces(speed)
+        def fn(speed):  # PPoly(coef, breaks, extrapolate=True)(speed), by hand: one speed at a time
+            i = min(max(int(np.searchsorted(breaks, speed, side="right")) - 1, 0), last)
+            dx = speed - breaks[i]
+            c = coef[:, i]
+            return ((c[0] * dx + c[1]) * dx + c[2]) * dx + c[3]
     elif method == "spline" or (method == "pchip" and n > 2):
         from scipy.interpolate import PchipInterpolator, interp1d
 
