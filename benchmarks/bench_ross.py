@@ -21,7 +21,8 @@ Then the reduced sweep (``ritzedu.analysis.reduced.sweep``, what the Campbell ex
 the same assembled model projected on its non-spinning modes at 0 and 1500 rad/s, pooled, up to
 twice the 12th frequency (CUTOFF), the 100 speeds solved on that reduced model in one batched call,
 and the critical speeds refined by Newton's method on the full model. Timed: assembly, the two
-full-model solutions that find the 12th frequency, the sweep and the critical speeds. Its error is
+full-model solutions that find the 12th frequency, the sweep and the critical speeds. It is timed as the
+median of REPEATS = 5 runs (the task is short and the machine shared). Its error is
 measured like the full diagram's (critical speeds, and the first 8 frequencies of the reduced
 model at 0 and 1500 rad/s, against the reference), and its 12 branches against the full model's
 own diagram at every speed (untimed).
@@ -95,6 +96,7 @@ def ritz_run(rotor, basis, n, speeds=SPEEDS):
 
 CUTOFF = 2.0
 REDUCED_SIZES = (16, 20, 24)
+REPEATS = 5  # the reduced task takes under a second: the median of 5 runs (ROSS's 20 s: one run)
 
 
 def underdamped(lam, count):
@@ -103,18 +105,22 @@ def underdamped(lam, count):
     return f[:count]
 
 
-def reduced_run(rotor, basis, n, speeds=SPEEDS):
-    """Assembly, the reduced sweep (12 branches) and its full-model critical speeds: (figures, seconds).
-    The 0 and 1500 rad/s frequencies are the reduced model's (its first and last speeds)."""
+def reduced_run(rotor, basis, n, speeds=SPEEDS, repeats=REPEATS):
+    """Assembly, the reduced sweep (12 branches) and its full-model critical speeds: (figures, the
+    median seconds of ``repeats`` runs). The 0 and 1500 rad/s frequencies are the reduced model's
+    (its first and last speeds)."""
     from ritzedu.analysis.reduced import sweep
 
     tau = rotor.scales.tau
-    t0 = time.perf_counter()
-    system = rz.assemble(rotor, basis, n)
-    top = max(underdamped(rz.modal(system, speed=s * tau).eigenvalues, BRANCHES)[-1] for s in (speeds[0], speeds[-1]))
-    sw = sweep(system, speeds * tau, top=top, cutoff=CUTOFF)
+
+    def task():
+        system = rz.assemble(rotor, basis, n)
+        top = max(underdamped(rz.modal(system, speed=s * tau).eigenvalues, BRANCHES)[-1]
+                  for s in (speeds[0], speeds[-1]))
+        return system, sweep(system, speeds * tau, top=top, cutoff=CUTOFF)
+
+    (system, sw), seconds = timed(task, repeats)
     crit = np.array([c.speed for c in sw.critical]) / tau
-    seconds = time.perf_counter() - t0
     out = {"crit": crit, "dof": sw.reduced.m, "f0": underdamped(sw.eigenvalues[0], 8) / tau,
            "f1": underdamped(sw.eigenvalues[-1], 8) / tau}
     out["crit_error"] = lambda ref: float(np.max(np.abs(crit / ref["crit"] - 1))) if crit.shape == ref["crit"].shape else np.inf
@@ -205,12 +211,20 @@ def main():
     print(f"\nthe reduced sweep (ritzedu.analysis.reduced.sweep, cutoff {CUTOFF:g}: the non-spinning modes at the "
           "first and last speed up to the cutoff times the 12th frequency, pooled; critical speeds refined on "
           "the full model):")
+    best = None
     for m_terms in REDUCED_SIZES:
         out, secs = reduced_run(model, basis, m_terms)
         err = error(out, ref)
         print(f"  N = {m_terms:3d} ({4 * m_terms} dof) reduced to {out['dof']} dof: {secs:5.2f} s, max rel. error "
               f"{err:.1e} (critical speeds {out['crit_error'](ref):.1e}), branches against the full model's "
               f"diagram {out['branches']:.1e}; ROSS / ritzedu = {ross_s / secs:.0f}x", flush=True)
+        if best is None and err <= TOL:
+            best = (m_terms, out["dof"], secs, err, out["branches"])
+    if best is not None:
+        m_terms, dof, secs, err, branches = best
+        print(f"ritzedu reduced sweep, N = {m_terms}: {dof} dof (ROSS {rotor.ndof}; target <= {rotor.ndof / 10:g}), "
+              f"{secs:.2f} s, error {err:.1e} (its 12 branches {branches:.1e} from the full model's)")
+        print(f"speed-up: ROSS {ross_s:.1f} s / ritzedu {secs:.2f} s = {ross_s / secs:.0f}x (target >= 50x)")
 
     # --- cost growth: one Campbell speed (assembly apart)
     print("\ncost of one speed (eigenvalues, vectors, tracking; the mean of 3) against N, 55 sections:")
