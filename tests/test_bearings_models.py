@@ -218,7 +218,8 @@ BAD = [
     ("scalar for a list", 'speeds = 0.0\nkyy = [1.0]\nkzz = [1.0]', "speeds = 0.0: expected a list"),
     ("no speeds", 'kyy = [1.0]\nkzz = [1.0]', "missing required parameter 'speeds'"),
     ("file and inline", INLINE + '\nfile = "x.csv"', "either in file or inline"),
-    ("missing file", 'file = "/nonexistent/table.csv"', "cannot be read"),
+    ("missing file", 'file = "nonexistent-table.csv"', "does not exist"),
+    ("absolute file", 'file = "/etc/passwd"', "outside the model's folder"),
 ]
 
 
@@ -232,9 +233,9 @@ def test_tabulated_bad_input(case, body, message):
 
 BAD_CSV = [
     ("empty cell", "speed,kyy,kzz\n0,1,2\n10,,3\n", "line 3: no value for column 'kyy'"),
-    ("unknown column", "speed,kyy,kzz,kxy\n0,1,2,3\n", "unknown column 'kxy'"),
-    ("not a number", "speed,kyy,kzz\n0,1,two\n", "column 'kzz' = 'two' is not a number"),
-    ("nan", "speed,kyy,kzz\n0,1,nan\n", "column 'kzz' = 'nan': must be a finite"),
+    ("unknown column", "speed,kyy,kzz,kxy\n0,1,2,3\n", "column 4 of the header is not a column name"),
+    ("not a number", "speed,kyy,kzz\n0,1,two\n", "column 'kzz': not a number"),
+    ("nan", "speed,kyy,kzz\n0,1,nan\n", "column 'kzz': must be a finite"),
     ("no speed column", "kyy,kzz\n1,2\n", "no 'speed' column"),
     ("unsorted", "speed,kyy,kzz\n10,1,2\n0,1,2\n", "strictly increasing"),
 ]

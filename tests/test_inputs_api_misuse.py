@@ -158,3 +158,17 @@ def test_models_are_immutable_and_hashable_values():
 
 def test_usage_errors_are_both_type_and_value_errors():
     assert issubclass(UsageError, TypeError) and issubclass(UsageError, ValueError)
+
+
+# -- issue 22 ---------------------------------------------------------------------------------------
+CASES_22 = [
+    ("load a 5000-character name", lambda c: rz.load("a" * 5000), "model = "),
+    ("load a name with NUL", lambda c: rz.load("lee\x002002"), "model = "),
+    ("tabulated file outside the folder", lambda c: rz.Bearing(0.5, "tabulated", {"file": "/etc/passwd"}),
+     "file = '/etc/passwd': outside the model's folder"),
+    ("tabulated file ../", lambda c: rz.Bearing(0.5, "tabulated", {"file": "../../t.csv"}), "outside"),
+    ("loads with an absolute table path", lambda c: rz.loads(
+        '[shaft]\nkappa_prime = 2738.0\nradius = 0.025\n[[bearings]]\nx = 0.0\nmodel = "tabulated"\n'
+        'file = "/proc/self/environ"\n'), "bearings[0] (model 'tabulated'): file = '/proc/self/environ'"),
+]
+CASES += CASES_22

@@ -246,3 +246,87 @@ def test_output_cut_short_by_the_reader_ends_quietly():
     cmd = f"{sys.executable} -m ritzedu campbell lee2002 --speeds 0:50:501 --json | head -c 100 >/dev/null"
     p = subprocess.run(["bash", "-o", "pipefail", "-c", cmd], capture_output=True, text=True, timeout=120)
     assert p.stderr == "" and p.returncode == 0
+
+
+# -- issue 22: the files a model names are read inside its folder, bounded, never echoed -----------------
+TABLE_MODEL = LEE.format(shaft="", k="407.4").replace(
+    '[[bearings]]\nx = 0.5\nmodel = "linear"\nkyy = 407.4\nkzz = 651.9\n',
+    '[[bearings]]\nx = 0.5\nmodel = "tabulated"\nfile = "{file}"\noutside = "hold"\n')
+
+
+@pytest.mark.parametrize("file", ["/proc/self/environ", "/etc/passwd", "../secret.csv", "sub/../../secret.csv",
+                                  "/dev/zero", "/dev/stdin"])
+def test_a_table_file_outside_the_models_folder_is_refused_unread(capsys, tmp_path, monkeypatch, file):
+    monkeypatch.setenv("RITZEDU_TEST_SECRET", "sekrit-4711")
+    (tmp_path / "secret.csv").write_text("RITZEDU_TEST_SECRET=sekrit-4711\n")
+    folder = tmp_path / "models"
+    (folder / "sub").mkdir(parents=True)
+    path = folder / "model.toml"
+    path.write_text(TABLE_MODEL.replace("{file}", file))
+    line = refused(capsys, "critical", path, named="outside the model's folder")
+    assert "bearings[1]" in line and "RITZEDU_FILE_ROOTS" in line and "sekrit" not in line
+
+
+def test_a_symbolic_link_out_of_the_folder_is_refused(capsys, tmp_path):
+    (tmp_path / "secret.csv").write_text("speed,kyy,kzz\n0,1,1\n")
+    folder = tmp_path / "models"
+    folder.mkdir()
+    (folder / "table.csv").symlink_to(tmp_path / "secret.csv")
+    path = folder / "model.toml"
+    path.write_text(TABLE_MODEL.replace("{file}", "table.csv"))
+    refused(capsys, "critical", path, named="outside the model's folder")
+
+
+def test_a_folder_listed_in_ritzedu_file_roots_may_be_read(capsys, tmp_path, monkeypatch):
+    (tmp_path / "shared").mkdir()
+    (tmp_path / "shared" / "t.csv").write_text("speed,kyy,kzz\n0,407.4,651.9\n")
+    (tmp_path / "models").mkdir()
+    path = tmp_path / "models" / "model.toml"
+    path.write_text(TABLE_MODEL.replace("{file}", "../shared/t.csv"))
+    refused(capsys, "critical", path, named="outside")
+    monkeypatch.setenv("RITZEDU_FILE_ROOTS", str(tmp_path / "shared"))
+    code, out, err = run(capsys, "critical", path, "--max-speed", "20")
+    assert code == 0 and err == "", err
+
+
+def test_a_table_file_whose_header_is_not_a_table_is_named_not_echoed(capsys, tmp_path):
+    (tmp_path / "t.csv").write_text("RITZEDU_TEST_SECRET=sekrit-4711,x\n1,2\n")
+    path = tmp_path / "model.toml"
+    path.write_text(TABLE_MODEL.replace("{file}", "t.csv"))
+    line = refused(capsys, "critical", path, named="column 1 of the header is not a column name")
+    assert "sekrit" not in line and "RITZEDU_TEST_SECRET" not in line
+
+
+def test_a_table_cell_that_is_not_a_number_is_named_not_echoed(capsys, tmp_path):
+    (tmp_path / "t.csv").write_text("speed,kyy,kzz\n0,1,sekrit-4711\n")
+    path = tmp_path / "model.toml"
+    path.write_text(TABLE_MODEL.replace("{file}", "t.csv"))
+    line = refused(capsys, "critical", path, named="line 2: column 'kzz': not a number")
+    assert "sekrit" not in line
+
+
+def test_a_fifo_in_the_folder_is_refused_at_once(tmp_path):
+    import os
+
+    os.mkfifo(tmp_path / "t.csv")
+    path = tmp_path / "model.toml"
+    path.write_text(TABLE_MODEL.replace("{file}", "t.csv"))
+    p = subprocess.run([sys.executable, "-m", "ritzedu", "critical", str(path)], capture_output=True, text=True,
+                       timeout=60, stdin=subprocess.DEVNULL)
+    assert p.returncode == 2 and "is not a regular file" in p.stderr and len(p.stderr.splitlines()) == 1, p.stderr
+
+
+@pytest.mark.parametrize("name, named", [("t.csv", "beyond the limit of 10000000 bytes"),
+                                         ("model.toml", "beyond the limit of 10000000 bytes")])
+def test_files_beyond_their_size_limit_are_refused_before_reading(capsys, tmp_path, monkeypatch, name, named):
+    import os
+
+    with open(tmp_path / name, "wb") as f:
+        f.truncate(3 * 2 ** 30)  # a sparse 3 GiB file: reading it whole would exhaust the memory
+    if name == "t.csv":
+        (tmp_path / "model.toml").write_text(TABLE_MODEL.replace("{file}", "t.csv"))
+    reads = []
+    real_read = os.read
+    monkeypatch.setattr(os, "read", lambda fd, n: reads.append(os.fstat(fd).st_size) or real_read(fd, n))
+    refused(capsys, "critical", tmp_path / "model.toml", named=named)
+    assert 3 * 2 ** 30 not in reads  # refused by its size, not by reading it

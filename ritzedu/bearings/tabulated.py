@@ -62,7 +62,6 @@ from __future__ import annotations
 
 import csv
 import difflib
-from pathlib import Path
 
 import numpy as np
 
@@ -114,24 +113,28 @@ def read_table(path, label="bearing 'tabulated'") -> dict:
     Raises :class:`ModelError` naming the bearing, the file, the row and the column
     for an unreadable file, an unknown or repeated column, a missing or non-numeric value.
     """
+    from .._files import TABLE_FILE_BYTES, read_bounded, resolve_inside
+
     where = f"{label}: file {str(path)!r}"
+    data = read_bounded(resolve_inside(path, f"{label}: file"), TABLE_FILE_BYTES, where)
     try:
-        text = Path(path).read_text(encoding="utf-8")
-    except OSError as exc:
-        raise ModelError(f"{where}: cannot be read ({exc.strerror or exc})") from None
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line = data[: exc.start].count(b"\n") + 1
+        raise ModelError(f"{where}: not UTF-8 text (line {line}); save it as UTF-8 CSV") from None
     rows = [(i + 1, row) for i, row in enumerate(csv.reader(text.splitlines()))
             if row and any(c.strip() for c in row) and not row[0].lstrip().startswith("#")]
     if not rows:
         raise ModelError(f"{where}: no header row (expected e.g. speed,kyy,kzz)")
     header = [c.strip().lower() for c in rows[0][1]]
     names = []
-    for col in header:
+    for k, col in enumerate(header):
         name = "speeds" if col in _SPEED_NAMES else col
-        if name not in ALL_COLUMNS + ("speeds",):
+        if name not in ALL_COLUMNS + ("speeds",):  # the file's text is never echoed (it may be any file)
             close = difflib.get_close_matches(col, ALL_COLUMNS + _SPEED_NAMES, n=1)
             hint = f" (did you mean {close[0]!r}?)" if close else ""
-            raise ModelError(f"{where}: unknown column {col!r}{hint}; expected speed and any of "
-                             f"{', '.join(ALL_COLUMNS)}")
+            raise ModelError(f"{where} line {rows[0][0]}: column {k + 1} of the header is not a column "
+                             f"name{hint}; expected speed and any of {', '.join(ALL_COLUMNS)}")
         if name in names:
             raise ModelError(f"{where}: column {col!r} appears twice")
         names.append(name)
@@ -149,9 +152,9 @@ def read_table(path, label="bearing 'tabulated'") -> dict:
             try:
                 value = float(cell)
             except ValueError:
-                raise ModelError(f"{where} line {line}: column {col!r} = {cell!r} is not a number") from None
+                raise ModelError(f"{where} line {line}: column {col!r}: not a number") from None
             if not np.isfinite(value):
-                raise ModelError(f"{where} line {line}: column {col!r} = {cell!r}: must be a finite number")
+                raise ModelError(f"{where} line {line}: column {col!r}: must be a finite number")
             out[name].append(value)
     if not out["speeds"]:
         raise ModelError(f"{where}: no data rows under the header")

@@ -60,6 +60,7 @@ import tomllib
 from importlib import resources
 from pathlib import Path
 
+from .._files import reading_from
 from .._validate import _show
 from ..bearings import resolve
 from ..errors import ModelError, ModelFileError
@@ -91,10 +92,18 @@ def load(source) -> Rotor:
         return source
     if not isinstance(source, (str, Path)):
         raise ModelFileError(f"model = {_show(source)}: expected a Rotor, a TOML file path or an example name")
+    if "\x00" in str(source) or len(str(source)) > 4096:
+        raise ModelFileError(f"model = {_show(source)}: not a usable path or example name (a path has at most "
+                             "4096 characters and no NUL)")
     path = Path(source)
     if path.suffix.lower() == ".json":  # ROSS also saves rotors as JSON
         return _load_json(path)
-    if path.suffix == ".toml" or path.exists():
+    try:
+        exists = path.exists()
+    except (OSError, ValueError) as exc:  # a name too long for the file system
+        raise ModelFileError(f"model = {_show(source)}: not a usable path ({exc.strerror or exc}) and not an "
+                             f"example name; examples: {', '.join(examples())}") from None
+    if path.suffix == ".toml" or exists:
         return loads(_read(path), source=str(path), folder=path.parent)
     name = str(source)
     if name in examples():
@@ -106,18 +115,11 @@ def load(source) -> Rotor:
 
 
 def _read(path: Path) -> str:
-    """The text of a model file (UTF-8, a leading byte-order mark allowed), or a ModelFileError."""
-    if path.is_dir():
-        raise ModelFileError(f"model file {str(path)!r} is a directory, not a TOML file")
-    if not path.is_file():
-        raise ModelFileError(f"model file {str(path)!r} does not exist")
-    try:
-        data = path.read_bytes()
-    except OSError as exc:
-        raise ModelFileError(f"model file {str(path)!r} cannot be read: {exc.strerror or exc}") from None
-    if len(data) > _MAX_FILE_BYTES:
-        raise ModelFileError(f"model file {str(path)!r}: {len(data)} bytes, beyond the limit of "
-                             f"{_MAX_FILE_BYTES} bytes for a model file")
+    """The text of a model file (UTF-8, a leading byte-order mark allowed), or a ModelFileError.
+    The size is checked before reading (a regular file of at most :data:`_MAX_FILE_BYTES`)."""
+    from .._files import read_bounded
+
+    data = read_bounded(path, _MAX_FILE_BYTES, f"model file {str(path)!r}")
     try:
         return data.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
@@ -167,22 +169,25 @@ def loads_dict(data: dict, source: str = "<dict>", folder=None) -> Rotor:
         if ross.is_ross(data):
             name = Path(source).stem if source not in ("<string>", "<dict>") else "rotor"
             data = ross.to_si(data, name=name)
-        for key in ("bearings", "seals"):
-            _resolve_paths(data.get(key, []), folder)
-        return _from_dict(data)
+        with reading_from(folder):  # every file the model names is read inside its folder (ritzedu._files)
+            for key in ("bearings", "seals"):
+                _resolve_paths(key, data.get(key, []))
+            return _from_dict(data)
     except ModelFileError as exc:
         raise ModelFileError(f"{source}: {exc}") from None
     except ModelError as exc:
         raise ModelFileError(f"{source}: {exc}") from None
 
 
-def _resolve_paths(bearings, folder):
-    """Make a bearing's relative path parameters (declared ``type="path"``) relative to ``folder``."""
-    if folder is None or not isinstance(bearings, list):
+def _resolve_paths(key, bearings):
+    """Resolve a bearing's path parameters (declared ``type="path"``) in the model's folder: each
+    must lie inside it (or an allowed root, :mod:`ritzedu._files`), whichever plugin reads it."""
+    if not isinstance(bearings, list):
         return
+    from .._files import resolve_inside
     from ..registry import bearings as registry
 
-    for b in bearings:
+    for i, b in enumerate(bearings):
         if not isinstance(b, dict) or not isinstance(b.get("model"), str):
             continue
         try:
@@ -191,8 +196,8 @@ def _resolve_paths(bearings, folder):
             continue  # reported with the bearing's position by _from_dict
         for p in cls.parameters:
             value = b.get(p.name)
-            if p.type == "path" and isinstance(value, str) and value and not Path(value).is_absolute():
-                b[p.name] = str(Path(folder) / value)
+            if p.type == "path" and isinstance(value, str) and value:
+                b[p.name] = str(resolve_inside(value, f"{key}[{i}] (model {b['model']!r}): {p.name}"))
 
 
 def _check_keys(where, table, allowed):

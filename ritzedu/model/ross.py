@@ -344,11 +344,15 @@ def read(path) -> dict:
     import tomllib
     from pathlib import Path
 
+    from .._files import read_bounded
+    from .io import _MAX_FILE_BYTES
+
     path = Path(path)
+    data = read_bounded(path, _MAX_FILE_BYTES, f"ROSS file {str(path)!r}")
     try:
-        text = path.read_text(encoding="utf-8-sig")
-    except OSError as exc:
-        raise ModelFileError(f"ROSS file {str(path)!r} cannot be read: {exc.strerror or exc}") from None
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError:
+        raise ModelFileError(f"ROSS file {str(path)!r}: not UTF-8 text; save it with UTF-8 encoding") from None
     try:
         data = json.loads(text) if path.suffix.lower() == ".json" else tomllib.loads(text)
     except (ValueError, tomllib.TOMLDecodeError) as exc:
