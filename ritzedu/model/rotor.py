@@ -26,7 +26,7 @@ import numpy as np
 from .. import limits
 from .._validate import _show, limit_text, nonnegative, positive, unit_interval
 from .._validate import name as _name
-from ..errors import ModelError
+from ..errors import ModelError, UsageError
 from .frozen import FrozenDict
 from .sections import Section, ShaftProperties, section_polynomials
 
@@ -249,7 +249,13 @@ class Bearing:
                              "to values")
         cls = resolve(where, self.model)
         label = f"{where} (model {self.model!r})"
-        params = cls.validate(dict(self.params), label)
+        try:
+            params = cls.validate(dict(self.params), label)
+        except (ModelError, UsageError):
+            raise
+        except Exception as exc:  # noqa: BLE001 - a plugin's validate: told as the plugin's
+            raise ModelError(f"{label}: the model's validate raised {type(exc).__name__}: {exc} "
+                             f"(plugin {cls.__module__}:{cls.__qualname__})") from exc
         for key, value in params.items():
             for i, v in enumerate(value if isinstance(value, tuple) else (value,)):
                 if isinstance(v, (int, float)) and not isinstance(v, bool) and abs(v) > limits.MAX_COEFFICIENT:
@@ -265,8 +271,12 @@ class Bearing:
 
     def model_instance(self, label=None):
         """The :class:`~ritzedu.bearings.BearingModel` for this bearing (``label`` names it in
-        errors, e.g. ``"seals[0] 'inlet' (model 'tabulated')"``; default: the bearing's name)."""
-        return self.model_class()(label=label or self.name or None, **self.params)
+        errors, e.g. ``"seals[0] 'inlet' (model 'tabulated')"``; default: the bearing's name), behind
+        :class:`~ritzedu.bearings.checked.Checked`: whatever the model raises or returns that is not
+        a real, finite (2, 2) array is an :class:`~ritzedu.errors.AnalysisError` naming it."""
+        from ..bearings.checked import checked_instance
+
+        return checked_instance(self.model_class(), label or self.name or None, self.params)
 
 
 @dataclass(frozen=True)
