@@ -6,7 +6,8 @@ and speeds per sweep. :mod:`ritzedu.analysis.budget` estimates and checks the sw
 * work: ``WORK_LIMIT`` floating-point operations (``RITZEDU_WORK_LIMIT``, ``--max-work``);
 
 plus, checked here before a speed grid is even built, at most :data:`DEFAULT_SPEEDS_LIMIT`
-speeds per sweep (``RITZEDU_SPEEDS_LIMIT``, ``ritzedu --max-speeds N``). A request beyond a
+speeds per sweep (``RITZEDU_SPEEDS_LIMIT``, ``ritzedu --max-speeds N``), and at most
+:data:`DEFAULT_SAMPLES_LIMIT` rows per study (``RITZEDU_SAMPLES_LIMIT``). A request beyond a
 budget raises :class:`~ritzedu.errors.BudgetError` naming the limit and how to raise it. The
 estimates are upper bounds of the arrays ritzedu itself holds, not a measurement.
 """
@@ -18,7 +19,7 @@ import os
 from .errors import BudgetError
 
 __all__ = ["MEMORY_LIMIT", "WORK_LIMIT", "limits", "set_limits", "DEFAULT_SPEEDS_LIMIT", "max_memory", "max_speeds",
-           "check_memory", "check_speeds", "parse_size", "format_size", "assembly_bytes"]
+           "check_memory", "check_speeds", "DEFAULT_SAMPLES_LIMIT", "check_samples", "parse_size", "format_size", "assembly_bytes"]
 
 #: memory limit of one analysis, bytes (2 GiB; RITZEDU_MEMORY_LIMIT)
 MEMORY_LIMIT = 2 * 2 ** 30
@@ -88,12 +89,29 @@ def max_memory() -> float:
 
 def max_speeds() -> int:
     """The largest number of speeds in one sweep (``RITZEDU_SPEEDS_LIMIT``, default 200000)."""
-    text = os.environ.get("RITZEDU_SPEEDS_LIMIT", "").strip()
+    return _whole_env("RITZEDU_SPEEDS_LIMIT", DEFAULT_SPEEDS_LIMIT, 2)
+
+
+#: rows of one parameter study (each row is a whole analysis: 100000 critical-speed searches of
+#: lee2002 at N = 10 take about an hour on one core)
+DEFAULT_SAMPLES_LIMIT = 100_000
+
+
+def _whole_env(name, default, minimum):
+    text = os.environ.get(name, "").strip()
     if not text:
-        return DEFAULT_SPEEDS_LIMIT
-    if not text.isdigit() or int(text) < 2:
-        raise BudgetError(f"environment variable RITZEDU_SPEEDS_LIMIT = {text!r}: expected a whole number >= 2")
+        return default
+    if not text.isdigit() or int(text) < minimum:
+        raise BudgetError(f"environment variable {name} = {text!r}: expected a whole number >= {minimum}")
     return int(text)
+
+
+def check_samples(count: int, what: str = "samples") -> None:
+    """Refuse a study of more than ``RITZEDU_SAMPLES_LIMIT`` rows (default 100000), before any row is drawn."""
+    limit = _whole_env("RITZEDU_SAMPLES_LIMIT", DEFAULT_SAMPLES_LIMIT, 1)
+    if count > limit:
+        raise BudgetError(f"{what}: {count} rows, beyond the limit of {limit} rows per study; use fewer samples, "
+                          "or raise the limit (environment variable RITZEDU_SAMPLES_LIMIT)")
 
 
 def check_memory(nbytes: float, what: str, remedy: str) -> None:

@@ -12,7 +12,7 @@ from numbers import Integral, Real
 from .errors import AnalysisError, ModelError, UsageError
 
 __all__ = ["finite", "positive", "nonnegative", "unit_interval", "at_most", "whole", "name", "text",
-           "check_keywords", "stations", "index"]
+           "check_keywords", "stations", "index", "one_of"]
 
 
 def finite(field, value, error=ModelError):
@@ -163,3 +163,17 @@ def index(value, size, field="index", what="entries"):
     if not 0 <= value < size:
         raise AnalysisError(f"{field} = {value!r}: expected 0 to {size - 1} (there are {size} {what})")
     return int(value)
+
+
+def one_of(field, value, choices, error=UsageError):
+    """``value`` if it is one of ``choices`` (e.g. a study's column names), else ``error`` listing them."""
+    choices = list(choices)
+    try:
+        ok = value in choices
+    except TypeError:  # an unhashable or incomparable value
+        ok = False
+    if not ok:
+        close = difflib.get_close_matches(str(value), [str(c) for c in choices], n=1)
+        hint = f" (did you mean {close[0]!r}?)" if close else ""
+        raise error(f"{field} = {_show(value)}{hint}: expected one of {', '.join(map(repr, choices)) or 'none'}")
+    return value

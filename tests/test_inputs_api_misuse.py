@@ -171,4 +171,70 @@ CASES_22 = [
         '[shaft]\nkappa_prime = 2738.0\nradius = 0.025\n[[bearings]]\nx = 0.0\nmodel = "tabulated"\n'
         'file = "/proc/self/environ"\n'), "bearings[0] (model 'tabulated'): file = '/proc/self/environ'"),
 ]
-CASES += CASES_22
+
+
+def _study(c):
+    if "study" not in c:
+        c["study"] = rz.study(c["system"], {"bearings[0].kyy": [400.0, 420.0]}, design="grid", samples=2,
+                              max_speed=10.0)
+    return c["study"]
+
+
+def _shut_down_pool():
+    from concurrent.futures import ThreadPoolExecutor
+
+    pool = ThreadPoolExecutor(1)
+    pool.shutdown()
+    return pool
+
+
+KYY = {"bearings[0].kyy": "normal(407.4, 20)"}
+CASES_22 += [
+    ("save to None", lambda c: rz.save(c["rotor"], None), "path = None"),
+    ("save to ''", lambda c: rz.save(c["rotor"], ""), "path = ''"),
+    ("study seed -1", lambda c: rz.study(c["system"], KYY, samples=2, seed=-1), "seed = -1: must be >= 0"),
+    ("study seed 1.5", lambda c: rz.study(c["system"], KYY, samples=2, seed=1.5), "seed = 1.5"),
+    ("study seed text", lambda c: rz.study(c["system"], KYY, samples=2, seed="abc"), "seed = 'abc'"),
+    ("study executor 'threads'", lambda c: rz.study(c["system"], KYY, samples=2, executor="threads"), "executor"),
+    ("study executor True", lambda c: rz.study(c["system"], KYY, samples=2, executor=True), "executor = True"),
+    ("study executor -1", lambda c: rz.study(c["system"], KYY, samples=2, executor=-1), "executor = -1"),
+    ("study executor shut down", lambda c: rz.study(c["system"], KYY, samples=2, seed=1, max_speed=5.0,
+                                                    executor=_shut_down_pool()), "takes no more work"),
+    ("study executor 24 workers", lambda c: rz.study(c["system"], KYY, samples=2, executor=24),
+     "beyond the memory limit"),
+    ("study samples 999999999", lambda c: rz.study(c["system"], KYY, samples=999999999), "RITZEDU_SAMPLES_LIMIT"),
+    ("study grid 1000 x 1000", lambda c: rz.study(c["system"], {**KYY, "bearings[1].kyy": "uniform(600, 700)"},
+                                                  design="grid", samples=1000), "1000000 rows"),
+    ("study paths [0] and [00]", lambda c: rz.study(c["system"], {"bearings[0].kyy": [1000.0],
+                                                                  "bearings[00].kyy": [100.0]}, design="grid"),
+     "'bearings[0].kyy' and 'bearings[00].kyy' both set bearings[0].kyy"),
+    ("study paths [*] and [0]", lambda c: rz.study(c["system"], {"bearings[*].kyy": [1000.0],
+                                                                 "bearings[0].kyy": [100.0]}, design="grid"),
+     "both set bearings[0].kyy"),
+    ("study paths kyy[1] and kyy", lambda c: rz.study(c["system"], {"bearings.kyy": [1.0],
+                                                                    "bearings[1].kyy": [2.0]}, design="grid"),
+     "both set bearings[1].kyy"),
+    ("study histogram unknown column", lambda c: _study(c).plot_histogram(columns=["nope"]), "columns = 'nope'"),
+    ("study scatter unknown x", lambda c: _study(c).plot_scatter(x="nope"), "x = 'nope'"),
+    ("study tornado index 99", lambda c: _study(c).plot_tornado(index=99), "index = 99"),
+    ("campbell plot branch 99", lambda c: c["camp"].plot(branches=[99]), "branches = 99"),
+    ("critical_speed_sensitivity floats", lambda c: rz.critical_speed_sensitivity(
+        c["system"], ["bearings[0].kyy"], critical_speeds=[4.0]), "critical_speeds: 4.0 is not a critical speed"),
+    ("assemble_fem a name", lambda c: rz.assemble_fem("lee2002"), "rotor = 'lee2002'"),
+    ("radius 1e-9", lambda c: rz.modal(rz.assemble(c["rotor"].replace(shaft=rz.Shaft(2738.0, 1e-9)),
+                                                   "free-free-eb", 6), 1.0), "mass matrix M"),
+    ("campbell max_speed nan", lambda c: rz.campbell(c["system"], max_speed=float("nan")), "max_speed = nan"),
+]
+
+
+@pytest.mark.parametrize("call, named", [c[1:] for c in CASES_22], ids=[c[0] for c in CASES_22])
+def test_issue_22_misuse_raises_a_ritzedu_error_naming_the_argument(ctx, call, named):
+    test_misuse_raises_a_ritzedu_error_naming_the_argument(ctx, call, named)
+
+
+def test_a_study_of_repeated_paths_never_labels_one_value_and_computes_another():
+    system = rz.assemble(rz.load("lee2002"), "free-free-eb", 6)
+    with pytest.raises(RitzeduError, match="both set bearings"):
+        rz.study(system, {"bearings[0].kyy": [1000.0], "bearings[00].kyy": [100.0]}, design="grid")
+    two = rz.study(system, {"bearings[0].kyy": [1000.0], "bearings[1].kyy": [100.0]}, design="grid", max_speed=20.0)
+    assert list(two.frame["bearings[0].kyy"]) == [1000.0] and list(two.frame["bearings[1].kyy"]) == [100.0]

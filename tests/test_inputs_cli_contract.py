@@ -330,3 +330,21 @@ def test_files_beyond_their_size_limit_are_refused_before_reading(capsys, tmp_pa
     monkeypatch.setattr(os, "read", lambda fd, n: reads.append(os.fstat(fd).st_size) or real_read(fd, n))
     refused(capsys, "critical", tmp_path / "model.toml", named=named)
     assert 3 * 2 ** 30 not in reads  # refused by its size, not by reading it
+
+
+# -- issue 22: closed streams, progress bars --------------------------------------------------------
+def test_a_closed_stdout_is_not_a_crash():
+    p = subprocess.run(["bash", "-c", f"{sys.executable} -m ritzedu critical lee2002 --terms 6 >&-"],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0 and p.stderr == "", p.stderr
+    p = subprocess.run(["bash", "-c", f"{sys.executable} -m ritzedu critical nope >&- 2>&-"],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 2
+
+
+def test_no_progress_bar_on_a_stderr_that_is_not_a_terminal(monkeypatch):
+    from ritzedu.studies import executors
+
+    monkeypatch.setattr(sys, "stderr", open(__import__("os").devnull, "w"))
+    assert isinstance(executors._bar(10, None), executors._NoBar)
+    assert not isinstance(executors._bar(10, True), executors._NoBar)

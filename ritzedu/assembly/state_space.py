@@ -161,7 +161,16 @@ class StateSpace:
         if "chol" not in self._cache:
             from scipy.linalg import cho_factor, cho_solve
 
-            factor = cho_factor(self.M)
+            from numpy.linalg import LinAlgError
+
+            try:
+                factor = cho_factor(self.M)
+            except LinAlgError:  # M lost its positive definiteness in round-off (e.g. radius 1e-9)
+                from ..errors import AnalysisError
+
+                raise AnalysisError(f"the mass matrix M of {self.label} is not positive definite in floating "
+                                    "point (a shaft far thinner or disks far heavier than the shaft, or too many "
+                                    "terms): use fewer terms, or a model within ritzedu.limits") from None
             self._cache["chol"] = factor
             self._cache["minv_g1"] = cho_solve(factor, self.G1)
             self._cache["minv_shaft"] = (cho_solve(factor, self.K_shaft), cho_solve(factor, self.C_shaft))

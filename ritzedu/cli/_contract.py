@@ -77,6 +77,7 @@ def run(command, traceback: bool = False) -> int:
     from ..errors import RitzeduError
     from . import CLIError
 
+    _closed_streams_to_devnull()
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         try:
@@ -105,6 +106,14 @@ def run(command, traceback: bool = False) -> int:
             return 1
     _show_warnings(caught)
     return code
+
+
+def _closed_streams_to_devnull():
+    """A stream the shell closed (``ritzedu critical lee2002 >&-``) is None in Python: what would be
+    written there goes to devnull, as it would to a closed descriptor, and the command still runs."""
+    for name in ("stdout", "stderr"):
+        if getattr(sys, name) is None:
+            setattr(sys, name, open(os.devnull, "w", encoding="utf-8"))  # noqa: SIM115 - for the process
 
 
 def _trace(enabled):

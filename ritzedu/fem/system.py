@@ -131,7 +131,10 @@ def assemble_fem(rotor, elements: int = DEFAULT_ELEMENTS) -> FEMSystem:
     from ..model import Rotor
 
     if not isinstance(rotor, Rotor):
-        raise TypeError(f"rotor = {rotor!r}: expected a ritzedu Rotor (see ritzedu.load)")
+        from .._validate import _show
+        from ..errors import UsageError
+
+        raise UsageError(f"rotor = {_show(rotor)}: expected a ritzedu Rotor (see ritzedu.load)")
     mesh = build_mesh(rotor, elements)
     nn = mesh.x.size
     shaft = rotor.shaft

@@ -24,7 +24,8 @@ from dataclasses import fields, replace
 from ..errors import ModelError
 from .rotor import Bearing, Rotor
 
-__all__ = ["with_parameter", "with_parameters", "parameter_value", "parameter_paths", "parse_path", "check_path"]
+__all__ = ["with_parameter", "with_parameters", "parameter_value", "parameter_paths", "parse_path", "check_path",
+           "targets", "check_distinct"]
 
 _PATH = re.compile(r"^(shaft|disks|bearings)(?:\[(\d+|\*)\])?\.(\w+)(?:\[(\d+)\])?$")
 _SECTION = re.compile(r"^shaft\.sections\[(\d+)\]\.(\w+)$")
@@ -225,6 +226,32 @@ def check_path(rotor: Rotor, path: str) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise ModelError(f"parameter path {path!r}: {value!r} is not a number")
     return float(value)
+
+
+def targets(rotor: Rotor, path: str) -> set:
+    """The numbers ``path`` sets, each as ``(part, index, name, entry)``, whatever way it is
+    written: ``bearings[00].kyy``, ``bearings[0].kyy`` and ``bearings[*].kyy`` (for bearing 0)
+    all name ``("bearings", 0, "kyy", None)``; an entry ``kyy[1]`` is ``("bearings", i, "kyy", 1)``,
+    an array as a whole has entry ``None``."""
+    part, index, name = parse_path(path)
+    if part == "shaft":
+        return {(part, None, name, None)}
+    base, entry = split_entry(name)
+    return {(part, i, base, entry) for i in _indices(rotor, part, index, path)}
+
+
+def check_distinct(rotor: Rotor, paths, error=ModelError) -> None:
+    """Refuse two ``paths`` that set one number (compared by :func:`targets`, not as text): the
+    later would silently overwrite the earlier, whose value a table would still show."""
+    seen = {}  # (part, index, name) -> [(entry, path)]
+    for path in paths:
+        for part, i, base, entry in targets(rotor, path):
+            earlier = seen.setdefault((part, i, base), [])
+            clash = next((p for e, p in earlier if e is None or entry is None or e == entry), None)
+            if clash is not None:
+                where = f"{part}[{i}].{base}" if i is not None else f"{part}.{base}"
+                raise error(f"parameter paths {clash!r} and {path!r} both set {where}; vary each parameter once")
+            earlier.append((entry, path))
 
 
 def parameter_paths(rotor: Rotor) -> list:

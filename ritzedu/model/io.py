@@ -390,9 +390,11 @@ def dumps(rotor: Rotor) -> str:
 def save(rotor: Rotor, path) -> Path:
     """Write ``rotor`` to ``path`` as TOML (see :func:`dumps`); returns the path."""
     text = dumps(rotor)
+    if not isinstance(path, (str, Path)) or not str(path).strip() or "\x00" in str(path):
+        raise ModelFileError(f"path = {_show(path)}: expected the path of the TOML file to write")
     path = Path(path)
     try:
         path.write_text(text, encoding="utf-8")
-    except OSError as exc:
-        raise ModelFileError(f"cannot write model file {str(path)!r}: {exc.strerror or exc}") from None
+    except (OSError, ValueError) as exc:
+        raise ModelFileError(f"cannot write model file {str(path)!r}: {getattr(exc, 'strerror', None) or exc}") from None
     return path

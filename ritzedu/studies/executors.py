@@ -15,10 +15,13 @@ import time
 
 import numpy as np
 
-__all__ = ["Job", "run_batch", "run", "default_executor", "POOL_THRESHOLD"]
+__all__ = ["Job", "run_batch", "run", "default_executor", "make_executor", "POOL_THRESHOLD", "WORKER_BYTES"]
 
 #: studies with at least this many samples run on a local process pool by default
 POOL_THRESHOLD = 400
+#: memory of one worker process, bytes: an interpreter with numpy and scipy and one assembled
+#: system (about 96 MB measured on lee2002 at N = 10; 24 workers held 2.3 GB)
+WORKER_BYTES = 100 * 2 ** 20
 
 class Job:
     """Everything a worker needs: the nominal rotor, how to assemble it, the paths, the analysis."""
@@ -71,13 +74,40 @@ def _workers(executor):
 
 
 def default_executor(samples, workers=None):
-    """``None`` (serial) below :data:`POOL_THRESHOLD` samples or on one core, else a process pool."""
+    """``None`` (serial) below :data:`POOL_THRESHOLD` samples or on one core, else a process pool
+    (by default one worker per core, as many as the memory budget holds at :data:`WORKER_BYTES` each)."""
+    from .._budget import check_memory, max_memory
+
     cores = os.cpu_count() or 1
     if workers is None and (samples < POOL_THRESHOLD or cores < 2):
         return None
+    if workers is None:
+        workers = max(1, min(cores, int(max_memory() // WORKER_BYTES)))
+    check_memory(workers * WORKER_BYTES, f"executor = {workers}: a pool of {workers} worker processes",
+                 "use fewer workers")
     from concurrent.futures import ProcessPoolExecutor
 
-    return ProcessPoolExecutor(max_workers=workers or cores)
+    return ProcessPoolExecutor(max_workers=workers)
+
+
+def make_executor(executor, samples):
+    """``(executor to use or None for serial, the pool to shut down afterwards or None)`` for the
+    ``executor`` argument of :func:`ritzedu.study`; anything else is a StudyError naming it."""
+    from .._validate import _show, whole
+    from .sampling import StudyError
+
+    if executor is None:
+        pool = default_executor(samples)
+        return pool, pool
+    if isinstance(executor, str) and executor == "serial":
+        return None, None
+    if isinstance(executor, int) and not isinstance(executor, bool):
+        pool = default_executor(samples, workers=whole("executor", executor, minimum=1, error=StudyError))
+        return pool, pool
+    if callable(getattr(executor, "submit", None)) and not isinstance(executor, (str, bytes, type)):
+        return executor, None
+    raise StudyError(f"executor = {_show(executor)}: expected None (automatic), 'serial', a number of worker "
+                     "processes >= 1, or a concurrent.futures.Executor (e.g. a Dask client.get_executor())")
 
 
 def batches(samples, size):
@@ -109,7 +139,13 @@ def run(job, samples, executor=None, batch_size=None, progress=None):
         else:
             from concurrent.futures import as_completed
 
-            futures = [executor.submit(run_batch, job, batch) for batch in work]
+            try:
+                futures = [executor.submit(run_batch, job, batch) for batch in work]
+            except RuntimeError as exc:  # a pool that was shut down, a closed client
+                from .sampling import StudyError
+
+                raise StudyError(f"executor = {type(executor).__name__}: it takes no more work ({exc}); pass an "
+                                 "executor that is running, or executor='serial'") from None
             try:
                 for future in as_completed(futures):
                     part = future.result()
@@ -136,8 +172,19 @@ class _NoBar:
 
 
 def _bar(total, progress):
+    """A tqdm bar: with ``progress=True`` always; with None only where someone watches (a terminal's
+    stderr, or a Jupyter kernel), never in front of a piped command's error line."""
+    import sys
+
     if progress is False:
         return _NoBar()
+    if progress is None and "ipykernel" not in sys.modules:
+        try:
+            watched = sys.stderr is not None and sys.stderr.isatty()
+        except (AttributeError, ValueError):
+            watched = False
+        if not watched:
+            return _NoBar()
     from tqdm.auto import tqdm
 
     # delay: the bar appears only when the study runs longer than a second (unless progress=True)

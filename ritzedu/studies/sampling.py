@@ -158,6 +158,15 @@ def design_samples(variables, design="monte-carlo", samples=100, seed=None):
     if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or samples < 1:
         raise StudyError(f"samples = {samples!r}: expected a whole number >= 1")
     k = len(variables)
+    from .._budget import check_samples
+
+    if design == "grid":
+        rows = 1
+        for v in variables:
+            rows *= len(v.values) if v.values is not None else int(samples)
+        check_samples(rows, f"samples = {samples}, design = 'grid' over {k} parameters")
+    else:
+        check_samples(int(samples), f"samples = {samples}")
     if design == "grid":
         axes = [np.asarray(v.values) if v.values is not None
                 else v.dist.ppf((np.arange(samples) + 0.5) / samples) for v in variables]

@@ -102,6 +102,9 @@ class SpeedSensitivity(Result):
         """Tornado chart: the change of speed ``index`` for a relative ``change`` of each parameter."""
         from ..plotting.studies import plot_tornado
 
+        from .._validate import index as checked
+
+        index = checked(index, len(self.speeds), "index", f"{self.kind} speeds")
         label = f"change of {self.kind} speed {index + 1} ({self.speeds[index]:.4g})"
         return plot_tornado(self.parameters, self.relative[index] * change, ax=ax, xlabel=label, change=change,
                             **kwargs)
@@ -121,6 +124,7 @@ def critical_speed_sensitivity(model, parameters=None, critical_speeds=None, max
     if critical_speeds is None:
         critical_speeds = find_critical_speeds(system, max_speed=max_speed, orders=orders,
                                                count=max(101, int(max_speed / 0.5) + 1))
+    critical_speeds = _given_critical_speeds(critical_speeds)
     rows, lams, vecs = [], [], []
     for c in critical_speeds:
         lam, dp, dw, vec = _partials(system, derivs, c.speed, c.eigenvalue)
@@ -151,3 +155,19 @@ def onset_speed_sensitivity(model, parameters=None, max_speed=50.0, count=201, b
     lam, dp, dw, vec = _partials(system, derivs, result.onset_speed, result.eigenvalue)
     return SpeedSensitivity(system, "onset", [result.onset_speed], [None], [result.whirl], [lam], vec[:, None],
                             paths, [d.value for d in derivs], (-dp.real / dw.real)[None, :])
+
+
+def _given_critical_speeds(critical_speeds):
+    """The ``critical_speeds`` argument as a list of CriticalSpeed (what find_critical_speeds gives)."""
+    from .._validate import _show
+    from ..errors import UsageError
+
+    def usable(c):
+        return all(hasattr(c, a) for a in ("speed", "eigenvalue", "order"))
+
+    items = list(critical_speeds) if hasattr(critical_speeds, "__iter__") else None
+    if items is None or not all(usable(c) for c in items):
+        bad = critical_speeds if items is None else next(c for c in items if not usable(c))
+        raise UsageError(f"critical_speeds: {_show(bad)} is not a critical speed; expected the result of "
+                         "ritzedu.find_critical_speeds (or campbell(...).critical_speeds()), or None to find them")
+    return items

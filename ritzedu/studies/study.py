@@ -14,6 +14,7 @@ import numpy as np
 
 from .._api import speed_arguments
 from ..results import Result
+from .._validate import one_of
 from .sampling import StudyError, check_values, design_samples, parse_variable
 
 __all__ = ["study", "StudyResult"]
@@ -126,6 +127,9 @@ class StudyResult(Result):
         from ..plotting.studies import plot_histograms
 
         columns = columns or self.numeric_outputs()
+        if isinstance(columns, str):
+            columns = [columns]
+        columns = [one_of("columns", c, self.frame.columns, StudyError) for c in columns]
         est = None
         if estimate and self.sensitivity is not None:
             first = self.first_order()
@@ -141,7 +145,7 @@ class StudyResult(Result):
 
         if not self.curves:
             raise StudyError("this study has no curves: bands need analysis='campbell' or 'unbalance'")
-        name = name or next(iter(self.curves))
+        name = one_of("name", name or next(iter(self.curves)), self.curves, StudyError)
         x, curves = self.curve_x[name], self.curves[name]
         nominal = self.nominal_curves.get(name)
         if curves.ndim == 2:
@@ -167,8 +171,8 @@ class StudyResult(Result):
         """Output ``y`` against parameter ``x`` (defaults: the first of each), with the first-order line."""
         from ..plotting.studies import plot_scatter
 
-        x = x or self.parameters[0]
-        y = y or self.numeric_outputs()[0]
+        x = one_of("x", x or self.parameters[0], self.parameters, StudyError)
+        y = one_of("y", y or self.numeric_outputs()[0], self.frame.columns, StudyError)
         est = None
         if self.sensitivity is not None and y in self.first_order().columns:
             xs = np.sort(self.frame[x].to_numpy(dtype=float))
@@ -221,16 +225,23 @@ def study(rotor, vary, design="monte-carlo", samples=100, seed=None, analysis="c
     options : passed to the analysis (e.g. ``max_speed=50``, ``speeds=`` for unbalance)
     """
     from ..analysis.modal import as_system
-    from ..model.edit import check_path
+    from .._validate import whole
+    from ..model.edit import check_distinct, check_path
     from .analyses import make_analysis
-    from .executors import Job, default_executor, run
+    from .executors import Job, make_executor, run
 
+    if seed is not None:
+        whole("seed", seed, minimum=0, error=StudyError)
     system = as_system(rotor, basis, terms)
     nominal_rotor = system.rotor
     if not isinstance(vary, dict) or not vary:
         raise StudyError(f"vary = {vary!r}: expected a dict {{path: values or distribution}}, e.g. "
                          "{'bearings[0].kyy': 'normal(407.4, 20)'}")
     paths = list(vary)
+    try:
+        check_distinct(nominal_rotor, [p for p in paths if isinstance(p, str)])
+    except ValueError as exc:
+        raise StudyError(str(exc)) from None
     variables = []
     for path in paths:
         try:
@@ -245,13 +256,7 @@ def study(rotor, vary, design="monte-carlo", samples=100, seed=None, analysis="c
     names, sizes = system.basis_names, system.sizes
     rotation = names["alpha"] if names["alpha"] != names["v"] else None
     job = Job(nominal_rotor, names["v"], sizes["v"], rotation, sizes["alpha"], paths, prepared)
-    owned = None
-    if executor is None:
-        executor = owned = default_executor(len(table))
-    elif executor == "serial":
-        executor = None
-    elif isinstance(executor, int) and not isinstance(executor, bool):
-        executor = owned = default_executor(len(table), workers=executor)
+    executor, owned = make_executor(executor, len(table))
     try:
         results, interrupted, seconds = run(job, table, executor, batch_size, progress)
     finally:
