@@ -238,3 +238,8 @@ def test_a_study_of_repeated_paths_never_labels_one_value_and_computes_another()
         rz.study(system, {"bearings[0].kyy": [1000.0], "bearings[00].kyy": [100.0]}, design="grid")
     two = rz.study(system, {"bearings[0].kyy": [1000.0], "bearings[1].kyy": [100.0]}, design="grid", max_speed=20.0)
     assert list(two.frame["bearings[0].kyy"]) == [1000.0] and list(two.frame["bearings[1].kyy"]) == [100.0]
+
+
+def test_issue_22_coarse_beyond_the_speed_budget_is_refused_before_solving(ctx):
+    with pytest.raises(RitzeduError, match="coarse = 10000000: 10000000 speeds, beyond the limit"):
+        rz.unbalance_response(ctx["system"], (1.0, 45.0), coarse=10 ** 7)

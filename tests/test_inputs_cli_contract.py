@@ -348,3 +348,25 @@ def test_no_progress_bar_on_a_stderr_that_is_not_a_terminal(monkeypatch):
     monkeypatch.setattr(sys, "stderr", open(__import__("os").devnull, "w"))
     assert isinstance(executors._bar(10, None), executors._NoBar)
     assert not isinstance(executors._bar(10, True), executors._NoBar)
+
+
+# -- issue 22: unbounded work is refused, by the budgets or by the sweep's trust check ----------------------
+@pytest.mark.parametrize("scale", ["1e8", "1e300"])
+def test_an_adaptive_sweep_dominated_by_round_off_is_refused_at_once(capsys, scale):
+    import time
+
+    start = time.perf_counter()
+    refused(capsys, "unbalance", "lee2002", "--speeds", "0.1:45", "--at", "1", "--scale-damping", scale,
+            named="round-off dominates it")
+    assert time.perf_counter() - start < 60
+
+
+@pytest.mark.parametrize("argv, named", [
+    (("--max-speeds", "300"), "starts with 445 speeds"),
+    (("--max-speeds", "1000"), "the adaptive sweep has solved"),
+    (("--max-work", "1e7"), "work of 1e+07 floating-point operations"),
+])
+def test_an_adaptive_sweep_keeps_to_the_budgets(capsys, argv, named):
+    line = refused(capsys, *argv, "unbalance", "lee2002", "--speeds", "0.1:45", "--at", "1", "--scale-damping",
+                   "1e8", named=named)
+    assert "beyond the limit" in line

@@ -18,6 +18,11 @@ theory: docs/theory/unbalance.md):
    can be drawn through the peak. Steps 3-4 repeat for any local maximum the new
    speeds reveal.
 
+The speeds solved are counted against the budgets (:mod:`ritzedu._budget`: speeds per
+sweep, memory, work): where round-off dominates the response (a damping so heavy that the
+dynamic stiffness is ill-conditioned) every new sample can show a new maximum, and the
+sweep is refused with a :class:`~ritzedu.errors.BudgetError` instead of running on.
+
 Every speed solved along the way is part of the returned curve; each refined peak is
 one of its samples. An undamped pole (|Im Omega*| <= 1e-12 Re Omega*) has an infinite peak:
 the speeds approach it geometrically (to 1e-6 of the coarse spacing) and its peak is
@@ -98,17 +103,50 @@ class _Curve:
     pass for maxima at very light damping).
     """
 
-    def __init__(self, system, Q0, at):
+    def __init__(self, system, Q0, at, span=(0.0, 1.0)):
         from .unbalance import direct_response
 
         self._solve = lambda s: direct_response(system, s, Q0)
         sl = system.slices
         self._rows = {name: (sl[name], system.field_values(np.array([at]), name)[0]) for name in NAMES}
         self._speeds, self._q, self._probe = [], [], []
+        self._count, self._n, self._span = 0, system.n, span
+
+    def _check_budget(self, more):
+        """Refuse to solve beyond the speeds-per-sweep, memory and work budgets. The refinement
+        stops by itself on a smooth curve; on one that round-off dominates (a damping so heavy
+        that the dynamic stiffness is ill-conditioned) every sample can show a new maximum."""
+        from .._budget import max_memory, max_speeds
+        from ..analysis.budget import limits
+        from ..errors import BudgetError
+
+        total = self._count + more
+        limit_speeds, (limit_bytes, limit_flops) = max_speeds(), (max_memory(), limits()[1])
+        over = [(total > limit_speeds, f"{limit_speeds} speeds per sweep",
+                 "RITZEDU_SPEEDS_LIMIT, or ritzedu --max-speeds N"),
+                (total * 16.0 * (self._n + 4) > limit_bytes, f"memory of {limit_bytes / 2 ** 20:.3g} MiB",
+                 "RITZEDU_MEMORY_LIMIT, or ritzedu --max-memory SIZE"),
+                (total * 32.0 * self._n ** 3 > limit_flops, f"work of {limit_flops:.2g} floating-point operations",
+                 "RITZEDU_WORK_LIMIT, or ritzedu --max-work N")]
+        for hit, limit, how in over:
+            if hit and not self._count:
+                a, b = self._span
+                raise BudgetError(f"speeds = {a:g}:{b:g}: the adaptive sweep starts with {more} speeds (its coarse "
+                                  "grid and the speeds around each resonance), beyond the limit of "
+                                  f"{limit}; use a smaller coarse grid, or raise the limit ({how})")
+            if hit:
+                a, b = self._span
+                raise BudgetError(f"speeds = {a:g}:{b:g}: the adaptive sweep has solved {self._count} speeds and "
+                                  f"asks for {more} more, beyond the limit of {limit}, without resolving its peaks (round-off "
+                                  "dominates the response, e.g. under a damping so heavy that the dynamic stiffness "
+                                  "is ill-conditioned); give explicit speeds START:STOP:COUNT, lighter damping, or "
+                                  f"raise the limit ({how})")
 
     def solve(self, speeds, probe=False):
         """Solve at ``speeds`` (s,); returns {name: |field|} each (s,)."""
         speeds = np.asarray(speeds, dtype=float)
+        self._check_budget(speeds.size)
+        self._count += speeds.size
         q = self._solve(speeds)
         self._speeds.append(speeds)
         self._q.append(q)
@@ -182,13 +220,33 @@ def _half_power(curve, speeds, m, i, name, step):
     return refine_root(lambda s: curve.magnitude(s, name) - level, a, b, xtol=xtol)
 
 
+#: a refinement round may bracket at most this many maxima per pole (and field) before the curve
+#: counts as round-off: a resonance gives one maximum per field, a shoulder or two more
+_MAXIMA_PER_POLE = 10
+
+
+def _trusted(brackets, poles):
+    """Refuse a round that brackets far more maxima than the poles explain: the curve is then
+    round-off (jitter of an ill-conditioned solve), whose every sample can show a new maximum."""
+    from ..errors import AnalysisError
+
+    allowed = _MAXIMA_PER_POLE * (len(poles) + 1) * len(NAMES)
+    if len(brackets) > allowed:
+        centres = np.array([br[2] for br in brackets])
+        raise AnalysisError(f"the unbalance response has {len(brackets)} local maxima between speeds "
+                            f"{centres.min():.6g} and {centres.max():.6g} for {len(poles)} resonances: round-off "
+                            "dominates it (the dynamic stiffness is ill-conditioned, e.g. under a damping so heavy "
+                            "that the bearings act as rigid supports), so its peaks cannot be resolved; use lighter "
+                            "damping, or explicit speeds START:STOP:COUNT to see the curve")
+
+
 def adaptive_sweep(system, Q0, start, stop, at=1.0, rtol=1e-4, coarse=101):
     """Resolve the unbalance response over [start, stop]: ``(speeds (s,), q (s, n), peaks)``.
 
     ``peaks``: {"v": [Peak, ...], "w": [...]} of |v| and |w| at station ``at``; ``Q0``
     the unbalance load per unit Omega^2 (:func:`~ritzedu.response.unbalance_vector`).
     """
-    curve = _Curve(system, Q0, at)
+    curve = _Curve(system, Q0, at, (start, stop))
     spacing = (stop - start) / (coarse - 1)
     poles = synchronous_poles(system, start, stop)
     curve.solve(np.concatenate([np.linspace(start, stop, coarse), pole_speeds(poles, start, stop, spacing)]))
@@ -209,6 +267,7 @@ def adaptive_sweep(system, Q0, start, stop, at=1.0, rtol=1e-4, coarse=101):
                     brackets.append([name, s[i - 1], s[i], s[i + 1], m[name][i - 1], m[name][i], m[name][i + 1]])
         if not brackets:
             break
+        _trusted(brackets, poles)
         _refine(curve, brackets, rtol)
         s, _q, m = curve.arrays()
         regions = []

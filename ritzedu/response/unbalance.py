@@ -292,6 +292,9 @@ def unbalance_response(model, speeds, unbalances=None, eccentricity=1e-3, method
     rtol = positive("rtol", rtol, AnalysisError)
     if isinstance(coarse, bool) or not isinstance(coarse, (int, np.integer)) or coarse < 3:
         raise AnalysisError(f"coarse = {coarse!r}: expected a whole number of speeds >= 3")
+    from .._budget import check_speeds
+
+    check_speeds(int(coarse), f"coarse = {coarse}")
     base = as_system(model, basis, terms, **kwargs)
     system = scale_damping(base, damping_scale)
     span = _adaptive_range(speeds)
