@@ -70,8 +70,9 @@ def parse_size(text) -> int:
         value = float(s[: len(s) - len(unit)]) * _UNITS[unit]
     except ValueError:
         value = float("nan")
-    if not 0 < value < float("inf"):
-        raise BudgetError(f"memory budget {text!r}: expected a size such as 500M, 4G or a number of bytes")
+    if not 1 <= value < float("inf"):  # 0.5 bytes would round to a limit of 0
+        raise BudgetError(f"memory budget {text!r}: expected a size of at least one byte, such as 500M, 4G or "
+                          "a number of bytes")
     return int(value)
 
 

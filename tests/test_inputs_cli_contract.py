@@ -370,3 +370,41 @@ def test_an_adaptive_sweep_keeps_to_the_budgets(capsys, argv, named):
     line = refused(capsys, *argv, "unbalance", "lee2002", "--speeds", "0.1:45", "--at", "1", "--scale-damping",
                    "1e8", named=named)
     assert "beyond the limit" in line
+
+
+@pytest.mark.parametrize("argv, named", [
+    (("converge", "lee2002", "--terms", "1:999999999"), "999999999 values of N, beyond the limit of 1000"),
+    (("converge", "lee2002", "--terms", "4:400"), "RITZEDU_WORK_LIMIT"),
+    (("converge", "lee2002", "--fem", "10000000"), "--fem 10000000 would need about"),
+    (("converge", "lee2002", "--fem", "10,5"), "increasing numbers of elements"),
+    (("study", "lee2002", "--vary", "bearings[0].kyy=400,410", "--samples", "999999999"), "RITZEDU_SAMPLES_LIMIT"),
+    (("study", "lee2002", "--vary", "bearings[0].kyy=400,410", "--workers", "24"),
+     "--workers 24: a pool of 24 worker processes would need about 2.34 GiB"),
+    (("study", "lee2002", "--vary", "bearings[0].kyy=1000", "--vary", "bearings[00].kyy=100"),
+     "'bearings[0].kyy' and 'bearings[00].kyy' both set bearings[0].kyy"),
+    (("study", "lee2002", "--vary", "bearings[*].kyy=1000", "--vary", "bearings[0].kyy=100"), "both set"),
+    (("--max-memory", "0.5", "modal", "lee2002", "--speed", "1"), "--max-memory 0.5: memory budget '0.5'"),
+])
+def test_issue_22_work_beyond_a_budget_is_refused_before_it_starts(capsys, argv, named):
+    line = refused(capsys, *argv, named=named)
+    if "max-memory" in argv:
+        assert "RITZEDU_MEMORY_LIMIT" not in line  # the user wrote --max-memory, not the variable
+
+
+@pytest.mark.parametrize("option, value, named", [
+    ("--csv", "DIR", "is a directory"), ("--csv", "", "empty path"), ("--csv", "DIR/missing/r.csv", "does not exist"),
+    ("--scheduler", "", "expected a value, got an empty one"),
+])
+def test_issue_22_study_outputs_and_options_are_checked_before_the_samples(capsys, tmp_path, monkeypatch, option,
+                                                                           value, named):
+    import ritzedu.studies
+
+    monkeypatch.setattr(ritzedu.studies, "study", lambda *a, **k: pytest.fail("the study ran"))
+    refused(capsys, "study", "lee2002", "--vary", "bearings[0].kyy=400,410", option,
+            value.replace("DIR", str(tmp_path)), named=named)
+
+
+@pytest.mark.parametrize("argv", [("converge", "lee2002", "--fem", ""), ("converge", "lee2002", "--reference", ""),
+                                  ("convert", "x.toml", "-o", "")])
+def test_issue_22_an_empty_option_is_refused_not_ignored(capsys, argv):
+    refused(capsys, *argv, named="expected a value, got an empty one")

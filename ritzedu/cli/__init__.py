@@ -62,27 +62,46 @@ def positive_int(text):
 _positive_int = positive_int
 
 
+def output_path(text, formats=None, example="results.csv"):
+    """A file to write, exactly as given, checked before any work is done: not empty, not a
+    directory, in a folder that exists, and (``formats``: extensions without the dot) of a
+    format that can be written. Raises ``argparse.ArgumentTypeError``."""
+    from pathlib import Path
+
+    if not text.strip():
+        raise argparse.ArgumentTypeError(f"expected a file name such as {example}, got an empty path")
+    path = Path(text)
+    if path.is_dir():
+        raise argparse.ArgumentTypeError(f"{text!r} is a directory; give a file name such as "
+                                         f"{str(path / example)!r}")
+    suffix = path.suffix.lower().lstrip(".")
+    if formats is not None and suffix not in formats:
+        raise argparse.ArgumentTypeError(f"{text!r}: unsupported figure format "
+                                         f"{('.' + suffix) if suffix else '(no extension)'}; "
+                                         f"supported: {', '.join('.' + f for f in formats)}")
+    if not path.parent.is_dir():
+        raise argparse.ArgumentTypeError(f"{text!r}: the folder {str(path.parent)!r} does not exist")
+    return text
+
+
 def plot_path(text):
     """argparse type: a figure file to write, exactly as given (nothing is appended).
 
     Refused: an empty path, a directory, a missing folder, an extension matplotlib does not
     write as a figure (:data:`PLOT_FORMATS` are supported).
     """
-    from pathlib import Path
+    return output_path(text, PLOT_FORMATS, "figure.png")
 
+
+def csv_path(text):
+    """argparse type: a CSV file to write (checked as :func:`output_path`, before the work)."""
+    return output_path(text, None, "results.csv")
+
+
+def nonempty(text):
+    """argparse type: any text but an empty one (an empty option must not be silently ignored)."""
     if not text.strip():
-        raise argparse.ArgumentTypeError("expected a file name such as campbell.png, got an empty path")
-    path = Path(text)
-    if path.is_dir():
-        raise argparse.ArgumentTypeError(f"{text!r} is a directory; give a file name such as "
-                                         f"{str(path / 'figure.png')!r}")
-    suffix = path.suffix.lower().lstrip(".")
-    if suffix not in PLOT_FORMATS:
-        raise argparse.ArgumentTypeError(f"{text!r}: unsupported figure format "
-                                         f"{('.' + suffix) if suffix else '(no extension)'}; "
-                                         f"supported: {', '.join('.' + f for f in PLOT_FORMATS)}")
-    if not path.parent.is_dir():
-        raise argparse.ArgumentTypeError(f"{text!r}: the folder {str(path.parent)!r} does not exist")
+        raise argparse.ArgumentTypeError("expected a value, got an empty one")
     return text
 
 
@@ -213,7 +232,11 @@ def _set_budgets(args):
     from .._budget import parse_size
 
     if args.max_memory is not None:
-        os.environ["RITZEDU_MEMORY_LIMIT"] = str(parse_size(args.max_memory))
+        try:
+            size = parse_size(args.max_memory)
+        except ValueError as exc:
+            raise CLIError(f"--max-memory {args.max_memory}: {exc}") from None
+        os.environ["RITZEDU_MEMORY_LIMIT"] = str(size)
     if args.max_work is not None:
         os.environ["RITZEDU_WORK_LIMIT"] = repr(args.max_work)
     if args.max_speeds is not None:

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from . import SPEED_HELP, CLIError, emit_json, plot_path, positive_int, positive_speed, resolve_speed
+from . import SPEED_HELP, CLIError, emit_json, nonempty, plot_path, positive_int, positive_speed, resolve_speed
 
 
 def register(sub):
@@ -13,9 +13,9 @@ def register(sub):
     p.add_argument("--terms", default="4:20", help="START:STOP[:STEP], STOP included (default: 4:20)")
     p.add_argument("--max-speed", type=positive_speed, default=50.0, help="largest spin speed (default: 50; " + SPEED_HELP + ", e.g. 1500rad/s)")
     p.add_argument("--count", type=positive_int, default=101, help="speeds on the search grid (default: 101)")
-    p.add_argument("--reference", metavar="FAMILY:N",
+    p.add_argument("--reference", metavar="FAMILY:N", type=nonempty,
                    help="compute reference critical speeds with this family and size, e.g. piecewise-legendre:30")
-    p.add_argument("--fem", metavar="E1,E2,...",
+    p.add_argument("--fem", metavar="E1,E2,...", type=nonempty,
                    help="also the reference finite-element model with these numbers of elements, e.g. 5,10,20,40")
     p.add_argument("--estimate", action="store_true",
                    help="error estimates of each family's critical speeds at its largest N, from one assembly")
@@ -34,10 +34,15 @@ def run(args):
     if args.count < 2:
         raise CLIError(f"--count {args.count}: expected at least 2 speeds")
     terms = parse_terms(args.terms)
+    elements = _elements(args.fem) if args.fem is not None else None  # refused before any work
     args.max_speed = resolve_speed(args.max_speed, args.model, "--max-speed")
+    if elements is not None:
+        from ..convergence.study import check_study_work
+
+        check_study_work(f"--fem {args.fem}", [4 * (e + 1) for e in elements], args.count)
     result = convergence_study(args.model, bases, terms, max_speed=args.max_speed,
                                count=args.count, reference=args.reference)
-    fem = _fem(args, result) if args.fem else None
+    fem = _fem(args, elements) if elements is not None else None
     estimates = {}
     if args.estimate:
         from ..convergence.estimate import critical_speeds_with_errors
@@ -74,12 +79,18 @@ def run(args):
     return 0
 
 
-def _fem(args, result):
+def _elements(text):
+    try:
+        elements = tuple(int(t) for t in text.split(","))
+    except ValueError:
+        raise CLIError(f"--fem {text!r}: expected whole numbers of elements, e.g. 5,10,20") from None
+    if min(elements) < 1 or any(b <= a for a, b in zip(elements, elements[1:])):
+        raise CLIError(f"--fem {text!r}: expected increasing numbers of elements >= 1, e.g. 5,10,20")
+    return elements
+
+
+def _fem(args, elements):
     from ..fem.convergence import fem_convergence
 
-    try:
-        elements = tuple(int(t) for t in args.fem.split(","))
-    except ValueError:
-        raise CLIError(f"--fem {args.fem!r}: expected whole numbers of elements, e.g. 5,10,20") from None
     reference = args.reference if args.reference else None
     return fem_convergence(args.model, elements, max_speed=args.max_speed, count=args.count, reference=reference)

@@ -13,7 +13,9 @@ def register(sub):
                     "What does not map is refused with one line naming the element; axial coefficients "
                     "are dropped with a warning. Without -o the file is printed.")
     p.add_argument("source", metavar="FILE", help="a ROSS rotor file (.toml or .json)")
-    p.add_argument("-o", "--output", metavar="MODEL", help="the SI model file to write (e.g. compressor.toml)")
+    from . import nonempty
+
+    p.add_argument("-o", "--output", metavar="MODEL", type=nonempty, help="the SI model file to write (e.g. compressor.toml)")
     p.set_defaults(func=run)
 
 

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from . import _positive_int as _count
-from . import SPEED_HELP, add_model_options, positive_speed, resolve_speed
+from . import SPEED_HELP, add_model_options, csv_path, nonempty, positive_speed, resolve_speed
 
 
 def register(sub):
@@ -23,8 +23,8 @@ def register(sub):
     p.add_argument("--max-speed", type=positive_speed, default=50.0, help="largest spin speed (default: 50; " + SPEED_HELP + ", e.g. 1500rad/s)")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--workers", type=_count, default=None, help="a local process pool of this many workers")
-    where.add_argument("--scheduler", metavar="ADDR", help="a Dask scheduler, e.g. tcp://HOST:8786")
-    p.add_argument("--csv", metavar="FILE", help="write the rows to a CSV file")
+    where.add_argument("--scheduler", metavar="ADDR", type=nonempty, help="a Dask scheduler, e.g. tcp://HOST:8786")
+    p.add_argument("--csv", metavar="FILE", type=csv_path, help="write the rows to a CSV file")
     p.set_defaults(func=run)
 
 
@@ -50,6 +50,12 @@ def run(args):
     from . import emit_json
 
     vary = _vary(args.vary)
+    if args.workers is not None:  # before the model is even assembled
+        from .._budget import check_memory
+        from ..studies.executors import WORKER_BYTES
+
+        check_memory(args.workers * WORKER_BYTES, f"--workers {args.workers}: a pool of {args.workers} worker "
+                     "processes", "use fewer workers")
     system = assemble(load(args.model), basis=args.basis, terms=args.terms)
     options = {"max_speed": resolve_speed(args.max_speed, system, "--max-speed")}
     client = None

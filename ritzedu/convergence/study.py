@@ -38,11 +38,31 @@ def parse_terms(spec):
             raise AnalysisError(f"terms = {spec!r}: expected START:STOP or START:STOP:STEP, e.g. 4:20") from None
         if start < 1 or stop < start or step < 1:
             raise AnalysisError(f"terms = {spec!r}: need 1 <= START <= STOP and STEP >= 1")
-        return tuple(range(start, stop + 1, step))
+        values = range(start, stop + 1, step)
+        if len(values) > MAX_TERM_VALUES:  # before building the list (1:999999999)
+            raise AnalysisError(f"terms = {spec!r}: {len(values)} values of N, beyond the limit of {MAX_TERM_VALUES}; "
+                                "use a STEP, e.g. 4:40:4")
+        return tuple(values)
     terms = tuple(int(t) for t in np.atleast_1d(spec))
     if not terms or min(terms) < 1:
         raise AnalysisError("terms: expected whole numbers >= 1")
+    if len(terms) > MAX_TERM_VALUES:
+        raise AnalysisError(f"terms: {len(terms)} values of N, beyond the limit of {MAX_TERM_VALUES}")
     return terms
+
+
+#: most values of N in one convergence study (each is an assembly and a critical-speed search)
+MAX_TERM_VALUES = 1000
+
+
+def check_study_work(what, sizes, count):
+    """Refuse a study of critical-speed searches on systems of ``sizes`` coordinates each (``count``
+    speeds per search) beyond the work or memory budget, before the first one runs."""
+    from ..analysis.budget import check_sweep, check_work, sweep_flops
+
+    sizes = [int(n) for n in sizes]
+    check_work(what, sum(sweep_flops(count, n) for n in sizes))
+    check_sweep(f"{what} (its largest system, {max(sizes)} coordinates)", count, max(sizes))
 
 
 class ConvergenceResult(Result):
@@ -172,6 +192,8 @@ def convergence_study(model, bases=(DEFAULT_BASIS,), terms=range(4, 21), max_spe
     if not names:
         raise AnalysisError("bases: give at least one basis family")
     ns = parse_terms(terms) if isinstance(terms, str) else parse_terms(list(terms))
+    check_study_work(f"a convergence study of {len(names)} families at {len(ns)} values of N up to {max(ns)}",
+                     [4 * n for n in ns] * len(names), count)  # four fields of N terms each
     ref, ref_label = resolve_reference(rotor, reference, max_speed, count, **kwargs)
     runs, failures = {}, {}
     for b, name in zip(bases, names):

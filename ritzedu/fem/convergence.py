@@ -151,6 +151,11 @@ def fem_convergence(model, elements=(5, 10, 20, 40), max_speed=50.0, count=101, 
     counts = [int(e) for e in np.atleast_1d(elements)]
     if not counts or any(b <= a for a, b in zip(counts, counts[1:])):
         raise AnalysisError(f"elements = {elements!r}: expected an increasing sequence of whole numbers")
+    if counts[0] < 1:
+        raise AnalysisError(f"elements = {elements!r}: expected numbers of elements >= 1")
+    from ..convergence.study import check_study_work
+
+    check_study_work(f"the finite-element study on {counts[-1]} elements", [4 * (e + 1) for e in counts], count)
     runs, dofs, seconds = [], [], []
     for e in counts:
         start = time.perf_counter()
