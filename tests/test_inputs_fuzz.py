@@ -21,6 +21,7 @@ import sys
 import tomllib
 from importlib import resources
 
+import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -205,3 +206,18 @@ def test_real_processes_keep_the_contract(tmp_path, text):
     p = subprocess.run([sys.executable, "-m", "ritzedu", *argv], capture_output=True, text=True, timeout=120)
     check_contract(p.returncode, p.stdout, p.stderr, argv)
     assert p.returncode == 2
+
+
+# -- issue 22: every root of a sampled function is bracketed, exact zeros on the grid included ------------
+@settings(max_examples=300, deadline=None)
+@given(st.lists(st.sampled_from([-2.0, -1.0, 0.0, 0.0, 1.0, 2.0]), min_size=2, max_size=30))
+def test_sign_brackets_find_every_crossing_of_a_sampled_function(values):
+    from ritzedu.analysis.crossing import sign_brackets
+
+    g = np.array(values)
+    nonzero = np.flatnonzero(g)
+    expected = sum(g[i] * g[j] < 0 for i, j in zip(nonzero[:-1], nonzero[1:]))
+    found = sign_brackets(g)
+    assert len(found) == expected
+    for i, j in found:
+        assert i < j and g[i] * g[j] < 0 and not np.any(g[i + 1:j])

@@ -194,7 +194,7 @@ def critical_speeds(result, orders=(1,), branches=None, xtol=1e-10, all_modes=Fa
     rigid-body branches are always left out (see the module docstring).
     """
     from ..errors import AnalysisError
-    from .crossing import critical_crossing
+    from .crossing import critical_crossing, sign_brackets
 
     system, speeds = result.system, result.speeds
     found, vectors = [], {}
@@ -210,14 +210,14 @@ def critical_speeds(result, orders=(1,), branches=None, xtol=1e-10, all_modes=Fa
         gap = result.frequencies - order * speeds[:, None]
         for k in ks:
             g = gap[:, k]
-            for i in np.nonzero(np.sign(g[:-1]) * np.sign(g[1:]) < 0)[0]:
-                if result.rigid[i, k] or result.rigid[i + 1, k]:
+            for i, j in sign_brackets(g):  # an exact zero on a grid speed is a crossing too
+                if result.rigid[i:j + 1, k].any():
                     continue
                 if i not in vectors:
                     vectors[i] = result.vectors_at(i)
-                a, b = speeds[i], speeds[i + 1]
+                a, b = speeds[i], speeds[j]
                 got = critical_crossing(system, a, b, vectors[i][:, k], order, xtol, result.eigenvalues[i, k],
-                                        guess=a + (b - a) * g[i] / (g[i] - g[i + 1]))
+                                        guess=a + (b - a) * g[i] / (g[i] - g[j]))
                 if got is None:
                     continue  # identity changed inside the interval: not a clean crossing
                 c = critical_speed(system, got[0], order, k, got[1], got[2])

@@ -25,7 +25,22 @@ import numpy as np
 
 from .tracking import LOST_MAC, follow, mac
 
-__all__ = ["refine_root", "critical_crossing", "critical_crossing_near", "onset_crossing"]
+__all__ = ["sign_brackets", "refine_root", "critical_crossing", "critical_crossing_near", "onset_crossing"]
+
+
+def sign_brackets(values):
+    """``[(i, j), ...]``: index pairs of a sampled function ``values`` (s,) that bracket a root.
+
+    A root is a sign change between two neighbouring nonzero samples, exact zeros between them
+    included: a zero on a grid speed between samples of opposite signs is bracketed by them
+    (``j > i + 1``), where ``sign(g[i]) * sign(g[i + 1]) < 0`` alone would drop it. A zero where
+    the function only touches the axis (one sign on both sides) is no crossing, nor are zeros at
+    the ends of the grid (a mode without frequency at speed 0 has Im lambda - Omega = 0 there,
+    which is no critical speed). NaN never brackets.
+    """
+    g = np.asarray(values, dtype=float)
+    nonzero = np.flatnonzero(g != 0.0)
+    return [(int(i), int(j)) for i, j in zip(nonzero[:-1], nonzero[1:]) if g[i] * g[j] < 0]  # False for NaN
 
 
 def refine_root(f, a, b, xtol=1e-10):

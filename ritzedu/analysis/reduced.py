@@ -33,7 +33,7 @@ import numpy as np
 from scipy.linalg import eigh
 
 from .critical import CriticalSpeeds, critical_speed
-from .crossing import critical_crossing
+from .crossing import critical_crossing, sign_brackets
 from .eigen import classify_modes, half_spectrum, rigid_body_mask
 from .tracking import match
 
@@ -156,22 +156,22 @@ class CampbellSweep:
         gap = self.frequencies - self.speeds[:, None]
         for k in self.plotted:
             g = gap[:, k]
-            for i in np.nonzero(np.sign(g[:-1]) * np.sign(g[1:]) < 0)[0]:
-                c = self._refine(i, k, g)
+            for i, j in sign_brackets(g):  # an exact zero on a grid speed is a crossing too
+                c = self._refine(i, j, k, g)
                 if c is not None and not c.overdamped:
                     found.append(c)
         return found
 
-    def _refine(self, i, k, g):
-        """The full model's crossing seeded by reduced branch k on [speeds[i], speeds[i+1]]: the
+    def _refine(self, i, j, k, g):
+        """The full model's crossing seeded by reduced branch k on [speeds[i], speeds[j]]: the
         bracket is widened by one grid step each side (the reduction moves crossings slightly)."""
         s = self.speeds
-        a, b = s[max(i - 1, 0)], s[min(i + 2, s.size - 1)]
+        a, b = s[max(i - 1, 0)], s[min(j + 1, s.size - 1)]
         lam_r = self.eigenvalues[i, k]
         q = self.reduced.basis @ self.vectors[i, :, k]
-        t = g[i] / (g[i] - g[i + 1])
-        guess = s[i] + (s[i + 1] - s[i]) * t
-        lam_g = (1 - t) * lam_r + t * self.eigenvalues[i + 1, k]  # the reduced model's prediction
+        t = g[i] / (g[i] - g[j])
+        guess = s[i] + (s[j] - s[i]) * t
+        lam_g = (1 - t) * lam_r + t * self.eigenvalues[j, k]  # the reduced model's prediction
         ref = np.concatenate([q, lam_r * q])
         got = critical_crossing(self.system, a, b, ref, 1, self._xtol, lam_r, guess=guess, start=(lam_g, ref))
         if got is None:
