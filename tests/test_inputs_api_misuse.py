@@ -224,6 +224,10 @@ CASES_22 += [
     ("radius 1e-9", lambda c: rz.modal(rz.assemble(c["rotor"].replace(shaft=rz.Shaft(2738.0, 1e-9)),
                                                    "free-free-eb", 6), 1.0), "mass matrix M"),
     ("campbell max_speed nan", lambda c: rz.campbell(c["system"], max_speed=float("nan")), "max_speed = nan"),
+    ("assemble piecewise points=4", lambda c: rz.assemble(c["rotor"], "piecewise-legendre", 10, points=4),
+     "points = 4: below the 6 Gauss points"),
+    ("assemble legendre N=12 points=5", lambda c: rz.assemble(c["rotor"], "legendre", 12, points=5),
+     "points = 5: below the 12 Gauss points"),
 ]
 
 

@@ -32,3 +32,23 @@ def test_a_critical_speed_on_a_grid_node_is_found():
 ])
 def test_sign_brackets_keep_exact_zeros(values, brackets):
     assert sign_brackets(values) == brackets
+
+
+# -- a study's unbalance peak is the refined peak, and speeds mean what they mean in unbalance_response --------
+@pytest.fixture(scope="module")
+def lee10():
+    return rz.assemble(rz.load("lee2002"), "free-free-eb", 10)
+
+
+def test_a_study_reports_the_refined_unbalance_peak(lee10):
+    study = rz.study(lee10, {"bearings[0].kyy": [407.4]}, design="grid", analysis="unbalance", max_speed=45.0)
+    refined = max(p.magnitude for p in rz.unbalance_response(lee10, (0.5, 45.0)).peaks["v"])
+    assert study.frame["peak_amplitude"][0] == pytest.approx(refined, rel=1e-9)
+
+
+def test_a_study_reads_a_speed_pair_as_a_range_as_unbalance_response_does(lee10):
+    study = rz.study(lee10, {"bearings[0].kyy": [407.4]}, design="grid", analysis="unbalance", speeds=(1, 45))
+    x = study.curve_x["unbalance"]
+    assert x.size == 200 and x[0] == 1.0 and x[-1] == 45.0
+    refined = max(p.magnitude for p in rz.unbalance_response(lee10, (1, 45)).peaks["v"])
+    assert study.frame["peak_amplitude"][0] == pytest.approx(refined, rel=1e-9)

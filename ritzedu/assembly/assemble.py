@@ -60,7 +60,8 @@ def assemble(rotor, basis=DEFAULT_BASIS, terms: int = DEFAULT_TERMS, rotation_ba
         N, the number of functions in each displacement series (Eq. 7).
     rotation_basis, rotation_terms : optional family and size for alpha and beta.
     points : int, optional
-        Gauss points per segment; default: what the bases say is exact.
+        Gauss points per segment, at least (and by default) what the bases say is exact; fewer
+        are refused (under-integrated matrices have spurious modes).
 
     The quadrature is split at every disk, bearing, section boundary and basis breakpoint, with
     enough points per segment to integrate every product exactly (polynomials; two more for a
@@ -88,7 +89,12 @@ def assemble(rotor, basis=DEFAULT_BASIS, terms: int = DEFAULT_TERMS, rotation_ba
     for b in bases.values():
         breaks.update(b.breakpoints)
     # a tapered section's properties are polynomials of degree up to 4: (degree + 1) // 2 more points
-    m = points or max(b.quadrature_points for b in bases.values()) + (shaft.property_degree + 1) // 2
+    need = max(b.quadrature_points for b in bases.values()) + (shaft.property_degree + 1) // 2
+    if points is not None and points < need:  # fewer points would integrate M and K wrongly, silently
+        raise BasisError(f"points = {points}: below the {need} Gauss points per segment that integrate the "
+                         f"products of these bases ({names['v']}, {int(terms)} terms) exactly; give at least "
+                         f"{need}, or leave points unset")
+    m = points or need
     _check_budget(rotor, bases, m * (len(breaks) + 1))
     x, w = composite_rule(m, sorted(breaks))
     vals = {f: bases[f](x) for f in FIELDS}  # (values, slopes), each (m, n_f)

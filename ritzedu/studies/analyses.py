@@ -13,8 +13,12 @@ curve per sample, for percentile bands; e.g. the Campbell branches).
   columns (assigned by MAC) and the curves ``"campbell"``: (speeds, branches) frequencies.
 * ``"stability"``: the onset speed continued from the nominal one; ``onset_speed``,
   ``onset_frequency``, ``method`` (NaN: stable up to ``max_speed``).
-* ``"unbalance"``: the unbalance response magnitude |v| at ``x`` (default: the
-  first disk) over ``speeds``; ``peak_amplitude``, ``peak_speed`` and the curve ``"unbalance"``.
+* ``"unbalance"``: the unbalance response magnitude |v| at ``x`` (default: the first disk);
+  ``peak_amplitude`` and ``peak_speed``, the highest peak of |v| refined by the adaptive sweep
+  (:mod:`ritzedu.response.sweep`) over ``speeds`` read as :func:`~ritzedu.unbalance_response`
+  reads them (``(start, stop)`` or ``"START:STOP"``: that range; explicit speeds: their range;
+  default 0.5 to ``max_speed``), and the curve ``"unbalance"`` on ``count`` speeds over that
+  range (the explicit speeds, when given), the same for every sample.
 * a callable ``f(system) -> dict or number``, run on each sample's
   :class:`~ritzedu.assembly.RitzSystem` (``system.rotor`` is the sample's rotor);
   it must be picklable (a module-level function) for a process pool or Dask.
@@ -99,10 +103,24 @@ class _Unbalance:
     outputs = ["peak_amplitude", "peak_speed"]
 
     def __init__(self, system, paths, speeds=None, x=None, eccentricity=1e-3, max_speed=50.0, count=200):
-        self.speeds = np.asarray(speeds if speeds is not None else np.linspace(0.5, max_speed, count), dtype=float)
+        from .._validate import positive, whole
+        from ..analysis import speed_grid
+        from ..response.unbalance import _adaptive_range
+
+        count = whole("count", count, minimum=3, error=StudyError)
+        span = _adaptive_range(speeds if speeds is not None else (0.5, max_speed))
+        if span is None:  # explicit speeds: the curve on them, the peak refined over their range
+            self.grid = np.asarray(speed_grid(speeds), dtype=float)
+            span = (float(self.grid[0]), float(self.grid[-1]))
+            if not span[0] < span[1]:
+                raise StudyError(f"speeds = {speeds!r}: expected at least two different speeds")
+        else:
+            self.grid = np.linspace(*span, count)
+        self.span = tuple(float(s) for s in span)
+        self.speeds = self.grid  # the curves' x (StudyResult.curve_x)
         disks = system.rotor.disks
         self.x = float(x if x is not None else (disks[0].x if disks else 1.0))
-        self.eccentricity = float(eccentricity)
+        self.eccentricity = positive("eccentricity", eccentricity, StudyError)
         self.sens = None
         scalars, curves = self(system, None)
         self.nominal, self.nominal_curves = scalars, curves
@@ -110,9 +128,17 @@ class _Unbalance:
     def __call__(self, system, values, build=None):
         from ..response import unbalance_response
 
-        magnitude = unbalance_response(system, speeds=self.speeds, eccentricity=self.eccentricity).magnitude(self.x)
-        i = int(np.argmax(magnitude))
-        return {"peak_amplitude": float(magnitude[i]), "peak_speed": float(self.speeds[i])}, {"unbalance": magnitude}
+        swept = unbalance_response(system, speeds=self.span, eccentricity=self.eccentricity, at=self.x)
+        peaks = swept.peaks["v"]
+        best = max(peaks, key=lambda p: p.magnitude) if peaks else None
+        m = swept.magnitude(self.x)
+        i = int(np.argmax(m))
+        if best is None or m[i] > best.magnitude:  # the largest value at an end of the range, not a peak
+            amplitude, speed = float(m[i]), float(swept.speeds[i])
+        else:
+            amplitude, speed = best.magnitude, best.speed
+        curve = unbalance_response(system, speeds=self.grid, eccentricity=self.eccentricity).magnitude(self.x)
+        return {"peak_amplitude": amplitude, "peak_speed": speed}, {"unbalance": curve}
 
 
 class _Callable:
