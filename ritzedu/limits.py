@@ -11,7 +11,7 @@ for a very heavy disk, model the disk as the structure and the shaft as the atta
 """
 
 __all__ = ["MAX_SPEED", "MAX_KAPPA_PRIME", "MAX_RADIUS", "MAX_EXTERNAL_DAMPING", "MAX_INTERNAL_DAMPING",
-           "MAX_MASS_RATIO", "MAX_GYRATION", "MAX_COEFFICIENT", "SCALE_RANGE", "MAX_NAME_LENGTH", "MAX_STATIONS"]
+           "MAX_MASS_RATIO", "MAX_GYRATION", "MAX_COEFFICIENT", "SCALE_RANGE", "MAX_NAME_LENGTH", "MAX_STATIONS", "ECCENTRICITY_RANGE"]
 
 #: largest spin speed Omega (units of 1/tau) of any analysis; the lee2002 critical speeds lie below 50
 MAX_SPEED = 1e6
@@ -40,3 +40,7 @@ MAX_NAME_LENGTH = 200
 #: eigen-solution's mode classification grows with the number of segments (1000 disks: about 40 s for
 #: ``ritzedu critical``; lee2002 has 3)
 MAX_STATIONS = 1000
+#: (smallest nonzero, largest) unbalance eccentricity e/L: the response is linear in it, so beyond
+#: these it only overflows (1e308: null magnitudes) or underflows (5e-324: zeros); real rotors have
+#: 1e-7 to 1e-3
+ECCENTRICITY_RANGE = (1e-100, 1.0)

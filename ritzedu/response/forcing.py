@@ -40,9 +40,17 @@ class Unbalance:
 
     def __post_init__(self):
         object.__setattr__(self, "x", unit_interval("unbalance.x", self.x, AnalysisError))
-        object.__setattr__(self, "mass_ratio", positive("unbalance.mass_ratio", self.mass_ratio, AnalysisError))
-        object.__setattr__(self, "eccentricity",
-                           nonnegative("unbalance.eccentricity", self.eccentricity, AnalysisError))
+        from ..limits import ECCENTRICITY_RANGE, MAX_MASS_RATIO
+
+        object.__setattr__(self, "mass_ratio", positive("unbalance.mass_ratio", self.mass_ratio, AnalysisError,
+                                                        maximum=MAX_MASS_RATIO))
+        low, high = ECCENTRICITY_RANGE
+        e = nonnegative("unbalance.eccentricity", self.eccentricity, AnalysisError, maximum=high)
+        if 0.0 < e < low:
+            raise AnalysisError(f"unbalance.eccentricity = {e!r}: below {low:g}, where the response underflows "
+                                "to zero (it is linear in the eccentricity: compute at 1e-3 and scale; see "
+                                "ritzedu.limits.ECCENTRICITY_RANGE)")
+        object.__setattr__(self, "eccentricity", e)
         object.__setattr__(self, "phase", finite("unbalance.phase", self.phase, AnalysisError))
 
     @classmethod
