@@ -224,6 +224,8 @@ CASES_22 += [
     ("radius 1e-9", lambda c: rz.modal(rz.assemble(c["rotor"].replace(shaft=rz.Shaft(2738.0, 1e-9)),
                                                    "free-free-eb", 6), 1.0), "mass matrix M"),
     ("campbell max_speed nan", lambda c: rz.campbell(c["system"], max_speed=float("nan")), "max_speed = nan"),
+    ("FE stations 1e-9 apart", lambda c: rz.assemble_fem(c["rotor"].replace(
+        disks=c["rotor"].disks + (rz.Disk(0.5 + 1e-9, 0.1),)), 40), "stations x = 0.5 and x = 0.500000001"),
     ("eccentricity 1e308", lambda c: rz.unbalance_response(c["system"], [1.0, 2.0], eccentricity=1e308),
      "eccentricity = 1e+308: beyond the limit 1"),
     ("eccentricity 5e-324", lambda c: rz.unbalance_response(c["system"], [1.0, 2.0], eccentricity=5e-324),

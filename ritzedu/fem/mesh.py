@@ -15,7 +15,7 @@ import numpy as np
 
 from ..errors import ModelError
 
-__all__ = ["Mesh", "build_mesh"]
+__all__ = ["Mesh", "build_mesh", "MIN_ELEMENT"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -56,12 +56,24 @@ def _share(lengths, total):
     return counts
 
 
+#: shortest element (scaled by L): its bending stiffness grows as 1/h^3, so a shorter one (two
+#: stations 1e-9 apart) makes the assembled matrices round-off (hundreds of spurious critical speeds)
+MIN_ELEMENT = 1e-6
+
+
 def build_mesh(rotor, elements: int) -> Mesh:
     """A mesh of about uniform element length with a node at every station of ``rotor`` and at every
     boundary between its shaft's sections."""
     cuts = np.unique(np.concatenate(([0.0, 1.0], np.asarray(rotor.stations, dtype=float),
                                      np.asarray(rotor.shaft.breaks, dtype=float))))
     segments = cuts.size - 1
+    gaps = np.diff(cuts)
+    if gaps.size and gaps.min() < MIN_ELEMENT:
+        k = int(np.argmin(gaps))
+        raise ModelError(f"stations x = {float(cuts[k])!r} and x = {float(cuts[k + 1])!r} are only {gaps[k]:.3g} apart (scaled by "
+                         f"L): the finite element between them (shorter than {MIN_ELEMENT:g}) would be so stiff, "
+                         "about 1/h^3, that round-off swamps the rest of the model; merge the two stations or "
+                         f"move them at least {MIN_ELEMENT:g} apart")
     if isinstance(elements, bool) or not isinstance(elements, (int, np.integer)) or elements < segments:
         raise ModelError(
             f"elements = {elements!r}: expected a whole number >= {segments} (one element per segment "
