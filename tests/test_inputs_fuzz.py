@@ -83,7 +83,10 @@ def paths(data, prefix=()):
 replacement = st.one_of(
     st.sampled_from([1e308, -1e308, 1e18, -1.0, 0.0, 1e-320, float("nan"), float("inf"), -float("inf"),
                      10**400, -(10**30), 2**63, True, "", "a\nb", "\x00", "x" * 5000, "lee2002", "linear",
-                     "pinned", [], {}, [1, 2], {"a": 1}, [[1.0]], [{"x": 0.5}]]),
+                     "pinned", [], {}, [1, 2], {"a": 1}, [[1.0]], [{"x": 0.5}],
+                     # issue 22: paths a model may not read (a tabulated bearing's file)
+                     "/proc/self/environ", "/etc/passwd", "../../../etc/passwd", "/dev/zero", "/dev/stdin",
+                     "tabulated"]),
     st.integers(2, 6000).map(Deep),
     st.floats(allow_nan=True, allow_infinity=True),
     st.integers(-10**6, 10**6),
@@ -133,8 +136,12 @@ COMMANDS = {
 }
 
 
+SECRET = "sekrit-22-4711"  # in the environment of every fuzzed run: it must never be echoed
+
+
 def check_contract(code, out, err, argv):
     assert "Traceback" not in err, err
+    assert SECRET not in err and SECRET not in out, err
     lines = err.splitlines()
     assert all(line.startswith("ritzedu: ") for line in lines), err
     assert len([ln for ln in lines if not ln.startswith("ritzedu: warning: ")]) <= 1, err
@@ -159,6 +166,7 @@ def run_main(capsys, argv):
 @pytest.fixture(autouse=True)
 def small_budget(monkeypatch):
     monkeypatch.setenv("RITZEDU_SPEEDS_LIMIT", "300")
+    monkeypatch.setenv("RITZEDU_FUZZ_SECRET", SECRET)
 
 
 @FUZZ
@@ -178,6 +186,8 @@ ARGUMENTS = st.sampled_from([
     "--branches", "--count", "--at", "1.5", "0.5", "--plot", "/nonexistent/x.png", "--orders", "0", "1,2", "x",
     "--method", "modal", "--eccentricity", "--scale-damping", "--estimate", "--max-memory",
     "1K", "--max-speeds", "--help", "--version", "\x00", "é",
+    # issue 22
+    "1e8", "1e300", "5e-324", "1e308", "0.5", "0.1:45", "--max-work", "1e7",
 ])
 
 
@@ -221,3 +231,68 @@ def test_sign_brackets_find_every_crossing_of_a_sampled_function(values):
     assert len(found) == expected
     for i, j in found:
         assert i < j and g[i] * g[j] < 0 and not np.any(g[i + 1:j])
+
+
+# -- issue 22: hostile table files, study and converge options --------------------------------------------
+HOSTILE_FILES = ["/proc/self/environ", "/etc/passwd", "/dev/zero", "/dev/stdin", "../secret.csv", "sub/../../secret.csv",
+                 "link.csv", "secret-link.csv", "table.csv", "", "\x00", "x" * 5000, "sub", "missing.csv"]
+TABLE_TEXTS = st.one_of(
+    st.sampled_from(["speed,kyy,kzz\n0,407.4,651.9\n50,420,660\n", f"{SECRET},kyy\n1,2\n", f"speed,kyy,kzz\n0,1,{SECRET}\n",
+                     "speed,kyy\n0,1\n", "", "\xef\xbb\xbfspeed,kyy,kzz\n0,1,2\n", "speed,kyy,kzz\n0,1,2,3\n"]),
+    st.text(max_size=40).map(lambda t: "speed,kyy,kzz\n" + t),
+)
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow,
+                                                                   HealthCheck.function_scoped_fixture])
+@given(file=st.sampled_from(HOSTILE_FILES), table=TABLE_TEXTS)
+def test_hostile_table_files_keep_the_contract_and_are_never_echoed(tmp_path_factory, capsys, file, table):
+    root = tmp_path_factory.mktemp("hostile")
+    (root / "secret.csv").write_text(f"{SECRET}\n")
+    folder = root / "models"
+    (folder / "sub").mkdir(parents=True)
+    (folder / "table.csv").write_text(table)
+    (folder / "link.csv").symlink_to(folder / "table.csv")
+    (folder / "secret-link.csv").symlink_to(root / "secret.csv")
+    model = folder / "model.toml"
+    model.write_text('[shaft]\nkappa_prime = 2738.0\nradius = 0.02499\n[[disks]]\nx = 1.0\nmass_ratio = 0.4775\n'
+                     '[[bearings]]\nx = 0.0\nmodel = "linear"\nkyy = 407.4\nkzz = 651.9\n'
+                     f'[[bearings]]\nx = 0.5\nmodel = "tabulated"\nfile = {json.dumps(file)}\noutside = "hold"\n')
+    code, out, err = run_main(capsys, ["critical", str(model), "--terms", "4", "--max-speed", "20"])
+    assert code in (0, 2)
+    if file not in ("table.csv", "link.csv"):
+        assert code == 2
+
+
+STUDY_ARGUMENTS = st.sampled_from([
+    "--samples", "1", "2", "0", "-1", "999999999", "--seed", "-1", "1.5", "abc", "--workers", "24", "--scheduler",
+    "", "--csv", "/", "/nonexistent/x.csv", "--design", "grid", "latin-hypercube", "--analysis", "unbalance",
+    "stability", "--vary", "bearings[0].kyy=400,410", "bearings[00].kyy=100", "bearings[*].kyy=5", "x=1",
+    "bearings[9].kyy=1", "--max-speed", "5", "nan",
+])
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow,
+                                                                   HealthCheck.function_scoped_fixture])
+@given(args=st.lists(STUDY_ARGUMENTS, max_size=8))
+def test_random_study_arguments_keep_the_contract(capsys, args):
+    argv = ["study", "lee2002", "--terms", "4", "--max-speed", "5", "--vary", "bearings[1].kzz=650,660", *args]
+    if "--samples" not in argv or argv.index("--samples") == len(argv) - 1:
+        argv += ["--samples", "2"]
+    code, out, err = run_main(capsys, argv)
+    assert code in (0, 2)
+
+
+CONVERGE_ARGUMENTS = st.sampled_from([
+    "--terms", "4:6", "1:999999999", "4:400", "6:4", "--fem", "", "5", "10,5", "10000000", "0,5", "--reference", "",
+    "legendre:8", "--count", "11", "--max-speed", "5", "--plot", "/", "--basis", "legendre",
+])
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow,
+                                                                   HealthCheck.function_scoped_fixture])
+@given(args=st.lists(CONVERGE_ARGUMENTS, max_size=6))
+def test_random_converge_arguments_keep_the_contract(capsys, args):
+    argv = ["converge", "lee2002", "--terms", "4:5", "--count", "11", "--max-speed", "5", *args]
+    code, out, err = run_main(capsys, argv)
+    assert code in (0, 2)
