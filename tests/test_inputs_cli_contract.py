@@ -408,3 +408,17 @@ def test_issue_22_study_outputs_and_options_are_checked_before_the_samples(capsy
                                   ("convert", "x.toml", "-o", "")])
 def test_issue_22_an_empty_option_is_refused_not_ignored(capsys, argv):
     refused(capsys, *argv, named="expected a value, got an empty one")
+
+
+# -- issue 22: messages name what the user wrote ------------------------------------------------------
+def test_a_huge_bearing_damping_is_blamed_on_the_damping_not_the_stiffness(capsys, model):
+    text = LEE.format(shaft="", k="407.4").replace("kzz = 651.9\n", "kzz = 651.9\ncyy = 5e8\nczz = 5e8\n", 1)
+    line = refused(capsys, "critical", model(text), named="the damping matrix has norm")
+    assert "stiffness" not in line
+
+
+def test_matplotlibs_postscript_warning_is_one_formatted_line(capsys, tmp_path):
+    code, out, err = run(capsys, "campbell", "lee2002", "--speeds", "0:5:3", "--plot", tmp_path / "f.eps")
+    assert code == 0
+    assert err.splitlines() == ["ritzedu: warning: matplotlib: The PostScript backend does not support transparency; "
+                                "partially transparent artists will be rendered opaque."]

@@ -161,8 +161,10 @@ def check_trust(system, speed, lam, vectors, limit=TRUST_LIMIT):
     c_norm = float(np.abs(C).sum(axis=0).max(initial=0.0))
     with np.errstate(all="ignore"):
         estimate = float(np.float64(eps * c_norm) / np.float64(low)) if low > 0 else (np.inf if c_norm else 0.0)
-    if estimate > worst:
-        worst, why = estimate, f"the damping matrix has norm {c_norm:.3g}"
+    # a damping that is itself past the limit is named first: it also makes the overdamped mode
+    # whose tiny |lambda| inflates the stiffness estimate (c = 5e8 is not "stiffness 652")
+    if estimate > worst or estimate > limit:
+        worst, why = max(worst, estimate), f"the damping matrix has norm {c_norm:.3g}"
         remedy = ("give damping of a physical size (dimensionless damping coefficients of order 1e-4 to 1e3; "
                   "the paper's bearings have c = 5.093)")
     if worst > limit:

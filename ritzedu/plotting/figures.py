@@ -6,6 +6,8 @@ would otherwise append ``.png`` to a name without one).
 
 from __future__ import annotations
 
+import contextlib
+
 __all__ = ["save_figure", "write_figure"]
 
 
@@ -22,8 +24,33 @@ def write_figure(fig, path, dpi=120):
     if suffix not in supported:
         raise UsageError(f"path = {str(path)!r}: unsupported figure format .{suffix}; supported: "
                          + ", ".join("." + s for s in sorted(supported)))
-    fig.savefig(path, dpi=dpi, format=suffix)
+    with _matplotlib_log_as_warnings():
+        fig.savefig(path, dpi=dpi, format=suffix)
     return path
+
+
+@contextlib.contextmanager
+def _matplotlib_log_as_warnings():
+    """Within this block, matplotlib's warnings to its logger (e.g. the PostScript backend's
+    "does not support transparency") become :class:`~ritzedu.errors.RitzeduWarning` (one
+    ``ritzedu: warning:`` line on the command line) instead of raw lines on stderr."""
+    import logging
+    import warnings
+
+    from ..errors import RitzeduWarning
+
+    class AsWarning(logging.Handler):
+        def emit(self, record):
+            warnings.warn(f"matplotlib: {record.getMessage()}", RitzeduWarning, stacklevel=2)
+
+    log, handler = logging.getLogger("matplotlib"), AsWarning(level=logging.WARNING)
+    propagate, log.propagate = log.propagate, False
+    log.addHandler(handler)
+    try:
+        yield
+    finally:
+        log.removeHandler(handler)
+        log.propagate = propagate
 
 
 def save_figure(draw, path, figsize=(7, 5), dpi=120):
