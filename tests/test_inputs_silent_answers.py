@@ -52,3 +52,11 @@ def test_a_study_reads_a_speed_pair_as_a_range_as_unbalance_response_does(lee10)
     assert x.size == 200 and x[0] == 1.0 and x[-1] == 45.0
     refined = max(p.magnitude for p in rz.unbalance_response(lee10, (1, 45)).peaks["v"])
     assert study.frame["peak_amplitude"][0] == pytest.approx(refined, rel=1e-9)
+
+
+# -- one resonance is one peak ------------------------------------------------------------------------------
+def test_round_off_jitter_on_one_resonance_is_one_peak(lee10):
+    response = rz.unbalance_response(lee10, "0.1:45", damping_scale=1e6)
+    for name in ("v", "w"):
+        speeds = np.array([p.speed for p in response.peaks[name]])
+        assert np.all(np.diff(speeds) > 1e-6 * speeds[1:]), speeds  # it listed 33.1335 seven times

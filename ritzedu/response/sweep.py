@@ -220,6 +220,21 @@ def _half_power(curve, speeds, m, i, name, step):
     return refine_root(lambda s: curve.magnitude(s, name) - level, a, b, xtol=xtol)
 
 
+def _distinct(peaks):
+    """One peak per resonance: a maximum inside the half-power band of a higher one (or within a
+    relative 1e-6 of its speed) is round-off jitter on that resonance's top, not another peak
+    (at --scale-damping 1e6 one resonance of lee2002 was listed 7 times)."""
+    kept = []
+    for p in sorted(peaks, key=lambda p: -p.magnitude):
+        def same(q):
+            if q.lower is not None and q.upper is not None and q.lower <= p.speed <= q.upper:
+                return True
+            return abs(p.speed - q.speed) <= 1e-6 * max(abs(q.speed), 1e-300)
+        if not any(same(q) for q in kept):
+            kept.append(p)
+    return sorted(kept, key=lambda p: p.speed)
+
+
 #: a refinement round may bracket at most this many maxima per pole (and field) before the curve
 #: counts as round-off: a resonance gives one maximum per field, a shoulder or two more
 _MAXIMA_PER_POLE = 10
@@ -288,6 +303,6 @@ def adaptive_sweep(system, Q0, start, stop, at=1.0, rtol=1e-4, coarse=101):
     peaks = {}
     for name in NAMES:
         maxima = set(s[local_maxima(m[name], 0.0, PROMINENCE)])
-        peaks[name] = [p for c, p in found[name].items() if c in maxima] + list(infinite[name].values())
+        peaks[name] = _distinct([p for c, p in found[name].items() if c in maxima]) + list(infinite[name].values())
     s, q, _m = curve.arrays()
     return s, q, peaks
