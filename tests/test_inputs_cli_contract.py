@@ -422,3 +422,15 @@ def test_matplotlibs_postscript_warning_is_one_formatted_line(capsys, tmp_path):
     assert code == 0
     assert err.splitlines() == ["ritzedu: warning: matplotlib: The PostScript backend does not support transparency; "
                                 "partially transparent artists will be rendered opaque."]
+
+
+@pytest.mark.parametrize("change, named", [
+    (("mass = 5.0", "mass = 5e12"), "disks[0].mass = 5000000000000.0 kg: beyond the limit 3.06e+07 kg"),
+    (("polar_inertia = 0.01", "polar_inertia = 1e9"), "disks[0].polar_inertia = 1000000000.0 kg m^2: beyond"),
+    (("kyy = 1e6", "kyy = 1e30"), "kyy = 1e+30 N/m: beyond the limit 8.05e+23 N/m"),
+])
+def test_an_si_model_is_refused_in_the_si_values_written(capsys, model, change, named):
+    text = SI.replace("length = 1.0", "length = 2.0") + ("[[disks]]\nx = 1.0\nmass = 5.0\npolar_inertia = 0.01\n"
+                                                          "transverse_inertia = 0.005\n")
+    line = refused(capsys, "critical", model(text.replace(*change)), named=named)
+    assert "mass_ratio" not in line and "gyration" not in line

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+from .. import limits
 from .._validate import finite, nonnegative, positive
 from ..errors import ModelError
 from . import schema
@@ -149,9 +150,14 @@ def _with_stations(shaft, scales, mass_scale, L, disks, bearings, seals, support
         where = f"disks[{i}]"
         _check_keys(where, spec, schema.names("disks", "SI"))
         x = _position(where, _required(where, spec, "x"), L)
-        m = positive(f"{where}.mass", _required(where, spec, "mass"))
-        ip = nonnegative(f"{where}.polar_inertia", spec.get("polar_inertia", 0.0))
-        it = nonnegative(f"{where}.transverse_inertia", spec.get("transverse_inertia", 0.0))
+        m = _si_at_most(f"{where}.mass", positive(f"{where}.mass", _required(where, spec, "mass")),
+                        limits.MAX_MASS_RATIO * mass_scale, "kg", "1e6 times the shaft's mass")
+        top = m * (limits.MAX_GYRATION * L) ** 2  # the largest radius of gyration: 10 shaft lengths
+        ip = _si_at_most(f"{where}.polar_inertia", nonnegative(f"{where}.polar_inertia", spec.get("polar_inertia", 0.0)),
+                         top, "kg m^2", "the disk's mass times (10 shaft lengths)^2")
+        it = _si_at_most(f"{where}.transverse_inertia",
+                         nonnegative(f"{where}.transverse_inertia", spec.get("transverse_inertia", 0.0)),
+                         top, "kg m^2", "the disk's mass times (10 shaft lengths)^2")
         disk_objs.append(
             located(where, Disk, x / L, m / mass_scale, math.sqrt(ip / m) / L, math.sqrt(it / m) / L,
                 spec.get("name", ""))
@@ -172,10 +178,39 @@ def _with_stations(shaft, scales, mass_scale, L, disks, bearings, seals, support
         bname = spec.pop("name", "")
         label = f"{where} (model {model!r})"  # errors show the SI values as written
         params = cls.from_si(spec, scales, label) if cls.accepts_label() else cls.from_si(spec, scales)
+        _check_si_coefficients(cls, spec, params, scales, label)
         bearing_objs.append(located(where, Bearing, x / L, model, params, bname, role))
 
     sup = Supports() if supports is None else _supports(supports)
     return Rotor(shaft, tuple(disk_objs), tuple(bearing_objs), sup, name, scales)
+
+
+def _si_at_most(field, value, limit, unit, meaning):
+    """``value`` (SI) unless beyond ``limit``: the message shows the value and limit in SI, as written."""
+    if value > limit:
+        raise ModelError(f"{field} = {value!r} {unit}: beyond the limit {limit:.3g} {unit} for this shaft "
+                         f"({meaning}; see ritzedu.limits)")
+    return value
+
+
+def _check_si_coefficients(cls, spec, params, scales, label):
+    """Every number of a bearing within limits.MAX_COEFFICIENT, told in the SI units written."""
+    declared = {p.name: p for p in cls.parameters}
+    for key, value in params.items():
+        values = value if isinstance(value, (list, tuple)) else (value,)
+        for k, v in enumerate(values):
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or abs(v) <= limits.MAX_COEFFICIENT:
+                continue
+            written = spec.get(key, value)
+            shown = written[k] if isinstance(written, (list, tuple)) else written
+            at = f"{key}[{k}]" if isinstance(value, (list, tuple)) else key
+            p = declared.get(key)
+            factor = p.si_factor(scales) if p is not None and p.type in ("number", "array") else 1.0
+            unit = f" {p.si_unit}" if p is not None and p.si_unit != "-" else ""
+            raise ModelError(f"{label}: {at} = {shown!r}{unit}: beyond the limit "
+                             f"{limits.MAX_COEFFICIENT / abs(factor):.3g}{unit} for this shaft "
+                             "(ritzedu.limits.MAX_COEFFICIENT in its units; for a rigid support use a pinned "
+                             "or clamped end)")
 
 
 def _position(where, value, L):
