@@ -23,7 +23,10 @@ Units: stiffness by EI/L^3 (SI N/m), damping by tau EI/L^3 (SI N s/m), added mas
 rho A L (the rotor's mass scale, as a disk's mass ratio; SI kg), speeds by 1/tau (SI rad/s).
 Or in a CSV file, ``file = "coefficients.csv"`` (read relative to the model file), with a
 header row naming the columns ``speed`` and any of the twelve coefficients, one row per speed;
-lines starting with ``#`` are comments. The file is read when the model is built and its table
+lines starting with ``#`` are comments. The file must lie in the model file's folder or below
+it (links followed), or in a folder listed in the environment variable ``RITZEDU_FILE_ROOTS``;
+it must be a regular file of at most 10 MB, and errors name its line and column, never its
+text (:mod:`ritzedu._files`: a model file may come from someone else). The file is read when the model is built and its table
 is kept in the model, so :func:`ritzedu.save` writes it inline.
 
 Interpolation between rows (``interpolation``)
@@ -94,7 +97,8 @@ def _parameters():
                                 + ("" if direct else "; cross-coupled, any sign") + ")",
                                 kind, default=(), minimum=0.0 if direct else None, type="array"))
     params += [
-        Parameter("file", "CSV file with the table (instead of inline lists)", default="", type="path"),
+        Parameter("file", "CSV file with the table (instead of inline lists), in the model file's folder",
+                  default="", type="path"),
         Parameter("interpolation", "between rows: linear, pchip (shape-preserving cubic) or spline "
                   "(ROSS's cubic smoothing spline)", default="linear", type="text", choices=INTERPOLATIONS),
         Parameter("outside", "beyond the table: error, hold the end values, extend the end chord linearly, "
