@@ -93,6 +93,9 @@ def speed_arguments(*names, model="model"):
             if extra is not None:
                 where.update({n: given[extra] for n in names if n in given.get(extra, {})})
             found = [n for n, d in where.items() if units.has_unit(d[n])]
+            for n in ("max_speed",):  # a scalar speed is checked here, as the user named it, whatever
+                if n in where and n not in found and where[n][n] is not None:  # the function does with it
+                    speed(where[n][n], n)
             if not found:
                 return func(*args, **kwargs)
             scales, name = _scales_of(given.get(model))

@@ -226,6 +226,13 @@ CASES_22 += [
     ("campbell max_speed nan", lambda c: rz.campbell(c["system"], max_speed=float("nan")), "max_speed = nan"),
     ("FE stations 1e-9 apart", lambda c: rz.assemble_fem(c["rotor"].replace(
         disks=c["rotor"].disks + (rz.Disk(0.5 + 1e-9, 0.1),)), 40), "stations x = 0.5 and x = 0.500000001"),
+    ("study max_speed nan", lambda c: rz.study(c["system"], {"bearings[0].kyy": [400.0]}, design="grid",
+                                               max_speed=float("nan")), "max_speed = nan"),
+    ("study unbalance max_speed nan", lambda c: rz.study(c["system"], {"bearings[0].kyy": [400.0]}, design="grid",
+                                                         analysis="unbalance", max_speed=float("nan")),
+     "max_speed = nan"),
+    ("critical_speed_sensitivity max_speed nan", lambda c: rz.critical_speed_sensitivity(
+        c["system"], ["bearings[0].kyy"], max_speed=float("nan")), "max_speed = nan"),
     ("eccentricity 1e308", lambda c: rz.unbalance_response(c["system"], [1.0, 2.0], eccentricity=1e308),
      "eccentricity = 1e+308: beyond the limit 1"),
     ("eccentricity 5e-324", lambda c: rz.unbalance_response(c["system"], [1.0, 2.0], eccentricity=5e-324),
