@@ -74,7 +74,7 @@ class Checked:
     def _call(self, what, fn, *args):
         try:
             return fn(*args)
-        except RitzeduError:
+        except (RitzeduError, MemoryError):
             raise
         except Exception as exc:  # noqa: BLE001 - a plugin's own failure, told as the plugin's
             at = f" at speed {float(args[0]):g}" if args else ""
@@ -105,7 +105,7 @@ def checked_instance(cls, label, params):
     who = f"{label or 'bearing ' + repr(getattr(cls, 'name', '?'))}{_origin(cls)}"
     try:
         model = cls(label=label, **params)
-    except RitzeduError:
+    except (RitzeduError, MemoryError):
         raise
     except Exception as exc:  # noqa: BLE001 - a plugin's constructor
         raise AnalysisError(f"{who}: the model failed to construct: {type(exc).__name__}: {exc}") from exc
