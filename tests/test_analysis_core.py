@@ -296,4 +296,5 @@ def test_cli_estimate_history_uses_every_matrix(tmp_path, capsys, lee_internal):
     assert np.allclose(at8[2:], [26.881, 30.710, 33.836, 41.763], atol=6e-4)
     assert main(["critical", str(path), "--basis", "legendre", "--terms", "8", "--all-modes", "--json"]) == 0
     every = json.loads(capsys.readouterr().out)["critical_speeds"]
-    assert len(every) == 9 and sum(c["damping_ratio"] >= 0.9 for c in every) == 3
+    # the 0.25 search grid (issue 22) also brackets the overdamped crossing at 0.467 (shown only with --all-modes)
+    assert len(every) == 10 and sum(c["damping_ratio"] >= 0.9 for c in every) == 4

@@ -218,6 +218,8 @@ CASES_22 += [
     ("study scatter unknown x", lambda c: _study(c).plot_scatter(x="nope"), "x = 'nope'"),
     ("study tornado index 99", lambda c: _study(c).plot_tornado(index=99), "index = 99"),
     ("campbell plot branch 99", lambda c: c["camp"].plot(branches=[99]), "branches = 99"),
+    ("stability plot branch -1", lambda c: rz.stability(c["system"], max_speed=5.0, count=5).plot(branches=[-1]),
+     "branches = -1"),
     ("critical_speed_sensitivity floats", lambda c: rz.critical_speed_sensitivity(
         c["system"], ["bearings[0].kyy"], critical_speeds=[4.0]), "critical_speeds: 4.0 is not a critical speed"),
     ("assemble_fem a name", lambda c: rz.assemble_fem("lee2002"), "rotor = 'lee2002'"),

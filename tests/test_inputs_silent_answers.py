@@ -60,3 +60,18 @@ def test_round_off_jitter_on_one_resonance_is_one_peak(lee10):
     for name in ("v", "w"):
         speeds = np.array([p.speed for p in response.peaks[name]])
         assert np.all(np.diff(speeds) > 1e-6 * speeds[1:]), speeds  # it listed 33.1335 seven times
+
+
+# -- the command line searches the grid the API searches ---------------------------------------------------
+def test_the_command_line_finds_the_critical_speeds_find_critical_speeds_finds(tmp_path, capsys):
+    import json
+
+    from ritzedu.cli import main
+
+    rotor = with_parameter(rz.load("lee2002"), "shaft.internal_damping", 0.002)
+    rz.save(rotor, tmp_path / "m.toml")
+    assert main(["critical", str(tmp_path / "m.toml"), "--basis", "legendre", "--terms", "8", "--all-modes",
+                 "--json"]) == 0
+    cli = [c["speed"] for c in json.loads(capsys.readouterr().out)["critical_speeds"]]
+    api = rz.find_critical_speeds(rz.assemble(rotor, "legendre", 8), all_modes=True).speeds
+    assert np.allclose(cli, api, rtol=1e-9)  # the 0.5 grid of the command line had one fewer

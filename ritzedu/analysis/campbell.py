@@ -133,7 +133,7 @@ class CampbellResult(Result, EigenvalueQuantities):
     def _plot(self, ax, **kwargs):
         from ..plotting import plot_campbell
 
-        return plot_campbell(self, ax=ax, **kwargs)
+        return plot_campbell(self, ax=ax, **_checked_branches(kwargs, self.n_branches))
 
     def _columns(self):
         si = ["Hz at first", "Hz at last"] if self.system.rotor.scales is not None else []
@@ -199,3 +199,15 @@ def campbell(model, speeds=None, basis=DEFAULT_BASIS, terms=DEFAULT_TERMS, max_s
         rigid[i] = rigid_body_mask(system, speed, lam, vec)
         prev_vec, prev_lam = vec, lam
     return CampbellResult(system, grid, lam_out, vec_out, ratios, labels, rigid)
+
+
+def _checked_branches(kwargs, n_branches):
+    """``kwargs`` with its ``branches`` checked as indices 0 to n_branches - 1 (plotting draws, it
+    does not validate)."""
+    from .._api import index
+
+    branches = kwargs.get("branches")
+    if branches is not None:
+        kwargs = {**kwargs, "branches": [index(k, n_branches, "branches", "branches")
+                                         for k in np.atleast_1d(branches).tolist()]}
+    return kwargs

@@ -226,6 +226,17 @@ def critical_speeds(result, orders=(1,), branches=None, xtol=1e-10, all_modes=Fa
     return CriticalSpeeds(found, system)
 
 
+#: widest step of a critical-speed search grid (dimensionless speed): find_critical_speeds'
+#: default grid at max_speed 50; the command line's 0.5 missed a critical speed it found
+SEARCH_STEP = 0.25
+
+
+def search_count(max_speed) -> int:
+    """Speeds of the search grid over [0, ``max_speed``]: at least 201, at most :data:`SEARCH_STEP`
+    apart (one rule for the command line, the sensitivities and the studies' continuation)."""
+    return max(201, int(float(max_speed) / SEARCH_STEP) + 1)
+
+
 @speed_arguments("max_speed")
 def find_critical_speeds(model, max_speed=50.0, count=201, orders=(1,), basis=DEFAULT_BASIS, terms=DEFAULT_TERMS,
                          speeds=None, all_modes=False, **kwargs) -> CriticalSpeeds:

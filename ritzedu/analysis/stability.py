@@ -216,8 +216,9 @@ class StabilityResult(Result):
     def _plot(self, ax, **kwargs):
         """Re(lambda) of the branches against speed (see :func:`ritzedu.plotting.plot_stability`)."""
         from ..plotting.stability import plot_stability
+        from .campbell import _checked_branches
 
-        return plot_stability(self, ax=ax, **kwargs)
+        return plot_stability(self, ax=ax, **_checked_branches(kwargs, self.campbell.n_branches))
 
 
 def _crossing(system, speed, branch, kind, lam, vec):

@@ -57,8 +57,9 @@ def _orders(text):
 
 
 def _grid_count(max_speed):
-    # brackets for the root finder: at least 101 points, no wider than 0.5 apart
-    return max(101, int(max_speed / 0.5) + 1)
+    from ..analysis.critical import search_count
+
+    return search_count(max_speed)
 
 
 def run_critical(args):

@@ -37,10 +37,7 @@ def plot_campbell(result, ax=None, orders=(1,), max_frequency=None, branches=Non
     elif units != "dimensionless":
         raise AnalysisError(f"units = {units!r}: expected 'dimensionless' or 'rpm'")
     top = max_frequency if max_frequency is not None else 1.1 * max(orders) * speeds[-1]
-    from .._validate import index
-
-    ks = range(result.n_branches) if branches is None else [
-        index(k, result.n_branches, "branches", "branches") for k in branches]
+    ks = range(result.n_branches) if branches is None else branches
     seen = set()
     for k in ks:
         if np.min(freqs[:, k]) > top:

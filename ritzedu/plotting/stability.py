@@ -21,10 +21,7 @@ def plot_stability(result, ax=None, branches=None, max_frequency=None):
         _, ax = plt.subplots(figsize=(7, 4))
     camp = result.campbell
     speeds, growth = camp.speeds, result.growth_rates
-    from .._validate import index
-
-    ks = range(camp.n_branches) if branches is None else [
-        index(k, camp.n_branches, "branches", "branches") for k in branches]
+    ks = range(camp.n_branches) if branches is None else branches
     seen = set()
     for k in ks:
         if max_frequency is not None and np.min(camp.frequencies[:, k]) > max_frequency:

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..analysis.critical import search_count
 from ..analysis.tracking import LOST_MAC, mac
 from .derivatives import speed_derivative
 from .sensitivity import eigenvalue_derivative
@@ -120,7 +121,7 @@ class CriticalContinuation:
 
         top = max(self.max_speed, 1.5 * self.speeds.max()) if self.speeds.size else self.max_speed
         found = find_critical_speeds(system, max_speed=top, orders=self.grid_orders,
-                                     count=max(101, int(top / 0.5) + 1))
+                                     count=search_count(top))
         return self.assign(system, found)
 
     def assign(self, system, found):

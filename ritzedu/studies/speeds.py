@@ -115,6 +115,7 @@ def critical_speed_sensitivity(model, parameters=None, critical_speeds=None, max
                                basis="free-free-eb", terms=10) -> SpeedSensitivity:
     """dOmega_c/dp of every critical speed of ``model`` (found up to ``max_speed`` unless given)."""
     from ..analysis import find_critical_speeds
+    from ..analysis.critical import search_count
     from ..analysis.eigen import classify_modes
     from ..analysis.modal import as_system
 
@@ -123,7 +124,7 @@ def critical_speed_sensitivity(model, parameters=None, critical_speeds=None, max
     derivs = [matrix_derivative(system, p) for p in paths]
     if critical_speeds is None:
         critical_speeds = find_critical_speeds(system, max_speed=max_speed, orders=orders,
-                                               count=max(101, int(max_speed / 0.5) + 1))
+                                               count=search_count(max_speed))
     critical_speeds = _given_critical_speeds(critical_speeds)
     rows, lams, vecs = [], [], []
     for c in critical_speeds:
