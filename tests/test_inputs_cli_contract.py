@@ -374,7 +374,7 @@ def test_an_adaptive_sweep_keeps_to_the_budgets(capsys, argv, named):
 
 @pytest.mark.parametrize("argv, named", [
     (("converge", "lee2002", "--terms", "1:999999999"), "999999999 values of N, beyond the limit of 1000"),
-    (("converge", "lee2002", "--terms", "4:400"), "RITZEDU_WORK_LIMIT"),
+    (("converge", "lee2002", "--terms", "4:400"), "RITZEDU_WORK_LIMIT, ritzedu --max-work on the command line"),
     (("converge", "lee2002", "--fem", "10000000"), "--fem 10000000 would need about"),
     (("converge", "lee2002", "--fem", "10,5"), "increasing numbers of elements"),
     (("study", "lee2002", "--vary", "bearings[0].kyy=400,410", "--samples", "999999999"), "RITZEDU_SAMPLES_LIMIT"),

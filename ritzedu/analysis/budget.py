@@ -30,7 +30,8 @@ EIG_FLOPS = 25.0
 def _refuse(what, need, limit, kind, env):
     raise BudgetError(
         f"{what} would need about {need}, beyond the {kind} limit of {limit}; ask for fewer speeds or "
-        f"terms, or raise the limit (environment variable {env}, or ritzedu.analysis.budget.set_limits)")
+        f"terms, or raise the limit (environment variable {env}, ritzedu --max-{kind} on the command line, "
+        "or ritzedu.analysis.budget.set_limits)")
 
 
 def check_memory(what, nbytes):
