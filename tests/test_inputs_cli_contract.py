@@ -278,13 +278,13 @@ def test_a_symbolic_link_out_of_the_folder_is_refused(capsys, tmp_path):
 
 
 def test_a_folder_listed_in_ritzedu_file_roots_may_be_read(capsys, tmp_path, monkeypatch):
-    (tmp_path / "shared").mkdir()
-    (tmp_path / "shared" / "t.csv").write_text("speed,kyy,kzz\n0,407.4,651.9\n")
+    (tmp_path / "extra").mkdir()
+    (tmp_path / "extra" / "t.csv").write_text("speed,kyy,kzz\n0,407.4,651.9\n")
     (tmp_path / "models").mkdir()
     path = tmp_path / "models" / "model.toml"
-    path.write_text(TABLE_MODEL.replace("{file}", "../shared/t.csv"))
+    path.write_text(TABLE_MODEL.replace("{file}", "../extra/t.csv"))
     refused(capsys, "critical", path, named="outside")
-    monkeypatch.setenv("RITZEDU_FILE_ROOTS", str(tmp_path / "shared"))
+    monkeypatch.setenv("RITZEDU_FILE_ROOTS", str(tmp_path / "extra"))
     code, out, err = run(capsys, "critical", path, "--max-speed", "20")
     assert code == 0 and err == "", err
 
