@@ -20,7 +20,7 @@ __all__ = ["Job", "run_batch", "run", "default_executor", "make_executor", "POOL
 #: studies with at least this many samples run on a local process pool by default
 POOL_THRESHOLD = 400
 #: memory of one worker process, bytes: an interpreter with numpy and scipy and one assembled
-#: system (about 96 MB measured on lee2002 at N = 10; 24 workers held 2.3 GB)
+#: system (issue 22 saw 24 workers hold 2.3 GB, about 96 MB each)
 WORKER_BYTES = 100 * 2 ** 20
 
 class Job:
