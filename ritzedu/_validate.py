@@ -12,7 +12,7 @@ from numbers import Integral, Real
 from .errors import AnalysisError, ModelError, UsageError
 
 __all__ = ["finite", "positive", "nonnegative", "unit_interval", "at_most", "whole", "name", "text",
-           "check_keywords", "stations", "index", "one_of"]
+           "check_keywords", "stations", "index", "one_of", "plot_critical"]
 
 
 def finite(field, value, error=ModelError):
@@ -177,3 +177,16 @@ def one_of(field, value, choices, error=UsageError):
         hint = f" (did you mean {close[0]!r}?)" if close else ""
         raise error(f"{field} = {_show(value)}{hint}: expected one of {', '.join(map(repr, choices)) or 'none'}")
     return value
+
+
+def plot_critical(kwargs, count, kinds=None):
+    """``kwargs`` of a convergence plot with ``critical`` (1-based, 1 to ``count``) and ``kind``
+    (one of ``kinds``) checked: plotting draws, the result checks what it is asked to draw."""
+    critical = kwargs.get("critical")
+    if critical is not None:
+        if isinstance(critical, bool) or not isinstance(critical, Integral) or not 1 <= critical <= count:
+            raise UsageError(f"critical = {_show(critical)}: expected a critical speed number from 1 to {count} "
+                             "(1-based), or None for all")
+    if kinds is not None and kwargs.get("kind") is not None:
+        one_of("kind", kwargs["kind"], kinds)
+    return kwargs

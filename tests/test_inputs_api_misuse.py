@@ -218,6 +218,13 @@ CASES_22 += [
     ("study scatter unknown x", lambda c: _study(c).plot_scatter(x="nope"), "x = 'nope'"),
     ("study tornado index 99", lambda c: _study(c).plot_tornado(index=99), "index = 99"),
     ("campbell plot branch 99", lambda c: c["camp"].plot(branches=[99]), "branches = 99"),
+    ("convergence plot critical 99", lambda c: rz.convergence_study(c["rotor"], terms=[4, 5], count=11,
+                                                                    max_speed=10.0).plot(critical=99),
+     "critical = 99: expected a critical speed number from 1 to"),
+    ("convergence plot critical 0", lambda c: rz.convergence_study(c["rotor"], terms=[4, 5], count=11,
+                                                                   max_speed=10.0).plot(critical=0), "critical = 0"),
+    ("convergence plot kind", lambda c: rz.convergence_study(c["rotor"], terms=[4, 5], count=11,
+                                                             max_speed=10.0).plot(kind="x"), "kind = 'x'"),
     ("stability plot branch -1", lambda c: rz.stability(c["system"], max_speed=5.0, count=5).plot(branches=[-1]),
      "branches = -1"),
     ("critical_speed_sensitivity floats", lambda c: rz.critical_speed_sensitivity(

@@ -57,9 +57,10 @@ class ErrorComparison(Result):
                 "fem": {"dofs": self.fem[0], "relative_errors": self.fem[1]}}
 
     def _plot(self, ax, **kwargs):
+        from .._validate import plot_critical
         from ..plotting.fem import plot_error_against_dofs
 
-        return plot_error_against_dofs(self, ax=ax, **kwargs)
+        return plot_error_against_dofs(self, ax=ax, **plot_critical(kwargs, self.reference.size, None))
 
 
 def compare_with_fem(convergence, fem, dofs_per_term: int = 4) -> ErrorComparison:

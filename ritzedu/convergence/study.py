@@ -161,9 +161,10 @@ class ConvergenceResult(Result):
 
     def _plot(self, ax, **kwargs):
         """Error (or critical speed) against N; see :func:`ritzedu.plotting.convergence.plot_convergence`."""
+        from .._validate import plot_critical
         from ..plotting.convergence import plot_convergence
 
-        return plot_convergence(self, ax=ax, **kwargs)
+        return plot_convergence(self, ax=ax, **plot_critical(kwargs, self.n_critical, ("error", "speed")))
 
 
 @speed_arguments("max_speed")

@@ -123,9 +123,10 @@ class FEMConvergence(Result):
 
     def _plot(self, ax, **kwargs):
         """Error (or speed) against dof; see :func:`ritzedu.plotting.fem.plot_fem_convergence`."""
+        from .._validate import plot_critical
         from ..plotting.fem import plot_fem_convergence
 
-        return plot_fem_convergence(self, ax=ax, **kwargs)
+        return plot_fem_convergence(self, ax=ax, **plot_critical(kwargs, self.n_critical, ("error", "speed")))
 
 
 @speed_arguments("max_speed")
