@@ -75,3 +75,19 @@ def test_the_command_line_finds_the_critical_speeds_find_critical_speeds_finds(t
     cli = [c["speed"] for c in json.loads(capsys.readouterr().out)["critical_speeds"]]
     api = rz.find_critical_speeds(rz.assemble(rotor, "legendre", 8), all_modes=True).speeds
     assert np.allclose(cli, api, rtol=1e-9)  # the 0.5 grid of the command line had one fewer
+
+
+# -- two crossings inside one grid interval -------------------------------------------------------------
+def test_two_crossings_inside_one_grid_interval_are_found_at_the_default_grid():
+    lee = rz.load("lee2002")
+
+    def stiffening(x):  # bearings that stiffen from 407 to 2e4 between speeds 4.3 and 4.5
+        return rz.Bearing(x, "tabulated", {"speeds": [0.0, 4.3, 4.5, 50.0], "kyy": [407.4, 407.4, 2e4, 2e4],
+                                           "kzz": [407.4, 407.4, 2e4, 2e4], "cyy": [5.093] * 4, "czz": [5.093] * 4})
+
+    system = rz.assemble(lee.replace(bearings=(stiffening(0.0), stiffening(0.5))), "piecewise-legendre", 8)
+    fine = rz.campbell(system, max_speed=50.0, count=2001).critical_speeds().speeds
+    assert any(abs(s - 4.3096) < 1e-3 for s in fine) and any(abs(s - 4.4022) < 1e-3 for s in fine)
+    for count in (101, 201):  # both lay between the grid speeds 4.0 and 4.5 and were missed
+        found = rz.campbell(system, max_speed=50.0, count=count).critical_speeds().speeds
+        assert np.allclose(found, fine, rtol=1e-8), (count, found, fine)

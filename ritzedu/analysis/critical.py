@@ -5,7 +5,10 @@ A critical speed of order n is a spin speed Omega at which a branch's whirl freq
 Im(lambda_j(Omega)) equals n Omega (n = 1: the 1X synchronous line). Sign changes of
 Im(lambda_j) - n Omega on the Campbell grid bracket the roots; each is refined to ``xtol``
 (default 1e-10) in speed by :func:`~ritzedu.analysis.crossing.critical_crossing`, the branch
-being re-identified at every trial speed by its eigenvector (MAC).
+being re-identified at every trial speed by its eigenvector (MAC). A grid interval where the
+gap comes within a grid step (times n) of zero is searched on PIECES = 4 pieces, the mode
+followed by its eigenvector: two crossings inside one interval show no sign change at its ends
+(a branch dipping below the line and back, e.g. under a bearing that stiffens with speed).
 
 What counts as a critical speed (the rule):
 
@@ -194,7 +197,7 @@ def critical_speeds(result, orders=(1,), branches=None, xtol=1e-10, all_modes=Fa
     rigid-body branches are always left out (see the module docstring).
     """
     from ..errors import AnalysisError
-    from .crossing import critical_crossing, sign_brackets
+    from .crossing import critical_crossing
 
     system, speeds = result.system, result.speeds
     found, vectors = [], {}
@@ -210,19 +213,21 @@ def critical_speeds(result, orders=(1,), branches=None, xtol=1e-10, all_modes=Fa
         gap = result.frequencies - order * speeds[:, None]
         for k in ks:
             g = gap[:, k]
-            for i, j in sign_brackets(g):  # an exact zero on a grid speed is a crossing too
+            roots = []
+            for i, j in _intervals(g, speeds, order):
                 if result.rigid[i:j + 1, k].any():
                     continue
                 if i not in vectors:
                     vectors[i] = result.vectors_at(i)
-                a, b = speeds[i], speeds[j]
-                got = critical_crossing(system, a, b, vectors[i][:, k], order, xtol, result.eigenvalues[i, k],
-                                        guess=a + (b - a) * g[i] / (g[i] - g[j]))
-                if got is None:
-                    continue  # identity changed inside the interval: not a clean crossing
-                c = critical_speed(system, got[0], order, k, got[1], got[2])
-                if all_modes or not c.overdamped:
-                    found.append(c)
+                for a, b, ref, lam, ga, gb in _pieces(system, speeds, g, i, j, vectors[i][:, k],
+                                                     result.eigenvalues[i, k], order):
+                    got = critical_crossing(system, a, b, ref, order, xtol, lam, guess=a + (b - a) * ga / (ga - gb))
+                    if got is None or any(abs(got[0] - r) <= 1e-9 * max(1.0, r) for r in roots):
+                        continue  # identity changed inside the interval, or a root already found
+                    roots.append(got[0])
+                    c = critical_speed(system, got[0], order, k, got[1], got[2])
+                    if all_modes or not c.overdamped:
+                        found.append(c)
     return CriticalSpeeds(found, system)
 
 
@@ -235,6 +240,51 @@ def search_count(max_speed) -> int:
     """Speeds of the search grid over [0, ``max_speed``]: at least 201, at most :data:`SEARCH_STEP`
     apart (one rule for the command line, the sensitivities and the studies' continuation)."""
     return max(201, int(float(max_speed) / SEARCH_STEP) + 1)
+
+
+#: a grid interval where a branch comes within this many grid steps (times the order) of the
+#: order x Omega line is searched on a finer local grid: two crossings inside one interval (a
+#: branch dipping below the line and back) show no sign change at its ends
+NEAR_STEPS = 1.0
+#: pieces of such an interval (each needs one eigen-solution)
+PIECES = 4
+
+
+def _intervals(g, speeds, order):
+    """``(i, j)`` grid intervals to search on one branch: every sign change (:func:`sign_brackets`)
+    and every interval where the gap comes within NEAR_STEPS grid steps of zero (a possible pair of
+    crossings inside it), in ascending speed."""
+    from .crossing import sign_brackets
+
+    out = set(sign_brackets(g))
+    h = np.diff(speeds)
+    with np.errstate(invalid="ignore"):
+        near = np.minimum(np.abs(g[:-1]), np.abs(g[1:])) < NEAR_STEPS * order * h
+    covered = {i for a, b in out for i in range(a, b)}
+    out |= {(int(i), int(i) + 1) for i in np.flatnonzero(near) if i not in covered}
+    return sorted(out)
+
+
+def _pieces(system, speeds, g, i, j, vector, eigenvalue, order):
+    """Brackets ``(a, b, reference vector, eigenvalue, gap at a, gap at b)`` of the branch's crossings
+    in the grid interval [speeds[i], speeds[j]]: the interval itself when it is a sign change of a
+    clean sample (j > i + 1: zeros inside) or of an overdamped mode (no critical speed: no finer
+    search), else its sign changes on PIECES pieces, the mode being followed from speeds[i] by
+    its eigenvector."""
+    from .crossing import sign_brackets
+    from .tracking import follow
+
+    if j > i + 1 or damping_ratio(eigenvalue) >= OVERDAMPED_RATIO:  # an overdamped mode: no finer search
+        return [(speeds[i], speeds[j], vector, eigenvalue, g[i], g[j])] if g[i] * g[j] < 0 else []
+    t = np.linspace(speeds[i], speeds[j], PIECES + 1)
+    states, gaps = [(eigenvalue, vector)], [g[i]]
+    for s in t[1:-1]:
+        lam, vec = follow(system, s, states[-1][1], states[-1][0])
+        states.append((lam, vec))
+        gaps.append(lam.imag - order * s)
+    states.append(states[-1])
+    gaps.append(g[j])
+    return [(t[p], t[q], states[p][1], states[p][0], gaps[p], gaps[q]) for p, q in sign_brackets(gaps)]
 
 
 @speed_arguments("max_speed")
