@@ -246,3 +246,191 @@ def test_output_cut_short_by_the_reader_ends_quietly():
     cmd = f"{sys.executable} -m ritzedu campbell lee2002 --speeds 0:50:501 --json | head -c 100 >/dev/null"
     p = subprocess.run(["bash", "-o", "pipefail", "-c", cmd], capture_output=True, text=True, timeout=120)
     assert p.stderr == "" and p.returncode == 0
+
+
+# -- issue 22: the files a model names are read inside its folder, bounded, never echoed -----------------
+TABLE_MODEL = LEE.format(shaft="", k="407.4").replace(
+    '[[bearings]]\nx = 0.5\nmodel = "linear"\nkyy = 407.4\nkzz = 651.9\n',
+    '[[bearings]]\nx = 0.5\nmodel = "tabulated"\nfile = "{file}"\noutside = "hold"\n')
+
+
+@pytest.mark.parametrize("file", ["/proc/self/environ", "/etc/passwd", "../secret.csv", "sub/../../secret.csv",
+                                  "/dev/zero", "/dev/stdin"])
+def test_a_table_file_outside_the_models_folder_is_refused_unread(capsys, tmp_path, monkeypatch, file):
+    monkeypatch.setenv("RITZEDU_TEST_SECRET", "sekrit-4711")
+    (tmp_path / "secret.csv").write_text("RITZEDU_TEST_SECRET=sekrit-4711\n")
+    folder = tmp_path / "models"
+    (folder / "sub").mkdir(parents=True)
+    path = folder / "model.toml"
+    path.write_text(TABLE_MODEL.replace("{file}", file))
+    line = refused(capsys, "critical", path, named="outside the model's folder")
+    assert "bearings[1]" in line and "RITZEDU_FILE_ROOTS" in line and "sekrit" not in line
+
+
+def test_a_symbolic_link_out_of_the_folder_is_refused(capsys, tmp_path):
+    (tmp_path / "secret.csv").write_text("speed,kyy,kzz\n0,1,1\n")
+    folder = tmp_path / "models"
+    folder.mkdir()
+    (folder / "table.csv").symlink_to(tmp_path / "secret.csv")
+    path = folder / "model.toml"
+    path.write_text(TABLE_MODEL.replace("{file}", "table.csv"))
+    refused(capsys, "critical", path, named="outside the model's folder")
+
+
+def test_a_folder_listed_in_ritzedu_file_roots_may_be_read(capsys, tmp_path, monkeypatch):
+    (tmp_path / "extra").mkdir()
+    (tmp_path / "extra" / "t.csv").write_text("speed,kyy,kzz\n0,407.4,651.9\n")
+    (tmp_path / "models").mkdir()
+    path = tmp_path / "models" / "model.toml"
+    path.write_text(TABLE_MODEL.replace("{file}", "../extra/t.csv"))
+    refused(capsys, "critical", path, named="outside")
+    monkeypatch.setenv("RITZEDU_FILE_ROOTS", str(tmp_path / "extra"))
+    code, out, err = run(capsys, "critical", path, "--max-speed", "20")
+    assert code == 0 and err == "", err
+
+
+def test_a_table_file_whose_header_is_not_a_table_is_named_not_echoed(capsys, tmp_path):
+    (tmp_path / "t.csv").write_text("RITZEDU_TEST_SECRET=sekrit-4711,x\n1,2\n")
+    path = tmp_path / "model.toml"
+    path.write_text(TABLE_MODEL.replace("{file}", "t.csv"))
+    line = refused(capsys, "critical", path, named="column 1 of the header is not a column name")
+    assert "sekrit" not in line and "RITZEDU_TEST_SECRET" not in line
+
+
+def test_a_table_cell_that_is_not_a_number_is_named_not_echoed(capsys, tmp_path):
+    (tmp_path / "t.csv").write_text("speed,kyy,kzz\n0,1,sekrit-4711\n")
+    path = tmp_path / "model.toml"
+    path.write_text(TABLE_MODEL.replace("{file}", "t.csv"))
+    line = refused(capsys, "critical", path, named="line 2: column 'kzz': not a number")
+    assert "sekrit" not in line
+
+
+def test_a_fifo_in_the_folder_is_refused_at_once(tmp_path):
+    import os
+
+    os.mkfifo(tmp_path / "t.csv")
+    path = tmp_path / "model.toml"
+    path.write_text(TABLE_MODEL.replace("{file}", "t.csv"))
+    p = subprocess.run([sys.executable, "-m", "ritzedu", "critical", str(path)], capture_output=True, text=True,
+                       timeout=60, stdin=subprocess.DEVNULL)
+    assert p.returncode == 2 and "is not a regular file" in p.stderr and len(p.stderr.splitlines()) == 1, p.stderr
+
+
+@pytest.mark.parametrize("name, named", [("t.csv", "beyond the limit of 10000000 bytes"),
+                                         ("model.toml", "beyond the limit of 10000000 bytes")])
+def test_files_beyond_their_size_limit_are_refused_before_reading(capsys, tmp_path, monkeypatch, name, named):
+    import os
+
+    with open(tmp_path / name, "wb") as f:
+        f.truncate(3 * 2 ** 30)  # a sparse 3 GiB file: reading it whole would exhaust the memory
+    if name == "t.csv":
+        (tmp_path / "model.toml").write_text(TABLE_MODEL.replace("{file}", "t.csv"))
+    reads = []
+    real_read = os.read
+    monkeypatch.setattr(os, "read", lambda fd, n: reads.append(os.fstat(fd).st_size) or real_read(fd, n))
+    refused(capsys, "critical", tmp_path / "model.toml", named=named)
+    assert 3 * 2 ** 30 not in reads  # refused by its size, not by reading it
+
+
+# -- issue 22: closed streams, progress bars --------------------------------------------------------
+def test_a_closed_stdout_is_not_a_crash():
+    p = subprocess.run(["bash", "-c", f"{sys.executable} -m ritzedu critical lee2002 --terms 6 >&-"],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0 and p.stderr == "", p.stderr
+    p = subprocess.run(["bash", "-c", f"{sys.executable} -m ritzedu critical nope >&- 2>&-"],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 2
+
+
+def test_no_progress_bar_on_a_stderr_that_is_not_a_terminal(monkeypatch):
+    from ritzedu.studies import executors
+
+    monkeypatch.setattr(sys, "stderr", open(__import__("os").devnull, "w"))
+    assert isinstance(executors._bar(10, None), executors._NoBar)
+    assert not isinstance(executors._bar(10, True), executors._NoBar)
+
+
+# -- issue 22: unbounded work is refused, by the budgets or by the sweep's trust check ----------------------
+@pytest.mark.parametrize("scale", ["1e8", "1e300"])
+def test_an_adaptive_sweep_dominated_by_round_off_is_refused_at_once(capsys, scale):
+    import time
+
+    start = time.perf_counter()
+    refused(capsys, "unbalance", "lee2002", "--speeds", "0.1:45", "--at", "1", "--scale-damping", scale,
+            named="round-off dominates it")
+    assert time.perf_counter() - start < 60
+
+
+@pytest.mark.parametrize("argv, named", [
+    (("--max-speeds", "300"), "starts with 445 speeds"),
+    (("--max-speeds", "1000"), "the adaptive sweep has solved"),
+    (("--max-work", "1e7"), "work of 1e+07 floating-point operations"),
+])
+def test_an_adaptive_sweep_keeps_to_the_budgets(capsys, argv, named):
+    line = refused(capsys, *argv, "unbalance", "lee2002", "--speeds", "0.1:45", "--at", "1", "--scale-damping",
+                   "1e8", named=named)
+    assert "beyond the limit" in line
+
+
+@pytest.mark.parametrize("argv, named", [
+    (("converge", "lee2002", "--terms", "1:999999999"), "999999999 values of N, beyond the limit of 1000"),
+    (("converge", "lee2002", "--terms", "4:400"), "RITZEDU_WORK_LIMIT, ritzedu --max-work on the command line"),
+    (("converge", "lee2002", "--fem", "10000000"), "--fem 10000000 would need about"),
+    (("converge", "lee2002", "--fem", "10,5"), "increasing numbers of elements"),
+    (("study", "lee2002", "--vary", "bearings[0].kyy=400,410", "--samples", "999999999"), "RITZEDU_SAMPLES_LIMIT"),
+    (("study", "lee2002", "--vary", "bearings[0].kyy=400,410", "--workers", "24"),
+     "--workers 24: a pool of 24 worker processes would need about 2.34 GiB"),
+    (("study", "lee2002", "--vary", "bearings[0].kyy=1000", "--vary", "bearings[00].kyy=100"),
+     "'bearings[0].kyy' and 'bearings[00].kyy' both set bearings[0].kyy"),
+    (("study", "lee2002", "--vary", "bearings[*].kyy=1000", "--vary", "bearings[0].kyy=100"), "both set"),
+    (("--max-memory", "0.5", "modal", "lee2002", "--speed", "1"), "--max-memory 0.5: memory budget '0.5'"),
+])
+def test_issue_22_work_beyond_a_budget_is_refused_before_it_starts(capsys, argv, named):
+    line = refused(capsys, *argv, named=named)
+    if "max-memory" in argv:
+        assert "RITZEDU_MEMORY_LIMIT" not in line  # the user wrote --max-memory, not the variable
+
+
+@pytest.mark.parametrize("option, value, named", [
+    ("--csv", "DIR", "is a directory"), ("--csv", "", "empty path"), ("--csv", "DIR/missing/r.csv", "does not exist"),
+    ("--scheduler", "", "expected a value, got an empty one"),
+])
+def test_issue_22_study_outputs_and_options_are_checked_before_the_samples(capsys, tmp_path, monkeypatch, option,
+                                                                           value, named):
+    import ritzedu.studies
+
+    monkeypatch.setattr(ritzedu.studies, "study", lambda *a, **k: pytest.fail("the study ran"))
+    refused(capsys, "study", "lee2002", "--vary", "bearings[0].kyy=400,410", option,
+            value.replace("DIR", str(tmp_path)), named=named)
+
+
+@pytest.mark.parametrize("argv", [("converge", "lee2002", "--fem", ""), ("converge", "lee2002", "--reference", ""),
+                                  ("convert", "x.toml", "-o", "")])
+def test_issue_22_an_empty_option_is_refused_not_ignored(capsys, argv):
+    refused(capsys, *argv, named="expected a value, got an empty one")
+
+
+# -- issue 22: messages name what the user wrote ------------------------------------------------------
+def test_a_huge_bearing_damping_is_blamed_on_the_damping_not_the_stiffness(capsys, model):
+    text = LEE.format(shaft="", k="407.4").replace("kzz = 651.9\n", "kzz = 651.9\ncyy = 5e8\nczz = 5e8\n", 1)
+    line = refused(capsys, "critical", model(text), named="the damping matrix has norm")
+    assert "stiffness" not in line
+
+
+def test_matplotlibs_postscript_warning_is_one_formatted_line(capsys, tmp_path):
+    code, out, err = run(capsys, "campbell", "lee2002", "--speeds", "0:5:3", "--plot", tmp_path / "f.eps")
+    assert code == 0
+    assert err.splitlines() == ["ritzedu: warning: matplotlib: The PostScript backend does not support transparency; "
+                                "partially transparent artists will be rendered opaque."]
+
+
+@pytest.mark.parametrize("change, named", [
+    (("mass = 5.0", "mass = 5e12"), "disks[0].mass = 5000000000000.0 kg: beyond the limit 3.06e+07 kg"),
+    (("polar_inertia = 0.01", "polar_inertia = 1e9"), "disks[0].polar_inertia = 1000000000.0 kg m^2: beyond"),
+    (("kyy = 1e6", "kyy = 1e30"), "kyy = 1e+30 N/m: beyond the limit 8.05e+23 N/m"),
+])
+def test_an_si_model_is_refused_in_the_si_values_written(capsys, model, change, named):
+    text = SI.replace("length = 1.0", "length = 2.0") + ("[[disks]]\nx = 1.0\nmass = 5.0\npolar_inertia = 0.01\n"
+                                                          "transverse_inertia = 0.005\n")
+    line = refused(capsys, "critical", model(text.replace(*change)), named=named)
+    assert "mass_ratio" not in line and "gyration" not in line
