@@ -362,7 +362,9 @@ def test_an_adaptive_sweep_dominated_by_round_off_is_refused_at_once(capsys, sca
 
 
 @pytest.mark.parametrize("argv, named", [
-    (("--max-speeds", "300"), "starts with 445 speeds"),
+    # how many speeds it starts with depends on the round-off peaks of this hopelessly damped
+    # sweep (445 on one build, 453 on another): beyond 300 is what matters
+    (("--max-speeds", "300"), "the adaptive sweep starts with"),
     (("--max-speeds", "1000"), "the adaptive sweep has solved"),
     (("--max-work", "1e7"), "work of 1e+07 floating-point operations"),
 ])
@@ -370,6 +372,10 @@ def test_an_adaptive_sweep_keeps_to_the_budgets(capsys, argv, named):
     line = refused(capsys, *argv, "unbalance", "lee2002", "--speeds", "0.1:45", "--at", "1", "--scale-damping",
                    "1e8", named=named)
     assert "beyond the limit" in line
+    if "starts with" in named:
+        import re
+
+        assert int(re.search(r"starts with (\d+) speeds", line).group(1)) > 300
 
 
 @pytest.mark.parametrize("argv, named", [

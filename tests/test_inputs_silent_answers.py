@@ -15,8 +15,13 @@ from ritzedu.model.edit import with_parameter
 def test_a_critical_speed_on_a_grid_node_is_found():
     rotor = with_parameter(rz.load("lee2002"), "bearings[1].x", 0.5592884736056256)
     camp = rz.campbell(rotor, max_speed=70.48856882957108, count=301)
+    # the example: with the round-off of the build it was found on, one branch crossed 1X
+    # exactly at a grid speed (gap == 0.0) and the crossing was dropped. Whether a given build's
+    # round-off lands exactly on zero again is luck, so the exact zero itself is tested on sampled
+    # values (test_sign_brackets_keep_exact_zeros, and the property test in test_inputs_fuzz.py);
+    # here, the example's critical speed is found whatever the last bit does
     gap = camp.frequencies - camp.speeds[:, None]
-    assert np.any(gap == 0.0)  # the example: one branch crosses 1X exactly at a grid speed
+    assert np.min(np.abs(gap)) < 1e-9  # still (all but) on a grid node
     speeds = [c.speed for c in camp.critical_speeds()]
     assert any(abs(s - 46.99238) < 1e-4 for s in speeds), speeds
 

@@ -171,6 +171,19 @@ class _NoBar:
         pass
 
 
+def _in_kernel() -> bool:
+    """True inside a running Jupyter kernel (IPython's shell has a kernel), not merely when
+    ipykernel was imported (a test run imports it too)."""
+    import sys
+
+    ipython = sys.modules.get("IPython")
+    try:
+        shell = ipython.get_ipython() if ipython is not None else None
+    except Exception:  # noqa: BLE001 - an IPython without get_ipython: no kernel
+        shell = None
+    return getattr(shell, "kernel", None) is not None
+
+
 def _bar(total, progress):
     """A tqdm bar: with ``progress=True`` always; with None only where someone watches (a terminal's
     stderr, or a Jupyter kernel), never in front of a piped command's error line."""
@@ -178,7 +191,7 @@ def _bar(total, progress):
 
     if progress is False:
         return _NoBar()
-    if progress is None and "ipykernel" not in sys.modules:
+    if progress is None and not _in_kernel():
         try:
             watched = sys.stderr is not None and sys.stderr.isatty()
         except (AttributeError, ValueError):
