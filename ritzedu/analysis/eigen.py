@@ -24,7 +24,7 @@ from ..errors import AnalysisError
 from .whirl import WHIRL_THRESHOLD, classify, whirl_ratio
 
 __all__ = ["eigensolve", "half_spectrum", "log_decrement", "damping_ratio", "mode_whirl_ratio",
-           "eigenvalues", "roundoff_bound", "rigid_body_mask", "check_trust", "TRUST_LIMIT", "RIGID_STRAIN_FRACTION"]
+           "eigenvalues", "roundoff_bound", "rigid_body_mask", "check_trust", "restrained", "TRUST_LIMIT", "RIGID_STRAIN_FRACTION"]
 
 #: a cluster of repeated eigenvalues whose unit eigenvectors have a smallest singular value below
 #: this is (nearly) defective: its eigenvalue condition number is at least ~1/(sqrt(2) DEFECT_ANGLE)
@@ -140,6 +140,7 @@ def check_trust(system, speed, lam, vectors, limit=TRUST_LIMIT):
     """
     eps = np.finfo(float).eps
     lam = np.asarray(lam)
+    _check_conditioning(system, speed, lam, vectors, limit)
     live = np.abs(lam[~rigid_body_mask(system, speed, lam, vectors)])
     live = live[live > 2 * roundoff_bound(lam)]  # zero within round-off
     low = float(live.min()) if live.size else 0.0
@@ -169,6 +170,89 @@ def check_trust(system, speed, lam, vectors, limit=TRUST_LIMIT):
         raise AnalysisError(
             f"the eigen-solution at speed {float(speed):g} cannot be trusted: {why}, so round-off moves the "
             f"lowest modes (|lambda| = {low:.4g}) by about {worst:.1e} relatively (limit {limit:g}); {remedy}")
+
+
+def restrained(system, speed=0.0, rcond=1e-10) -> bool:
+    """Whether the rotor's supports and bearings hold every rigid-body motion, from the model
+    alone (never from K, whose conditioning is what :func:`check_trust` doubts).
+
+    The rigid motions of each plane are a translation and a tilt, v = a + b x, alpha = b (w = c
+    - d x, beta = d); a held displacement at an end removes what moves that end, a held rotation
+    the tilt; the bearings' stiffness k (2 x 2 per bearing, at ``speed``) acts on the displacements
+    at their stations. Restrained when the bearings' 4 x 4 stiffness on the motions the supports
+    leave free has no singular value below ``rcond`` times its largest.
+    """
+    from ..bases.base import holds_displacement, holds_rotation
+
+    rotor = system.rotor
+    motions = []  # (plane, a, b): v or w = a + b x
+    for p, plane in enumerate("yz"):
+        left, right = rotor.supports.plane(plane)
+        cons = []
+        for end, x in ((left, 0.0), (right, 1.0)):
+            if holds_displacement(end):
+                cons.append([1.0, x])
+            if holds_rotation(end):
+                cons.append([0.0, 1.0])
+        from scipy.linalg import null_space
+
+        free = null_space(np.array(cons)) if cons else np.eye(2)
+        motions += [(p, col[0], col[1]) for col in free.T]
+    if not motions:
+        return True
+    D = np.zeros((len(rotor.bearings), 2, len(motions)))
+    for i, b in enumerate(rotor.bearings):
+        for j, (p, a, slope) in enumerate(motions):
+            D[i, p, j] = a + slope * b.x
+    K = np.zeros((len(motions), len(motions)))
+    for i, model in enumerate(system.bearing_models):
+        k, _ = model.coefficients(float(speed))
+        K += D[i].T @ np.asarray(k, dtype=float) @ D[i]
+    s = np.linalg.svd(K, compute_uv=False)
+    return bool(s[0] > 0 and s[-1] > rcond * s[0])
+
+
+def _check_conditioning(system, speed, lam, vectors, limit):
+    """Raise AnalysisError when the eigensolver's own round-off swamps the lowest mode.
+
+    The solver computes each eigenvalue with an error of about :func:`roundoff_bound`,
+    2n eps max(max|lambda|, |B|), B the matrix it works on. A rotor that its bearings and
+    supports hold (:func:`restrained`) has no zero eigenvalue, so every computed one counts; a
+    free rotor's rigid-body modes (:func:`rigid_body_mask`) are left out. The lowest mode is
+    trusted when that error is below ``limit`` times its |lambda|. This sees every way the
+    matrices can span too many orders of magnitude for double precision: K nearly singular
+    against its largest entries (soft bearings under a stiff shaft; a shear penalty), so
+    that the solver must work on A itself (|A| ~ max|lambda|^2); a disk much heavier or a
+    cross-section much thinner than the rest.
+    """
+    bound = roundoff_bound(lam, system, speed)
+    held = restrained(system, speed)
+    mags = np.abs(lam) if held else np.abs(lam[~rigid_body_mask(system, speed, lam, vectors)])
+    mags = mags if held else mags[mags > 2 * bound]
+    if not mags.size:
+        return
+    low = float(mags.min())
+    with np.errstate(all="ignore"):
+        relative = float(np.float64(bound) / np.float64(low)) if low > 0 else np.inf
+    if not relative > limit:
+        return
+    rotor = system.rotor
+    heavy = max((d.mass_ratio for d in rotor.disks), default=0.0)
+    soft = min((float(np.abs(m.coefficients(float(speed))[0]).max()) for m in system.bearing_models), default=np.inf)
+    if heavy > 1e3:
+        cause = f"a disk of mass ratio {heavy:.3g} against the shaft's 1"
+        remedy = ("model the disk as the structure and the shaft as its attachment, or use fewer terms "
+                  "(the shaft's modes then span less)")
+    elif soft < 1e-2:
+        cause = f"bearings as soft as {soft:.3g} under a shaft whose stiffness is of order 1 and more"
+        remedy = "use fewer terms, or stiffer bearings (a rotor this soft on its bearings moves as a rigid body)"
+    else:
+        cause = f"{system.n} coordinates whose stiffest mode is {float(np.abs(lam).max()):.3g}"
+        remedy = "use fewer terms, or basis 'piecewise-legendre'"
+    raise AnalysisError(
+        f"the eigen-solution at speed {float(speed):g} cannot be trusted: the matrices span too many orders of "
+        f"magnitude ({cause}), so round-off ({bound:.2g}) moves the lowest mode (|lambda| = {low:.4g}) by about "
+        f"{relative:.1e} relatively (limit {limit:g}); {remedy}")
 
 
 #: a mode whose strain energy (shaft and bearings) is below this fraction of |lambda|^2 q^H M q

@@ -12,7 +12,7 @@ import numpy as np
 from ..bases import get_family
 from ..errors import BasisError, UsageError
 from ..results import DEFAULT_BASIS, DEFAULT_TERMS
-from . import added_mass, dissipation
+from . import added_mass, dissipation, shear_rigid
 from . import integrands as ig
 from .quadrature import composite_rule
 from .system import FIELDS, RitzSystem
@@ -100,7 +100,8 @@ def assemble(rotor, basis=DEFAULT_BASIS, terms: int = DEFAULT_TERMS, rotation_ba
     sl = {f: slice(offsets[i], offsets[i + 1]) for i, f in enumerate(FIELDS)}
     n = int(offsets[-1])
     M = np.zeros((n, n))
-    K = np.zeros((n, n))
+    K = np.zeros((n, n))  # bending
+    S = np.zeros((n, n))  # shear, kept apart: the shear-rigid form drops it (assembly/shear_rigid.py)
     G1 = np.zeros((n, n))
 
     # shaft integrals (Eqs. 9-13)
@@ -109,11 +110,15 @@ def assemble(rotor, basis=DEFAULT_BASIS, terms: int = DEFAULT_TERMS, rotation_ba
         phi, dphi = vals[rot]
         M[sl[disp], sl[disp]] = ig.translational_inertia(psi, w, prop.mass)
         M[sl[rot], sl[rot]] = ig.rotary_inertia(phi, w, prop.rotary)
-        K[sl[disp], sl[disp]] = ig.shear_displacement(dpsi, w, prop.shear)
-        K[sl[rot], sl[rot]] = ig.bending(dphi, w, prop.bending) + ig.shear_rotation(phi, w, prop.shear)
+        K[sl[rot], sl[rot]] = ig.bending(dphi, w, prop.bending)
+        S[sl[disp], sl[disp]] = ig.shear_displacement(dpsi, w, prop.shear)
+        S[sl[rot], sl[rot]] = ig.shear_rotation(phi, w, prop.shear)
         coupling = sign * ig.shear_coupling(dpsi, phi, w, prop.shear)
-        K[sl[disp], sl[rot]] = coupling
-        K[sl[rot], sl[disp]] = coupling.T
+        S[sl[disp], sl[rot]] = coupling
+        S[sl[rot], sl[disp]] = coupling.T
+    rigid = shear_rigid.applies(prop.shear, prop.bending)
+    if not rigid:
+        K = K + S
     Bbar = ig.polar_inertia(vals["alpha"][0], vals["beta"][0], w, prop.rotary)
 
     # disks (Eqs. 9-11): evaluate every basis at all disk stations at once
@@ -155,6 +160,8 @@ def assemble(rotor, basis=DEFAULT_BASIS, terms: int = DEFAULT_TERMS, rotation_ba
     if shaft.internal_damping:
         C_shaft += shaft.internal_damping * K
         ops = dissipation.strain_operators(vals, sl, n)
-        K_circ1 = dissipation.internal_circulatory(ops, w, prop.shear, shaft.internal_damping, prop.bending)
-    return RitzSystem(rotor=rotor, bases=bases, basis_names=names, M=M, K_shaft=K, C_shaft=C_shaft, G1=G1,
+        K_circ1 = dissipation.internal_circulatory(ops, w, 0.0 if rigid else prop.shear, shaft.internal_damping,
+                                                   prop.bending)
+    system = RitzSystem(rotor=rotor, bases=bases, basis_names=names, M=M, K_shaft=K, C_shaft=C_shaft, G1=G1,
                       K_circ1=K_circ1, nodes=x, weights=w, bearing_values=bearing_values, bearing_models=models)
+    return shear_rigid.reduce(system, 0.5 * (S + S.T)) if rigid else system

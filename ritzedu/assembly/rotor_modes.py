@@ -201,6 +201,12 @@ class FineModel:
         from .assemble import assemble
 
         system = assemble(rotor, "piecewise-legendre", n_fine)
+        if getattr(system, "shear", None) is not None:  # a ShearRigidSystem: alpha shares v's coordinates
+            from ..errors import BasisError
+
+            raise BasisError("basis family 'rotor-modes' builds on the Timoshenko form, which a shaft this stiff in "
+                             f"shear (kappa' >= {system.shear['kappa_min']:.3g}) cannot carry; use basis "
+                             "'piecewise-legendre' or 'legendre' (both have a shear-rigid form)")
         v, a, b = system.slices["v"], system.slices["alpha"], system.slices["beta"]
         plane = np.r_[np.arange(v.start, v.stop), np.arange(a.start, a.stop)]
         M = system.M[np.ix_(plane, plane)]
