@@ -24,7 +24,7 @@ from ..errors import AnalysisError
 from .whirl import WHIRL_THRESHOLD, classify, whirl_ratio
 
 __all__ = ["eigensolve", "half_spectrum", "log_decrement", "damping_ratio", "mode_whirl_ratio",
-           "eigenvalues", "roundoff_bound", "rigid_body_mask", "check_trust", "restrained", "TRUST_LIMIT", "RIGID_STRAIN_FRACTION"]
+           "eigenvalues", "roundoff_bound", "rigid_body_mask", "check_trust", "restrained", "rayleigh_eigenvalues", "TRUST_LIMIT", "RIGID_STRAIN_FRACTION"]
 
 #: a cluster of repeated eigenvalues whose unit eigenvectors have a smallest singular value below
 #: this is (nearly) defective: its eigenvalue condition number is at least ~1/(sqrt(2) DEFECT_ANGLE)
@@ -172,51 +172,60 @@ def check_trust(system, speed, lam, vectors, limit=TRUST_LIMIT):
             f"lowest modes (|lambda| = {low:.4g}) by about {worst:.1e} relatively (limit {limit:g}); {remedy}")
 
 
-def restrained(system, speed=0.0, rcond=1e-10) -> bool:
-    """Whether the rotor's supports and bearings hold every rigid-body motion, from the model
-    alone (never from K, whose conditioning is what :func:`check_trust` doubts).
+def restrained(system, speed=0.0) -> bool:
+    """Whether the rotor's supports and bearings hold every rigid-body motion, from the model alone
+    (:meth:`~ritzedu.assembly.RitzSystem.is_restrained`; never from K, whose conditioning is in doubt)."""
+    return system.is_restrained(speed)
 
-    The rigid motions of each plane are a translation and a tilt, v = a + b x, alpha = b (w = c
-    - d x, beta = d); a held displacement at an end removes what moves that end, a held rotation
-    the tilt; the bearings' stiffness k (2 x 2 per bearing, at ``speed``) acts on the displacements
-    at their stations. Restrained when the bearings' 4 x 4 stiffness on the motions the supports
-    leave free has no singular value below ``rcond`` times its largest.
+
+def _solver_error(system, speed, lam):
+    """n eps max(max|lambda|, |B~|): the eigensolver's round-off, B~ the matrix it works on
+    (:meth:`~ritzedu.assembly.RitzSystem.eigen_matrix`) balanced as LAPACK's ``geev`` does (a
+    diagonal similarity that equalises row and column norms, so that a stiff bearing kept in one
+    function does not count)."""
+    from scipy.linalg import matrix_balance
+
+    with np.errstate(all="ignore"):
+        B = system.eigen_matrix(speed)[0]
+        balanced = np.abs(matrix_balance(B, permute=True, separate=False)[0])
+    scale = max(float(np.abs(lam).max(initial=0.0)), float(balanced.sum(axis=0).max()),
+                float(balanced.sum(axis=1).max()))
+    return np.asarray(lam).size * np.finfo(float).eps * scale
+
+
+#: how many of the lowest modes the Rayleigh check of :func:`_check_conditioning` looks at
+RAYLEIGH_MODES = 4
+
+
+def rayleigh_eigenvalues(system, speed, lam, vectors):
+    """The eigenvalue each computed mode's own vector gives: the root nearest ``lam`` of
+    m l^2 + (c + g) l + k = 0, with m = q^H M q, c + g = q^H (C + G) q, k = q^H K q (Eq. 16), q the
+    displacement part of the right eigenvector. Shape of ``lam``.
+
+    For an exact eigenpair it is lambda itself (q^H (lambda^2 M + lambda (C + G) + K) q = 0); the
+    quadratic forms are computed from the matrices as assembled, with the round-off of their
+    entries only, so a vector that the solver got wrong (a shear penalty or a stiff shaft on soft
+    bearings, where the solver's error is spread over every function) gives another value.
     """
-    from ..bases.base import holds_displacement, holds_rotation
-
-    rotor = system.rotor
-    motions = []  # (plane, a, b): v or w = a + b x
-    for p, plane in enumerate("yz"):
-        left, right = rotor.supports.plane(plane)
-        cons = []
-        for end, x in ((left, 0.0), (right, 1.0)):
-            if holds_displacement(end):
-                cons.append([1.0, x])
-            if holds_rotation(end):
-                cons.append([0.0, 1.0])
-        from scipy.linalg import null_space
-
-        free = null_space(np.array(cons)) if cons else np.eye(2)
-        motions += [(p, col[0], col[1]) for col in free.T]
-    if not motions:
-        return True
-    D = np.zeros((len(rotor.bearings), 2, len(motions)))
-    for i, b in enumerate(rotor.bearings):
-        for j, (p, a, slope) in enumerate(motions):
-            D[i, p, j] = a + slope * b.x
-    K = np.zeros((len(motions), len(motions)))
-    for i, model in enumerate(system.bearing_models):
-        k, _ = model.coefficients(float(speed))
-        K += D[i].T @ np.asarray(k, dtype=float) @ D[i]
-    s = np.linalg.svd(K, compute_uv=False)
-    return bool(s[0] > 0 and s[-1] > rcond * s[0])
+    n = system.n
+    q = vectors[:n]
+    M, C, G, K = system.matrices(speed)
+    m = np.sum(q.conj() * real_matmul(M, q), axis=0)
+    c = np.sum(q.conj() * real_matmul(C + G, q), axis=0)
+    k = np.sum(q.conj() * real_matmul(K, q), axis=0)
+    with np.errstate(all="ignore"):
+        disc = np.sqrt(c * c - 4 * m * k + 0j)
+        roots = np.stack([(-c + disc) / (2 * m), (-c - disc) / (2 * m)])
+    pick = np.argmin(np.abs(roots - np.asarray(lam)[None, :]), axis=0)
+    return roots[pick, np.arange(roots.shape[1])]
 
 
 def _check_conditioning(system, speed, lam, vectors, limit):
     """Raise AnalysisError when the eigensolver's own round-off swamps the lowest mode.
 
-    The solver computes each eigenvalue with an error of about :func:`roundoff_bound`,
-    2n eps max(max|lambda|, |B|), B the matrix it works on. A rotor that its bearings and
+    Two estimates: the solver's round-off (:func:`_solver_error`), and, for the lowest
+    RAYLEIGH_MODES modes, how far each computed eigenvalue is from the one its own vector gives
+    (:func:`rayleigh_eigenvalues`), which sees the errors that no norm of B shows. A rotor that its bearings and
     supports hold (:func:`restrained`) has no zero eigenvalue, so every computed one counts; a
     free rotor's rigid-body modes (:func:`rigid_body_mask`) are left out. The lowest mode is
     trusted when that error is below ``limit`` times its |lambda|. This sees every way the
@@ -225,24 +234,37 @@ def _check_conditioning(system, speed, lam, vectors, limit):
     that the solver must work on A itself (|A| ~ max|lambda|^2); a disk much heavier or a
     cross-section much thinner than the rest.
     """
-    bound = roundoff_bound(lam, system, speed)
+    bound = _solver_error(system, speed, lam)
     held = restrained(system, speed)
-    mags = np.abs(lam) if held else np.abs(lam[~rigid_body_mask(system, speed, lam, vectors)])
-    mags = mags if held else mags[mags > 2 * bound]
-    if not mags.size:
+    live = np.ones(np.shape(lam), dtype=bool) if held else ~rigid_body_mask(system, speed, lam, vectors)
+    if not held:
+        live &= np.abs(lam) > 2 * bound
+    if not np.any(live):
         return
+    mags = np.abs(lam[live])
     low = float(mags.min())
+    lowest = np.flatnonzero(live)[np.argsort(mags)[:RAYLEIGH_MODES]]
     with np.errstate(all="ignore"):
         relative = float(np.float64(bound) / np.float64(low)) if low > 0 else np.inf
+        own = rayleigh_eigenvalues(system, speed, lam[lowest], vectors[:, lowest])
+        gap = np.abs(own - lam[lowest]) / np.abs(lam[lowest])
+        worst = float(np.max(gap)) if np.all(np.isfinite(gap)) else np.inf
+        if worst > relative:
+            relative, bound = worst, float(np.max(np.abs(own - lam[lowest])))
     if not relative > limit:
         return
     rotor = system.rotor
+    shear = float(getattr(rotor.shaft, "kappa_prime", 0.0))
     heavy = max((d.mass_ratio for d in rotor.disks), default=0.0)
     soft = min((float(np.abs(m.coefficients(float(speed))[0]).max()) for m in system.bearing_models), default=np.inf)
     if heavy > 1e3:
         cause = f"a disk of mass ratio {heavy:.3g} against the shaft's 1"
         remedy = ("model the disk as the structure and the shaft as its attachment, or use fewer terms "
                   "(the shaft's modes then span less)")
+    elif shear >= 1e4 and getattr(system, "shear", None) is None:
+        cause = f"a shear stiffness kappa' = {shear:.3g}, a penalty that size against the bending's 1"
+        remedy = ("use fewer terms (from kappa' = 1e7 the shaft takes its shear-rigid, Euler-Bernoulli form, "
+                  "where no penalty is left)")
     elif soft < 1e-2:
         cause = f"bearings as soft as {soft:.3g} under a shaft whose stiffness is of order 1 and more"
         remedy = "use fewer terms, or stiffer bearings (a rotor this soft on its bearings moves as a rigid body)"

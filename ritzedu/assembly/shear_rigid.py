@@ -2,7 +2,7 @@
 shear-rigid limit").
 
 The shaft's stiffness is K = K_bend + S (Eqs. 13, 20), S the shear part, of order kappa'. For a
-shaft very stiff in shear (kappa' of 1e8 and more) S is a penalty that holds the shear strains
+shaft very stiff in shear (kappa' of 1e7 and more) S is a penalty that holds the shear strains
 v' - alpha and w' + beta (Eq. 4) at zero: its eigenvalues span kappa'/(r^2/4) against the O(1)
 of the bending modes, and double precision loses the low modes in round-off (kappa' = 1e12 on
 soft bearings turns 7 critical speeds into 64). In the limit the model is the Euler-Bernoulli
@@ -36,11 +36,12 @@ from .system import FIELDS, RitzSystem, system_field
 
 __all__ = ["SHEAR_RIGID_KAPPA", "applies", "shear_free_map", "reduce", "ShearRigidSystem"]
 
-#: smallest s(x)/e(x) (kappa' for a uniform shaft) from which the shear-rigid form is used. The
-#: shear correction of a mode of wavenumber k is of relative order k^2/kappa' (1e-7 for the
-#: lowest bending modes at 1e8); the Timoshenko form's round-off grows like eps kappa' N^4
-#: (measured in tests/test_shear_rigid.py)
-SHEAR_RIGID_KAPPA = 1e8
+#: smallest s(x)/e(x) (kappa' for a uniform shaft) from which the shear-rigid form is used. What it
+#: drops is the shear correction, of relative order k^2/kappa' for a mode of wavenumber k: on the
+#: soft-bearing rotor of tests/test_shear_rigid.py the Timoshenko form's critical speeds (up to 40)
+#: differ from the shear-rigid ones by 1.09e1/kappa' (1.1e-6 at 1e7). The Timoshenko form's
+#: round-off grows like eps kappa' N^4: at 1e7 and N = 40 it is refused by check_trust
+SHEAR_RIGID_KAPPA = 1e7
 #: relative size (against S_dd) of the shear energy left over that still counts as none
 NULL_TOL = 1e-9
 

@@ -64,6 +64,44 @@ class StateSpace:
             self._cache[key] = bool(s[-1] <= rcond * s[0]) if s[0] > 0 else True
         return self._cache[key]
 
+    def is_restrained(self, speed: float = 0.0, rcond: float = 1e-10) -> bool:
+        """Whether the rotor's supports and bearings hold every rigid-body motion, from the model
+        alone (never from K: a stiff shaft on soft bearings makes K singular to working precision,
+        and :meth:`has_rigid_body_freedom` says so, although the rotor is held).
+
+        The rigid motions of each plane are a translation and a tilt, v = a + b x (w likewise); a
+        held displacement at an end removes what moves that end, a held rotation the tilt; the
+        bearings' stiffness k (2 x 2 per bearing, at ``speed``) acts on the displacements at their
+        stations. Restrained when the bearings' stiffness on the motions the supports leave free
+        has no singular value below ``rcond`` times its largest.
+        """
+        from scipy.linalg import null_space
+
+        from ..bases.base import holds_displacement, holds_rotation
+
+        rotor = self.rotor
+        motions = []  # (plane index, a, b): the displacement a + b x
+        for p, plane in enumerate("yz"):
+            cons = []
+            for end, x in zip(rotor.supports.plane(plane), (0.0, 1.0)):
+                if holds_displacement(end):
+                    cons.append([1.0, x])
+                if holds_rotation(end):
+                    cons.append([0.0, 1.0])
+            free = null_space(np.array(cons)) if cons else np.eye(2)
+            motions += [(p, col[0], col[1]) for col in free.T]
+        if not motions:
+            return True
+        K = np.zeros((len(motions), len(motions)))
+        for b, model in zip(rotor.bearings, self.bearing_models):
+            D = np.zeros((2, len(motions)))
+            for j, (p, a, slope) in enumerate(motions):
+                D[p, j] = a + slope * b.x
+            k, _ = model.coefficients(float(speed))
+            K += D.T @ np.asarray(k, dtype=float) @ D
+        s = np.linalg.svd(K, compute_uv=False)
+        return bool(s[0] > 0 and s[-1] > rcond * s[0])
+
     def state_matrices(self, speed: float = 0.0, form: str = "auto"):
         """``(S, R)`` of S X_t - R X = F, X = [q; q_t] (Eqs. 23-26).
 
@@ -145,7 +183,10 @@ class StateSpace:
         and left ones y = blockdiag(M Phi0 omega0, M Phi0) y'; None when B is A itself.
         """
         self.require_finite(speed)
-        scaling = None if self.has_rigid_body_freedom(speed) else self.modal_scaling()
+        # a held rotor whose K is singular to working precision (a stiff shaft on soft bearings) still
+        # takes the scaled form when sym(K) is positive definite beyond eigh's round-off
+        free = self.has_rigid_body_freedom(speed) and not self.is_restrained(speed)
+        scaling = None if free else self.modal_scaling()
         if scaling is None:
             return self.state_matrix(speed), None
         phi, omega = scaling
