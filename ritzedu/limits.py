@@ -15,7 +15,9 @@ __all__ = ["MAX_SPEED", "MAX_KAPPA_PRIME", "MAX_RADIUS", "MAX_EXTERNAL_DAMPING",
 
 #: largest spin speed Omega (units of 1/tau) of any analysis; the lee2002 critical speeds lie below 50
 MAX_SPEED = 1e6
-#: largest shear stiffness kappa' = kappa G A L^2/(E I) (Eq. 5); a slender steel shaft has ~1e3 to 1e6
+#: largest shear stiffness kappa' = kappa G A L^2/(E I) (Eq. 5); a slender steel shaft has ~1e3 to 1e6.
+#: From 1e7 the assembly takes the shaft's shear-rigid form (ritzedu.assembly.shear_rigid), where the
+#: value no longer enters the matrices
 MAX_KAPPA_PRIME = 1e12
 #: largest shaft radius r = 2 sqrt(I/A)/L: beyond 1 the "shaft" is shorter than it is thick
 MAX_RADIUS = 1.0

@@ -136,7 +136,10 @@ def check_trust(system, speed, lam, vectors, limit=TRUST_LIMIT):
     refused with the remedy: a family whose functions keep the bearing in one of them
     (``piecewise-legendre``, bearing at a vertex) or a geometric support instead of a
     rigid bearing; damping of a physical size. Rigid-body modes and eigenvalues that are zero
-    within round-off (:func:`roundoff_bound`) are left out of lambda_1.
+    within round-off (:func:`roundoff_bound`) are left out of lambda_1. First, the matrices as
+    a whole (:func:`_check_conditioning`): the solver's round-off and the gap between each of the
+    lowest eigenvalues and the one its own vector gives (theory: docs/theory/matrices.md, "The
+    shear-rigid limit").
     """
     eps = np.finfo(float).eps
     lam = np.asarray(lam)

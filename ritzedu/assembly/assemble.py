@@ -66,6 +66,12 @@ def assemble(rotor, basis=DEFAULT_BASIS, terms: int = DEFAULT_TERMS, rotation_ba
     enough points per segment to integrate every product exactly (polynomials; two more for a
     tapered section's properties) or to round-off (transcendental functions). A shaft of
     sections enters through its properties along x (theory: docs/theory/sections.md).
+
+    A shaft stiff in shear (min s(x)/e(x) >= 1e7, kappa' for a uniform shaft) gives its
+    shear-rigid, Euler-Bernoulli form (alpha = v', beta = -w'), a
+    :class:`~ritzedu.assembly.shear_rigid.ShearRigidSystem`: the shear penalty of order kappa'
+    would drown the low modes in round-off (theory: docs/theory/matrices.md, "The shear-rigid
+    limit"). Raises :class:`~ritzedu.errors.BasisError` for a family that cannot carry it.
     """
     from .._validate import check_keywords
     from ..model import Rotor
