@@ -228,3 +228,19 @@ def test_sweep_every_case_agrees_with_the_references_or_is_refused(change):
             got = _lowest(system)
             if got is not None:
                 assert np.allclose(got, ref, rtol=5e-2), (basis, n, got, ref)
+
+
+def test_sensitivity_of_the_shear_rigid_form_matches_a_finite_difference():
+    """dOmega_1/dk_yy of bearing 0 (re-assembled matrices) against a central difference of the
+    critical speed itself (h = 1e-4): 0.0628485 both."""
+    from ritzedu.model.edit import with_parameter
+
+    rotor = soft_rotor()
+    result = rz.critical_speed_sensitivity(rz.assemble(rotor, "legendre", 12), ["bearings[0].kyy"], max_speed=0.5)
+
+    def first(k):
+        system = rz.assemble(with_parameter(rotor, "bearings[0].kyy", k), "legendre", 12)
+        return critical(system, 0.5, 11)[0]
+
+    h = 1e-4
+    assert np.isclose(np.ravel(result.derivatives)[0], (first(KYY + h) - first(KYY - h)) / (2 * h), rtol=1e-5)

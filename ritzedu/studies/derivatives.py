@@ -330,9 +330,19 @@ def matrix_derivative(system, path: str) -> MatrixDerivative:
     value = check_path(system.rotor, path)
     part, index, name = parse_path(path)
     out = None
-    if part == "sections" or (part == "shaft" and name in ("kappa_prime", "radius")
-                              and system.rotor.shaft.is_stepped):
-        pass  # a section's parameter enters through the properties along x: the re-assembled matrices
+    shear = getattr(system, "shear", None)  # a ShearRigidSystem (ritzedu.assembly.shear_rigid)
+    if shear is not None and not shear["nested"]:
+        from ..errors import AnalysisError
+
+        raise AnalysisError(
+            f"sensitivities of the shear-rigid form of {system.basis_names['v']!r} are not available: its "
+            "coordinates are combinations found anew at each assembly; use basis 'legendre' (free ends) or "
+            "'eb-modes', whose shear-rigid forms keep every function")
+    if shear is not None or part == "sections" or (part == "shaft" and name in ("kappa_prime", "radius")
+                                                   and system.rotor.shaft.is_stepped):
+        # a section's parameter enters through the properties along x, and the shear-rigid form
+        # through its projection: the re-assembled matrices
+        pass
     elif not _basis_depends(system, path, value):
         if part == "shaft":
             out = _shaft(system, name, value)
