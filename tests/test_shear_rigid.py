@@ -244,3 +244,21 @@ def test_sensitivity_of_the_shear_rigid_form_matches_a_finite_difference():
 
     h = 1e-4
     assert np.isclose(np.ravel(result.derivatives)[0], (first(KYY + h) - first(KYY - h)) / (2 * h), rtol=1e-5)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("mu", [1e2, 1e4])
+def test_estimate_bounds_the_error_on_a_heavy_disk_rotor(mu):
+    """lee2002 with a disk of mass ratio 100 and 1e4 (about 200 and 20000 times its own): ``critical --estimate`` (legendre
+    and free-free-eb, N = 30) against piecewise-legendre at N = 40 (which agrees with the FE
+    reference to 4e-6, issue 21). Measured: the true errors are 1.5e-6 to 0.22 (free-free-eb's
+    fifth, at 47.9), the estimates 1.7 to 3.1 times larger, never below."""
+    from ritzedu.convergence.estimate import critical_speeds_with_errors
+    from ritzedu.model.edit import with_parameter
+
+    rotor = with_parameter(rz.load("lee2002"), "disks[0].mass_ratio", mu)
+    ref = critical(rz.assemble(rotor, "piecewise-legendre", 40), 50.0, 51)
+    for basis in ("legendre", "free-free-eb"):
+        for e in critical_speeds_with_errors(rotor, basis, 30, max_speed=50.0, count=51):
+            true = np.min(np.abs(ref - e.speed))
+            assert e.error >= true, (basis, e.speed, e.error, true)
