@@ -128,15 +128,17 @@ def test_stepped_shaft_takes_the_shear_rigid_form_only_when_every_section_is_sti
 
 def test_families_that_cannot_carry_the_limit_are_refused_with_the_remedy():
     """timoshenko's own modes degenerate at kappa' = 1e12 (two displacement functions coincide:
-    smallest singular value 1e-11 of the sampled functions): one line naming the cause and the
-    families that work."""
+    smallest singular value 1e-11 of the sampled functions); free-free-eb locks. One line naming
+    the cause and the families that work."""
     with pytest.raises(rz.errors.BasisError, match="linearly dependent.*eb-modes"):
         rz.assemble(soft_rotor(), "timoshenko", 30)
+    # free-free-eb locks: 22 of 30 functions left, its seventh critical speed 6.6 % off (42.17, not 39.55)
+    with pytest.raises(rz.errors.BasisError, match="only 22 of its 30 v functions.*legendre"):
+        rz.assemble(soft_rotor(), "free-free-eb", 30)
 
 
-@pytest.mark.slow
 def test_rotor_modes_on_a_shear_rigid_shaft_is_refused_with_the_remedy():
-    """rotor-modes builds its functions on the Timoshenko form of a fine piecewise model (40 s here)."""
+    """rotor-modes builds its functions on the Timoshenko form of a fine piecewise model."""
     with pytest.raises(rz.errors.BasisError, match="rotor-modes.*piecewise-legendre"):
         rz.assemble(soft_rotor(), "rotor-modes", 10)
 

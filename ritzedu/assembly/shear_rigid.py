@@ -20,9 +20,10 @@ one, alpha = v', beta = -w'. This module builds it without ever forming S + K_be
   the Timoshenko model to its shear-free subspace, which is its kappa' -> infinity limit), and
   the bases become psi Z for v and phi D Z for alpha (the same coordinates c: alpha = v').
 
-A family whose rotation series holds none of its displacement slopes (``free-free-eb``: the
-slope of a beam mode is no beam mode) has only the rigid-body motions left: it *locks*, and is
-refused with the remedy, like a family that keeps fewer than half its functions.
+A family whose rotation series does not hold its displacement slopes (``free-free-eb``: the
+slope of a beam mode is no beam mode; 22 of 30 functions are left, and the seventh critical
+speed of the soft-bearing rotor of tests/test_shear_rigid.py is 6.6 % off at N = 30) *locks*:
+a family that loses more functions than one per breakpoint, plus one, is refused with the remedy.
 """
 
 from __future__ import annotations
@@ -133,8 +134,8 @@ def reduce(system: RitzSystem, S) -> ShearRigidSystem:
     """The shear-rigid form of ``system`` (assembled with its bending stiffness only; ``S`` its
     shear matrix): every matrix projected on the shear-free coordinates (module docstring).
 
-    Raises :class:`~ritzedu.errors.BasisError` when the family locks (fewer than half its
-    displacement functions are left) or its displacement functions are linearly dependent.
+    Raises :class:`~ritzedu.errors.BasisError` when the family locks (it loses more functions than
+    one per breakpoint, plus one) or its displacement functions are linearly dependent.
     """
     sl = system.slices
     n = system.n
@@ -154,7 +155,9 @@ def reduce(system: RitzSystem, S) -> ShearRigidSystem:
         bases[rot] = _combined(system.bases[rot], D @ Z, False, f"slope of {disp}, ")
     family = system.basis_names["v"]
     for (disp, _), k, total in zip((("v", "alpha"), ("w", "beta")), kept, of):
-        if 2 * k < total:
+        # a C0 family loses one function per breakpoint (the slope must not jump there), a
+        # polynomial family with held ends at most one (its last slope's degree); more is locking
+        if total - k > len(system.bases[disp].breakpoints) + 1:
             raise BasisError(
                 f"basis family {family!r} cannot represent a shear-rigid shaft: only {k} of its {total} {disp} "
                 "functions have slopes that its rotation functions hold, so the shear penalty (kappa' >= "
