@@ -264,3 +264,14 @@ def test_estimate_bounds_the_error_on_a_heavy_disk_rotor(mu):
         for e in critical_speeds_with_errors(rotor, basis, 30, max_speed=50.0, count=51):
             true = np.min(np.abs(ref - e.speed))
             assert e.error >= true, (basis, e.speed, e.error, true)
+
+
+@pytest.mark.parametrize("ends, exact", [(("clamped", "free"), 1.8751040687 ** 2), (("pinned", "pinned"), np.pi ** 2),
+                                         (("clamped", "clamped"), 4.7300407449 ** 2)])
+@pytest.mark.parametrize("basis", ["legendre", "piecewise-legendre", "eb-modes"])
+def test_shear_rigid_beams_have_the_euler_bernoulli_frequencies(basis, ends, exact):
+    """Closed form: the first Euler-Bernoulli frequency (beta_1 L)^2 of a slender shaft (kappa' = 1e12,
+    r = 1e-4) with geometric ends; the held slopes cost the polynomial families one function each."""
+    rotor = rz.Rotor(rz.Shaft(1e12, 1e-4), supports=rz.Supports(*ends))
+    first = np.sort(rz.modal(rz.assemble(rotor, basis, 12), speed=0.0).frequencies)[0]
+    assert first == pytest.approx(exact, rel=1e-7)

@@ -23,7 +23,8 @@ one, alpha = v', beta = -w'. This module builds it without ever forming S + K_be
 A family whose rotation series does not hold its displacement slopes (``free-free-eb``: the
 slope of a beam mode is no beam mode; 22 of 30 functions are left, and the seventh critical
 speed of the soft-bearing rotor of tests/test_shear_rigid.py is 6.6 % off at N = 30) *locks*:
-a family that loses more functions than one per breakpoint, plus one, is refused with the remedy.
+a family that loses more functions than one per breakpoint and per end holding the rotation,
+plus one, is refused with the remedy.
 """
 
 from __future__ import annotations
@@ -135,7 +136,8 @@ def reduce(system: RitzSystem, S) -> ShearRigidSystem:
     shear matrix): every matrix projected on the shear-free coordinates (module docstring).
 
     Raises :class:`~ritzedu.errors.BasisError` when the family locks (it loses more functions than
-    one per breakpoint, plus one) or its displacement functions are linearly dependent.
+    one per breakpoint and per end holding the rotation, plus one) or its displacement functions
+    are linearly dependent.
     """
     sl = system.slices
     n = system.n
@@ -154,10 +156,14 @@ def reduce(system: RitzSystem, S) -> ShearRigidSystem:
         bases[disp] = _combined(system.bases[disp], Z, flat, "")
         bases[rot] = _combined(system.bases[rot], D @ Z, False, f"slope of {disp}, ")
     family = system.basis_names["v"]
-    for (disp, _), k, total in zip((("v", "alpha"), ("w", "beta")), kept, of):
-        # a C0 family loses one function per breakpoint (the slope must not jump there), a
-        # polynomial family with held ends at most one (its last slope's degree); more is locking
-        if total - k > len(system.bases[disp].breakpoints) + 1:
+    from ..bases.base import holds_rotation
+
+    for (disp, _), plane, k, total in zip((("v", "alpha"), ("w", "beta")), "yz", kept, of):
+        # the limit may cost one function per breakpoint (a C0 family's slope must not jump there),
+        # one per end that holds the rotation (the slope must vanish there), and one more (the last
+        # slope of a polynomial series with held ends); more is locking
+        held = sum(holds_rotation(end) for end in system.rotor.supports.plane(plane))
+        if total - k > len(system.bases[disp].breakpoints) + held + 1:
             raise BasisError(
                 f"basis family {family!r} cannot represent a shear-rigid shaft: only {k} of its {total} {disp} "
                 "functions have slopes that its rotation functions hold, so the shear penalty (kappa' >= "
