@@ -275,3 +275,25 @@ def test_shear_rigid_beams_have_the_euler_bernoulli_frequencies(basis, ends, exa
     rotor = rz.Rotor(rz.Shaft(1e12, 1e-4), supports=rz.Supports(*ends))
     first = np.sort(rz.modal(rz.assemble(rotor, basis, 12), speed=0.0).frequencies)[0]
     assert first == pytest.approx(exact, rel=1e-7)
+
+
+def test_a_stepped_shaft_stiff_in_shear_takes_the_shear_rigid_form_and_agrees_with_fe():
+    """Stepped shaft (diameters 0.04, 0.06, 0.04 of L; layer shear kappa G/E = 1e5, so s/e >= 1e7
+    in every section) on soft bearings: legendre and piecewise-legendre in the shear-rigid form
+    against the FE reference (60 elements; 120 moves them by 3e-7) on the four lowest whirl
+    frequencies at speed 1: piecewise-legendre (21 of 24 functions, C1 at its three interior
+    vertices) to 1e-6 (measured 1e-8), legendre to 3e-4 (measured 1.6e-4: a global polynomial
+    converges algebraically across the steps, where the curvature jumps)."""
+    from ritzedu.model.sections import Layer, Section
+
+    sections = [Section(length, (Layer((d, d), shear=1e5),)) for length, d in ((0.3, 0.04), (0.4, 0.06), (0.3, 0.04))]
+    shaft = Shaft.stepped(sections)
+    params = {"kyy": 0.5, "kzz": 0.8, "cyy": 0.005, "czz": 0.005}
+    rotor = Rotor(shaft, disks=(Disk(1.0, MU, RL, RT),),
+                  bearings=(Bearing(0.0, "linear", params), Bearing(0.6, "linear", params)), name="stepped")
+    fe = np.sort(rz.modal(assemble_fem(rotor, 60), speed=1.0).frequencies)[:4]
+    for basis, tol in (("legendre", 3e-4), ("piecewise-legendre", 1e-6)):
+        system = rz.assemble(rotor, basis, 24)
+        assert system.shear is not None and system.shear["kappa_min"] >= 1e7
+        got = np.sort(rz.modal(system, speed=1.0).frequencies)[:4]
+        assert np.allclose(got, fe, rtol=tol), (basis, got, fe)
