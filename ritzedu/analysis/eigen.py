@@ -24,7 +24,7 @@ from ..errors import AnalysisError
 from .whirl import WHIRL_THRESHOLD, classify, whirl_ratio
 
 __all__ = ["eigensolve", "half_spectrum", "log_decrement", "damping_ratio", "mode_whirl_ratio",
-           "eigenvalues", "roundoff_bound", "rigid_body_mask", "check_trust", "TRUST_LIMIT", "RIGID_STRAIN_FRACTION"]
+           "eigenvalues", "roundoff_bound", "rigid_body_mask", "check_trust", "restrained", "rayleigh_eigenvalues", "TRUST_LIMIT", "RIGID_STRAIN_FRACTION"]
 
 #: a cluster of repeated eigenvalues whose unit eigenvectors have a smallest singular value below
 #: this is (nearly) defective: its eigenvalue condition number is at least ~1/(sqrt(2) DEFECT_ANGLE)
@@ -136,10 +136,14 @@ def check_trust(system, speed, lam, vectors, limit=TRUST_LIMIT):
     refused with the remedy: a family whose functions keep the bearing in one of them
     (``piecewise-legendre``, bearing at a vertex) or a geometric support instead of a
     rigid bearing; damping of a physical size. Rigid-body modes and eigenvalues that are zero
-    within round-off (:func:`roundoff_bound`) are left out of lambda_1.
+    within round-off (:func:`roundoff_bound`) are left out of lambda_1. First, the matrices as
+    a whole (:func:`_check_conditioning`): the solver's round-off and the gap between each of the
+    lowest eigenvalues and the one its own vector gives (theory: docs/theory/matrices.md, "The
+    shear-rigid limit").
     """
     eps = np.finfo(float).eps
     lam = np.asarray(lam)
+    _check_conditioning(system, speed, lam, vectors, limit)
     live = np.abs(lam[~rigid_body_mask(system, speed, lam, vectors)])
     live = live[live > 2 * roundoff_bound(lam)]  # zero within round-off
     low = float(live.min()) if live.size else 0.0
@@ -171,6 +175,111 @@ def check_trust(system, speed, lam, vectors, limit=TRUST_LIMIT):
         raise AnalysisError(
             f"the eigen-solution at speed {float(speed):g} cannot be trusted: {why}, so round-off moves the "
             f"lowest modes (|lambda| = {low:.4g}) by about {worst:.1e} relatively (limit {limit:g}); {remedy}")
+
+
+def restrained(system, speed=0.0) -> bool:
+    """Whether the rotor's supports and bearings hold every rigid-body motion, from the model alone
+    (:meth:`~ritzedu.assembly.RitzSystem.is_restrained`; never from K, whose conditioning is in doubt)."""
+    return system.is_restrained(speed)
+
+
+def _solver_error(system, speed, lam):
+    """n eps max(max|lambda|, |B~|): the eigensolver's round-off, B~ the matrix it works on
+    (:meth:`~ritzedu.assembly.RitzSystem.eigen_matrix`) balanced as LAPACK's ``geev`` does (a
+    diagonal similarity that equalises row and column norms, so that a stiff bearing kept in one
+    function does not count)."""
+    from scipy.linalg import matrix_balance
+
+    with np.errstate(all="ignore"):
+        B = system.eigen_matrix(speed)[0]
+        balanced = np.abs(matrix_balance(B, permute=True, separate=False)[0])
+    scale = max(float(np.abs(lam).max(initial=0.0)), float(balanced.sum(axis=0).max()),
+                float(balanced.sum(axis=1).max()))
+    return np.asarray(lam).size * np.finfo(float).eps * scale
+
+
+#: how many of the lowest modes the Rayleigh check of :func:`_check_conditioning` looks at
+RAYLEIGH_MODES = 4
+
+
+def rayleigh_eigenvalues(system, speed, lam, vectors):
+    """The eigenvalue each computed mode's own vector gives: the root nearest ``lam`` of
+    m l^2 + (c + g) l + k = 0, with m = q^H M q, c + g = q^H (C + G) q, k = q^H K q (Eq. 16), q the
+    displacement part of the right eigenvector. Shape of ``lam``.
+
+    For an exact eigenpair it is lambda itself (q^H (lambda^2 M + lambda (C + G) + K) q = 0); the
+    quadratic forms are computed from the matrices as assembled, with the round-off of their
+    entries only, so a vector that the solver got wrong (a shear penalty or a stiff shaft on soft
+    bearings, where the solver's error is spread over every function) gives another value.
+    """
+    n = system.n
+    q = vectors[:n]
+    M, C, G, K = system.matrices(speed)
+    m = np.sum(q.conj() * real_matmul(M, q), axis=0)
+    c = np.sum(q.conj() * real_matmul(C + G, q), axis=0)
+    k = np.sum(q.conj() * real_matmul(K, q), axis=0)
+    with np.errstate(all="ignore"):
+        disc = np.sqrt(c * c - 4 * m * k + 0j)
+        roots = np.stack([(-c + disc) / (2 * m), (-c - disc) / (2 * m)])
+    pick = np.argmin(np.abs(roots - np.asarray(lam)[None, :]), axis=0)
+    return roots[pick, np.arange(roots.shape[1])]
+
+
+def _check_conditioning(system, speed, lam, vectors, limit):
+    """Raise AnalysisError when the eigensolver's own round-off swamps the lowest mode.
+
+    Two estimates: the solver's round-off (:func:`_solver_error`), and, for the lowest
+    RAYLEIGH_MODES modes, how far each computed eigenvalue is from the one its own vector gives
+    (:func:`rayleigh_eigenvalues`), which sees the errors that no norm of B shows. A rotor that its bearings and
+    supports hold (:func:`restrained`) has no zero eigenvalue, so every computed one counts; a
+    free rotor's rigid-body modes (:func:`rigid_body_mask`) are left out. The lowest mode is
+    trusted when that error is below ``limit`` times its |lambda|. This sees every way the
+    matrices can span too many orders of magnitude for double precision: K nearly singular
+    against its largest entries (soft bearings under a stiff shaft; a shear penalty), so
+    that the solver must work on A itself (|A| ~ max|lambda|^2); a disk much heavier or a
+    cross-section much thinner than the rest.
+    """
+    bound = _solver_error(system, speed, lam)
+    held = restrained(system, speed)
+    live = np.ones(np.shape(lam), dtype=bool) if held else ~rigid_body_mask(system, speed, lam, vectors)
+    if not held:
+        live &= np.abs(lam) > 2 * bound
+    if not np.any(live):
+        return
+    mags = np.abs(lam[live])
+    low = float(mags.min())
+    lowest = np.flatnonzero(live)[np.argsort(mags)[:RAYLEIGH_MODES]]
+    with np.errstate(all="ignore"):
+        relative = float(np.float64(bound) / np.float64(low)) if low > 0 else np.inf
+        own = rayleigh_eigenvalues(system, speed, lam[lowest], vectors[:, lowest])
+        gap = np.abs(own - lam[lowest]) / np.abs(lam[lowest])
+        worst = float(np.max(gap)) if np.all(np.isfinite(gap)) else np.inf
+        if worst > relative:
+            relative, bound = worst, float(np.max(np.abs(own - lam[lowest])))
+    if not relative > limit:
+        return
+    rotor = system.rotor
+    shear = float(getattr(rotor.shaft, "kappa_prime", 0.0))
+    heavy = max((d.mass_ratio for d in rotor.disks), default=0.0)
+    soft = min((float(np.abs(m.coefficients(float(speed))[0]).max()) for m in system.bearing_models), default=np.inf)
+    if heavy > 1e3:
+        cause = f"a disk of mass ratio {heavy:.3g} against the shaft's 1"
+        remedy = ("model the disk as the structure and the shaft as its attachment, or use fewer terms "
+                  "(the shaft's modes then span less)")
+    elif shear >= 1e4 and getattr(system, "shear", None) is None:
+        cause = f"a shear stiffness kappa' = {shear:.3g}, a penalty that size against the bending's 1"
+        remedy = ("use fewer terms (from kappa' = 1e7 the shaft takes its shear-rigid, Euler-Bernoulli form, "
+                  "where no penalty is left)")
+    elif soft < 1e-2:
+        cause = f"bearings as soft as {soft:.3g} under a shaft whose stiffness is of order 1 and more"
+        remedy = "use fewer terms, or stiffer bearings (a rotor this soft on its bearings moves as a rigid body)"
+    else:
+        cause = f"{system.n} coordinates whose stiffest mode is {float(np.abs(lam).max()):.3g}"
+        remedy = "use fewer terms, or basis 'piecewise-legendre'"
+    raise AnalysisError(
+        f"the eigen-solution at speed {float(speed):g} cannot be trusted: the matrices span too many orders of "
+        f"magnitude ({cause}), so round-off ({bound:.2g}) moves the lowest mode (|lambda| = {low:.4g}) by about "
+        f"{relative:.1e} relatively (limit {limit:g}); {remedy}")
 
 
 #: a mode whose strain energy (shaft and bearings) is below this fraction of |lambda|^2 q^H M q

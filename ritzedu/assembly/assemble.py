@@ -12,7 +12,7 @@ import numpy as np
 from ..bases import get_family
 from ..errors import BasisError, UsageError
 from ..results import DEFAULT_BASIS, DEFAULT_TERMS
-from . import added_mass, dissipation
+from . import added_mass, dissipation, shear_rigid
 from . import integrands as ig
 from .quadrature import composite_rule
 from .system import FIELDS, RitzSystem
@@ -67,6 +67,12 @@ def assemble(rotor, basis=DEFAULT_BASIS, terms: int = DEFAULT_TERMS, rotation_ba
     enough points per segment to integrate every product exactly (polynomials; two more for a
     tapered section's properties) or to round-off (transcendental functions). A shaft of
     sections enters through its properties along x (theory: docs/theory/sections.md).
+
+    A shaft stiff in shear (min s(x)/e(x) >= 1e7, kappa' for a uniform shaft) gives its
+    shear-rigid, Euler-Bernoulli form (alpha = v', beta = -w'), a
+    :class:`~ritzedu.assembly.shear_rigid.ShearRigidSystem`: the shear penalty of order kappa'
+    would drown the low modes in round-off (theory: docs/theory/matrices.md, "The shear-rigid
+    limit"). Raises :class:`~ritzedu.errors.BasisError` for a family that cannot carry it.
     """
     from .._validate import check_keywords
     from ..model import Rotor
@@ -106,7 +112,8 @@ def assemble(rotor, basis=DEFAULT_BASIS, terms: int = DEFAULT_TERMS, rotation_ba
     sl = {f: slice(offsets[i], offsets[i + 1]) for i, f in enumerate(FIELDS)}
     n = int(offsets[-1])
     M = np.zeros((n, n))
-    K = np.zeros((n, n))
+    K = np.zeros((n, n))  # bending
+    S = np.zeros((n, n))  # shear, kept apart: the shear-rigid form drops it (assembly/shear_rigid.py)
     G1 = np.zeros((n, n))
 
     # shaft integrals (Eqs. 9-13)
@@ -115,11 +122,15 @@ def assemble(rotor, basis=DEFAULT_BASIS, terms: int = DEFAULT_TERMS, rotation_ba
         phi, dphi = vals[rot]
         M[sl[disp], sl[disp]] = ig.translational_inertia(psi, w, prop.mass)
         M[sl[rot], sl[rot]] = ig.rotary_inertia(phi, w, prop.rotary)
-        K[sl[disp], sl[disp]] = ig.shear_displacement(dpsi, w, prop.shear)
-        K[sl[rot], sl[rot]] = ig.bending(dphi, w, prop.bending) + ig.shear_rotation(phi, w, prop.shear)
+        K[sl[rot], sl[rot]] = ig.bending(dphi, w, prop.bending)
+        S[sl[disp], sl[disp]] = ig.shear_displacement(dpsi, w, prop.shear)
+        S[sl[rot], sl[rot]] = ig.shear_rotation(phi, w, prop.shear)
         coupling = sign * ig.shear_coupling(dpsi, phi, w, prop.shear)
-        K[sl[disp], sl[rot]] = coupling
-        K[sl[rot], sl[disp]] = coupling.T
+        S[sl[disp], sl[rot]] = coupling
+        S[sl[rot], sl[disp]] = coupling.T
+    rigid = shear_rigid.applies(prop.shear, prop.bending)
+    if not rigid:
+        K = K + S
     Bbar = ig.polar_inertia(vals["alpha"][0], vals["beta"][0], w, prop.rotary)
 
     # disks (Eqs. 9-11): evaluate every basis at all disk stations at once
@@ -161,6 +172,8 @@ def assemble(rotor, basis=DEFAULT_BASIS, terms: int = DEFAULT_TERMS, rotation_ba
     if shaft.internal_damping:
         C_shaft += shaft.internal_damping * K
         ops = dissipation.strain_operators(vals, sl, n)
-        K_circ1 = dissipation.internal_circulatory(ops, w, prop.shear, shaft.internal_damping, prop.bending)
-    return RitzSystem(rotor=rotor, bases=bases, basis_names=names, M=M, K_shaft=K, C_shaft=C_shaft, G1=G1,
+        K_circ1 = dissipation.internal_circulatory(ops, w, 0.0 if rigid else prop.shear, shaft.internal_damping,
+                                                   prop.bending)
+    system = RitzSystem(rotor=rotor, bases=bases, basis_names=names, M=M, K_shaft=K, C_shaft=C_shaft, G1=G1,
                       K_circ1=K_circ1, nodes=x, weights=w, bearing_values=bearing_values, bearing_models=models)
+    return shear_rigid.reduce(system, 0.5 * (S + S.T)) if rigid else system
