@@ -32,6 +32,8 @@ def _describe(value) -> str:
 
 def as_matrix(value, who: str, what: str, speed) -> np.ndarray:
     """``value`` as a real, finite (2, 2) float array, or an AnalysisError naming ``who`` and ``what``."""
+    if type(value) is np.ndarray and value.shape == (2, 2) and value.dtype == np.float64 and np.isfinite(value).all():
+        return value  # the common case, first and cheaply (it is asked at every speed of a sweep)
     at = f" at speed {float(speed):g}" if speed is not None else ""
     if isinstance(value, (str, bytes, dict)) or value is None:
         raise AnalysisError(f"{who}: {what}{at} returned {_describe(value)}; expected a real (2, 2) array")
