@@ -136,14 +136,13 @@ def check_trust(system, speed, lam, vectors, limit=TRUST_LIMIT):
     refused with the remedy: a family whose functions keep the bearing in one of them
     (``piecewise-legendre``, bearing at a vertex) or a geometric support instead of a
     rigid bearing; damping of a physical size. Rigid-body modes and eigenvalues that are zero
-    within round-off (:func:`roundoff_bound`) are left out of lambda_1. First, the matrices as
+    within round-off (:func:`roundoff_bound`) are left out of lambda_1. Then the matrices as
     a whole (:func:`_check_conditioning`): the solver's round-off and the gap between each of the
     lowest eigenvalues and the one its own vector gives (theory: docs/theory/matrices.md, "The
     shear-rigid limit").
     """
     eps = np.finfo(float).eps
     lam = np.asarray(lam)
-    _check_conditioning(system, speed, lam, vectors, limit)
     live = np.abs(lam[~rigid_body_mask(system, speed, lam, vectors)])
     live = live[live > 2 * roundoff_bound(lam)]  # zero within round-off
     low = float(live.min()) if live.size else 0.0
@@ -175,6 +174,9 @@ def check_trust(system, speed, lam, vectors, limit=TRUST_LIMIT):
         raise AnalysisError(
             f"the eigen-solution at speed {float(speed):g} cannot be trusted: {why}, so round-off moves the "
             f"lowest modes (|lambda| = {low:.4g}) by about {worst:.1e} relatively (limit {limit:g}); {remedy}")
+    # then the matrices as a whole; after the named causes, so that a stiff bearing or a huge damping
+    # is told as itself and not as "too many orders of magnitude"
+    _check_conditioning(system, speed, lam, vectors, limit)
 
 
 def restrained(system, speed=0.0) -> bool:
