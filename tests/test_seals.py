@@ -284,7 +284,7 @@ def test_sensitivity_to_an_added_mass_is_the_basis_outer_product():
     np.testing.assert_allclose(d.dM[sl["v"], sl["v"]], np.outer(psi, psi), atol=1e-8)
     assert np.abs(d.dM[sl["w"], sl["w"]]).max() < 1e-8
     moved = matrix_derivative(s, "bearings[2].x")  # the mass moves with the seal: M changes too
-    assert moved.method == "assembled difference" and np.abs(moved.dM).max() > 1e-3
+    assert moved.method == "analytic" and np.abs(moved.dM).max() > 1e-3
     # the eigenvalue sensitivity against a Richardson-extrapolated central difference of re-assembled models
     result = rz.sensitivity(s, 5.0, parameters=["bearings[2].myy[0]"])
 

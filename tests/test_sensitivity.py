@@ -59,15 +59,17 @@ def damped_rotor():
     return with_parameters(rz.load("lee2002"), {"shaft.internal_damping": 0.002, "shaft.external_damping": 0.05})
 
 
-# path -> relative step (absolute for parameters whose value is 0)
+# path -> relative step (absolute for parameters whose value is 0). A station's x only inside the
+# shaft: at an end the derivative is that of the converged model, not of this one
+# (tests/test_station_sensitivity.py)
 CASES = {
     "lee2002": (lambda: rz.load("lee2002"), 4.0, {
         "bearings[0].kyy": 3e-3, "bearings[1].kzz": 3e-3, "bearings[0].cyy": 3e-3, "bearings[1].x": 1e-3,
-        "disks[0].mass_ratio": 3e-3, "disks[0].polar_gyration": 3e-3, "disks[0].x": 1e-4,
+        "disks[0].mass_ratio": 3e-3, "disks[0].polar_gyration": 3e-3,
         "shaft.kappa_prime": 3e-3, "shaft.radius": 3e-3, "bearings[0].kyz": 1.0}),
     "crosscoupled": (lambda: rz.load("crosscoupled"), 20.0, {
         "bearings[*].kyz[1]": 3e-3, "bearings[0].kyy[0]": 3e-3, "bearings[1].cyy[1]": 3e-3,
-        "disks[0].mass_ratio": 3e-3, "shaft.radius": 3e-3, "bearings[0].x": 1e-4}),
+        "disks[0].mass_ratio": 3e-3, "shaft.radius": 3e-3}),
     "damped": (damped_rotor, 10.0, {
         "shaft.internal_damping": 3e-3, "shaft.external_damping": 3e-3, "shaft.kappa_prime": 3e-3,
         "bearings[0].kyy": 3e-3, "disks[0].transverse_gyration": 3e-3}),
@@ -165,7 +167,8 @@ def test_analytic_matrix_derivatives_equal_the_reassembled_difference(lee_system
     from ritzedu.studies.derivatives import _assembled
 
     damped = rz.assemble(damped_rotor(), "free-free-eb", 10)
-    for system, path in [(lee_system, "shaft.radius"), (lee_system, "disks[0].x"), (lee_system, "bearings[1].x"),
+    cross = rz.assemble(rz.load("crosscoupled"), "free-free-eb", 10)
+    for system, path in [(lee_system, "shaft.radius"), (cross, "disks[0].x"), (lee_system, "bearings[1].x"),
                          (lee_system, "disks[0].transverse_gyration"), (damped, "shaft.kappa_prime"),
                          (damped, "shaft.internal_damping"), (lee_system, "bearings[0].cyy")]:
         analytic = matrix_derivative(system, path)
@@ -177,10 +180,11 @@ def test_analytic_matrix_derivatives_equal_the_reassembled_difference(lee_system
             assert np.abs(a - b).max() <= 1e-6 * scale, path
 
 
-def test_a_basis_that_depends_on_the_parameter_is_differentiated_by_reassembly():
-    """Timoshenko beam modes are built from kappa' and r: their change is part of d lambda/dp."""
+def test_a_basis_built_from_the_rotor_is_held_fixed():
+    """Timoshenko beam modes are built from kappa' and r: d lambda/dp holds them fixed (the perturbed
+    rotor in the same functions), so kappa' goes by the analytic formula, as for any family."""
     system = rz.assemble(rz.load("lee2002"), "timoshenko", 6)
-    assert matrix_derivative(system, "shaft.kappa_prime").method == "assembled difference"
+    assert matrix_derivative(system, "shaft.kappa_prime").method == "analytic"
     assert matrix_derivative(system, "bearings[0].kyy").method == "analytic"
 
 

@@ -17,7 +17,7 @@ from . import integrands as ig
 from .quadrature import composite_rule
 from .system import FIELDS, RitzSystem
 
-__all__ = ["assemble"]
+__all__ = ["assemble", "assemble_in_basis"]
 
 
 def _bases(rotor, basis, terms, rotation_basis, rotation_terms):
@@ -90,6 +90,37 @@ def assemble(rotor, basis=DEFAULT_BASIS, terms: int = DEFAULT_TERMS, rotation_ba
             raise BasisError(f"{name} = {value!r}: expected a whole number >= 1")
     bases, names = _bases(rotor, basis, int(terms), rotation_basis,
                           None if rotation_terms is None else int(rotation_terms))
+    return _assemble(rotor, bases, names, points, f"{names['v']}, {int(terms)} terms")
+
+
+def assemble_in_basis(system, rotor) -> RitzSystem:
+    """``rotor`` assembled in ``system``'s own functions: the same basis, a changed rotor.
+
+    What a derivative with respect to a model parameter differentiates (ritzedu.studies.derivatives):
+    the bases are *not* rebuilt for ``rotor``, so a family that builds its functions from the rotor
+    (element boundaries at the stations, the rotor's own modes, beam modes of its shaft) gives
+    matrices in the same coordinates, and a station moved off an element boundary or an end stays
+    inside the element it was in. A system in the shear-rigid form
+    (:class:`~ritzedu.assembly.shear_rigid.ShearRigidSystem`) keeps that form and its shear-free
+    combinations: the rotation functions stay the slopes of the displacement ones of ``system``.
+    The quadrature is split at ``rotor``'s stations and steps and at the bases' breakpoints.
+    """
+    rigid = getattr(system, "shear", None) is not None
+    out = _assemble(rotor, dict(system.bases), dict(system.basis_names), None, system.label, rigid=rigid)
+    if not rigid:
+        return out
+    # the four fields of the combined bases, (n_y, n_y, n_z, n_z), onto the shared coordinates [c_y; c_z]
+    ny, nz = system.bases["v"].n, system.bases["w"].n
+    E = np.zeros((out.n, ny + nz))
+    for f, rows, cols in (("v", out.slices["v"], slice(0, ny)), ("alpha", out.slices["alpha"], slice(0, ny)),
+                          ("w", out.slices["w"], slice(ny, ny + nz)), ("beta", out.slices["beta"], slice(ny, ny + nz))):
+        E[rows, cols] = np.eye(ny if f in ("v", "alpha") else nz)
+    return shear_rigid.project(out, E, dict(system.bases), dict(system.shear))
+
+
+def _assemble(rotor, bases, names, points, what, rigid=None) -> RitzSystem:
+    """The matrices of ``rotor`` in ``bases`` (module docstring); ``rigid``: None decides the shear-rigid
+    form from the shaft (and reduces to it), True/False assembles without/with the shear stiffness."""
     shaft = rotor.shaft
     breaks = set(rotor.stations) | set(shaft.breaks)
     for b in bases.values():
@@ -98,7 +129,7 @@ def assemble(rotor, basis=DEFAULT_BASIS, terms: int = DEFAULT_TERMS, rotation_ba
     need = max(b.quadrature_points for b in bases.values()) + (shaft.property_degree + 1) // 2
     if points is not None and points < need:  # fewer points would integrate M and K wrongly, silently
         raise BasisError(f"points = {points}: below the {need} Gauss points per segment that integrate the "
-                         f"products of these bases ({names['v']}, {int(terms)} terms) exactly; give at least "
+                         f"products of these bases ({what}) exactly; give at least "
                          f"{need}, or leave points unset")
     m = points or need
     _check_budget(rotor, bases, m * (len(breaks) + 1))
@@ -128,7 +159,8 @@ def assemble(rotor, basis=DEFAULT_BASIS, terms: int = DEFAULT_TERMS, rotation_ba
         coupling = sign * ig.shear_coupling(dpsi, phi, w, prop.shear)
         S[sl[disp], sl[rot]] = coupling
         S[sl[rot], sl[disp]] = coupling.T
-    rigid = shear_rigid.applies(prop.shear, prop.bending)
+    reduce = rigid is None and shear_rigid.applies(prop.shear, prop.bending)
+    rigid = reduce if rigid is None else rigid
     if not rigid:
         K = K + S
     Bbar = ig.polar_inertia(vals["alpha"][0], vals["beta"][0], w, prop.rotary)
@@ -176,4 +208,4 @@ def assemble(rotor, basis=DEFAULT_BASIS, terms: int = DEFAULT_TERMS, rotation_ba
                                                    prop.bending)
     system = RitzSystem(rotor=rotor, bases=bases, basis_names=names, M=M, K_shaft=K, C_shaft=C_shaft, G1=G1,
                       K_circ1=K_circ1, nodes=x, weights=w, bearing_values=bearing_values, bearing_models=models)
-    return shear_rigid.reduce(system, 0.5 * (S + S.T)) if rigid else system
+    return shear_rigid.reduce(system, 0.5 * (S + S.T)) if reduce else system

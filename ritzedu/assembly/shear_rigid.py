@@ -36,7 +36,7 @@ import numpy as np
 from ..errors import BasisError
 from .system import FIELDS, RitzSystem, system_field
 
-__all__ = ["SHEAR_RIGID_KAPPA", "applies", "shear_free_map", "reduce", "ShearRigidSystem"]
+__all__ = ["SHEAR_RIGID_KAPPA", "applies", "shear_free_map", "reduce", "project", "ShearRigidSystem"]
 
 #: smallest s(x)/e(x) (kappa' for a uniform shaft) from which the shear-rigid form is used. What it
 #: drops is the shear correction, of relative order k^2/kappa' for a mode of wavenumber k: on the
@@ -177,18 +177,23 @@ def reduce(system: RitzSystem, S) -> ShearRigidSystem:
                 f"{np.min(system.rotor.shaft.kappa_prime):.3g}): its functions degenerate in the shear-rigid "
                 "limit; use basis 'eb-modes' (that limit of the shaft's modes), 'legendre' or 'piecewise-legendre'")
     T = np.hstack(blocks)
-
-    def project(a):
-        return None if a is None else T.T @ a @ T
-
-    fields_ = {name: project(getattr(system, name)) for name in ("M", "K_shaft", "C_shaft", "G1", "K_circ1")}
-    fields_["M"] = 0.5 * (fields_["M"] + fields_["M"].T)
-    fields_["K_shaft"] = 0.5 * (fields_["K_shaft"] + fields_["K_shaft"].T)
-    values = tuple(tuple(T.T @ v for v in pair) for pair in system.bearing_values)
     with np.errstate(divide="ignore", invalid="ignore"):
         prop = system.rotor.shaft.properties(system.nodes)
         ratio = np.asarray(prop.shear, dtype=float) / np.asarray(prop.bending, dtype=float)
     info = {"kappa_min": float(np.min(ratio)), "kept": tuple(kept), "of": tuple(of), "nested": nested}
+    return project(system, T, bases, info)
+
+
+def project(system: RitzSystem, T, bases, info) -> ShearRigidSystem:
+    """``system`` (assembled without the shear stiffness) on the shear-free coordinates q = T c: every
+    matrix T^T A T, the bearing rows T^T psi; ``bases`` the functions of c, ``info`` the ``shear`` record."""
+    def project_(a):
+        return None if a is None else T.T @ a @ T
+
+    fields_ = {name: project_(getattr(system, name)) for name in ("M", "K_shaft", "C_shaft", "G1", "K_circ1")}
+    fields_["M"] = 0.5 * (fields_["M"] + fields_["M"].T)
+    fields_["K_shaft"] = 0.5 * (fields_["K_shaft"] + fields_["K_shaft"].T)
+    values = tuple(tuple(T.T @ v for v in pair) for pair in system.bearing_values)
     return ShearRigidSystem(rotor=system.rotor, bases=bases, basis_names=system.basis_names,
                             nodes=system.nodes, weights=system.weights, bearing_values=values,
                             bearing_models=system.bearing_models, shear=info, **fields_)

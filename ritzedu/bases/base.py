@@ -36,6 +36,11 @@ __all__ = [
 
 END_CONDITIONS = ("free", "pinned", "clamped", "guided")
 FIELDS = ("displacement", "rotation")
+#: a station this close to a breakpoint of a basis is at it (:meth:`Basis.station_slopes`); the
+#: piecewise family merges closer stations into one element vertex (its MIN_ELEMENT)
+AT_BREAKPOINT = 1e-6
+#: spacing of the points from which :meth:`Basis.station_slopes` extrapolates a one-sided slope
+STATION_STEP = 1e-9
 
 
 def holds_displacement(end: str) -> bool:
@@ -92,6 +97,36 @@ class Basis:
     def slopes(self, x):
         """df_j/dx, shape ``np.shape(x) + (n,)``."""
         return self(x)[1]
+
+    def station_slopes(self, x):
+        """df_j/dx at stations ``x`` (1-D), shape ``(m, n)``, with a slope that jumps taken as the mean of
+        its two sides.
+
+        At a breakpoint (within :data:`AT_BREAKPOINT`) the functions are only C0, and a point load
+        moved off it sees the slope of the side it moves to: a quantity such as f(x_d)^2 of a disk
+        at x_d then has two one-sided derivatives, 2 f f'(x-) and 2 f f'(x+), and the central
+        derivative is their mean (for the true, converged mode it is the derivative itself: the
+        jump of its slope is made by the load at x_d). Each one-sided limit is extrapolated from
+        four points 1e-9 apart on its side (error ~1e-36 |f^(5)|, round-off ~15 eps |f'|). At the
+        ends 0 and 1 the slope is the one-sided limit from inside, as the functions give it.
+        """
+        x = np.atleast_1d(np.asarray(x, dtype=float))
+        out = np.array(self.slopes(x), dtype=float).reshape(x.size, self.n)
+        breaks = np.asarray(self.breakpoints, dtype=float)
+        if breaks.size == 0:
+            return out
+        for i, xi in enumerate(x):
+            near = np.abs(breaks - xi)
+            if near.min() > AT_BREAKPOINT:
+                continue
+            b = float(breaks[np.argmin(near)])
+            steps = STATION_STEP * np.arange(1, 5)
+            # Lagrange extrapolation to 0 from 1, 2, 3, 4 steps: weights 4, -6, 4, -1
+            weights = np.array([4.0, -6.0, 4.0, -1.0])
+            left = weights @ self.slopes(b - steps)
+            right = weights @ self.slopes(b + steps)
+            out[i] = 0.5 * (left + right)
+        return out
 
     def __repr__(self):
         return f"<Basis {self.label or self.n}>"

@@ -11,19 +11,36 @@ derivatives are
 
 with D = C + G the velocity matrix of M q'' + D q' + K q = Q (Eq. 16).
 
-Analytic, from the basis values and slopes the assembly uses:
-  shaft.kappa_prime, shaft.radius, shaft.external_damping, shaft.internal_damping,
-  disks[i].mass_ratio / polar_gyration / transverse_gyration / x, bearings[i].x.
-Bearing coefficients: the bearing's 2x2 coefficients are differentiated by a
-Richardson-extrapolated central difference of the model's ``coefficients``
-(exact for the linear models, truncation O(h^4) otherwise, h = 1e-3 |p|), then
-combined exactly with the basis values at the bearing. An added mass (a bearing's
-parameters of kind "mass", and the x of a bearing that has one) is in M, so it goes
-by the re-assembled difference below.
-Anything else - and every parameter of a basis family that depends on the rotor
-(e.g. Timoshenko modes depend on kappa' and r, piecewise Legendre on the
-stations) - falls back to the same Richardson central difference of the fully
-re-assembled matrices: error O(h^4) + O(eps / h), about 1e-12 relative.
+The basis is held fixed. A family may build its functions from the rotor (element
+boundaries at the stations, the rotor's own modes, beam modes of its shaft, the shear-rigid
+combinations): its functions for a perturbed rotor are another basis, and a difference
+across two bases is no derivative (a disk at the shaft's end moved inwards makes a new
+element: the difference quotient was 1e10 where the derivative is -7). What is
+differentiated is the perturbed rotor in the unperturbed functions
+(:func:`ritzedu.assembly.assemble.assemble_in_basis`); its derivative tends to the true
+one as the series converges, as the eigenvalue does.
+
+Analytic, from the basis values and slopes the assembly uses, for every family:
+  shaft.kappa_prime, shaft.radius, shaft.external_damping, shaft.internal_damping (a
+  uniform shaft, not in the shear-rigid form), every disk parameter and bearings[i].x.
+A station's x needs the functions' slopes there: at a breakpoint of the basis (an element
+boundary of piecewise-legendre, or of the fine model behind rotor-modes) the slope jumps
+and the mean of its two sides is used (:meth:`~ritzedu.bases.base.Basis.station_slopes`),
+which is the derivative of the converged eigenvalue too (the jump is the station's own
+load). Where the station shares its x with another station or a step of the shaft, the
+eigenvalues have a kink in p there (the station passes a load or a step) and the
+derivative is not defined: the mean of the two one-sided ones is returned, with a warning,
+and the method says so.
+Bearing coefficients (and an added mass): the bearing's 2x2 coefficients are
+differentiated by a Richardson-extrapolated central difference of the model's
+``coefficients`` (and ``constant_mass``; exact for the linear models, truncation O(h^4)
+otherwise, h = 1e-3 |p|), then combined exactly with the basis values at the bearing.
+Anything else (a section's property, kappa' and r of a stepped shaft, the shaft parameters of
+the shear-rigid form) goes by a Richardson central difference of the matrices assembled in the
+same basis: error O(h^4) + O(eps / h), about 1e-12 relative. A section's length moves a step
+of the shaft, where the strain jumps and which the piecewise families hold as an element
+boundary; the fixed basis would keep its kink behind, so there the basis is re-assembled
+with the step (its element boundary moves, their number stays).
 """
 
 from __future__ import annotations
@@ -37,7 +54,7 @@ from ..assembly.integrands import gram
 from ..assembly.system import FIELDS
 from ..model.edit import check_path, parse_path, split_entry, with_parameter
 
-__all__ = ["MatrixDerivative", "matrix_derivative", "speed_derivative", "reassemble", "STEP"]
+__all__ = ["MatrixDerivative", "matrix_derivative", "speed_derivative", "reassemble", "same_basis", "STEP"]
 
 #: relative step of the Richardson-extrapolated central differences
 STEP = 1e-3
@@ -151,43 +168,106 @@ def _shaft(system, name, value):
     return MatrixDerivative(f"shaft.{name}", value, dM, dK, dC, dG1, dKc)
 
 
+# -- stations ----------------------------------------------------------------------------------
+#: the slope of each field in the shaft between a station just moved off an end and that end, where
+#: no load acts: no shear force (v' = alpha, w' = -beta, Eq. 4) and no bending moment (alpha' = beta' = 0)
+_GAP = {"v": ("alpha", 1.0), "w": ("beta", -1.0), "alpha": (None, 0.0), "beta": (None, 0.0)}
+
+
+def _station(system, part, index, x):
+    """``(values, slopes)``: per field, full-length (n,) vectors with f(x_s) = values[f] @ q and the slope
+    that a change of the station's x sees, slopes[f] @ q (NaN where that is not defined).
+
+    The slope of the true mode jumps at a station, by the station's own load (and by any other
+    load at the same x); the derivative of the eigenvalues sees the mean of the slopes on its two
+    sides. Inside the shaft that is the mean of the functions' two sides
+    (:meth:`~ritzedu.bases.base.Basis.station_slopes`: a smooth series approaches the same mean).
+    At an end, the station can only move inwards, and the side beyond it is then the unloaded
+    shaft between it and the end (:data:`_GAP`), not the side the functions have there: the mean
+    of the inner slope and that one. When another station shares the end, the shaft between
+    them carries that station's load and the slope there is not known from the functions: NaN.
+    """
+    from ..bases.base import AT_BREAKPOINT
+
+    values = {f: _embed(system, f, system.bases[f].values(np.array([x]))[0]) for f in FIELDS}
+    inner = {f: _embed(system, f, system.bases[f].station_slopes(np.array([x]))[0]) for f in FIELDS}
+    if min(x, 1.0 - x) > AT_BREAKPOINT:
+        return values, inner
+    if _shared_station(system, part, index, x, ends=True):
+        return values, {f: np.full(system.n, np.nan) for f in FIELDS}
+    gap = {f: (sign * values[other] if other else np.zeros(system.n)) for f, (other, sign) in _GAP.items()}
+    return values, {f: 0.5 * (inner[f] + gap[f]) for f in FIELDS}
+
+
+def _shared_station(system, part, index, x, ends=False):
+    """What else sits at ``x`` (another disk or bearing, a step of the shaft), in words, or None;
+    at an end (0 or 1) only when ``ends``."""
+    from ..bases.base import AT_BREAKPOINT
+
+    if min(x, 1.0 - x) <= AT_BREAKPOINT and not ends:
+        return None
+    rotor = system.rotor
+    others = [f"{kind}[{i}]" for kind in ("disks", "bearings") for i, item in enumerate(getattr(rotor, kind))
+              if (kind, i) != (part, index) and abs(item.x - x) <= AT_BREAKPOINT]
+    others += [f"a step of the shaft at {b:g}" for b in rotor.shaft.breaks if abs(b - x) <= AT_BREAKPOINT]
+    return ", ".join(others) or None
+
+
+def _one_sided_note(system, part, indices, name, path):
+    """The method's note (and a warning) when a moved station shares its x with something else."""
+    import warnings
+
+    if name != "x":
+        return ""
+    notes = []
+    for i in indices:
+        x = getattr(system.rotor, part)[i].x
+        end = _shared_station(system, part, i, x, ends=True) if min(x, 1.0 - x) <= 1e-6 else None
+        inside = _shared_station(system, part, i, x)
+        if end:
+            notes.append((f"{part}[{i}] shares the end x = {x:g} with {end}: the slope of the shaft between "
+                          "them is not known from the basis, so d/dp is not available (NaN)", ", not available"))
+        elif inside:
+            notes.append((f"{part}[{i}] is at {inside}, so the eigenvalues have a kink there (moving it left "
+                          "and right are two different changes) and d/dp is not defined; the mean of the two "
+                          "one-sided derivatives is returned", ", mean of the one-sided derivatives"))
+    for message, _ in notes:
+        warnings.warn(f"{path}: {message}", RuntimeWarning, stacklevel=4)
+    return "".join(sorted({note for _, note in notes}))
+
+
 # -- disks -------------------------------------------------------------------------------------
 def _disks(system, indices, name, path, value):
-    n, sl = system.n, system.slices
+    n = system.n
     dM, dG1 = _zero(n), _zero(n)
     for i in indices:
         d = system.rotor.disks[i]
-        at = {f: system.bases[f](np.array([d.x])) for f in FIELDS}
-        v = {f: at[f][0][0] for f in FIELDS}
-        s = {f: at[f][1][0] for f in FIELDS}
+        if name == "x":
+            v, s = _station(system, "disks", i, d.x)
+        else:
+            v = {f: _embed(system, f, system.bases[f].values(np.array([d.x]))[0]) for f in FIELDS}
 
-        def sym(f, g=None):
-            g = g or f
+        def dsym(f, g):  # d/dx of f(x) g(x)^T: slopes times values
             return np.outer(s[f], v[g]) + np.outer(v[f], s[g])
 
-        mu, rt2, rl2 = d.mass_ratio, d.transverse_gyration ** 2, d.polar_gyration ** 2
-        if name == "mass_ratio":
-            disp = {f: np.outer(v[f], v[f]) for f in FIELDS}
-            trans, rot, polar = 1.0, rt2, rl2
-        elif name == "transverse_gyration":
-            disp = {f: np.outer(v[f], v[f]) for f in FIELDS}
-            trans, rot, polar = 0.0, 2 * mu * d.transverse_gyration, 0.0
-        elif name == "polar_gyration":
-            disp = {f: np.outer(v[f], v[f]) for f in FIELDS}
-            trans, rot, polar = 0.0, 0.0, 2 * mu * d.polar_gyration
-        elif name == "x":
-            disp = {f: sym(f) for f in FIELDS}
-            trans, rot, polar = mu, mu * rt2, mu * rl2
-        else:
+        def product(f, g):
+            return dsym(f, g) if name == "x" else np.outer(v[f], v[g])
+
+        mu, rt, rl = d.mass_ratio, d.transverse_gyration, d.polar_gyration
+        weights = {"mass_ratio": (1.0, rt ** 2, rl ** 2), "transverse_gyration": (0.0, 2 * mu * rt, 0.0),
+                   "polar_gyration": (0.0, 0.0, 2 * mu * rl), "x": (mu, mu * rt ** 2, mu * rl ** 2)}
+        if name not in weights:
             return None
-        for f in ("v", "w"):
-            dM[sl[f], sl[f]] += trans * disp[f]
-        for f in ("alpha", "beta"):
-            dM[sl[f], sl[f]] += rot * disp[f]
-        dB = polar * (sym("alpha", "beta") if name == "x" else np.outer(v["alpha"], v["beta"]))
-        dG1[sl["alpha"], sl["beta"]] -= dB
-        dG1[sl["beta"], sl["alpha"]] += dB.T
-    return MatrixDerivative(path, value, dM, _zero(n), _zero(n), dG1, _zero(n))
+        trans, rot, polar = weights[name]
+        for f, weight in (("v", trans), ("w", trans), ("alpha", rot), ("beta", rot)):
+            if weight:
+                dM += weight * product(f, f)
+        if polar:  # G1 = Bbar terms: b a^T - a b^T with a, b the alpha and beta value vectors (Eq. 19)
+            dB = polar * product("alpha", "beta")
+            dG1 += dB.T - dB
+    dM = 0.5 * (dM + dM.T)
+    method = "analytic" + _one_sided_note(system, "disks", indices, name, path)
+    return MatrixDerivative(path, value, dM, _zero(n), _zero(n), dG1, _zero(n), method=method)
 
 
 # -- bearings ----------------------------------------------------------------------------------
@@ -201,21 +281,29 @@ def _outer_sum(k, rows, cols):
     return out
 
 
+def _symmetric_mass(model):
+    """The model's constant added mass, symmetrised as the assembly adds it (ritzedu.assembly.added_mass)."""
+    m = model.constant_mass()
+    m = np.zeros((2, 2)) if m is None else np.asarray(m, dtype=float)
+    return 0.5 * (m + m.T)
+
+
 def _bearings(system, indices, name, path, value):
     rotor = system.rotor
     n = system.n
     terms = []
+    dM = _zero(n)
     for i in indices:
         b = rotor.bearings[i]
         rows = system.bearing_values[i]
         model = system.bearing_models[i]
-        cls = b.model_class()
-        kind = next((q.kind for q in cls.parameters if q.name == split_entry(name)[0]), None)
-        if cls.has_mass and (kind == "mass" or (name == "x" and np.any(b.model_instance().constant_mass()))):
-            return None  # the added mass is in M: the re-assembled difference (_assembled) differentiates it
+        has_mass = b.model_class().has_mass
         if name == "x":
-            slopes = (_embed(system, "v", system.bases["v"].slopes(np.array([b.x]))[0]),
-                      _embed(system, "w", system.bases["w"].slopes(np.array([b.x]))[0]))
+            _, s = _station(system, "bearings", i, b.x)
+            slopes = (s["v"], s["w"])
+            if has_mass:  # the added mass moves with the station (it is in M)
+                m = _symmetric_mass(b.model_instance())
+                dM += _outer_sum(m, slopes, rows) + _outer_sum(m, rows, slopes)
 
             def term(speed, model=model, rows=rows, slopes=slopes):
                 k, c = model.coefficients(speed)
@@ -238,6 +326,10 @@ def _bearings(system, indices, name, path, value):
                     models[x] = with_parameter(rotor, f"bearings[{i}].{name}", x).bearings[i].model_instance()
                 return models[x]
 
+            if has_mass:
+                dm = _richardson(lambda x, instance=instance: _symmetric_mass(instance(x)), p, h, in_range)
+                dM += _outer_sum(dm, rows, rows)
+
             def term(speed, rows=rows, p=p, h=h, in_range=in_range, instance=instance):
                 def coef(x):
                     k, c = instance(x).coefficients(speed)
@@ -257,12 +349,13 @@ def _bearings(system, indices, name, path, value):
         return cache[key]
 
     Z = _zero(n)
-    return MatrixDerivative(path, value, Z, Z, Z, Z, Z, bearings=bearings)
+    method = "analytic" + _one_sided_note(system, "bearings", indices, name, path)
+    return MatrixDerivative(path, value, dM, Z, Z, Z, Z, bearings=bearings, method=method)
 
 
-# -- any parameter: the re-assembled matrices ---------------------------------------------------
+# -- any parameter: the matrices assembled again ------------------------------------------------
 def reassemble(system, rotor):
-    """``rotor`` assembled with ``system``'s basis families and sizes."""
+    """``rotor`` assembled with ``system``'s basis families and sizes (its functions built anew for ``rotor``)."""
     from ..assembly import assemble
 
     names, sizes = system.basis_names, system.sizes
@@ -270,12 +363,22 @@ def reassemble(system, rotor):
     return assemble(rotor, names["v"], sizes["v"], rotation_basis=rotation, rotation_terms=sizes["alpha"])
 
 
-def _assembled(system, path, value):
+def same_basis(system, rotor):
+    """``rotor`` assembled in ``system``'s own functions (:func:`ritzedu.assembly.assemble.assemble_in_basis`)."""
+    from ..assembly.assemble import assemble_in_basis
+
+    return assemble_in_basis(system, rotor)
+
+
+def _assembled(system, path, value, moving=False):
+    """Richardson difference of the matrices of the perturbed rotors: in ``system``'s basis, or with the
+    basis built anew for each (``moving``, a section's length: module docstring)."""
     cache = {}
+    build_system = reassemble if moving else same_basis
 
     def build(x):
         if x not in cache:
-            cache[x] = reassemble(system, with_parameter(system.rotor, path, x))
+            cache[x] = build_system(system, with_parameter(system.rotor, path, x))
         return cache[x]
 
     h = _step(value)
@@ -299,59 +402,30 @@ def _assembled(system, path, value):
             speed_cache[key] = (both[: system.n], both[system.n:])
         return speed_cache[key]
 
+    method = "re-assembled difference (the basis moves with the step)" if moving else "same-basis difference"
     return MatrixDerivative(path, value, field("M"), field("K_shaft"), field("C_shaft"), field("G1"),
-                            field("K_circ1"), bearings=bearings, method="assembled difference")
-
-
-def _basis_depends(system, path, value):
-    """True when the basis family builds different functions for the perturbed rotor."""
-    from ..assembly.assemble import _bases
-
-    names = system.basis_names
-    sizes = system.sizes
-    for sign in (1.0, -1.0):
-        try:
-            rotor = with_parameter(system.rotor, path, value + sign * _step(value))
-            bases, _ = _bases(rotor, names["v"], sizes["v"], names["alpha"], sizes["alpha"])
-            break
-        except ValueError:
-            continue
-    else:
-        return True
-    x = np.linspace(0.0, 1.0, 23)
-    return any(not np.array_equal(bases[f](x)[0], system.bases[f](x)[0]) for f in FIELDS)
+                            field("K_circ1"), bearings=bearings, method=method)
 
 
 def matrix_derivative(system, path: str) -> MatrixDerivative:
-    """d/dp of ``system``'s matrices for the parameter at ``path`` (cached on the system)."""
+    """d/dp of ``system``'s matrices for the parameter at ``path``, in its basis (cached on the system)."""
     key = f"studies.derivative:{path}"
     if key in system._cache:
         return system._cache[key]
     value = check_path(system.rotor, path)
     part, index, name = parse_path(path)
     out = None
-    shear = getattr(system, "shear", None)  # a ShearRigidSystem (ritzedu.assembly.shear_rigid)
-    if shear is not None and not shear["nested"]:
-        from ..errors import AnalysisError
-
-        raise AnalysisError(
-            f"sensitivities of the shear-rigid form of {system.basis_names['v']!r} are not available: its "
-            "coordinates are combinations found anew at each assembly; use basis 'legendre' (free ends) or "
-            "'eb-modes', whose shear-rigid forms keep every function")
-    if shear is not None or part == "sections" or (part == "shaft" and name in ("kappa_prime", "radius")
-                                                   and system.rotor.shaft.is_stepped):
-        # a section's parameter enters through the properties along x, and the shear-rigid form
-        # through its projection: the re-assembled matrices
-        pass
-    elif not _basis_depends(system, path, value):
-        if part == "shaft":
-            out = _shaft(system, name, value)
-        else:
-            items = getattr(system.rotor, part)
-            indices = range(len(items)) if index == "*" else [index]
-            out = (_disks if part == "disks" else _bearings)(system, indices, name, path, value)
+    rigid = getattr(system, "shear", None) is not None  # a ShearRigidSystem (ritzedu.assembly.shear_rigid)
+    if part in ("disks", "bearings"):
+        items = getattr(system.rotor, part)
+        indices = range(len(items)) if index == "*" else [index]
+        out = (_disks if part == "disks" else _bearings)(system, indices, name, path, value)
+    elif part == "shaft" and not rigid and not (name in ("kappa_prime", "radius") and system.rotor.shaft.is_stepped):
+        # a step's properties enter through the properties along x, the shear-rigid form through
+        # its projection: those go by the same-basis difference
+        out = _shaft(system, name, value)
     if out is None:
-        out = _assembled(system, path, value)
+        out = _assembled(system, path, value, moving=part == "sections" and name == "length")
     out.path = path
     system._cache[key] = out
     return out
