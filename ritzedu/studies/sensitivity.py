@@ -21,9 +21,15 @@ half of PhiL, d lambda = -y^T (lambda^2 dM + lambda dD + dK) q, the sensitivity 
 quadratic eigenproblem (lambda^2 M + lambda D + K) q = 0 with the normalisation that the
 state-space bi-orthonormality implies. That is what is computed. The same
 formula with d/dOmega (dD = G1 + dCb/dOmega, dK = K_circ1 + dKb/dOmega) gives
-the eigenvalues' speed derivatives. The derivative of a repeated eigenvalue
-(e.g. the y and z modes of an isotropic rotor at rest) is not defined; pick a
-speed where the modes are distinct.
+the eigenvalues' speed derivatives.
+
+A repeated eigenvalue (the y and z modes of an isotropic rotor at rest, forward and backward
+whirl together) has no derivative of its own: a change of p splits it, and the formula above
+with whichever eigenvectors the solver returned in the eigenspace gives arbitrary numbers.
+For such modes (:func:`repeated_groups`, equal to 1e-6 relative) the derivatives are the
+eigenvalues of the cluster's reduced k x k problem (:func:`cluster_derivatives`), the
+directional derivatives of the branches for an increase of p, and the result says which
+modes they are (``SensitivityResult.repeated``, and a warning).
 """
 
 from __future__ import annotations
@@ -34,7 +40,8 @@ from .._api import speed_arguments
 from ..results import Result, freeze
 from .derivatives import matrix_derivative, speed_derivative
 
-__all__ = ["eigenvalue_derivative", "eigenvalue_derivatives", "SensitivityResult", "sensitivity", "resolve_parameters"]
+__all__ = ["eigenvalue_derivative", "eigenvalue_derivatives", "cluster_derivatives", "repeated_groups",
+           "SensitivityResult", "sensitivity", "resolve_parameters"]
 
 
 def eigenvalue_derivatives(modal, mats, index=None):
@@ -44,7 +51,9 @@ def eigenvalue_derivatives(modal, mats, index=None):
     eigenvectors, of its state-space form, are then used).
     ``index``: which of ``modal.all_eigenvalues`` (default ``modal.index``, one per pair).
     Uses the reduced form -y^T (lambda^2 dM + lambda dD + dK) q (module docstring): one
-    stacked real matrix product per matrix kind for all parameters at once.
+    stacked real matrix product per matrix kind for all parameters at once. The modes of a
+    repeated eigenvalue (:func:`repeated_groups`) get the eigenvalues of the cluster's reduced
+    matrix instead (:func:`cluster_derivatives`).
     """
     from .modes import left_lower
 
@@ -53,13 +62,80 @@ def eigenvalue_derivatives(modal, mats, index=None):
     lam = modal.all_eigenvalues[index]
     q = modal.all_vectors[:n, index]
     y = left_lower(modal, index)
-    count, m = len(mats), lam.size
+    out = -_bilinear(mats, y, q, lam).T
+    for positions in repeated_groups(modal, index):
+        out[positions] = cluster_derivatives(modal, mats, index[positions[0]])[:positions.size]
+    return out
+
+
+def _bilinear(mats, y, q, lam):
+    """sum_kind weight * y_j^T A_p q_j for every parameter p and mode j: ``(P, m)``."""
+    n, m = q.shape
+    count = len(mats)
     out = np.zeros((count, m), dtype=complex)
     for part, weight in ((0, lam * lam), (1, lam), (2, 1.0)):
         A = np.stack([np.asarray(mat[part], dtype=float) for mat in mats]).reshape(count * n, n)
         T = (A @ q.real + 1j * (A @ q.imag)).reshape(count, n, m)
         out += weight * np.sum(T * y[None, :, :], axis=1)
-    return -out.T
+    return out
+
+
+def _cluster_source(modal):
+    """Right and left eigenvectors from one solve (a ModalResult: consistent within a cluster)."""
+    return modal.modal() if hasattr(modal, "modal") else modal
+
+
+def repeated_groups(modal, index):
+    """Positions into ``index`` of the modes that share a repeated eigenvalue, one array per
+    eigenvalue (sizes >= 1: a selected mode whose twin is not selected is a group too)."""
+    from ..analysis.eigen import _clusters
+
+    index = np.asarray(index)
+    lam = modal.all_eigenvalues
+    out = []
+    for group in _clusters(lam):
+        positions = np.nonzero(np.isin(index, group))[0]
+        if positions.size:
+            order = np.lexsort((lam[index[positions]].real, lam[index[positions]].imag))
+            out.append(positions[order])
+    return out
+
+
+def cluster_derivatives(modal, mats, member):
+    """The derivatives of the k eigenvalues that split from the repeated eigenvalue of mode ``member``
+    (an index into ``modal.all_eigenvalues``): complex ``(k, P)``, each column sorted by
+    (Im, Re) ascending.
+
+    For a semisimple eigenvalue lambda of multiplicity k with bi-orthonormal right and left
+    eigenvectors Phi_c, PhiL_c of the cluster (PhiL_c^T S Phi_c = I), a change dp splits it into
+    lambda + dp mu_i + o(dp), mu_i the eigenvalues of the k x k matrix
+    E = PhiL_c^T (dR - lambda dS) Phi_c = -Y^T (lambda^2 dM + lambda dD + dK) Q (the reduced form
+    of the module docstring, entry by entry; theory: docs/theory/state_space.md). These are the
+    one-sided derivatives of the branches for an increase of p (for a decrease the same values,
+    reversed in order: the derivative is directional). Different parameters split the cluster
+    along different directions, so row i of one column and of another are not one mode. A
+    defective eigenvalue (a Jordan block, which splits like sqrt(dp)) has no derivative: the
+    left eigenvectors raise :class:`~ritzedu.errors.AnalysisError` naming it.
+    """
+    from ..analysis.eigen import _clusters
+
+    source = _cluster_source(modal)
+    target = modal.all_eigenvalues[member]
+    lam = source.all_eigenvalues
+    group = next((g for g in _clusters(lam) if np.min(np.abs(lam[g] - target)) <= 1e-6 * max(abs(target), 1e-300)),
+                 None)
+    if group is None:  # the other solve did not see a cluster: the nearest eigenvalue alone
+        group = np.array([int(np.argmin(np.abs(lam - target)))])
+    n = modal.system.n
+    centre = lam[group].mean()
+    q = source.all_vectors[:n, group]
+    y = source.all_left_vectors[n:, group]
+    out = np.zeros((group.size, len(mats)), dtype=complex)
+    for p, mat in enumerate(mats):
+        A = centre ** 2 * np.asarray(mat[0]) + centre * np.asarray(mat[1]) + np.asarray(mat[2])
+        mu = np.linalg.eigvals(-(y.T @ A @ q))
+        out[:, p] = mu[np.lexsort((mu.real, mu.imag))]
+    return out
 
 
 def eigenvalue_derivative(modal, mats, index=None):
@@ -102,12 +178,16 @@ class SensitivityResult(Result):
     speed_derivatives : (m,) complex d lambda_j / dOmega
     whirl : (m,) labels
     relative : (m, P) complex p d lambda_j / dp (the change of lambda per unit relative change of p)
-    methods : (P,) how each dR/dp was obtained ("analytic" or "assembled difference")
+    methods : (P,) how each dR/dp was obtained ("analytic", "same-basis difference", ...)
+    repeated : list of lists of mode numbers (1-based) sharing a repeated eigenvalue: their rows
+        are the one-sided derivatives of the branches that split from it for an increase of p,
+        sorted by (Im, Re) per parameter (module docstring), not of one mode each
     """
 
     def __init__(self, system, speed, parameters, values, eigenvalues, derivatives, speed_derivatives, whirl,
-                 methods):
+                 methods, repeated=()):
         self.system = system
+        self.repeated = [list(g) for g in repeated]
         self.speed = float(speed)
         self.parameters = list(parameters)
         self.values = freeze(np.asarray(values, dtype=float))
@@ -145,14 +225,17 @@ class SensitivityResult(Result):
 
     def _data(self):
         return {"speed": self.speed, "parameters": self.parameters, "values": self.values,
+                "repeated": self.repeated,
                 "modes": [{"eigenvalue": complex(lam), "whirl": self.whirl[j],
                            "derivatives": {p: complex(self.derivatives[j, k]) for k, p in enumerate(self.parameters)},
                            "speed_derivative": complex(self.speed_derivatives[j])}
                           for j, lam in enumerate(self.eigenvalues)]}
 
     def _title(self):
+        note = "".join(f"; modes {', '.join(map(str, g))} share a repeated eigenvalue (one-sided derivatives "
+                       "of the branches that split from it, sorted by frequency change)" for g in self.repeated)
         return (f"Eigenvalue sensitivities of {self.system.rotor.name!r} at speed {self.speed:g} "
-                f"({self.system.label})")
+                f"({self.system.label}){note}")
 
     def _plot(self, ax, mode=0, quantity="frequency", change=0.1, **kwargs):
         """Tornado chart of mode ``mode``'s frequency (or ``quantity="growth_rate"``) for a relative
@@ -191,5 +274,13 @@ def sensitivity(model, speed, parameters=None, basis="free-free-eb", terms=10, f
     both = eigenvalue_derivatives(modal, [d.at(speed) for d in derivs] + [speed_derivative(system, speed)])
     table, dspeed = both[:, :-1], both[:, -1]
     whirl = modal.whirl if form is not None else classify_modes(system, modal.vectors)[1]
+    repeated = [[int(j) + 1 for j in g] for g in repeated_groups(modal, modal.index) if g.size > 1]
+    if repeated:
+        import warnings
+
+        warnings.warn(f"sensitivity at speed {speed:g}: modes {repeated} share repeated eigenvalues; their "
+                      "derivatives are those of the branches that split from each (one-sided, for an increase "
+                      "of the parameter, sorted by frequency change), not of one mode each", RuntimeWarning,
+                      stacklevel=3)
     return SensitivityResult(system, speed, paths, [d.value for d in derivs], modal.eigenvalues, table, dspeed,
-                             whirl, [d.method for d in derivs])
+                             whirl, [d.method for d in derivs], repeated)

@@ -19,7 +19,7 @@ import numpy as np
 from .._api import speed_arguments
 from ..results import Result, freeze
 from .derivatives import matrix_derivative, speed_derivative
-from .sensitivity import eigenvalue_derivatives, resolve_parameters
+from .sensitivity import eigenvalue_derivatives, repeated_groups, resolve_parameters
 
 __all__ = ["SpeedSensitivity", "critical_speed_sensitivity", "onset_speed_sensitivity", "mode_at"]
 
@@ -38,6 +38,15 @@ def _partials(system, derivs, speed, eigenvalue):
     """``(lambda, d lambda/dp (P,), d lambda/dOmega, vector)`` of the mode nearest ``eigenvalue`` at ``speed``."""
     modal, k = mode_at(system, speed, eigenvalue)
     both = eigenvalue_derivatives(modal, [d.at(speed) for d in derivs] + [speed_derivative(system, speed)], [k])[0]
+    if repeated_groups(modal, [k]):
+        # two branches meet here and a change of p and of the speed split them along different
+        # directions: no one branch crosses, and the speed's derivative is not defined
+        import warnings
+
+        warnings.warn(f"the eigenvalue {complex(modal.all_eigenvalues[k]):.6g} at speed {speed:g} is repeated: "
+                      "the derivative of a speed defined by it is not defined (NaN); perturb the model "
+                      "(e.g. unequal y and z stiffness) to separate the modes", RuntimeWarning, stacklevel=4)
+        both = np.full_like(both, np.nan)
     dp, dw = both[:-1], both[-1]
     return modal.all_eigenvalues[k], dp, dw, modal.all_vectors[:, k]
 
