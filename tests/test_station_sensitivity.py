@@ -256,11 +256,14 @@ def test_a_fixed_basis_derivative_costs_about_one_solve():
     assert derivatives < 5 * solve + 0.05, (derivatives, solve)
 
 
-def test_shear_rigid_systems_keep_their_form_in_the_same_basis():
-    """assemble_in_basis on a shear-rigid system (legendre, kappa' = 1e9) reproduces its matrices for the
-    same rotor, and a station's derivative matches the same-basis difference."""
+@pytest.mark.parametrize("family", ["legendre", "piecewise-legendre"])
+def test_shear_rigid_systems_keep_their_form_in_the_same_basis(family):
+    """assemble_in_basis on a shear-rigid system (kappa' = 1e9; legendre keeps every function, the
+    piecewise family combinations of them, which were refused before) reproduces its matrices for the
+    same rotor, and the derivatives match the same-basis differences (a station's x at a breakpoint:
+    the mean of the one-sided ones)."""
     rotor = with_parameter(rz.load("lee2002"), "shaft.kappa_prime", 1e9)
-    system = rz.assemble(rotor, "legendre", 12)
+    system = rz.assemble(rotor, family, 12)
     assert system.shear is not None
     again = same_basis(system, rotor)
     for name in ("M", "K_shaft", "G1"):
@@ -276,7 +279,10 @@ def test_shear_rigid_systems_keep_their_form_in_the_same_basis():
         def f(x):
             return nearest(eigensolve(same_basis(system, with_parameter(rotor, path, x)), SPEED)[0], refs)
 
-        coarse, fine = ((f(x0 + d) - f(x0 - d)) / (2 * d) for d in (h, h / 2))
+        if path.endswith(".x"):
+            coarse, fine = (np.mean(one_sided(f, x0, d), axis=0) for d in (h, h / 2))
+        else:
+            coarse, fine = ((f(x0 + d) - f(x0 - d)) / (2 * d) for d in (h, h / 2))
         got = modes_derivatives(result, k, refs)
         assert np.max(np.abs((4 * fine - coarse) / 3 - got)) < 1e-6 * np.max(np.abs(got)), path
     assert result.methods == ["analytic", "same-basis difference"]
