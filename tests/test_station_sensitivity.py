@@ -13,6 +13,7 @@ References, never the formula under test:
   unloaded shaft between the station and the end, which no fixed basis holds).
 """
 
+import functools
 import warnings
 
 import numpy as np
@@ -198,24 +199,39 @@ STATION_PATHS = ["disks[0].x", "disks[1].x", "bearings[0].x", "bearings[1].x", "
                  "disks[0].mass_ratio", "disks[1].polar_gyration", "bearings[1].kyz", "bearings[2].czz"]
 
 
-@pytest.mark.parametrize("seed", [1, 2])
-def test_random_rotors_station_derivatives_match_the_converged_ones(seed):
-    """Every station parameter of random rotors (the end disk moved inwards, the others both ways)
-    with piecewise-legendre N = 20 against the converged finite differences (two steps)."""
+@functools.lru_cache(maxsize=None)
+def random_reference(seed):
+    """``(rotor, paths, refs, {path: converged derivative})`` of random rotor ``seed`` at speed 2, with the
+    step study asserted (h = 1e-3 and 5e-4 agree to 1e-3 of the largest derivative)."""
     rotor = random_rotor(seed)
-    # the first end disk is at 0 or 1, where bearing 0 or 2 also is: one station at each end is
-    # shared, so that end disk moves, and the bearings checked are the other end's and the inner one
+    # the first disk is at 0 or 1, where bearing 0 or 2 also is: that end is shared, so its stations'
+    # x are not available (tested below); the other end's bearing and the inner stations move
     shared = 0 if rotor.disks[0].x == 0.0 else 2
-    paths = [p for p in STATION_PATHS if p != f"bearings[{shared}].x" and p != "disks[0].x"]
-    system = rz.assemble(rotor, "piecewise-legendre", 20)
-    result = rz.sensitivity(system, 2.0, paths)
-    refs = result.eigenvalues[:4]
-    for k, path in enumerate(paths):
+    paths = [p for p in STATION_PATHS if p not in (f"bearings[{shared}].x", "disks[0].x")]
+    lam, _ = eigensolve(rz.assemble(rotor, "piecewise-legendre", REF_N), 2.0)
+    from ritzedu.analysis.eigen import half_spectrum
+
+    refs = lam[half_spectrum(lam)][:4]
+    out = {}
+    for path in paths:
         change, value = converged_fd(rotor, path, refs, 1e-3, speed=2.0)
-        scale = np.max(np.abs(value))
-        assert np.max(np.abs(change)) < 1e-3 * scale, (seed, path)  # the step study
+        assert np.max(np.abs(change)) < 1e-3 * np.max(np.abs(value)), (seed, path)  # the step study
+        out[path] = value
+    return rotor, paths, refs, out
+
+
+@pytest.mark.parametrize("seed", [1, 2])
+@pytest.mark.parametrize("family, n", [("piecewise-legendre", 20), ("rotor-modes", 14)])
+def test_random_rotors_station_derivatives_match_the_converged_ones(seed, family, n):
+    """Every station parameter of random rotors (an end bearing moved inwards, the inner stations both
+    ways, a disk's inertia, a bearing's cross-coupling and damping) against the converged finite
+    differences, lowest four modes (measured: below 3e-4 of the largest derivative)."""
+    rotor, paths, refs, reference = random_reference(seed)
+    result = rz.sensitivity(rz.assemble(rotor, family, n), 2.0, paths)
+    for k, path in enumerate(paths):
         got = modes_derivatives(result, k, refs)
-        assert np.max(np.abs(got - value)) < 2e-3 * scale, (seed, path, got, value)
+        scale = np.max(np.abs(reference[path]))
+        assert np.max(np.abs(got - reference[path])) < 2e-3 * scale, (seed, family, path, got, reference[path])
 
 
 def test_a_station_that_shares_an_end_with_another_is_not_available():
