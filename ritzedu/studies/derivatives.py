@@ -11,7 +11,7 @@ derivatives are
 
 with D = C + G the velocity matrix of M q'' + D q' + K q = Q (Eq. 16).
 
-The basis is held fixed. A family may build its functions from the rotor (element
+The basis is held fixed (what a station's x sees: :mod:`ritzedu.assembly.stations`). A family may build its functions from the rotor (element
 boundaries at the stations, the rotor's own modes, beam modes of its shaft, the shear-rigid
 combinations): its functions for a perturbed rotor are another basis, and a difference
 across two bases is no derivative (a disk at the shaft's end moved inwards makes a new
@@ -50,6 +50,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..assembly import dissipation
+from ..assembly.stations import embed, shared_station, station_vectors
 from ..assembly.integrands import gram
 from ..assembly.system import FIELDS
 from ..model.edit import check_path, parse_path, split_entry, with_parameter
@@ -119,12 +120,6 @@ def _nodes(system):
     return system._cache[key]
 
 
-def _embed(system, field, vec):
-    out = np.zeros(system.n)
-    out[system.slices[field]] = vec
-    return out
-
-
 # -- shaft -----------------------------------------------------------------------------------
 def _shaft(system, name, value):
     n, sl, w = system.n, system.slices, system.weights
@@ -169,50 +164,6 @@ def _shaft(system, name, value):
 
 
 # -- stations ----------------------------------------------------------------------------------
-#: the slope of each field in the shaft between a station just moved off an end and that end, where
-#: no load acts: no shear force (v' = alpha, w' = -beta, Eq. 4) and no bending moment (alpha' = beta' = 0)
-_GAP = {"v": ("alpha", 1.0), "w": ("beta", -1.0), "alpha": (None, 0.0), "beta": (None, 0.0)}
-
-
-def _station(system, part, index, x):
-    """``(values, slopes)``: per field, full-length (n,) vectors with f(x_s) = values[f] @ q and the slope
-    that a change of the station's x sees, slopes[f] @ q (NaN where that is not defined).
-
-    The slope of the true mode jumps at a station, by the station's own load (and by any other
-    load at the same x); the derivative of the eigenvalues sees the mean of the slopes on its two
-    sides. Inside the shaft that is the mean of the functions' two sides
-    (:meth:`~ritzedu.bases.base.Basis.station_slopes`: a smooth series approaches the same mean).
-    At an end, the station can only move inwards, and the side beyond it is then the unloaded
-    shaft between it and the end (:data:`_GAP`), not the side the functions have there: the mean
-    of the inner slope and that one. When another station shares the end, the shaft between
-    them carries that station's load and the slope there is not known from the functions: NaN.
-    """
-    from ..bases.base import AT_BREAKPOINT
-
-    values = {f: _embed(system, f, system.bases[f].values(np.array([x]))[0]) for f in FIELDS}
-    inner = {f: _embed(system, f, system.bases[f].station_slopes(np.array([x]))[0]) for f in FIELDS}
-    if min(x, 1.0 - x) > AT_BREAKPOINT:
-        return values, inner
-    if _shared_station(system, part, index, x, ends=True):
-        return values, {f: np.full(system.n, np.nan) for f in FIELDS}
-    gap = {f: (sign * values[other] if other else np.zeros(system.n)) for f, (other, sign) in _GAP.items()}
-    return values, {f: 0.5 * (inner[f] + gap[f]) for f in FIELDS}
-
-
-def _shared_station(system, part, index, x, ends=False):
-    """What else sits at ``x`` (another disk or bearing, a step of the shaft), in words, or None;
-    at an end (0 or 1) only when ``ends``."""
-    from ..bases.base import AT_BREAKPOINT
-
-    if min(x, 1.0 - x) <= AT_BREAKPOINT and not ends:
-        return None
-    rotor = system.rotor
-    others = [f"{kind}[{i}]" for kind in ("disks", "bearings") for i, item in enumerate(getattr(rotor, kind))
-              if (kind, i) != (part, index) and abs(item.x - x) <= AT_BREAKPOINT]
-    others += [f"a step of the shaft at {b:g}" for b in rotor.shaft.breaks if abs(b - x) <= AT_BREAKPOINT]
-    return ", ".join(others) or None
-
-
 def _one_sided_note(system, part, indices, name, path):
     """The method's note (and a warning) when a moved station shares its x with something else."""
     import warnings
@@ -222,8 +173,8 @@ def _one_sided_note(system, part, indices, name, path):
     notes = []
     for i in indices:
         x = getattr(system.rotor, part)[i].x
-        end = _shared_station(system, part, i, x, ends=True) if min(x, 1.0 - x) <= 1e-6 else None
-        inside = _shared_station(system, part, i, x)
+        end = shared_station(system.rotor, part, i, x, ends=True) if min(x, 1.0 - x) <= 1e-6 else None
+        inside = shared_station(system.rotor, part, i, x)
         if end:
             notes.append((f"{part}[{i}] shares the end x = {x:g} with {end}: the slope of the shaft between "
                           "them is not known from the basis, so d/dp is not available (NaN)", ", not available"))
@@ -243,9 +194,9 @@ def _disks(system, indices, name, path, value):
     for i in indices:
         d = system.rotor.disks[i]
         if name == "x":
-            v, s = _station(system, "disks", i, d.x)
+            v, s = station_vectors(system, "disks", i, d.x)
         else:
-            v = {f: _embed(system, f, system.bases[f].values(np.array([d.x]))[0]) for f in FIELDS}
+            v = {f: embed(system, f, system.bases[f].values(np.array([d.x]))[0]) for f in FIELDS}
 
         def dsym(f, g):  # d/dx of f(x) g(x)^T: slopes times values
             return np.outer(s[f], v[g]) + np.outer(v[f], s[g])
@@ -299,7 +250,7 @@ def _bearings(system, indices, name, path, value):
         model = system.bearing_models[i]
         has_mass = b.model_class().has_mass
         if name == "x":
-            _, s = _station(system, "bearings", i, b.x)
+            _, s = station_vectors(system, "bearings", i, b.x)
             slopes = (s["v"], s["w"])
             if has_mass:  # the added mass moves with the station (it is in M)
                 m = _symmetric_mass(b.model_instance())
