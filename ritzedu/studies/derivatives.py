@@ -11,9 +11,9 @@ derivatives are
 
 with D = C + G the velocity matrix of M q'' + D q' + K q = Q (Eq. 16).
 
-The basis is held fixed (what a station's x sees: :mod:`ritzedu.assembly.stations`). A family may build its functions from the rotor (element
-boundaries at the stations, the rotor's own modes, beam modes of its shaft, the shear-rigid
-combinations): its functions for a perturbed rotor are another basis, and a difference
+The basis is held fixed (what a station's x sees: :mod:`ritzedu.assembly.stations`). A
+family may build its functions from the rotor (element boundaries at the stations, the
+rotor's own modes, beam modes of its shaft, the shear-rigid combinations): its functions for a perturbed rotor are another basis, and a difference
 across two bases is no derivative (a disk at the shaft's end moved inwards makes a new
 element: the difference quotient was 1e10 where the derivative is -7). What is
 differentiated is the perturbed rotor in the unperturbed functions
