@@ -37,6 +37,7 @@ extensions = [
     "sphinx.ext.autodoc",
     "sphinx.ext.autosummary",
     "sphinx.ext.mathjax",
+    "sphinx-mathjax-offline",  # the MathJax 3.2.2 files are copied into _static: no CDN
     "numpydoc",
     "sphinx_copybutton",
     "rz_lessons",     # copies ../lessons/*.ipynb in, with a download/open note on top
@@ -69,6 +70,12 @@ nb_execution_raise_on_error = True
 nb_execution_show_tb = True
 nb_merge_streams = True
 nb_execution_excludepatterns = []
+# no CDN in the book: myst-nb would load require.js and the widget manager from unpkg/cdnjs for the
+# explorers; instead each explorer's output carries a static figure (ritzedu.widgets.base.Explorer
+# puts a text/html <figure> in its bundle) and the html builder never picks the live widget view
+nb_ipywidgets_js = {}
+nb_mime_priority_overrides = [("html", "application/vnd.jupyter.widget-view+json", None),
+                              ("html", "application/vnd.jupyter.widget-state+json", None)]
 
 # API reference
 autosummary_generate = True
@@ -89,7 +96,8 @@ html_theme_options = {
     "show_toc_level": 2,
     "secondary_sidebar_items": ["page-toc"],
 }
-html_static_path = []
+html_static_path = ["_static"]
+html_css_files = ["rz.css"]  # wide display equations scroll sideways instead of being clipped
 copybutton_prompt_text = r">>> |\.\.\. |\$ "
 copybutton_prompt_is_regexp = True
 

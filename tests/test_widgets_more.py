@@ -193,3 +193,29 @@ def test_all_are_explorers():
         assert issubclass(cls, Explorer)
         for hook in ("make_controls", "make_figure", "compute", "draw"):
             assert getattr(cls, hook) is not getattr(Explorer, hook)
+
+
+def test_the_static_view_is_the_live_picture_with_its_tables_and_a_live_in_jupyterlab_note(unbalance):
+    """What the course book shows (no kernel, no widget JavaScript): the same picture, as a PNG."""
+    import base64
+    import io
+    import re
+
+    from PIL import Image
+
+    bundle = unbalance._repr_mimebundle_()
+    assert "application/vnd.jupyter.widget-view+json" in bundle  # JupyterLab still gets the live widget
+    page = bundle["text/html"]
+    png = base64.b64decode(re.search(r'src="data:image/png;base64,([^"]+)"', page).group(1))
+    static = Image.open(io.BytesIO(png))
+    live = Image.open(io.BytesIO(unbalance.image.value))
+    assert static.size == (2 * live.size[0], 2 * live.size[1])  # twice the live resolution
+
+    def curves(image):  # share of strongly coloured pixels: the response curves (axes and text are grey)
+        rgb = np.asarray(image.convert("RGB"), dtype=int)
+        return float(((rgb.max(axis=-1) - rgb.min(axis=-1)) > 80).mean())
+
+    assert curves(live) > 2e-3  # the live picture has its curves
+    assert curves(static) == pytest.approx(curves(live), rel=0.3)  # and so has the static one
+    assert "JupyterLab" in page and "http" not in page
+    assert unbalance._repr_mimebundle_(exclude={"text/html"}).get("text/html") is None

@@ -56,9 +56,9 @@ v
 # Kinetic energy of the shaft and of the disk, strain energy of the shaft (lesson 01), with the
 # gyroscopic terms written with a sign $\sigma$ so that we can follow both readings:
 #
-# $$T = \tfrac12\!\int_0^1\!\Big[\dot v^2 + \dot w^2 + \tfrac{r^2}{4}(\dot\alpha^2 + \dot\beta^2)
-#   + \sigma r^2\Omega\dot\alpha\beta\Big]dx
-#   + \tfrac12\mu_d\Big[\dot v^2 + \dot w^2 + r_T^2(\dot\alpha^2 + \dot\beta^2) + 2\sigma r_L^2\Omega\dot\alpha\beta\Big]_{x_d}$$
+# $$\begin{aligned}T = {}&\tfrac12\!\int_0^1\!\Big[\dot v^2 + \dot w^2 + \tfrac{r^2}{4}(\dot\alpha^2 + \dot\beta^2)
+#   + \sigma r^2\Omega\dot\alpha\beta\Big]dx \\
+#   &+ \tfrac12\mu_d\Big[\dot v^2 + \dot w^2 + r_T^2(\dot\alpha^2 + \dot\beta^2) + 2\sigma r_L^2\Omega\dot\alpha\beta\Big]_{x_d}\end{aligned}$$
 #
 # $$V = \tfrac12\int_0^1\Big[\alpha'^2 + \beta'^2 + \kappa'\big((v' - \alpha)^2 + (w' + \beta)^2\big)\Big]dx$$
 

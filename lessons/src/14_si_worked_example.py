@@ -73,8 +73,9 @@ rig.scales
 # `rz.loads` turned the SI file into the dimensionless model of lessons 01–09. The scales (Eq. 5 and the
 # scaling of lesson 01) are
 #
-# $$\tau = \sqrt{\frac{\rho A L^4}{E I}},\quad \kappa' = \frac{\kappa G A L^2}{E I},\quad r = \frac{2}{L}\sqrt{\frac{I}{A}},\quad
-#   \mu_d = \frac{m}{\rho A L},\quad r_L = \frac{1}{L}\sqrt{\frac{I_p}{m}},\quad r_T = \frac{1}{L}\sqrt{\frac{I_T}{m}},$$
+# $$\tau = \sqrt{\frac{\rho A L^4}{E I}},\quad \kappa' = \frac{\kappa G A L^2}{E I},\quad r = \frac{2}{L}\sqrt{\frac{I}{A}},$$
+#
+# $$\mu_d = \frac{m}{\rho A L},\quad r_L = \frac{1}{L}\sqrt{\frac{I_p}{m}},\quad r_T = \frac{1}{L}\sqrt{\frac{I_T}{m}},$$
 #
 # $$\bar k = k\,\frac{L^3}{E I},\qquad \bar c = c\,\frac{L^3}{\tau\,E I},\qquad \bar x = \frac{X}{L}.$$
 #

@@ -62,10 +62,10 @@ plt.show()
 # cross-section into the energies of lesson 01 (theory: docs/theory/sections.md), each a sum over the
 # layers $k$ of the section that contains $x$:
 #
-# $$m(x) = \sum_k \frac{\rho_k A_k}{\rho_\mathrm{ref} A_\mathrm{ref}},\quad
-#   j(x) = \sum_k \frac{\rho_k I_k}{\rho_\mathrm{ref} A_\mathrm{ref} L^2},\quad
-#   e(x) = \sum_k \frac{E_k I_k}{E_\mathrm{ref} I_\mathrm{ref}},\quad
-#   s(x) = \sum_k \frac{\kappa_k G_k A_k L^2}{E_\mathrm{ref} I_\mathrm{ref}}:$$
+# $$\begin{aligned}m(x) &= \sum_k \frac{\rho_k A_k}{\rho_\mathrm{ref} A_\mathrm{ref}}, &
+#   j(x) &= \sum_k \frac{\rho_k I_k}{\rho_\mathrm{ref} A_\mathrm{ref} L^2}, \\
+#   e(x) &= \sum_k \frac{E_k I_k}{E_\mathrm{ref} I_\mathrm{ref}}, &
+#   s(x) &= \sum_k \frac{\kappa_k G_k A_k L^2}{E_\mathrm{ref} I_\mathrm{ref}}:\end{aligned}$$
 #
 # mass, rotary inertia, bending and shear stiffness per unit length. They replace the constants
 # $(1, r^2/4, 1, \kappa')$ of the uniform shaft inside the integrals of Eqs. (8)–(15), so that, for

@@ -171,5 +171,37 @@ class Explorer:
                 self.controls[name].observe(self._changed, names="value")
         return self.refresh()
 
-    def _repr_mimebundle_(self, **kwargs):
-        return self.widget._repr_mimebundle_(**kwargs)
+    def static_html(self, dpi: int = 160) -> str:
+        """The explorer as it stands, as static HTML: its figure and its tables, no controls.
+
+        This is what the course book shows (it has no kernel to move the sliders): a ``<figure>``
+        with the picture as an inline PNG at ``dpi`` (twice the live resolution by default, so it
+        stays sharp on the page), the HTML tables of :meth:`extra_views`, and a caption saying that
+        the explorer is live in JupyterLab. Nothing is fetched from the network.
+        """
+        import base64
+        import html
+
+        buffer = io.BytesIO()
+        self.figure.savefig(buffer, format="png", dpi=dpi)  # a full draw, the animated artists included
+        png = base64.b64encode(buffer.getvalue()).decode("ascii")
+        controls = ", ".join(f"{name} = {value}" for name, value in self.values().items())
+        alt = html.escape(f"{self.title} at {controls}", quote=True)
+        tables = "".join(f"<div>{view.value}</div>" for view in self.extra_views() if isinstance(view, W.HTML))
+        return (f'<figure class="rz-explorer-static"><img src="data:image/png;base64,{png}" alt="{alt}">'
+                f"{tables}<figcaption>{html.escape(self.title)}, a static view at {html.escape(controls)}. "
+                "Run the notebook in JupyterLab to move the controls.</figcaption></figure>")
+
+    def _repr_mimebundle_(self, include=None, exclude=None, **kwargs):
+        """The live widget, plus a static HTML view for front ends without a widget manager.
+
+        JupyterLab shows the widget (its renderer outranks HTML); the course book, which
+        is built without any widget JavaScript, shows :meth:`static_html`.
+        """
+        data = self.widget._repr_mimebundle_(include=include, exclude=exclude, **kwargs)
+        if isinstance(data, tuple):  # (data, metadata)
+            data = data[0]
+        wanted = (include is None or "text/html" in include) and not (exclude and "text/html" in exclude)
+        if wanted:
+            data = dict(data, **{"text/html": self.static_html()})
+        return data
