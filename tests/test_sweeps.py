@@ -229,7 +229,7 @@ def test_json_lists_the_refined_peaks(nominal):
     data = json.loads(json.dumps(nominal.to_dict(), allow_nan=False))
     assert set(data["peaks"]) == {"v", "w"}
     p = max(data["peaks"]["w"], key=lambda p: p["magnitude"])
-    assert set(p) == {"speed", "magnitude", "half_power", "bandwidth", "amplification_factor", "refined",
+    assert set(p) == {"speed", "magnitude", "half_power", "bandwidth", "amplification_factor", "refined", "speed_error",
                       "speed_rad_s", "speed_rpm"}  # lee2002 has [scales]
     assert p["speed"] == pytest.approx(4.1748, abs=1e-3) and p["refined"] is True
     assert p["amplification_factor"] == pytest.approx(p["speed"] / p["bandwidth"])

@@ -61,10 +61,15 @@ def _valley(m, k):
 class Peak:
     """One resonance peak of |``field``| at station ``at``.
 
-    ``speed`` Nc and ``magnitude``: the maximum (refined to a relative 1e-4 in
-    magnitude when ``refined``; otherwise the largest sample of the given grid);
-    ``lower``, ``upper``: the half-power speeds N1, N2 (None when not reached or not
-    refined). All speeds dimensionless.
+    ``speed`` Nc and ``magnitude``: the maximum. When ``refined``, both are within the
+    sweep's ``rtol`` (default 1e-4) of the maximum of the computed curve: |Nc - N*| <=
+    ``speed_error`` <= rtol Nc and the magnitude within a relative rtol (for a locally
+    parabolic top). ``refined`` False: the largest sample of the given grid, or a peak an
+    adaptive sweep could not pin down to rtol because its top is flat within round-off
+    (``speed_error`` then says how far off the speed may be). ``speed_error``: a bound on
+    |Nc - N*| certified against the round-off of the solve (None: not computed, given
+    speeds or an undamped peak at its pole). ``lower``, ``upper``: the half-power speeds
+    N1, N2 (None when not reached or not refined). All speeds dimensionless.
     """
 
     field: str
@@ -74,6 +79,7 @@ class Peak:
     lower: float | None = None
     upper: float | None = None
     refined: bool = True
+    speed_error: float | None = None
 
     @property
     def bandwidth(self):
@@ -91,7 +97,7 @@ class Peak:
     def to_dict(self):
         return {"speed": self.speed, "magnitude": self.magnitude, "half_power": [self.lower, self.upper],
                 "bandwidth": self.bandwidth, "amplification_factor": self.amplification_factor,
-                "refined": self.refined}
+                "refined": self.refined, "speed_error": self.speed_error}
 
 
 class Peaks(Result, Mapping):
@@ -127,14 +133,19 @@ class Peaks(Result, Mapping):
 
     def _title(self):
         kind = "refined" if self.refined else "largest samples of the given speeds, not refined"
+        flat = sum(not p.refined for p in self.all()) if self.refined else 0
+        if flat:
+            kind += (f"; {flat} with refined = no: their top is flat within round-off, the speed known "
+                     "only to +-")
         return f"Peaks of |v| and |w| at x = {self.at:g} ({kind})"
 
     def _columns(self):
-        return ["field", "speed", "magnitude", "N1", "N2", "bandwidth", "AF"]
+        return ["field", "speed", "+-", "magnitude", "N1", "N2", "bandwidth", "AF", "refined"]
 
     def _rows(self):
-        return [[p.field, p.speed, p.magnitude, *("-" if v is None else v for v in
-                                                  (p.lower, p.upper, p.bandwidth, p.amplification_factor))]
+        return [[p.field, p.speed, *("-" if v is None else v for v in
+                                     (p.speed_error, p.magnitude, p.lower, p.upper, p.bandwidth,
+                                      p.amplification_factor)), "yes" if p.refined else "no"]
                 for p in self.all()]
 
     def _data(self):

@@ -9,10 +9,15 @@ theory: docs/theory/unbalance.md):
    t = 0, +-0.5, ..., +-3, then growing geometrically until they meet the coarse spacing
    (|Im Omega*| is half the half-power bandwidth of a lightly damped mode);
 3. each interior local maximum of |v| and |w| at the station ``at`` is refined by
-   bisection of its bracket (the best sample keeps its two neighbours) until the best
-   sample exceeds both neighbours by at most ``rtol`` of its value, the two sides within
-   a factor 2 of each other: for a locally parabolic maximum the true peak then exceeds
-   the reported sample by at most ``rtol`` of it;
+   bisection of its bracket (the best sample keeps its two neighbours) until both sides
+   are at most ``rtol`` times the speed long, and the best sample exceeds both neighbours
+   by at most ``rtol`` of its value, the two sides within a factor 2 of each other: for a
+   locally parabolic maximum the true peak then exceeds the reported sample by at most
+   ``rtol`` of it. The speed is then certified against round-off: the nearest samples on
+   either side lying more than twice the solve's round-off bound below the peak (see
+   ``_Curve.roundoff``) enclose the exact maximum, and their farther distance is the peak's
+   ``speed_error``; a peak whose ``speed_error`` exceeds ``rtol`` times its speed (the top
+   is flat within round-off) is reported with ``refined`` False;
 4. the half-power speeds of each peak are found by bracketed root-finding on the same
    curve, and speeds 0.25 bandwidth apart are added across +-3 bandwidths, so the curve
    can be drawn through the peak. Steps 3-4 repeat for any local maximum the new
@@ -107,6 +112,7 @@ class _Curve:
         from .unbalance import direct_response
 
         self._solve = lambda s: direct_response(system, s, Q0)
+        self._system, self._Q0 = system, Q0
         sl = system.slices
         self._rows = {name: (sl[name], system.field_values(np.array([at]), name)[0]) for name in NAMES}
         self._speeds, self._q, self._probe = [], [], []
@@ -156,6 +162,27 @@ class _Curve:
     def magnitude(self, speed, name):
         return float(self.solve([speed], probe=True)[name][0])
 
+    def roundoff(self, speed, name):
+        """A first-order bound on the round-off error of |``name``| at ``speed``: n eps |y|^T B |qhat|
+        with D^T y = r (r the row that picks the field at the station) and B = |K| + Omega^2 |M| +
+        Omega |C| + Omega^2 |G1| (elementwise). Forming D = K + i Omega (C + Omega G1) - Omega^2 M
+        and solving it by LU with partial pivoting amounts to (D + dD) qhat = Qhat with |dD| of
+        order n eps B elementwise (B, not |D|: near a resonance D's entries cancel), and dD moves
+        r^T qhat by y^T dD qhat to first order. (The normwise bound eps ||D|| ||qhat|| ||y|| is
+        10^4 to 10^6 times larger on these badly scaled matrices; the round-off seen on the
+        samples is 2 to 40 times smaller than this one.)"""
+        system, w = self._system, float(speed)
+        from .unbalance import _dynamic_stiffness
+
+        D = _dynamic_stiffness(system, np.array([w]))[0]
+        B = np.abs(system.K(w)) + w ** 2 * np.abs(system.M) + w * np.abs(system.C(w)) + w ** 2 * np.abs(system.G1)
+        sl, row = self._rows[name]
+        r = np.zeros(self._n, dtype=complex)
+        r[sl] = row
+        q = np.linalg.solve(D, w ** 2 * self._Q0)
+        y = np.linalg.solve(D.T, r)
+        return float(self._n * np.finfo(float).eps * (np.abs(y) @ B @ np.abs(q)))
+
     def arrays(self, probes=True):
         """Sorted unique speeds (s,), q (s, n) and {name: |field| (s,)} (without probes if not ``probes``)."""
         s, idx = np.unique(np.concatenate(self._speeds), return_index=True)
@@ -167,22 +194,30 @@ class _Curve:
 
 
 def _refine(curve, brackets, rtol):
-    """Bisect each bracket [name, a, c, b, fa, fc, fb] (fc >= fa, fb) in place until converged.
+    """Bisect each bracket [name, a, c, b, fa, fc, fb] (fc >= fa, fb) in place until converged;
+    returns each bracket's ``speed_error`` (see :func:`_speed_error`), a list of floats.
 
     Each pass halves both sides, or only the wider one while it is more than twice the other.
-    Converged: both drops fc - fa, fc - fb are at most ``rtol`` fc with the sides within a factor 2,
-    which bounds the true maximum by fc (1 + rtol) for a locally parabolic peak.
+    Converged: both sides at most ``rtol`` c long (the speed), both drops fc - fa, fc - fb at
+    most ``rtol`` fc with the sides within a factor 2 (the magnitude: that bounds the true
+    maximum by fc (1 + rtol) for a locally parabolic peak), and the speed certified against
+    round-off to rtol c (:func:`_speed_error`; bisecting on centres c on the maximum, so that
+    samples rtol c away on either side fall clearly below it). A test of the drops alone stops a
+    broad peak at its first grid sample: over a grid step its top falls by far less than rtol.
+    A bracket that has shrunk to rtol c / 256 without being certified is flat within round-off.
     """
-    active = list(brackets)
+    noise = [None] * len(brackets)
+    active = list(range(len(brackets)))
     while active:
         trial = []
-        for br in active:
-            a, c, b = br[1:4]
+        for j in active:
+            a, c, b = brackets[j][1:4]
             trial.append(((a + c) / 2 if c - a >= (b - c) / 2 else None, (c + b) / 2 if b - c >= (c - a) / 2 else None))
         speeds = [s for pair in trial for s in pair if s is not None]
         values = curve.solve(speeds)
-        k, still = 0, []
-        for br, (left, right) in zip(active, trial):
+        k, still, samples = 0, [], None
+        for j, (left, right) in zip(active, trial):
+            br = brackets[j]
             name, a, c, b, fa, fc, fb = br
             xs, fs = [a], [fa]
             for s in (left, c, right):
@@ -196,11 +231,33 @@ def _refine(curve, brackets, rtol):
             i = int(np.argmax(fs[1:-1])) + 1
             br[1:] = [xs[i - 1], xs[i], xs[i + 1], fs[i - 1], fs[i], fs[i + 1]]
             name, a, c, b, fa, fc, fb = br
-            balanced = max(c - a, b - c) <= 2 * min(c - a, b - c)
-            converged = balanced and fc - min(fa, fb) <= rtol * fc
-            if not converged and b - a > 8 * np.spacing(c):
-                still.append(br)
+            side = max(c - a, b - c)
+            done = side <= 2 * min(c - a, b - c) and fc - min(fa, fb) <= rtol * fc and side <= rtol * c
+            if done and side > rtol * c / 256:
+                if noise[j] is None:
+                    noise[j] = curve.roundoff(c, name)
+                if samples is None:
+                    samples = curve.arrays()
+                s_all, _q, m_all = samples
+                done = _speed_error(s_all, m_all[name], int(np.searchsorted(s_all, c)), noise[j]) <= rtol * c
+            if not done and b - a > 8 * np.spacing(c):
+                still.append(j)
         active = still
+    s_all, _q, m_all = curve.arrays()
+    return [_speed_error(s_all, m_all[name], int(np.searchsorted(s_all, c)), curve.roundoff(c, name))
+            for name, _a, c, *_ in brackets]
+
+
+def _speed_error(speeds, m, i, noise):
+    """A bound on |c - N*| for the sample c = ``speeds[i]`` and the maximum N* of the exact curve:
+    the distance to the farther of the nearest samples on either side that lie more than twice
+    the round-off bound ``noise`` below m[i] (inf when a side has none). The exact curve is then
+    higher at c than at both, so its maximum (unimodal there) lies between them."""
+    below = m < m[i] - 2 * noise
+    left, right = np.flatnonzero(below[:i]), np.flatnonzero(below[i + 1:])
+    if not left.size or not right.size:
+        return np.inf
+    return max(speeds[i] - speeds[left[-1]], speeds[i + 1 + right[0]] - speeds[i])
 
 
 def _half_power(curve, speeds, m, i, name, step):
@@ -283,13 +340,15 @@ def adaptive_sweep(system, Q0, start, stop, at=1.0, rtol=1e-4, coarse=101):
         if not brackets:
             break
         _trusted(brackets, poles)
-        _refine(curve, brackets, rtol)
+        errors = _refine(curve, brackets, rtol)
         s, _q, m = curve.arrays()
         regions = []
-        for name, _a, c, *_ in brackets:
+        for (name, a, c, b, fa, fc, fb), error in zip(brackets, errors):
             i = int(np.searchsorted(s, c))
             lower, upper = (_half_power(curve, s, m[name], i, name, step) for step in (-1, 1))
-            peak = Peak(name, float(at), float(c), float(m[name][i]), lower, upper, True)
+            flat = max(c - a, b - c) <= 2 * min(c - a, b - c) and fc - min(fa, fb) <= rtol * fc
+            peak = Peak(name, float(at), float(c), float(m[name][i]), lower, upper,
+                        bool(flat and error <= rtol * c * (1 + 1e-12)), float(error))
             found[name][c] = peak
             if peak.bandwidth:
                 regions.append((peak.bandwidth, c))

@@ -271,8 +271,10 @@ def unbalance_response(model, speeds, unbalances=None, eccentricity=1e-3, method
     """Steady unbalance response of ``model`` (system, Rotor, file or example name).
 
     ``speeds``: ``(start, stop)`` or ``"START:STOP"`` for an adaptive sweep that
-    resolves every resonance peak of |v| and |w| at station ``at`` (to a relative
-    ``rtol`` in magnitude, on top of a ``coarse``-point uniform grid; see
+    resolves every resonance peak of |v| and |w| at station ``at`` (each peak's speed
+    and magnitude to a relative ``rtol``, the speed certified against round-off: a peak
+    whose top is flat within round-off over more than that says ``refined`` False and
+    gives its ``speed_error``; on top of a ``coarse``-point uniform grid; see
     :mod:`ritzedu.response.sweep`), or explicit speeds: ``"START:STOP:COUNT"`` or an
     increasing sequence (list or array). ``unbalances``: a sequence of
     :class:`Unbalance` (default: ``eccentricity`` on every disk, phase 0).
