@@ -26,7 +26,7 @@ def test_critical_json_schema(capsys):
     assert speeds == sorted(speeds) and len(speeds) == 6
     for c in data["critical_speeds"]:
         assert set(c) == {"speed", "log_decrement", "damping_ratio", "whirl", "speed_rad_s", "speed_rpm",
-                          "amplification_factor", "amplification_source"}
+                          "amplification_factor", "amplification_source", "neutral", "roundoff"}
         assert c["amplification_factor"] == pytest.approx(1 / (2 * c["damping_ratio"]))
         assert c["whirl"] in ("forward", "backward", "mixed")
         assert c["speed_rpm"] == pytest.approx(c["speed"] / 0.0016 * 60 / (2 * 3.141592653589793))
@@ -40,7 +40,7 @@ def test_modal_json_schema(capsys):
     freqs = [m["frequency"] for m in data["modes"]]
     assert freqs == sorted(freqs)
     assert set(data["modes"][0]) == {"frequency", "frequency_rad_s", "frequency_hz", "log_decrement", "damping_ratio",
-                                     "whirl", "rigid_body"}  # rad/s and Hz: lee2002 has [scales]
+                                     "whirl", "rigid_body", "neutral", "roundoff"}  # rad/s and Hz: lee2002 has [scales]
     assert not any(m["rigid_body"] for m in data["modes"])
 
 

@@ -65,6 +65,10 @@ class CriticalSpeed:
     whirl_ratio: float
     amplification_factor: float = math.inf
     amplification_source: str = FROM_DAMPING
+    #: |Re lambda| within its round-off bound ``roundoff`` (0 for a conservative rotor: exact):
+    #: log decrement and damping ratio are then reported as 0 (neutral within round-off)
+    neutral: bool = False
+    roundoff: float = 0.0
 
     @property
     def frequency(self) -> float:
@@ -78,11 +82,20 @@ class CriticalSpeed:
 
 def critical_speed(system, speed, order, branch, eigenvalue, vector) -> CriticalSpeed:
     """The one builder of a :class:`CriticalSpeed` record from a refined crossing."""
+    from .eigen import _solver_error, conservative
+
     lam = complex(eigenvalue)
-    zeta = float(damping_ratio(lam))
+    if conservative(system, speed):  # exactly imaginary (see conservative)
+        lam, bound = complex(0.0, lam.imag), 0.0
+    else:  # the solver's backward error (a refined crossing carries no condition number: taken as 1)
+        bound = float(_solver_error(system, speed, np.full(2 * system.n, lam)))
+    neutral = abs(lam.real) <= bound
+    zeta = 0.0 if neutral else float(damping_ratio(lam))
+    decrement = 0.0 if neutral else float(log_decrement(lam))
     ratio, label = classify_modes(system, np.asarray(vector)[:, None])
-    return CriticalSpeed(float(speed), int(order), int(branch), lam, float(log_decrement(lam)), zeta,
-                         str(label[0]), float(ratio[0]), 1.0 / (2.0 * zeta) if zeta > 0 else math.inf)
+    return CriticalSpeed(float(speed), int(order), int(branch), lam, decrement, zeta,
+                         str(label[0]), float(ratio[0]), 1.0 / (2.0 * zeta) if zeta > 0 else math.inf,
+                         neutral=bool(neutral), roundoff=bound)
 
 
 class CriticalSpeeds(Result, Sequence):
@@ -125,7 +138,7 @@ class CriticalSpeeds(Result, Sequence):
         speed = c.speed if speed is None else speed
         row = {"speed": speed, "log_decrement": c.log_decrement, "damping_ratio": c.damping_ratio,
                "whirl": c.whirl, "amplification_factor": c.amplification_factor,
-               "amplification_source": c.amplification_source}
+               "amplification_source": c.amplification_source, "neutral": c.neutral, "roundoff": c.roundoff}
         if c.order != 1:
             row["order"] = c.order
         from ..units import speed_fields
@@ -138,7 +151,8 @@ class CriticalSpeeds(Result, Sequence):
 
     def to_dict(self):
         """The rows as strict JSON data: a list of dicts (speed, log_decrement, damping_ratio,
-        whirl, amplification_factor, amplification_source, order when not 1; speed_rad_s and
+        whirl, amplification_factor, amplification_source, neutral and roundoff (see
+        :class:`CriticalSpeed`), order when not 1; speed_rad_s and
         speed_rpm when the model has scales)."""
         from ..results import jsonable
 
@@ -164,7 +178,12 @@ class CriticalSpeeds(Result, Sequence):
         return rows
 
     def _title(self):
-        return f"Critical speeds of {self.system.rotor.name!r} ({self.system.label})"
+        from .modal import neutral_note
+
+        title = f"Critical speeds of {self.system.rotor.name!r} ({self.system.label})"
+        exact = bool(len(self)) and all(c.neutral and c.roundoff == 0.0 for c in self)
+        return title + neutral_note(exact, np.array([c.neutral for c in self], dtype=bool),
+                                    np.array([c.roundoff for c in self]))
 
     def __repr__(self):
         return f"<CriticalSpeeds {[round(c.speed, 6) for c in self]}>"

@@ -24,7 +24,8 @@ from ..errors import AnalysisError
 from .whirl import WHIRL_THRESHOLD, classify, whirl_ratio
 
 __all__ = ["eigensolve", "half_spectrum", "log_decrement", "damping_ratio", "mode_whirl_ratio",
-           "eigenvalues", "roundoff_bound", "rigid_body_mask", "check_trust", "restrained", "rayleigh_eigenvalues", "TRUST_LIMIT", "RIGID_STRAIN_FRACTION"]
+           "eigenvalues", "roundoff_bound", "conservative", "eigenvalue_conditions",
+           "real_part_roundoff", "rigid_body_mask", "check_trust", "restrained", "rayleigh_eigenvalues", "TRUST_LIMIT", "RIGID_STRAIN_FRACTION"]
 
 #: a cluster of repeated eigenvalues whose unit eigenvectors have a smallest singular value below
 #: this is (nearly) defective: its eigenvalue condition number is at least ~1/(sqrt(2) DEFECT_ANGLE)
@@ -54,11 +55,65 @@ def roundoff_bound(lam, system=None, speed=0.0):
     return lam.size * np.finfo(float).eps * scale
 
 
+def conservative(system, speed=0.0) -> bool:
+    """True when the rotor is conservative at ``speed``: no damping (C(speed) = 0 exactly: bearing
+    and shaft damping, internal or external), no circulatory stiffness (K(speed) symmetric exactly)
+    and K positive semi-definite within round-off (2n eps max|eig K|). Gyroscopic coupling (the
+    skew Omega G) is conservative. Then every eigenvalue of M q'' + Omega G q' + K q = 0 is exactly
+    imaginary (Thomson-Tait: the energy q_t^T M q_t + q^T K q is conserved and positive), so its log
+    decrement is exactly zero; an indefinite K (a negative stiffness) can diverge and is not
+    included (theory: docs/theory/stability.md, "Round-off and neutral modes")."""
+    C, K = system.C(speed), system.K(speed)
+    if np.any(C) or not np.array_equal(K, K.T):
+        return False
+    with np.errstate(all="ignore"):
+        w = np.linalg.eigvalsh(K)
+    return bool(np.all(np.isfinite(w)) and w.min() >= -2 * K.shape[0] * np.finfo(float).eps * np.abs(w).max())
+
+
+def _exact_imaginary(system, speed, lam):
+    """``lam`` with its real parts set to exactly zero when the system is :func:`conservative`."""
+    return 1j * lam.imag if conservative(system, speed) else lam
+
+
+def eigenvalue_conditions(vl, vr):
+    """Condition numbers ``(k,)`` of the eigenvalues of a matrix from its left and right
+    eigenvectors (columns): ||y_j|| ||x_j|| / |y_j^H x_j| >= 1 (1 for a normal matrix). A
+    perturbation of the matrix by E moves lambda_j by at most about cond_j ||E||."""
+    with np.errstate(all="ignore"):
+        dots = np.abs(np.sum(vl.conj() * vr, axis=0))
+        c = np.linalg.norm(vl, axis=0) * np.linalg.norm(vr, axis=0) / dots
+    return np.where(np.isfinite(c), c, np.inf)
+
+
+def _balanced_conditions(B, vl, vr):
+    """Eigenvalue condition numbers of B after the diagonal balancing LAPACK's ``geev`` applies
+    (B~ = D^-1 B D: right vectors D^-1 x, left vectors D y), the matrix whose backward error
+    :func:`real_part_roundoff` uses."""
+    from scipy.linalg import matrix_balance
+
+    with np.errstate(all="ignore"):
+        _, (scale, _perm) = matrix_balance(B, permute=False, separate=True)
+    return eigenvalue_conditions(vl * scale[:, None], vr / scale[:, None])
+
+
+def real_part_roundoff(system, speed, lam, cond):
+    """Round-off bounds ``(k,)`` on Re(lambda_j) for eigenvalues with condition numbers ``cond``
+    (:func:`eigensolve` with ``condition=True``; ``lam`` the full 2n set): the backward error of
+    the solver, 2n eps |B~| (B~ the balanced matrix it works on, :func:`_solver_error`), times
+    cond_j, since a perturbation E moves lambda_j by at most about cond_j ||E||. 0 for a
+    :func:`conservative` system, whose eigenvalues are exactly imaginary. A real part below its
+    bound is zero within round-off (theory: docs/theory/stability.md)."""
+    if conservative(system, speed):
+        return np.zeros(np.shape(cond))
+    return _solver_error(system, speed, lam) * np.asarray(cond)
+
+
 def log_decrement(lam):
     """delta = -2 pi Re(lambda)/|Im(lambda)| (Eq. 29); inf for a non-oscillating mode."""
     lam = np.asarray(lam)
     with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(np.abs(lam.imag) > 0, -2.0 * np.pi * lam.real / np.abs(lam.imag), np.inf)
+        return np.where(np.abs(lam.imag) > 0, -2.0 * np.pi * lam.real / np.abs(lam.imag), np.inf) + 0.0  # no -0
 
 
 def damping_ratio(lam):
@@ -66,7 +121,7 @@ def damping_ratio(lam):
     lam = np.asarray(lam)
     mag = np.abs(lam)
     with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(mag > 0, -lam.real / np.where(mag > 0, mag, 1.0), 0.0)
+        return np.where(mag > 0, -lam.real / np.where(mag > 0, mag, 1.0), 0.0) + 0.0  # no -0
 
 
 class EigenvalueQuantities:
@@ -350,10 +405,10 @@ def eigenvalues(system, speed: float):
     with np.errstate(all="ignore"):
         B, _ = system.eigen_matrix(speed)
     _check_finite(system, speed, B)
-    return np.linalg.eigvals(B)
+    return _exact_imaginary(system, speed, np.linalg.eigvals(B))
 
 
-def eigensolve(system, speed: float, left: bool = False):
+def eigensolve(system, speed: float, left: bool = False, condition: bool = False):
     """Eigenvalues and normalised right eigenvectors of A(speed): ``(lam, Phi)``.
 
     Shapes ``(2n,)`` and ``(2n, 2n)``; column j of Phi is the state vector [q; q_t].
@@ -362,7 +417,9 @@ def eigensolve(system, speed: float, left: bool = False):
     on A itself for a rotor with rigid-body freedom.
     With ``left=True`` also LAPACK's left eigenvectors of A, ``(lam, Phi, vl)``
     (``vl[:, j]^H A = lambda_j vl[:, j]^H``), to be bi-orthonormalised by
-    :func:`left_vectors`.
+    :func:`left_vectors`; with ``condition=True`` (and ``left``) also the eigenvalue condition
+    numbers ``(2n,)`` in the solver's own (balanced) matrix (:func:`eigenvalue_conditions`), appended.
+    A :func:`conservative` system's eigenvalues are returned exactly imaginary.
     """
     with np.errstate(all="ignore"):  # overflow is reported by name below, not as a RuntimeWarning
         B, scaling = system.eigen_matrix(speed)
@@ -372,8 +429,10 @@ def eigensolve(system, speed: float, left: bool = False):
 
         lam, vl, vec = eig(B, left=True, right=True)
         defective = _repair_clusters(B, lam, vec, vl)
+        cond = _balanced_conditions(B, vl, vec) if condition else None
     else:
         lam, vec = np.linalg.eig(B)
+    lam = _exact_imaginary(system, speed, lam)
     if scaling is not None:  # back from the scaled modal state X' to X = [q; q_t]
         phi, omega = scaling
         n = system.n
@@ -382,7 +441,8 @@ def eigensolve(system, speed: float, left: bool = False):
             mphi = system.M @ phi
             vl = np.concatenate([real_matmul(mphi * omega[None, :], vl[:n]), real_matmul(mphi, vl[n:])])
     if left:
-        return lam, _normalise(system, vec), vl, defective
+        out = lam, _normalise(system, vec), vl, defective
+        return out + (cond,) if condition else out
     return lam, _normalise(system, vec)
 
 

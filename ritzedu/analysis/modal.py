@@ -9,8 +9,8 @@ import numpy as np
 from .._api import as_system, speed_arguments  # noqa: F401 - the one model -> system conversion (keywords checked there)
 from ..errors import AnalysisError
 from ..results import DEFAULT_BASIS, DEFAULT_TERMS, Result, freeze
-from .eigen import (EigenvalueQuantities, check_trust, classify_modes, eigensolve, half_spectrum, left_vectors,
-                    rigid_body_mask)
+from .eigen import (EigenvalueQuantities, check_trust, classify_modes, conservative, damping_ratio, eigensolve,
+                    half_spectrum, left_vectors, log_decrement, real_part_roundoff, rigid_body_mask)
 
 __all__ = ["ModalResult", "modal", "as_system", "convert"]
 
@@ -30,6 +30,17 @@ def convert(values, scales, unit: str):
     return table[unit](np.asarray(values, dtype=float))
 
 
+def neutral_note(exact, neutral, roundoff):
+    """The line a table adds for modes neutral within round-off ('' when there are none)."""
+    if exact:
+        return "\nconservative (no damping, no circulatory stiffness): every log decrement is exactly 0"
+    if not np.any(neutral):
+        return ""
+    modes = ", ".join(str(j + 1) for j in np.flatnonzero(neutral))
+    return (f"\nmodes {modes}: neutral within round-off (|Re lambda| <= bound, largest bound "
+            f"{float(np.max(np.asarray(roundoff)[neutral])):.2g}): log decrement and damping ratio shown as 0")
+
+
 class ModalResult(Result, EigenvalueQuantities):
     """Eigen-analysis of a Ritz system at spin speed ``speed`` (dimensionless).
 
@@ -45,6 +56,16 @@ class ModalResult(Result, EigenvalueQuantities):
     left_vectors : (2n, n) bi-orthonormal left eigenvectors (computed on first use)
     all_eigenvalues, all_vectors, all_left_vectors : the full 2n set
     rigid_body : (n,) True for rigid-body modes (no strain energy within round-off)
+    conservative : True when the rotor is conservative at this speed (no damping, no circulatory
+        stiffness: :func:`~ritzedu.analysis.eigen.conservative`); its eigenvalues are then exactly
+        imaginary and every log decrement exactly zero
+    roundoff : (n,) the round-off bound on each Re(lambda_j): 2n eps |B~| cond_j, the solver's
+        backward error (B~ the balanced matrix it works on) times the eigenvalue's condition
+        number from its left and right eigenvectors (0 for a conservative rotor: exact;
+        :func:`~ritzedu.analysis.eigen.real_part_roundoff`)
+    neutral : (n,) True for modes whose |Re(lambda)| is within ``roundoff``: neutral within
+        round-off; their log decrement and damping ratio are reported as 0, and they are not
+        unstable
 
     Arrays are read-only.
     """
@@ -53,10 +74,13 @@ class ModalResult(Result, EigenvalueQuantities):
         self.system = system
         self.speed = float(speed)
         self.form = system.resolve_form(self.speed, form)
-        lam, vec, self._vl, self._defective = eigensolve(system, self.speed, left=True)
+        lam, vec, self._vl, self._defective, cond = eigensolve(system, self.speed, left=True, condition=True)
         self.all_eigenvalues, self.all_vectors = freeze(lam, vec)
         self.index = freeze(half_spectrum(lam))
         self.eigenvalues, self.vectors = freeze(lam[self.index], vec[:, self.index])
+        self.conservative = conservative(system, self.speed)
+        self.roundoff = freeze(real_part_roundoff(system, self.speed, lam, cond)[self.index])
+        self.neutral = freeze(np.abs(self.eigenvalues.real) <= self.roundoff)
         check_trust(system, self.speed, self.eigenvalues, self.vectors)
         self.whirl_ratios, self.whirl = freeze(*classify_modes(system, self.vectors))
         self.rigid_body = freeze(rigid_body_mask(system, self.speed, self.eigenvalues, self.vectors))
@@ -67,9 +91,21 @@ class ModalResult(Result, EigenvalueQuantities):
         return convert(self.frequencies, self.system.rotor.scales, unit)
 
     @property
+    def log_decrements(self):
+        """Eq. 29, exactly 0 for the modes neutral within round-off (:attr:`neutral`)."""
+        return np.where(self.neutral, 0.0, log_decrement(self.eigenvalues))
+
+    @property
+    def damping_ratios(self):
+        """Eq. 29, exactly 0 for the modes neutral within round-off (:attr:`neutral`)."""
+        return np.where(self.neutral, 0.0, damping_ratio(self.eigenvalues))
+
+    @property
     def stable(self) -> bool:
-        """No (non-rigid) mode with a positive real part (relative tolerance 1e-9)."""
-        lam = self.eigenvalues[~self.rigid_body]
+        """No (non-rigid) mode with a positive real part beyond its round-off bound (and beyond a
+        relative 1e-9)."""
+        keep = ~self.rigid_body & ~self.neutral
+        lam = self.eigenvalues[keep]
         return bool(np.all(lam.real <= 1e-9 * np.maximum(np.abs(lam), 1.0)))
 
     @property
@@ -123,20 +159,24 @@ class ModalResult(Result, EigenvalueQuantities):
                 "damping_ratio": float(self.damping_ratios[j]),
                 "whirl": str(self.whirl[j]),
                 "rigid_body": bool(self.rigid_body[j]),
+                "neutral": bool(self.neutral[j]),
+                "roundoff": float(self.roundoff[j]),
             }
             for j in range(k)
         ]
 
     def to_dict(self, count=None):
         """Strict JSON data: speed and per mode frequency, log_decrement (null when infinite:
-        a non-oscillating mode), damping_ratio, whirl, rigid_body; the first ``count`` modes.
+        a non-oscillating mode), damping_ratio, whirl, rigid_body, neutral (within round-off of
+        zero damping: log_decrement and damping_ratio 0) and roundoff (the bound on |Re lambda|);
+        the first ``count`` modes.
         When the model has scales, also speed_rad_s and speed_rpm, and per mode frequency_rad_s
         and frequency_hz."""
         from ..results import jsonable
         from ..units import speed_fields
 
         keys = ("frequency", "frequency_rad_s", "frequency_hz", "log_decrement", "damping_ratio", "whirl",
-                "rigid_body")
+                "rigid_body", "neutral", "roundoff")
         return jsonable({"speed": self.speed, **speed_fields("speed", self.speed, self.system.rotor.scales),
                          "modes": [{k: r[k] for k in keys if k in r} for r in self.rows(count)]})
 
@@ -149,7 +189,8 @@ class ModalResult(Result, EigenvalueQuantities):
 
     def _rows(self):
         return [[j + 1, r["frequency"], *([r["frequency_rad_s"], r["frequency_hz"]] if "frequency_hz" in r else []),
-                 r["log_decrement"], r["damping_ratio"], r["whirl"] + (" (rigid body)" if r["rigid_body"] else "")]
+                 r["log_decrement"], r["damping_ratio"], r["whirl"] + (" (rigid body)" if r["rigid_body"] else "")
+                 + (" (neutral)" if r["neutral"] and not self.conservative else "")]
                 for j, r in enumerate(self.rows())]
 
     _display_rows = 12
@@ -157,7 +198,8 @@ class ModalResult(Result, EigenvalueQuantities):
     def _title(self):
         scales = self.system.rotor.scales
         si = f" = {scales.rad_per_s(self.speed):.6g} rad/s, {scales.rpm(self.speed):.6g} rpm" if scales else ""
-        return f"Modes of {self.system.rotor.name!r} at speed {self.speed:g}{si} ({self.system.label})"
+        title = f"Modes of {self.system.rotor.name!r} at speed {self.speed:g}{si} ({self.system.label})"
+        return title + neutral_note(self.conservative, self.neutral, self.roundoff)
 
     def __repr__(self):
         return f"<ModalResult speed={self.speed:g}, {len(self.eigenvalues)} modes>"
