@@ -63,29 +63,13 @@ def test_cli_critical_json_marks_neutral_modes(tmp_path, capsys):
 
 
 def _toml():
-    return """name = "stiff"
-[shaft]
-kappa_prime = 2738.0
-radius = 0.02499
-[supports]
-left = "free"
-right = "free"
-[[disks]]
-x = 1.0
-mass_ratio = 0.4775
-polar_gyration = 0.07303
-transverse_gyration = 0.05164
-[[bearings]]
-x = 0.0
-model = "linear"
-kyy = 1e12
-kzz = 1e12
-[[bearings]]
-x = 1.0
-model = "linear"
-kyy = 1e12
-kzz = 1e12
-"""
+    """lee2002's model file with both bearings at the ends, k = 1e12 and no damping."""
+    from pathlib import Path
+
+    text = (Path(rz.__file__).parent / "model" / "examples" / "lee2002.toml").read_text()
+    text = text.replace("x = 0.5\n", "x = 1.0\n").replace("407.4", "1e12").replace("651.9", "1e12")
+    assert text.count("5.093") == 4
+    return text.replace("5.093", "0.0")
 
 
 # -- random rotors ------------------------------------------------------------------------------------
