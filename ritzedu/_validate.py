@@ -165,6 +165,23 @@ def index(value, size, field="index", what="entries"):
     return int(value)
 
 
+def indices(value, size, field="indices", what="entries"):
+    """A selector of 0-based indices into ``size`` entries: None (all), one index, or a list, tuple,
+    range or 1-d integer array of them (each checked by :func:`index`): a list of ints."""
+    import numpy as np
+
+    if value is None:
+        return list(range(size))
+    if isinstance(value, (int, np.integer)) and not isinstance(value, bool):
+        return [index(value, size, field, what)]
+    if isinstance(value, np.ndarray) and value.ndim == 1:
+        value = value.tolist()
+    if not isinstance(value, (list, tuple, range)):
+        raise UsageError(f"{field} = {_show(value)}: expected an index from 0 to {size - 1}, a list of them, "
+                         "or None for all")
+    return [index(k, size, field, what) for k in value]
+
+
 def one_of(field, value, choices, error=UsageError):
     """``value`` if it is one of ``choices`` (e.g. a study's column names), else ``error`` listing them."""
     choices = list(choices)

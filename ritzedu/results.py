@@ -65,6 +65,20 @@ def freeze(*arrays):
     return arrays[0] if len(arrays) == 1 else arrays
 
 
+def table_rows(rows):
+    """The ``rows`` selector of every ``table()``: None (all rows) or a whole number >= 0, else a
+    :class:`~ritzedu.errors.UsageError` naming the argument (never a TypeError from slicing)."""
+    if rows is None:
+        return None
+    from ._validate import whole
+    from .errors import UsageError
+
+    try:
+        return whole("rows", rows, 0, error=UsageError)
+    except UsageError as exc:
+        raise UsageError(f"{exc}; table(rows) takes the number of rows to show (None: all)") from None
+
+
 class Result:
     """Mixin deriving the shared result protocol from ``_columns``, ``_rows`` and ``_data``."""
 
@@ -90,11 +104,7 @@ class Result:
     # -- derived ---------------------------------------------------------------
     def table(self, rows: int | None = None) -> str:
         """The result as a plain-text table (all rows, or the first ``rows`` >= 0)."""
-        if rows is not None:
-            from ._validate import whole
-            from .errors import UsageError
-
-            rows = whole("rows", rows, 0, error=UsageError)
+        rows = table_rows(rows)
         body = self._rows()
         return text_table(self._columns(), body if rows is None else body[:rows])
 

@@ -8,6 +8,8 @@ whose message names the argument.
 
 import pickle
 
+import numpy as np
+
 import matplotlib
 import pytest
 
@@ -269,3 +271,52 @@ def test_a_study_of_repeated_paths_never_labels_one_value_and_computes_another()
 def test_issue_22_coarse_beyond_the_speed_budget_is_refused_before_solving(ctx):
     with pytest.raises(RitzeduError, match="coarse = 10000000: 10000000 speeds, beyond the limit"):
         rz.unbalance_response(ctx["system"], (1.0, 45.0), coarse=10 ** 7)
+
+
+# -- issue 20, item 6: selectors of result tables and JSON, array-like bearing inputs ------------------------
+def _tabulated(**change):
+    params = {"speeds": [0.0, 1.0], "kyy": [1.0, 2.0], "kzz": [1.0, 2.0]}
+    params.update(change)
+    return rz.Bearing(0.0, "tabulated", params)
+
+
+CASES_20 = [
+    # the issue's examples: a TypeError from slicing, numpy's "iteration over a 0-d array"
+    ("response table at text", lambda c: c["resp"].table(at="x"), "at = 'x'"),
+    ("response table rows text", lambda c: c["resp"].table("x"), "rows = 'x'"),
+    ("tabulated speeds 0-d array", lambda c: _tabulated(speeds=np.array(1.0)), "speeds: expected a list of numbers"),
+    # the class: every table's rows, every station selector, every branch selector
+    ("response table rows -1", lambda c: c["resp"].table(rows=-1), "rows = -1"),
+    ("response table rows 2.5", lambda c: c["resp"].table(rows=2.5), "rows = 2.5"),
+    ("response table two stations", lambda c: c["resp"].table(x=[0.5, 1.0]), "expected one station"),
+    ("response table x and at", lambda c: c["resp"].table(x=1.0, at=0.5), "give the station once"),
+    ("response to_dict at 2", lambda c: c["resp"].to_dict(at=2.0), "at = 2.0"),
+    ("response peaks table rows text", lambda c: c["resp"].peaks.table("x"), "rows = 'x'"),
+    ("campbell table rows text", lambda c: c["camp"].table("x"), "rows = 'x'"),
+    ("critical table rows -1", lambda c: c["cs"].table(-1), "rows = -1"),
+    ("campbell to_dict branches text", lambda c: c["camp"].to_dict(branches="ab"), "branches = 'ab'"),
+    ("campbell to_dict branches float", lambda c: c["camp"].to_dict(branches=2.0), "branches = 2.0"),
+    # array-like bearing inputs: shape, dtype, finiteness, each naming the field
+    ("tabulated kyy 0-d array", lambda c: _tabulated(kyy=np.array(5.0)), "kyy: expected a list of numbers"),
+    ("tabulated speeds 2-d array", lambda c: _tabulated(speeds=np.array([[0.0, 1.0]])), "speeds: expected a list"),
+    ("tabulated kzz complex", lambda c: _tabulated(kzz=np.array([1.0, 2j])), "kzz: expected a list"),
+    ("tabulated kzz strings", lambda c: _tabulated(kzz=np.array(["a", "b"])), "dtype"),
+    ("tabulated speeds set", lambda c: _tabulated(speeds={0.0, 1.0}), "speeds = "),
+    ("tabulated speeds nan", lambda c: _tabulated(speeds=np.array([0.0, np.nan])), "speeds[1] = nan"),
+    ("tabulated kyy inf", lambda c: _tabulated(kyy=np.array([1.0, np.inf])), "kyy[1] = inf"),
+    ("linear kyy array", lambda c: rz.Bearing(0.0, "linear", {"kyy": np.array([1.0, 2.0])}), "kyy: expected one"),
+]
+
+
+@pytest.mark.parametrize("call, named", [c[1:] for c in CASES_20], ids=[c[0] for c in CASES_20])
+def test_issue_20_misuse_raises_a_ritzedu_error_naming_the_argument(ctx, call, named):
+    test_misuse_raises_a_ritzedu_error_naming_the_argument(ctx, call, named)
+
+
+def test_issue_20_array_likes_that_are_well_formed_are_accepted(ctx):
+    """1-d numeric arrays, ranges and a 0-d array for a single number are values, not misuse."""
+    b = _tabulated(speeds=np.array([0.0, 1.0]), kyy=np.array([1, 2]), kzz=range(1, 3))
+    assert b.params["speeds"] == (0.0, 1.0) and b.params["kzz"] == (1.0, 2.0)
+    assert rz.Bearing(0.0, "linear", {"kyy": np.array(3.0)}).params["kyy"] == 3.0
+    assert ctx["resp"].table(at=1.0) == ctx["resp"].table(x=1.0)
+    assert len(ctx["camp"].to_dict(branches=1)["branches"]) == 1

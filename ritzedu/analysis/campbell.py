@@ -107,10 +107,9 @@ class CampbellResult(Result, EigenvalueQuantities):
         from ..results import jsonable
         from ..units import frequency_fields, speed_fields
 
-        from .._api import index
+        from .._validate import indices
 
-        ks = range(self.n_branches) if branches is None else [
-            index(k, self.n_branches, "branches", "branches") for k in branches]
+        ks = indices(branches, self.n_branches, "branches", "branches")
         scales = self.system.rotor.scales
         return jsonable({
             "speeds": self.speeds,

@@ -34,7 +34,7 @@ from typing import Callable, Mapping
 
 import numpy as np
 
-from .._validate import finite
+from .._validate import _show, finite
 from ..errors import ModelError
 
 __all__ = ["Parameter", "BearingModel", "SI_UNITS", "TYPES", "si_factors"]
@@ -62,6 +62,25 @@ def si_factors(scales) -> dict:
                         "length": 1.0 / L,
                         "force": L**2 / EI, "viscosity": L**4 / (tau * EI)})
     return factors
+
+
+def _one_dimensional(field, value, p):
+    """``value`` as a sequence of entries for an ``"array"`` parameter: a list, tuple or 1-d numeric
+    array; anything else (a string, a mapping, a set, a single number, a 0-d or n-d array, a
+    complex or non-numeric array) is refused with a message naming the field."""
+    what = f"expected a list of numbers, one per entry ({p.meaning})"
+    if hasattr(value, "__array__") and not isinstance(value, np.ndarray):  # a pandas Series, an xarray
+        value = np.asarray(value)
+    if isinstance(value, np.ndarray):
+        if value.ndim != 1:
+            shape = "a 0-d array (a single number)" if value.ndim == 0 else f"an array of shape {value.shape}"
+            raise ModelError(f"{field}: {what}, got {shape}; give a one-dimensional list, e.g. [1.0, 2.0]")
+        if value.dtype.kind not in "biuf":
+            raise ModelError(f"{field}: {what}, got an array of dtype {value.dtype} (real numbers only)")
+        return value.tolist()
+    if not isinstance(value, (list, tuple, range)):
+        raise ModelError(f"{field} = {_show(value)}: {what}")
+    return value
 
 
 @dataclass(frozen=True)
@@ -213,8 +232,7 @@ class BearingModel(ABC):
     @classmethod
     def _check_value(cls, field, value, p: Parameter):
         if p.type == "array":
-            if isinstance(value, (str, bytes, dict)) or not hasattr(value, "__iter__"):
-                raise ModelError(f"{field} = {value!r}: expected a list of numbers ({p.meaning})")
+            value = _one_dimensional(field, value, p)
             return tuple(cls._check_number(f"{field}[{i}]", v, p) for i, v in enumerate(value))
         if p.type in ("text", "path"):
             if not isinstance(value, str):
@@ -226,6 +244,10 @@ class BearingModel(ABC):
 
     @staticmethod
     def _check_number(field, value, p: Parameter):
+        if isinstance(value, np.ndarray):
+            if value.ndim:
+                raise ModelError(f"{field}: expected one number ({p.meaning}), got an array of shape {value.shape}")
+            value = value.item()  # a 0-d array is one number
         value = finite(field, value)
         if p.minimum is not None and value < p.minimum:
             raise ModelError(f"{field} = {value!r}: must be >= {p.minimum} ({p.meaning})")

@@ -22,6 +22,14 @@ class SampledFields(Result):
             raise AnalysisError(f"x = {x!r}: stations must lie in [0, 1] (dimensionless position x/L)")
         return xs
 
+    @staticmethod
+    def _one_station(x, field="x"):
+        """``x`` checked to be one station, a number in [0, 1] (the selector of tables and JSON)."""
+        if np.ndim(x) != 0:
+            raise AnalysisError(f"{field} = {x!r}: expected one station, a number in [0, 1] (dimensionless "
+                                "position x/L)")
+        return unit_interval(field, x, AnalysisError)
+
     def field(self, x, name="v"):
         """``name`` ("v", "alpha", "w", "beta") at ``x``: ``(samples,)`` for scalar x, else ``(samples, m)``."""
         if name not in self.system.slices:

@@ -31,7 +31,7 @@ from ..analysis.modal import as_system
 from ..analysis.modes import ellipse_parameters, orbit_points
 from .._validate import finite, positive, unit_interval
 from ..errors import AnalysisError
-from ..results import freeze, jsonable
+from ..results import freeze, jsonable, table_rows
 from ..tables import text_table
 from ._fields import SampledFields
 from .peaks import NAMES, Peak, Peaks, local_maxima
@@ -202,14 +202,14 @@ class UnbalanceResponse(SampledFields):
         return ["speed", "|v|", "phase v (deg)", "|w|", "phase w (deg)"]
 
     def _rows(self, x=None):
-        x = self.at if x is None else x
+        x = self.at if x is None else self._one_station(x)
         cols = (self.magnitude(x, "v"), self.phase_deg(x, "v"), self.magnitude(x, "w"), self.phase_deg(x, "w"))
         return [[float(s), *(float(c[i]) for c in cols)] for i, s in enumerate(self.speeds)]
 
     def _data(self, x=None):
         from ..units import speed_fields
 
-        x = self.at if x is None else self._station(x)
+        x = self.at if x is None else self._one_station(x)
         scales = self.system.rotor.scales
         out = {"speeds": self.speeds, **speed_fields("speeds", self.speeds, scales), "at": x, "sweep": self.sweep}
         for name in ("v", "w"):
@@ -220,15 +220,18 @@ class UnbalanceResponse(SampledFields):
                 row.update(speed_fields("speed", row["speed"], scales))
         return out
 
-    def table(self, rows=None, x=None) -> str:
-        """All speeds (or the first ``rows``) with |v|, |w| and phases at ``x`` (default ``at``)."""
+    def table(self, rows=None, x=None, *, at=None) -> str:
+        """All speeds (or the first ``rows`` >= 0) with |v|, |w| and phases at station ``x`` (also
+        spelt ``at``, as the attribute; default :attr:`at`)."""
+        rows, x = table_rows(rows), _station_keyword(x, at)
         body = self._rows(x)
         return text_table(self._columns(), body if rows is None else body[:rows])
 
-    def to_dict(self, x=None) -> dict:
-        """Strict JSON data at station ``x`` (default ``at``; the peaks are included at ``at``); with
-        the model's scales also speeds_rad_s and speeds_rpm, and each peak's speed_rad_s and speed_rpm."""
-        return jsonable(self._data(x))
+    def to_dict(self, x=None, *, at=None) -> dict:
+        """Strict JSON data at station ``x`` (also spelt ``at``; default :attr:`at`; the peaks are
+        included at ``at``); with the model's scales also speeds_rad_s and speeds_rpm, and each
+        peak's speed_rad_s and speed_rpm."""
+        return jsonable(self._data(_station_keyword(x, at)))
 
     def plot(self, x=None, ax=None, **kwargs):
         """Magnitude and phase of v and w at ``x`` (default ``at``) against speed (the paper's Fig. 9);
@@ -243,6 +246,13 @@ class UnbalanceResponse(SampledFields):
 
     def __repr__(self):
         return f"<UnbalanceResponse {self.speeds.size} speeds, {self.method}, {self.sweep}>"
+
+
+def _station_keyword(x, at):
+    """The station a table or JSON call selects, given as ``x`` or as ``at`` (not both)."""
+    if at is not None and x is not None:
+        raise AnalysisError(f"x = {x!r} and at = {at!r}: give the station once (x or at)")
+    return SampledFields._one_station(at, "at") if at is not None else x
 
 
 def _adaptive_range(speeds):
