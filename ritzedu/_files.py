@@ -8,9 +8,17 @@ folders listed in the environment variable ``RITZEDU_FILE_ROOTS`` (separated by
 Only regular files are read (a FIFO, ``/dev/stdin`` or ``/dev/zero`` would hang or never
 end), and only up to a stated size, checked before reading; the size of what is read is
 bounded too, in case the file grows meanwhile. Error messages name the path, never its content.
+:func:`read_model_file` does both (the public form, for plugins that read their own files:
+``ritzedu.bearings.read_model_file``).
 
 :func:`root` is the folder that relative paths are read from and must stay inside; the model
 loader sets it (:func:`reading_from`) while it builds a model from a file.
+
+Writing: every file ritzedu writes (a model file, a CSV, a figure) goes through :func:`writing`,
+which writes a temporary file in the same folder and renames it over the target only once it is
+complete, so that a failed write (a full disk, a file-size limit) leaves the previous file as it
+was. Within :func:`recording_inputs` (the command line), every file read is remembered and
+:func:`writing` refuses to write over one of them.
 """
 
 from __future__ import annotations
@@ -23,7 +31,8 @@ from pathlib import Path
 
 from .errors import ModelFileError
 
-__all__ = ["read_bounded", "resolve_inside", "reading_from", "root", "TABLE_FILE_BYTES", "ROOTS_VARIABLE"]
+__all__ = ["read_bounded", "resolve_inside", "read_model_file", "reading_from", "root", "TABLE_FILE_BYTES",
+           "ROOTS_VARIABLE", "writing", "write_text", "recording_inputs"]
 
 #: largest table file (bytes): a table of a thousand speeds is under 200 kB
 TABLE_FILE_BYTES = 10_000_000
@@ -31,6 +40,7 @@ TABLE_FILE_BYTES = 10_000_000
 ROOTS_VARIABLE = "RITZEDU_FILE_ROOTS"
 
 _root = contextvars.ContextVar("ritzedu_file_root", default=None)
+_inputs = contextvars.ContextVar("ritzedu_file_inputs", default=None)
 
 
 def root() -> Path:
@@ -92,6 +102,8 @@ def read_bounded(path, limit: int, what: str) -> bytes:
         raise ModelFileError(f"{what} cannot be read: {getattr(exc, 'strerror', None) or exc}") from None
     try:
         info = os.fstat(fd)
+        if _inputs.get() is not None:
+            _inputs.get().add((info.st_dev, info.st_ino))
         if stat.S_ISDIR(info.st_mode):
             raise ModelFileError(f"{what} is a directory, not a file")
         if not stat.S_ISREG(info.st_mode):
@@ -113,3 +125,113 @@ def read_bounded(path, limit: int, what: str) -> bytes:
         raise ModelFileError(f"{what} cannot be read: {exc.strerror or exc}") from None
     finally:
         os.close(fd)
+
+
+def read_model_file(path, what: str, limit: int = TABLE_FILE_BYTES) -> bytes:
+    """The bytes of a file that a model names, read safely: for bearing plugins that read their own
+    files (a table, a map of coefficients).
+
+    ``path`` is resolved as the model file wrote it: relative to the model file's folder (a model
+    built in Python: the working directory), symbolic links followed, and it must lie inside that
+    folder or one listed in ``RITZEDU_FILE_ROOTS``. Only a regular file is read (a FIFO, a
+    terminal or a device is refused, never waited on), of at most ``limit`` bytes (checked
+    before reading). ``what`` names the field in the errors, e.g. ``"bearing 'my-model': file"``.
+
+    Raises
+    ------
+    ritzedu.errors.ModelFileError
+        (a ``ValueError``) naming ``what`` and the path, never the file's content: outside the
+        allowed folders, missing, unreadable, a directory, not a regular file, beyond ``limit``.
+    """
+    real = resolve_inside(path, what)
+    return read_bounded(real, limit, f"{what} {str(path)!r}")
+
+
+@contextlib.contextmanager
+def recording_inputs():
+    """Within this block every file read by :func:`read_bounded` is remembered, and :func:`writing`
+    refuses to write over one of them (the command line: ``--csv model.toml``)."""
+    token = _inputs.set(set())
+    try:
+        yield
+    finally:
+        _inputs.reset(token)
+
+
+def _identity(path):
+    try:
+        info = os.stat(path)
+    except (OSError, ValueError):
+        return None
+    return info.st_dev, info.st_ino
+
+
+def is_input(path) -> bool:
+    """True within :func:`recording_inputs` when ``path`` is a file read there."""
+    seen = _inputs.get()
+    return bool(seen) and _identity(path) in seen
+
+
+@contextlib.contextmanager
+def writing(path, what: str, error=None):
+    """Write ``path`` atomically: yields the path of a new temporary file in the same folder, to be
+    written by the caller (``fig.savefig(tmp)``, ``frame.to_csv(tmp)``); when the block ends
+    normally, the temporary file replaces ``path`` (``os.replace``: readers see the old file or
+    the new one, never a part); when it raises, the temporary file is removed and ``path`` is as
+    it was. A symbolic link is followed (its target is replaced). The new file gets the old
+    file's permissions, or the usual ones (``0o666`` less the umask) for a new file.
+
+    ``what`` names the output in errors (e.g. ``"--csv out.csv"``). An ``OSError`` on the way (a
+    full disk, a file-size limit, a folder that cannot be written) becomes ``error`` (default
+    :class:`~ritzedu.errors.OutputError`, also an ``OSError``) naming ``what`` and saying that the
+    previous file is unchanged. Within :func:`recording_inputs`, a ``path`` that was read as an
+    input is refused before anything is written.
+    """
+    from .errors import OutputError
+
+    error = error or OutputError
+    text = str(path)
+    if is_input(text):
+        raise error(f"{what}: {text!r} is a file this command reads (an input); give another file name")
+    target = os.path.realpath(text)
+    folder, name = os.path.split(target)
+    tmp = None
+    try:
+        fd, tmp = _temporary(folder, name)
+        os.close(fd)
+        try:
+            os.chmod(tmp, stat.S_IMODE(os.stat(target).st_mode))
+        except FileNotFoundError:
+            pass
+        yield tmp
+        os.replace(tmp, target)
+        tmp = None
+    except OSError as exc:
+        reason = getattr(exc, "strerror", None) or exc
+        kept = "the previous file is unchanged" if os.path.exists(target) else "nothing was written"
+        raise error(f"{what}: cannot write {text!r}: {reason}; {kept}") from None
+    finally:
+        if tmp is not None:
+            with contextlib.suppress(OSError):
+                os.unlink(tmp)
+
+
+def _temporary(folder, name):
+    """``(fd, path)`` of a new file ``.name.XXXXXXXX.tmp`` in ``folder``, created exclusively with
+    mode 0o666 (the umask applies, as for any new file)."""
+    import secrets
+
+    flags = os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_CLOEXEC", 0)
+    for _ in range(100):
+        tmp = os.path.join(folder or ".", f".{name}.{secrets.token_hex(4)}.tmp")
+        try:
+            return os.open(tmp, flags, 0o666), tmp
+        except FileExistsError:
+            continue
+    raise FileExistsError(f"no free temporary name in {folder!r}")
+
+
+def write_text(path, text: str, what: str, error=None) -> None:
+    """Write ``text`` (UTF-8) to ``path`` atomically (:func:`writing`)."""
+    with writing(path, what, error) as tmp, open(tmp, "w", encoding="utf-8") as handle:
+        handle.write(text)

@@ -14,6 +14,7 @@ __all__ = [
     "AnalysisError",
     "BudgetError",
     "UsageError",
+    "OutputError",
     "RitzeduWarning",
 ]
 
@@ -51,6 +52,11 @@ class UsageError(RitzeduError, TypeError, ValueError):
     """A public function was called wrongly: an unknown or irrelevant keyword, an argument of the
     wrong type or shape, or an attempt to change an immutable model. Both a ``TypeError`` and a
     ``ValueError``, so callers catching either built-in keep working."""
+
+
+class OutputError(RitzeduError, OSError):
+    """A result file (a CSV, a figure, a model file) cannot be written; the previous file, if any,
+    is left as it was (ritzedu writes every file atomically)."""
 
 
 class RitzeduWarning(UserWarning):

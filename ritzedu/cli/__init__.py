@@ -181,9 +181,23 @@ def emit_json(data):
 
 def build_system(args):
     from ..assembly import assemble
+
+    return assemble(load_model(args), basis=args.basis, terms=args.terms)
+
+
+def load_model(args):
+    """The rotor of the MODEL argument; then, before any work, no output option may name a file
+    that loading it read (a tabulated bearing's table: ``--csv table.csv``)."""
+    from .._files import is_input
     from ..model import load
 
-    return assemble(load(args.model), basis=args.basis, terms=args.terms)
+    rotor = load(args.model)
+    for dest, option in _OUTPUT_OPTIONS.items():
+        out = getattr(args, dest, None)
+        if isinstance(out, str) and is_input(out):
+            raise CLIError(f"{option} {out}: is a file the model {args.model} reads (a bearing's table); the "
+                           "command would write over its own input: give another file name")
+    return rotor
 
 
 def _parser():
@@ -243,15 +257,46 @@ def _set_budgets(args):
         os.environ["RITZEDU_SPEEDS_LIMIT"] = str(max(2, args.max_speeds))
 
 
+#: the options that name a file a command writes, and the arguments that name a file it reads
+_OUTPUT_OPTIONS = {"csv": "--csv", "plot": "--plot", "out": "--out", "output": "-o"}
+_INPUT_ARGUMENTS = {"model": "MODEL", "source": "FILE"}
+
+
+def _check_outputs(args):
+    """Before any work: no output file may be an input of the same command (``--csv m.toml`` on
+    the model m.toml), nor two outputs the same file. Files the model itself names (a bearing's
+    table) are refused when written (:func:`ritzedu._files.writing` within ``recording_inputs``)."""
+    import os
+
+    outputs = [(opt, getattr(args, dest)) for dest, opt in _OUTPUT_OPTIONS.items()
+               if isinstance(getattr(args, dest, None), str)]
+    inputs = [(name, getattr(args, dest)) for dest, name in _INPUT_ARGUMENTS.items()
+              if isinstance(getattr(args, dest, None), str)]
+    for k, (option, out) in enumerate(outputs):
+        for name, given in inputs + outputs[:k]:
+            try:
+                same = os.path.exists(out) and os.path.samefile(out, given)
+            except (OSError, ValueError):
+                same = False
+            if same or os.path.realpath(out) == os.path.realpath(given):
+                raise CLIError(f"{option} {out}: is the same file as {name} {given}; the command would write "
+                               f"over its own {'input' if name in _INPUT_ARGUMENTS.values() else 'output'}: "
+                               "give another file name")
+
+
 def _dispatch(argv):
     # --traceback is global: accepted anywhere on the line (read by main before parsing)
     import os
 
+    from .._files import recording_inputs
+
     args = _parser().parse_args([a for a in argv if a != "--traceback"])
+    _check_outputs(args)
     saved = {k: os.environ.get(k) for k in _BUDGET_VARIABLES}
     try:
         _set_budgets(args)
-        return int(args.func(args) or 0)
+        with recording_inputs():  # a file read on the way (a bearing's table) is never written over
+            return int(args.func(args) or 0)
     finally:  # main() called in-process (tests, notebooks) leaves the environment as it was
         for key, value in saved.items():
             if value is None:

@@ -97,7 +97,7 @@ def run_campbell(args):
     if args.plot:
         from ..plotting.figures import save_figure
 
-        save_figure(lambda ax: result.plot(ax=ax), args.plot)
+        save_figure(lambda ax: result.plot(ax=ax), args.plot, what="--plot")
     if args.json:
         emit_json(result.to_dict(branches=range(min(args.branches, result.n_branches))))
     else:

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from . import SPEED_HELP, CLIError, emit_json, nonempty, plot_path, positive_int, positive_speed, resolve_speed
+from . import (SPEED_HELP, CLIError, emit_json, load_model, nonempty, plot_path, positive_int, positive_speed,
+               resolve_speed)
 
 
 def register(sub):
@@ -35,6 +36,7 @@ def run(args):
         raise CLIError(f"--count {args.count}: expected at least 2 speeds")
     terms = parse_terms(args.terms)
     elements = _elements(args.fem) if args.fem is not None else None  # refused before any work
+    args.model = load_model(args)  # the rotor, loaded once; an output over a file it read is refused here
     args.max_speed = resolve_speed(args.max_speed, args.model, "--max-speed")
     if elements is not None:
         from ..convergence.study import check_study_work
@@ -56,9 +58,9 @@ def run(args):
             from ..convergence.compare import compare_with_fem
 
             comparison = compare_with_fem(result, fem)
-            save_figure(lambda ax: comparison.plot(ax=ax), args.plot)
+            save_figure(lambda ax: comparison.plot(ax=ax), args.plot, what="--plot")
         else:
-            save_figure(lambda ax: result.plot(ax=ax), args.plot)
+            save_figure(lambda ax: result.plot(ax=ax), args.plot, what="--plot")
     if args.json:
         data = result.to_dict()
         if fem is not None:

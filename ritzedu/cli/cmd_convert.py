@@ -42,10 +42,9 @@ def run(args):
         raise CLIError(f"-o {args.output}: a model file ends in .toml (e.g. {out.with_suffix('.toml').name})")
     if not out.parent.is_dir():
         raise CLIError(f"-o {args.output}: the folder {str(out.parent)!r} does not exist")
-    try:
-        out.write_text(text, encoding="utf-8")
-    except OSError as exc:
-        raise CLIError(f"-o {args.output}: cannot write: {exc.strerror or exc}") from None
+    from .._files import write_text
+
+    write_text(out, text, "-o")
     n = model["shaft"]["sections"]
     print(f"wrote {out}: {len(n)} sections, {len(model.get('disks', []))} disks, "
           f"{len(model.get('bearings', []))} bearings, {len(model.get('seals', []))} seals")

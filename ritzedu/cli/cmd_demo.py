@@ -24,6 +24,6 @@ def run(args):
     print("Zirkelback & Ginsberg (2002), Table 1: lee2002 rotor, free-free Euler-Bernoulli basis, N = 10")
     print("(dimensionless speeds; rpm from tau = 0.0016 s)\n")
     print(cs.table())
-    save_figure(lambda ax: result.plot(ax=ax, max_frequency=55.0), args.out)
+    save_figure(lambda ax: result.plot(ax=ax, max_frequency=55.0), args.out, what="--out")
     print(f"\nFig. 3, the critical speed map with the 1X line: wrote {args.out}")
     return 0

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from . import _positive_int as _count
-from . import SPEED_HELP, add_model_options, csv_path, nonempty, positive_speed, resolve_speed
+from . import SPEED_HELP, add_model_options, csv_path, load_model, nonempty, positive_speed, resolve_speed
 
 
 def register(sub):
@@ -44,7 +44,6 @@ def _vary(items):
 
 def run(args):
     from ..assembly import assemble
-    from ..model import load
     from ..results import jsonable
     from ..studies import study
     from . import emit_json
@@ -56,7 +55,7 @@ def run(args):
 
         check_memory(args.workers * WORKER_BYTES, f"--workers {args.workers}: a pool of {args.workers} worker "
                      "processes", "use fewer workers")
-    system = assemble(load(args.model), basis=args.basis, terms=args.terms)
+    system = assemble(load_model(args), basis=args.basis, terms=args.terms)
     options = {"max_speed": resolve_speed(args.max_speed, system, "--max-speed")}
     client = None
     executor = args.workers
@@ -73,7 +72,10 @@ def run(args):
         if client is not None:
             client.close()
     if args.csv:
-        result.frame.to_csv(args.csv, index=False)
+        from .._files import writing
+
+        with writing(args.csv, "--csv") as tmp:
+            result.frame.to_csv(tmp, index=False)
     if args.json:
         emit_json(jsonable(result.to_dict()))
     else:

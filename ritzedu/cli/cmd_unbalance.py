@@ -52,7 +52,7 @@ def run_unbalance(args):
         fig.tight_layout()
         from ..plotting.figures import write_figure
 
-        write_figure(fig, args.plot)
+        write_figure(fig, args.plot, what="--plot")
     if args.json:
         emit_json(result.to_dict())
     else:

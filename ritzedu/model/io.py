@@ -393,8 +393,7 @@ def save(rotor: Rotor, path) -> Path:
     if not isinstance(path, (str, Path)) or not str(path).strip() or "\x00" in str(path):
         raise ModelFileError(f"path = {_show(path)}: expected the path of the TOML file to write")
     path = Path(path)
-    try:
-        path.write_text(text, encoding="utf-8")
-    except (OSError, ValueError) as exc:
-        raise ModelFileError(f"cannot write model file {str(path)!r}: {getattr(exc, 'strerror', None) or exc}") from None
+    from .._files import write_text
+
+    write_text(path, text, "model file", ModelFileError)  # atomic: a failed write keeps the old file
     return path

@@ -11,8 +11,11 @@ import contextlib
 __all__ = ["save_figure", "write_figure"]
 
 
-def write_figure(fig, path, dpi=120):
-    """Save ``fig`` to exactly ``path``, in the format its extension names; returns the path."""
+def write_figure(fig, path, dpi=120, what="figure"):
+    """Save ``fig`` to exactly ``path``, in the format its extension names; returns the path.
+
+    Written atomically (:func:`ritzedu._files.writing`): a failed write leaves a previous file as it
+    was; ``what`` names the output in that error (e.g. ``"--plot"``)."""
     from pathlib import Path
 
     from ..errors import UsageError
@@ -24,8 +27,11 @@ def write_figure(fig, path, dpi=120):
     if suffix not in supported:
         raise UsageError(f"path = {str(path)!r}: unsupported figure format .{suffix}; supported: "
                          + ", ".join("." + s for s in sorted(supported)))
-    with _matplotlib_log_as_warnings():
-        fig.savefig(path, dpi=dpi, format=suffix)
+    from .._files import writing
+
+    # atomic: a failed write (a full disk, a file-size limit) leaves a previous figure as it was
+    with _matplotlib_log_as_warnings(), writing(path, what) as tmp:
+        fig.savefig(tmp, dpi=dpi, format=suffix)
     return path
 
 
@@ -53,7 +59,7 @@ def _matplotlib_log_as_warnings():
         log.propagate = propagate
 
 
-def save_figure(draw, path, figsize=(7, 5), dpi=120):
+def save_figure(draw, path, figsize=(7, 5), dpi=120, what="figure"):
     """Create a figure off-screen, ``draw(ax)`` on it, and save it to exactly ``path``."""
     from matplotlib.figure import Figure
 
@@ -61,4 +67,4 @@ def save_figure(draw, path, figsize=(7, 5), dpi=120):
     ax = fig.add_subplot()
     draw(ax)
     fig.tight_layout()
-    return write_figure(fig, path, dpi)
+    return write_figure(fig, path, dpi, what)

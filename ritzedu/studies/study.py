@@ -10,6 +10,8 @@ from ``seed``, so the rows are the same whichever executor evaluates them.
 
 from __future__ import annotations
 
+import os
+
 import numpy as np
 
 from .._api import speed_arguments
@@ -89,6 +91,18 @@ class StudyResult(Result):
         out = data.describe(percentiles=[0.05, 0.5, 0.95]).T
         out.insert(0, "nominal", [self.nominal.get(c, np.nan) for c in out.index])
         return out
+
+    def to_csv(self, path):
+        """Write :attr:`frame` (one row per sample, no index) to the CSV file ``path``, atomically: a
+        failed write (a full disk) leaves a previous file as it was. Returns the path."""
+        from .._files import writing
+        from .._validate import _show
+
+        if not isinstance(path, (str, os.PathLike)) or not str(path).strip() or "\x00" in str(path):
+            raise StudyError(f"path = {_show(path)}: expected the path of the CSV file to write")
+        with writing(path, "CSV file") as tmp:
+            self.frame.to_csv(tmp, index=False)
+        return path
 
     # -- result protocol ------------------------------------------------------------------
     def _columns(self):
