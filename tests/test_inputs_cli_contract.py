@@ -440,3 +440,54 @@ def test_an_si_model_is_refused_in_the_si_values_written(capsys, model, change, 
                                                           "transverse_inertia = 0.005\n")
     line = refused(capsys, "critical", model(text.replace(*change)), named=named)
     assert "mass_ratio" not in line and "gyration" not in line
+
+
+# -- issue 20 item 8: internal errors reachable from input, each now one line naming the field -------------
+def test_a_table_field_beyond_the_csv_field_limit_is_named(capsys, tmp_path):
+    (tmp_path / "t.csv").write_text("speed,kyy,kzz\n0," + "4" * 140000 + ",600\n100,400,600\n")
+    path = tmp_path / "model.toml"
+    path.write_text(TABLE_MODEL.replace("{file}", "t.csv"))
+    line = refused(capsys, "critical", path, named="line 2: not a table of numbers (a field longer than 131072")
+    assert "44444" not in line and "field larger than field limit" not in line
+
+
+def test_an_si_bearing_integer_beyond_the_float_range_is_named(capsys, model):
+    text = SI + '[[bearings]]\nx = 1.0\nmodel = "isotropic"\nk = 1' + "0" * 400 + "\n"
+    refused(capsys, "critical", model(text), named="bearings[1] (model 'isotropic'): k = 1000")
+    text = SI.replace("kyy = 1e6", "kyy = -1" + "0" * 400)
+    refused(capsys, "critical", model(text), named="beyond the floating-point range")
+
+
+def test_a_tls_scheduler_without_tls_settings_is_one_line_naming_the_option(capsys):
+    pytest.importorskip("distributed")
+    line = refused(capsys, "study", "lee2002", "--terms", "4", "--vary", "bearings[0].kyy=400,410", "--design", "grid",
+                   "--scheduler", "tls://127.0.0.1:1", named="--scheduler tls://127.0.0.1:1: cannot connect")
+    assert "TLS settings" in line
+    refused(capsys, "study", "lee2002", "--terms", "4", "--vary", "bearings[0].kyy=400,410", "--design", "grid",
+            "--scheduler", "bogus://x", named="--scheduler bogus://x: cannot connect")
+
+
+def test_a_terminal_as_model_or_table_file_is_refused_at_once(capsys, tmp_path, monkeypatch):
+    import os
+    import pty
+
+    master, slave = pty.openpty()
+    try:
+        name = os.ttyname(slave)
+        refused(capsys, "critical", name, named="is not a regular file")
+        monkeypatch.setenv("RITZEDU_FILE_ROOTS", os.path.dirname(name))
+        path = tmp_path / "model.toml"
+        path.write_text(TABLE_MODEL.replace("{file}", name))
+        refused(capsys, "critical", path, named="is not a regular file")
+    finally:
+        os.close(master)
+        os.close(slave)
+
+
+def test_a_study_that_succeeds_writes_nothing_to_a_stderr_that_is_not_a_terminal(capsys, monkeypatch):
+    from ritzedu.studies import executors
+
+    monkeypatch.setattr(executors, "_in_kernel", lambda: False)
+    code, out, err = run(capsys, "study", "lee2002", "--terms", "4", "--vary", "bearings[0].kyy=normal(407.4,20)",
+                         "--samples", "30", "--seed", "1", "--max-speed", "10")
+    assert code == 0 and err == "", err

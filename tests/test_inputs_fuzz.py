@@ -238,7 +238,9 @@ HOSTILE_FILES = ["/proc/self/environ", "/etc/passwd", "/dev/zero", "/dev/stdin",
                  "link.csv", "secret-link.csv", "table.csv", "", "\x00", "x" * 5000, "sub", "missing.csv"]
 TABLE_TEXTS = st.one_of(
     st.sampled_from(["speed,kyy,kzz\n0,407.4,651.9\n50,420,660\n", f"{SECRET},kyy\n1,2\n", f"speed,kyy,kzz\n0,1,{SECRET}\n",
-                     "speed,kyy\n0,1\n", "", "\xef\xbb\xbfspeed,kyy,kzz\n0,1,2\n", "speed,kyy,kzz\n0,1,2,3\n"]),
+                     "speed,kyy\n0,1\n", "", "\xef\xbb\xbfspeed,kyy,kzz\n0,1,2\n", "speed,kyy,kzz\n0,1,2,3\n",
+                     # issue 20 item 8: a field beyond csv's field limit (131072 characters), a NUL byte
+                     "speed,kyy,kzz\n0," + "4" * 140000 + ",1\n", "speed,kyy,kzz\n0,1\x00,2\n"]),
     st.text(max_size=40).map(lambda t: "speed,kyy,kzz\n" + t),
 )
 
@@ -269,6 +271,7 @@ STUDY_ARGUMENTS = st.sampled_from([
     "", "--csv", "/", "/nonexistent/x.csv", "--design", "grid", "latin-hypercube", "--analysis", "unbalance",
     "stability", "--vary", "bearings[0].kyy=400,410", "bearings[00].kyy=100", "bearings[*].kyy=5", "x=1",
     "bearings[9].kyy=1", "--max-speed", "5", "nan",
+    "tls://127.0.0.1:1", "bogus://x",  # issue 20 item 8: --scheduler tls:// without TLS settings
 ])
 
 

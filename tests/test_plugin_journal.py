@@ -130,6 +130,9 @@ def test_coefficients_are_held_below_the_hold_speed(journal):
     ({"load": float("nan")}, "load = nan: must be a finite"),
     ({"max_eccentricity": 1.0}, "max_eccentricity = 1.0: must be <= 0.99"),
     ({"gap": 1.0}, "unknown parameter 'gap'"),
+    # issue 20 item 8: each value in range, their combination beyond double precision (was ZeroDivisionError)
+    ({"clearance": 1e-200}, "Sommerfeld number per unit speed .* is inf, beyond double precision"),
+    ({"viscosity": 1e-20, "load": 1e20, "clearance": 1e-150}, "damping scale .* is inf, beyond double precision"),
 ])
 def test_bad_input(journal, params, message):
     base = {"diameter": 0.1, "length": 0.03, "clearance": 2e-4, "viscosity": 0.5, "load": 40.0}

@@ -247,10 +247,11 @@ class BearingModel(ABC):
         out = {}
         for key, value in params.items():
             factor = cls._si_factor(key, value, scales, label)
+            # finite(): an integer beyond the float range (``k = 1`` and 400 zeros) is named, not an OverflowError
             if _number(value):
-                out[key] = value * factor
+                out[key] = finite(f"{label}: {key}", value) * factor
             elif isinstance(value, (list, tuple)) and value and all(_number(v) for v in value):
-                out[key] = [v * factor for v in value]
+                out[key] = [finite(f"{label}: {key}[{i}]", v) * factor for i, v in enumerate(value)]
             else:
                 out[key] = value
         try:

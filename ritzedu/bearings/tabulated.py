@@ -126,8 +126,16 @@ def read_table(path, label="bearing 'tabulated'") -> dict:
     except UnicodeDecodeError as exc:
         line = data[: exc.start].count(b"\n") + 1
         raise ModelError(f"{where}: not UTF-8 text (line {line}); save it as UTF-8 CSV") from None
-    rows = [(i + 1, row) for i, row in enumerate(csv.reader(text.splitlines()))
-            if row and any(c.strip() for c in row) and not row[0].lstrip().startswith("#")]
+    rows = []
+    reader = csv.reader(text.splitlines())
+    try:
+        for row in reader:
+            if row and any(c.strip() for c in row) and not row[0].lstrip().startswith("#"):
+                rows.append((reader.line_num, row))
+    except csv.Error:  # a field beyond csv.field_size_limit() (131072 characters), a NUL byte, ...
+        raise ModelError(f"{where} line {reader.line_num}: not a table of numbers (a field longer than "
+                         f"{csv.field_size_limit()} characters, or a character a CSV file cannot hold); "
+                         "expected a header such as speed,kyy,kzz and one row of numbers per speed") from None
     if not rows:
         raise ModelError(f"{where}: no header row (expected e.g. speed,kyy,kzz)")
     header = [c.strip().lower() for c in rows[0][1]]

@@ -42,6 +42,26 @@ def _vary(items):
     return out
 
 
+def _connect(address):
+    """A Dask client of the scheduler at ``address``; whatever fails on the way (no such host, a
+    refused connection, a ``tls://`` address without TLS settings: Dask raises a TypeError) is one
+    error line naming --scheduler."""
+    from . import CLIError
+    from ._contract import one_line
+
+    try:
+        from distributed import Client
+    except ImportError:
+        raise CLIError(f"--scheduler {address}: needs the 'distributed' package (pip install distributed)") from None
+    try:
+        return Client(address, timeout=10)
+    except Exception as exc:  # noqa: BLE001 - any failure to connect is the address's or the setup's
+        hint = (" (a tls:// address needs Dask's TLS settings: distributed.comm.tls in its configuration)"
+                if address.strip().lower().startswith("tls://") else "")
+        raise CLIError(f"--scheduler {address}: cannot connect: {type(exc).__name__}: {one_line(exc)}{hint}; "
+                       "expected the address of a running Dask scheduler, e.g. tcp://HOST:8786") from None
+
+
 def run(args):
     from ..assembly import assemble
     from ..results import jsonable
@@ -60,9 +80,7 @@ def run(args):
     client = None
     executor = args.workers
     if args.scheduler:
-        from distributed import Client
-
-        client = Client(args.scheduler, timeout=10)
+        client = _connect(args.scheduler)
         executor = client.get_executor()
     try:
         result = study(system, vary, design=args.design, samples=args.samples, seed=args.seed,

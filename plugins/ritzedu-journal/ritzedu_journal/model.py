@@ -59,6 +59,7 @@ class ShortJournal(BearingModel):
         if out["clearance"] >= out["diameter"] / 2:
             raise ModelError(f"{label}: clearance = {out['clearance']!r}: must be smaller than the radius "
                              f"diameter/2 = {out['diameter'] / 2!r}")
+        _derived(out, label)  # values each in range can still overflow or underflow together
         return out
 
     @classmethod
@@ -70,8 +71,7 @@ class ShortJournal(BearingModel):
     def __init__(self, label=None, **params):
         super().__init__(label, **params)
         p = self.params
-        self._s_per_speed = p["viscosity"] * p["diameter"] * p["length"] ** 3 / (8.0 * p["load"] * p["clearance"] ** 2)
-        self.hold_speed = sommerfeld_number(p["max_eccentricity"]) / self._s_per_speed
+        self._s_per_speed, self.hold_speed = _derived(p, label or f"bearing {self.name!r}")
         angle = math.radians(p["load_angle"])
         self._frame = np.array([[math.cos(angle), -math.sin(angle)], [math.sin(angle), math.cos(angle)]])
 
@@ -89,3 +89,27 @@ class ShortJournal(BearingModel):
         R = self._frame
         scale = self.params["load"] / self.params["clearance"]
         return scale * (R @ A @ R.T), (scale / omega) * (R @ B @ R.T)
+
+
+def _derived(p, label):
+    """``(S_s per unit speed, hold speed)`` of the parameters ``p``, or a ModelError naming them when
+    their combination overflows or underflows double precision (a clearance of 1e-200 squares to
+    zero; a viscosity of 1e-300 times a length cubed underflows): S_s = mu D L_b^3 / (8 W c^2) must
+    be a positive, finite number, and so must the speed below which the coefficients are held,
+    the stiffness scale W/c and the damping scale W/(c Omega) there (its largest value)."""
+    names = "viscosity, diameter, length, load and clearance"
+    with np.errstate(all="ignore"):
+        c2 = p["clearance"] ** 2
+        s = p["viscosity"] * p["diameter"] * p["length"] ** 3 / (8.0 * p["load"] * c2) if c2 > 0 else math.inf
+        hold = sommerfeld_number(p["max_eccentricity"]) / s if 0 < s < math.inf else math.nan
+        scale = p["load"] / p["clearance"]
+    for what, value in (("the modified Sommerfeld number per unit speed mu D L_b^3/(8 W c^2)", s),
+                        ("the speed below which the coefficients are held", hold),
+                        ("the stiffness scale W/c", scale),
+                        ("the damping scale W/(c Omega) at that speed", scale / hold if hold > 0 else math.nan)):
+        if not (0 < value < math.inf):
+            raise ModelError(f"{label}: {names} = {p['viscosity']!r}, {p['diameter']!r}, {p['length']!r}, "
+                             f"{p['load']!r}, {p['clearance']!r}: {what} is {value!r}, beyond double precision "
+                             "(overflow or underflow); give the parameters in units where they are of moderate "
+                             "size (a dimensionless model: as scaled in the model-file reference)")
+    return s, hold
