@@ -269,3 +269,56 @@ def test_a_study_of_repeated_paths_never_labels_one_value_and_computes_another()
 def test_issue_22_coarse_beyond_the_speed_budget_is_refused_before_solving(ctx):
     with pytest.raises(RitzeduError, match="coarse = 10000000: 10000000 speeds, beyond the limit"):
         rz.unbalance_response(ctx["system"], (1.0, 45.0), coarse=10 ** 7)
+
+
+# -- issue 20 item 10: hangs and raw errors in the Python API ------------------------------------------
+def test_a_lambda_analysis_on_the_automatic_pool_runs_serially_with_a_warning(monkeypatch):
+    # the issue: samples=400 with the default executor hung in the process pool, or raised a bare
+    # PicklingError; the threshold and the core count are lowered/raised here so the pool is chosen
+    from ritzedu.studies import executors
+
+    monkeypatch.setattr(executors, "POOL_THRESHOLD", 4)
+    monkeypatch.setattr(executors.os, "cpu_count", lambda: 2)
+    system = rz.assemble(rz.load("lee2002"), "free-free-eb", 4)
+    with pytest.warns(rz.errors.RitzeduWarning, match="analysis = .*lambda.* cannot be sent to worker processes.*"
+                                                      "serially"):
+        result = rz.study(system, KYY, samples=6, seed=1, analysis=lambda s: {"n": s.n}, progress=False)
+    assert list(result.frame["n"]) == [system.n] * 6 and result.frame["error"].isna().all()
+
+
+def test_a_lambda_analysis_on_a_pool_asked_for_is_a_clear_error_before_any_sample():
+    import time
+
+    from ritzedu.studies.sampling import StudyError
+
+    system = rz.assemble(rz.load("lee2002"), "free-free-eb", 4)
+
+    def local(s):
+        return {"n": s.n}
+
+    for func in (lambda s: {"n": s.n}, local):
+        start = time.perf_counter()
+        with pytest.raises(StudyError, match="analysis = .*cannot be sent.*module level.*executor='serial'"):
+            rz.study(system, KYY, samples=6, seed=1, analysis=func, executor=2, progress=False)
+        assert time.perf_counter() - start < 10  # refused at once, never waiting on the pool
+
+
+def test_a_lambda_analysis_runs_on_threads_and_serially():
+    from concurrent.futures import ThreadPoolExecutor
+
+    system = rz.assemble(rz.load("lee2002"), "free-free-eb", 4)
+    with ThreadPoolExecutor(2) as pool:
+        threads = rz.study(system, KYY, samples=3, seed=1, analysis=lambda s: {"n": s.n}, executor=pool)
+    serial = rz.study(system, KYY, samples=3, seed=1, analysis=lambda s: {"n": s.n}, executor="serial")
+    assert list(threads.frame["n"]) == list(serial.frame["n"]) == [system.n] * 3
+
+
+def test_assemble_fem_beyond_the_memory_budget_is_refused_before_allocating(ctx):
+    # the issue: assemble_fem(rotor, 80 and more) on a rotor of close stations raised a bare MemoryError
+    from ritzedu.errors import BudgetError
+
+    with pytest.raises(BudgetError, match="elements = 100000: the finite-element model with 400004 coordinates "
+                                          "would need about .*use fewer elements"):
+        rz.assemble_fem(ctx["rotor"], 100000)
+    close = ctx["rotor"].replace(disks=ctx["rotor"].disks + (rz.Disk(0.5 + 2e-6, 0.1),))
+    assert rz.assemble_fem(close, 80).n == 4 * 81  # within the budget: built

@@ -44,7 +44,7 @@ from .element import element_matrices
 from .hats import hat_basis
 from .mesh import Mesh, build_mesh
 
-__all__ = ["FEMSystem", "assemble_fem", "DEFAULT_ELEMENTS"]
+__all__ = ["FEMSystem", "assemble_fem", "DEFAULT_ELEMENTS", "fem_bytes", "check_fem_memory"]
 
 #: default number of elements
 DEFAULT_ELEMENTS = 20
@@ -115,6 +115,25 @@ def _shaft_matrices(mesh, shaft):
     return out
 
 
+def fem_bytes(elements: int) -> int:
+    """Memory of :func:`assemble_fem` with ``elements`` elements, bytes (an upper bound): the five
+    full shaft matrices of size 4 (E + 1), the reduced and symmetrised copies of them and of the
+    system, 24 dense matrices of that size (the peak traced at 500 elements is 22 of them)."""
+    return 24 * 8 * (4 * (int(elements) + 1)) ** 2
+
+
+def check_fem_memory(elements) -> None:
+    """Refuse ``elements`` (a whole number) whose matrices would exceed the memory budget
+    (:mod:`ritzedu._budget`), before anything is allocated; other values are left to the mesh."""
+    from numbers import Integral
+
+    from .._budget import check_memory
+
+    if isinstance(elements, Integral) and not isinstance(elements, bool) and elements > 0:
+        check_memory(fem_bytes(elements), f"elements = {int(elements)}: the finite-element model with "
+                     f"{4 * (int(elements) + 1)} coordinates", "use fewer elements")
+
+
 def assemble_fem(rotor, elements: int = DEFAULT_ELEMENTS) -> FEMSystem:
     """The finite-element model of ``rotor`` with ``elements`` Timoshenko elements.
 
@@ -135,6 +154,7 @@ def assemble_fem(rotor, elements: int = DEFAULT_ELEMENTS) -> FEMSystem:
         from ..errors import UsageError
 
         raise UsageError(f"rotor = {_show(rotor)}: expected a ritzedu Rotor (see ritzedu.load)")
+    check_fem_memory(elements)
     mesh = build_mesh(rotor, elements)
     nn = mesh.x.size
     shaft = rotor.shaft

@@ -15,7 +15,8 @@ import time
 
 import numpy as np
 
-__all__ = ["Job", "run_batch", "run", "default_executor", "make_executor", "POOL_THRESHOLD", "WORKER_BYTES"]
+__all__ = ["Job", "run_batch", "run", "default_executor", "make_executor", "check_sendable", "POOL_THRESHOLD",
+           "WORKER_BYTES"]
 
 #: studies with at least this many samples run on a local process pool by default
 POOL_THRESHOLD = 400
@@ -108,6 +109,65 @@ def make_executor(executor, samples):
         return executor, None
     raise StudyError(f"executor = {_show(executor)}: expected None (automatic), 'serial', a number of worker "
                      "processes >= 1, or a concurrent.futures.Executor (e.g. a Dask client.get_executor())")
+
+
+def _dumps_for(executor):
+    """The serialiser ``executor`` sends work with: none for threads (nothing leaves the process),
+    ``pickle`` for a process pool, cloudpickle (which also sends lambdas) for others such as Dask."""
+    import pickle
+    from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
+
+    if isinstance(executor, ThreadPoolExecutor):
+        return None
+    if isinstance(executor, ProcessPoolExecutor):
+        return pickle.dumps
+    try:
+        import cloudpickle
+    except ImportError:
+        return pickle.dumps
+    return cloudpickle.dumps
+
+
+def check_sendable(job, executor, automatic):
+    """``executor``, or None (run serially) when the job cannot be sent to its workers.
+
+    A process pool sends each batch to its workers by pickling the job; a job that cannot be
+    pickled (a lambda or a function defined inside another as ``analysis``) makes the pool hang
+    or raise a bare PicklingError part-way. So it is pickled once here, before any sample runs.
+    If it fails: with the executor chosen automatically (``executor=None``) the study runs
+    serially, with a :class:`~ritzedu.errors.RitzeduWarning` saying so; with an executor the
+    caller asked for, a :class:`~ritzedu.studies.sampling.StudyError` naming ``analysis``.
+    """
+    if executor is None:
+        return None
+    dumps = _dumps_for(executor)
+    if dumps is None:
+        return executor
+    try:
+        dumps(job)
+        return executor
+    except Exception as exc:  # noqa: BLE001 - PicklingError, AttributeError, TypeError: all mean "cannot send"
+        reason = f"{type(exc).__name__}: {' '.join(str(exc).split())}"
+    try:
+        dumps(job.analysis)
+        culprit = "the study's rotor or analysis"
+    except Exception:  # noqa: BLE001
+        func = getattr(job.analysis, "func", job.analysis)
+        culprit = f"analysis = {getattr(func, '__qualname__', None) or type(func).__name__}"
+    if automatic:
+        import warnings
+
+        from ..errors import RitzeduWarning
+
+        warnings.warn(f"{culprit} cannot be sent to worker processes ({reason}); running the samples serially "
+                      "in this process. Define the function at module level (def f(system): ...) to use a "
+                      "process pool, or pass executor='serial' to say so", RitzeduWarning, stacklevel=4)
+        return None
+    from .sampling import StudyError
+
+    raise StudyError(f"{culprit} cannot be sent to the executor's worker processes ({reason}): define the "
+                     "function at module level (def f(system): ..., not a lambda or a function inside "
+                     "another), or pass executor='serial'")
 
 
 def batches(samples, size):

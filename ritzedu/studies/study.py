@@ -235,14 +235,17 @@ def study(rotor, vary, design="monte-carlo", samples=100, seed=None, analysis="c
     analysis : "critical" | "campbell" | "stability" | "unbalance" or a function f(system) -> dict
     executor : None (serial below 400 samples, else a local process pool), "serial", an int (a process
         pool of that many workers) or any ``concurrent.futures.Executor`` (e.g. a Dask
-        ``client.get_executor()``); an executor you pass is not shut down
+        ``client.get_executor()``); an executor you pass is not shut down. A process pool needs an
+        ``analysis`` function it can pickle (defined at module level, not a lambda): one that is not
+        runs serially with a warning when the pool was chosen automatically, and is refused
+        (StudyError naming it) when you asked for the pool; threads and Dask take any function
     options : passed to the analysis (e.g. ``max_speed=50``, ``speeds=`` for unbalance)
     """
     from ..analysis.modal import as_system
     from .._validate import whole
     from ..model.edit import check_distinct, check_path
     from .analyses import make_analysis
-    from .executors import Job, make_executor, run
+    from .executors import Job, check_sendable, make_executor, run
 
     if seed is not None:
         whole("seed", seed, minimum=0, error=StudyError)
@@ -270,8 +273,10 @@ def study(rotor, vary, design="monte-carlo", samples=100, seed=None, analysis="c
     names, sizes = system.basis_names, system.sizes
     rotation = names["alpha"] if names["alpha"] != names["v"] else None
     job = Job(nominal_rotor, names["v"], sizes["v"], rotation, sizes["alpha"], paths, prepared)
+    automatic = executor is None
     executor, owned = make_executor(executor, len(table))
     try:
+        executor = check_sendable(job, executor, automatic)  # before any sample: a lambda hangs a process pool
         results, interrupted, seconds = run(job, table, executor, batch_size, progress)
     finally:
         if owned is not None:
