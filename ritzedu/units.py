@@ -30,7 +30,8 @@ from dataclasses import dataclass
 
 from .errors import AnalysisError, UsageError
 
-__all__ = ["Speed", "rpm", "rad_per_s", "hz", "UNITS", "parse", "resolve", "has_unit", "to_rad_per_s"]
+__all__ = ["Speed", "rpm", "rad_per_s", "hz", "UNITS", "parse", "resolve", "has_unit", "to_rad_per_s", "si_scales",
+           "stiffness_text", "damping_text", "speed_text"]
 
 #: accepted unit -> rad/s per unit
 UNITS = {"rad/s": 1.0, "rpm": 2.0 * math.pi / 60.0, "Hz": 2.0 * math.pi}
@@ -228,3 +229,33 @@ def frequency_fields(name: str, values, scales) -> dict:
     if scales is None:
         return {}
     return {f"{name}_rad_s": scales.rad_per_s(values), f"{name}_hz": scales.hz(values)}
+
+
+# -- numbers in messages: in the units the model was written in ------------------------------------------
+def si_scales(rotor):
+    """The rotor's :class:`~ritzedu.model.Scales` when they convert forces as well as speeds (length and
+    flexural rigidity known: a model given in SI), else None. Messages about such a rotor speak SI;
+    about any other, the dimensionless quantities its model file wrote."""
+    scales = getattr(rotor, "scales", None)
+    if scales is None or scales.length is None or scales.flexural_rigidity is None:
+        return None
+    return scales
+
+
+def stiffness_text(k: float, rotor) -> str:
+    """A bearing stiffness ``k`` (dimensionless, k L^3/EI) as the model's user wrote it: N/m for an SI
+    model (:func:`si_scales`), else the dimensionless number."""
+    s = si_scales(rotor)
+    return f"{k:.3g}" if s is None else f"{k * s.flexural_rigidity / s.length ** 3:.3g} N/m"
+
+
+def damping_text(c: float, rotor) -> str:
+    """A bearing damping ``c`` (dimensionless, c L^3/(tau EI)) as written: N s/m for an SI model."""
+    s = si_scales(rotor)
+    return f"{c:.3g}" if s is None else f"{c * s.tau * s.flexural_rigidity / s.length ** 3:.3g} N s/m"
+
+
+def speed_text(speed: float, rotor) -> str:
+    """A spin speed (dimensionless, Omega tau) as written: rad/s for an SI model, else the number."""
+    s = si_scales(rotor)
+    return f"{float(speed):g}" if s is None else f"{float(speed) / s.tau:.4g} rad/s"

@@ -9,6 +9,8 @@ import sys
 import warnings
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from ritzedu.cli import main
 
@@ -419,8 +421,8 @@ def test_issue_22_an_empty_option_is_refused_not_ignored(capsys, argv):
 # -- issue 22: messages name what the user wrote ------------------------------------------------------
 def test_a_huge_bearing_damping_is_blamed_on_the_damping_not_the_stiffness(capsys, model):
     text = LEE.format(shaft="", k="407.4").replace("kzz = 651.9\n", "kzz = 651.9\ncyy = 5e8\nczz = 5e8\n", 1)
-    line = refused(capsys, "critical", model(text), named="the damping matrix has norm")
-    assert "stiffness" not in line
+    line = refused(capsys, "critical", model(text), named="bearings[0] has damping 5e+08")
+    assert "stiffness" not in line and "N s/m" not in line  # a dimensionless model: no SI units
 
 
 def test_matplotlibs_postscript_warning_is_one_formatted_line(capsys, tmp_path):
@@ -491,3 +493,79 @@ def test_a_study_that_succeeds_writes_nothing_to_a_stderr_that_is_not_a_terminal
     code, out, err = run(capsys, "study", "lee2002", "--terms", "4", "--vary", "bearings[0].kyy=normal(407.4,20)",
                          "--samples", "30", "--seed", "1", "--max-speed", "10")
     assert code == 0 and err == "", err
+
+
+# -- issue 22 (a): an SI model is told in SI, a dimensionless one never in SI --------------------------------
+@pytest.mark.parametrize("change, named", [
+    (("diameter = 0.05", "diameter = 5.0"), "shaft.diameter = 5.0 m: beyond the limit 2 m"),
+    (("diameter = 0.05", "diameter = 1e-7"), "shaft.length = 1.0 m: beyond the limit"),
+    (("poisson_ratio = 0.3", "poisson_ratio = 0.3\nexternal_damping = 1e30"),
+     "shaft.external_damping = 1e+30 N s/m^2: beyond the limit"),
+    (("poisson_ratio = 0.3", "poisson_ratio = 0.3\ninternal_damping = 1e3"), "shaft.internal_damping = 1000.0 s:"),
+    (("kzz = 1e6\n", "kzz = 1e6\ncyy = 1e13\nczz = 1e13\n"), "bearings[0] has damping 1e+13 N s/m"),
+])
+def test_an_si_shaft_and_its_trust_check_are_told_in_si(capsys, model, change, named):
+    line = refused(capsys, "critical", model(SI.replace(*change)), "--terms", "6", named=named)
+    for word in ("kappa_prime =", "shaft.radius", "x/L", "dimensionless", "c = 5.093"):
+        assert word not in line, (word, line)
+
+
+STEPPED = (__import__("importlib.resources").resources.files("ritzedu.model") / "examples" / "stepped_rig.toml")
+
+
+@pytest.mark.parametrize("change, named", [
+    (("outer_diameter = 0.05      # m", "outer_diameter = 5.0"), "shaft.sections[0].outer_diameter = 5.0 m: beyond"),
+    (("outer_diameter = 0.07\n", "outer_diameter = 50.0\n"), "shaft.sections[1].outer_diameter = 50.0 m: beyond"),
+    (("outer_diameter = 0.05      # m", "outer_diameter = 1e-9"), "shaft.sections[0].outer_diameter (the reference"),
+])
+def test_a_stepped_si_shaft_is_told_in_the_diameters_written(capsys, model, change, named):
+    line = refused(capsys, "critical", model(STEPPED.read_text().replace(*change, 1)), named=named)
+    assert "outer[0]" not in line and "kappa_prime =" not in line
+
+
+SI_WORDS = (" N/m", " N s/m", " kg", " m)", " m:", " m ", "rad/s", " Pa")
+DIMENSIONLESS_WORDS = ("mass_ratio", "gyration", "kappa_prime =", "shaft.radius", "x/L", "the paper's bearings",
+                       "dimensionless")
+
+
+@settings(max_examples=30, deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+@given(si=st.booleans(), field=st.sampled_from(["a", "b", "c", "d", "e", "f"]),
+       exponent=st.sampled_from([-300, -30, -9, 9, 15, 30, 300]), sign=st.sampled_from([1, -1]))
+def test_messages_speak_the_units_the_model_was_written_in(capsys, tmp_path_factory, si, field, exponent, sign):
+    """A random field of a rotor (several disks and bearings, cross-coupled and damped) set far out of
+    range: an SI model's error is told in SI and names no dimensionless quantity; a dimensionless
+    model's error has no SI unit in it."""
+    scale = sign * 10.0 ** exponent
+    if si:
+        values = {"a": f"diameter = {0.05 * abs(scale)!r}", "b": f"kzy = {1e6 * scale!r}",
+                  "c": f"cyy = {1e3 * abs(scale)!r}", "d": f"mass = {5.0 * scale!r}",
+                  "e": f"external_damping = {abs(scale)!r}", "f": f"x = {0.5 * scale!r}"}
+        pick = {k: (v if k == field else None) for k, v in values.items()}
+        text = SI.replace("diameter = 0.05", pick["a"] or "diameter = 0.05")
+        text = text.replace("poisson_ratio = 0.3", "poisson_ratio = 0.3\n" + (pick["e"] or ""))
+        text += (f"kyz = 2e5\n{pick['b'] or 'kzy = -2e5'}\n{pick['c'] or 'cyy = 1e3'}\n"
+                 '[[bearings]]\nx = 1.0\nmodel = "linear"\nkyy = 2e6\nkzz = 3e6\nczz = 50.0\n'
+                 f"[[disks]]\n{pick['f'] or 'x = 0.5'}\n{pick['d'] or 'mass = 5.0'}\n"
+                 "polar_inertia = 0.01\ntransverse_inertia = 0.005\n"
+                 "[[disks]]\nx = 0.8\nmass = 3.0\npolar_inertia = 0.01\ntransverse_inertia = 0.005\n")
+        forbidden = DIMENSIONLESS_WORDS
+    else:
+        values = {"a": f"radius = {0.025 * abs(scale)!r}", "b": f"kzy = {407.4 * scale!r}",
+                  "c": f"cyy = {5.0 * abs(scale)!r}", "d": f"mass_ratio = {0.4775 * scale!r}",
+                  "e": f"external_damping = {abs(scale)!r}", "f": f"x = {0.5 * scale!r}"}
+        pick = {k: (v if k == field else None) for k, v in values.items()}
+        text = LEE.format(shaft=pick["e"] or "", k="407.4").replace("radius = 0.02499", pick["a"] or "radius = 0.02499")
+        text = text.replace("x = 1.0\nmass_ratio = 0.4775", f"{pick['f'] or 'x = 1.0'}\n{pick['d'] or 'mass_ratio = 0.4775'}")
+        text += (f"kyz = 50.0\n{pick['b'] or 'kzy = -50.0'}\n{pick['c'] or 'cyy = 5.093'}\n"
+                 "[[disks]]\nx = 0.3\nmass_ratio = 0.2\npolar_gyration = 0.05\ntransverse_gyration = 0.04\n")
+        forbidden = SI_WORDS
+    path = tmp_path_factory.mktemp("units") / "model.toml"
+    path.write_text(text)
+    code, out, err = run(capsys, "modal", path, "--terms", "4", "--speed", "0")
+    assert code in (0, 2), err
+    for word in forbidden if code == 2 else ():
+        assert word not in err, (word, err)
+    key, written = values[field].split(" = ")
+    if code == 2 and si and f".{key} = " in err:  # the field is named with the value written, not a scaled one
+        assert f".{key} = {written}" in err, err

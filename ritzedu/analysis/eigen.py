@@ -20,6 +20,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..units import damping_text, si_scales, speed_text, stiffness_text
+
 from ..errors import AnalysisError
 from .whirl import WHIRL_THRESHOLD, classify, whirl_ratio
 
@@ -157,7 +159,8 @@ def check_trust(system, speed, lam, vectors, limit=TRUST_LIMIT):
             estimate = float(np.float64(eps * k) * (py @ py + pz @ pz) / np.float64(low) ** 2) if low > 0 else \
                 (np.inf if k else 0.0)
         if estimate > worst:
-            worst, why = estimate, f"bearings[{i}] with stiffness {k:.3g} acts on {spread} basis functions"
+            worst, why = estimate, (f"bearings[{i}] with stiffness {stiffness_text(k, system.rotor)} acts on {spread} "
+                                    "basis functions")
             remedy = ("for a very stiff bearing use basis 'piecewise-legendre' (it keeps the bearing in one "
                       "function) or a pinned or clamped support (the model's [supports]) instead of the bearing")
     C = system.C(speed)
@@ -167,16 +170,33 @@ def check_trust(system, speed, lam, vectors, limit=TRUST_LIMIT):
     # a damping that is itself past the limit is named first: it also makes the overdamped mode
     # whose tiny |lambda| inflates the stiffness estimate (c = 5e8 is not "stiffness 652")
     if estimate > worst or estimate > limit:
-        worst, why = max(worst, estimate), f"the damping matrix has norm {c_norm:.3g}"
-        remedy = ("give damping of a physical size (dimensionless damping coefficients of order 1e-4 to 1e3; "
-                  "the paper's bearings have c = 5.093)")
+        worst, why = max(worst, estimate), _damping_cause(system, speed, c_norm)
+        rotor = system.rotor
+        remedy = (f"give damping of a physical size (bearing damping coefficients of order {damping_text(1e-4, rotor)} "
+                  f"to {damping_text(1e3, rotor)}" + ("" if si_scales(rotor) else "; the paper's bearings have c = 5.093")
+                  + ")")
     if worst > limit:
         raise AnalysisError(
-            f"the eigen-solution at speed {float(speed):g} cannot be trusted: {why}, so round-off moves the "
-            f"lowest modes (|lambda| = {low:.4g}) by about {worst:.1e} relatively (limit {limit:g}); {remedy}")
+            f"the eigen-solution at speed {speed_text(speed, system.rotor)} cannot be trusted: {why}, so round-off "
+            f"moves the lowest modes (|lambda| = {speed_text(low, system.rotor)}) by about {worst:.1e} relatively "
+            f"(limit {limit:g}); {remedy}")
     # then the matrices as a whole; after the named causes, so that a stiff bearing or a huge damping
     # is told as itself and not as "too many orders of magnitude"
     _check_conditioning(system, speed, lam, vectors, limit)
+
+
+def _damping_cause(system, speed, c_norm):
+    """What makes the damping matrix large, as the model wrote it: its largest bearing damping
+    coefficient (in N s/m for an SI model), or the matrix norm when the shaft's damping dominates."""
+    largest, where = 0.0, ""
+    for i, model in enumerate(system.bearing_models):
+        c = float(np.abs(model.coefficients(float(speed))[1]).max())
+        if c > largest:
+            largest, where = c, f"bearings[{i}]"
+    shaft = float(np.abs(system.C_shaft).sum(axis=0).max(initial=0.0))
+    if largest > 0 and shaft < 0.5 * c_norm:
+        return f"{where} has damping {damping_text(largest, system.rotor)}"
+    return f"the shaft's damping makes the damping matrix {c_norm:.3g} in norm"
 
 
 def restrained(system, speed=0.0) -> bool:

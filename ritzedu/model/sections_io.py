@@ -34,6 +34,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 
+from .. import limits
 from .._validate import _show, finite, nonnegative, positive
 from ..errors import ModelError
 from . import schema
@@ -201,13 +202,20 @@ def sections_from_si(value, materials=None, reference=0):
         if not isinstance(m, Mapping):
             raise ModelError(f"materials.{name} = {_show(m)}: expected a table (density, youngs_modulus, ...)")
         _check(f"materials.{name}", m, MATERIAL_KEYS)
+    tables = list(_section_tables(value, SECTION_KEYS_SI, _LAYER_SI, " (m)"))
     raw = [(positive(f"{where}.length", t["length"]), [_layer_si(w, lt, materials) for w, lt in layers],
-            t.get("name", "")) for where, t, layers in _section_tables(value, SECTION_KEYS_SI, _LAYER_SI, " (m)")]
+            t.get("name", "")) for where, t, layers in tables]
     if not raw:
         raise ModelError("shaft.sections: empty; a stepped shaft needs at least one section")
     if isinstance(reference, bool) or not isinstance(reference, int) or not 0 <= reference < len(raw):
         raise ModelError(f"shaft.reference = {_show(reference)}: expected a section index from 0 to {len(raw) - 1}")
     L = math.fsum(r[0] for r in raw)
+    top = 2.0 * limits.MAX_RADIUS * L  # d/L <= 2 MAX_RADIUS (ritzedu.model.sections), told in m as written
+    for (_, _, layers), (_, parts, _) in zip(tables, raw):
+        for (w, _), (o, _, _, _, _) in zip(layers, parts):
+            if max(o) > top:
+                raise ModelError(f"{w}.outer_diameter = {max(o)!r} m: beyond the limit {top:.3g} m for this shaft "
+                                 f"(twice its length of {L!r} m; see ritzedu.limits.MAX_RADIUS)")
     outer, inner, E_ref, rho_ref, _ = raw[reference][1][0]
     if E_ref <= 0 or rho_ref <= 0:
         raise ModelError(f"shaft.sections[{reference}]: the reference section's material needs a positive "

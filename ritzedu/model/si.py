@@ -94,10 +94,21 @@ def _stepped(sections, reference, materials, external_damping, internal_damping)
         raise ModelError(f"shaft.sections: length {L!r} m: the scales tau and E I overflow the floating-point "
                          "range") from None
     scales = Scales(tau=tau, length=L, flexural_rigidity=EI)
-    shaft = Shaft.stepped(parts, reference,
-                          external_damping=nonnegative("shaft.external_damping", external_damping) * tau / rhoA,
-                          internal_damping=nonnegative("shaft.internal_damping", internal_damping) / tau)
+    try:
+        shaft = _stepped_shaft(parts, reference, tau, rhoA, external_damping, internal_damping)
+    except ModelError as exc:
+        if not str(exc).startswith("shaft.kappa_prime"):
+            raise
+        raise ModelError(f"shaft.sections[{reference}].outer_diameter (the reference section's): too thin for the "
+                         f"shaft's length of {L!r} m (too slender: its shear stiffness kappa G A L^2/(E I) exceeds "
+                         "ritzedu.limits.MAX_KAPPA_PRIME); choose a thicker section as shaft.reference") from None
     return shaft, scales, rhoA * L, L
+
+
+def _stepped_shaft(parts, reference, tau, rhoA, external_damping, internal_damping):
+    return Shaft.stepped(parts, reference,
+                          external_damping=_si_damping("external_damping", external_damping, tau / rhoA),
+                          internal_damping=_si_damping("internal_damping", internal_damping, 1.0 / tau))
 
 
 def _uniform(length, diameter, youngs_modulus, density, shear_modulus, poisson_ratio, shear_coefficient,
@@ -136,10 +147,34 @@ def _uniform(length, diameter, youngs_modulus, density, shear_modulus, poisson_r
         raise ModelError(f"shaft: length = {L!r}, diameter = {d!r}: the scales tau and E I overflow the "
                          "floating-point range") from None
     scales = Scales(tau=tau, length=L, flexural_rigidity=EI)
-    shaft = Shaft(kappa_prime=kappa * G * A * L**2 / EI, radius=2.0 * math.sqrt(I / A) / L,
-                  external_damping=nonnegative("shaft.external_damping", external_damping) * tau / (rho * A),
-                  internal_damping=nonnegative("shaft.internal_damping", internal_damping) / tau)
+    radius, kappa_prime = 2.0 * math.sqrt(I / A) / L, kappa * G * A * L**2 / EI
+    if radius > limits.MAX_RADIUS:  # r = sqrt(d^2 + d_i^2)/(2 L): told as the diameter written
+        top = math.sqrt(max((2.0 * limits.MAX_RADIUS * L) ** 2 - di**2, 0.0))
+        raise ModelError(f"shaft.diameter = {d!r} m: beyond the limit {top:.3g} m for this shaft (about twice its "
+                         f"length of {L!r} m: a shaft thicker than it is long; see ritzedu.limits.MAX_RADIUS)")
+    if kappa_prime > limits.MAX_KAPPA_PRIME:  # kappa' grows as L^2: told as the length written
+        raise ModelError(f"shaft.length = {L!r} m: beyond the limit "
+                         f"{L * math.sqrt(limits.MAX_KAPPA_PRIME / kappa_prime):.3g} m for a shaft of diameter "
+                         f"{d!r} m of this material (too slender: its shear stiffness kappa G A L^2/(E I) would "
+                         "exceed ritzedu.limits.MAX_KAPPA_PRIME)")
+    shaft = Shaft(kappa_prime=kappa_prime, radius=radius,
+                  external_damping=_si_damping("external_damping", external_damping, tau / (rho * A)),
+                  internal_damping=_si_damping("internal_damping", internal_damping, 1.0 / tau))
     return shaft, scales, rho * A * L, L
+
+
+#: the shaft's dissipation keys of an SI file: (SI unit, the dimensionless limit)
+_SHAFT_DAMPING = {"external_damping": ("N s/m^2", limits.MAX_EXTERNAL_DAMPING),
+                  "internal_damping": ("s", limits.MAX_INTERNAL_DAMPING)}
+
+
+def _si_damping(key, value, factor):
+    """The dimensionless ``shaft.<key>`` (the SI ``value`` times ``factor``), checked against its
+    limit in the SI unit written (not as c_E tau/(rho A) or t_r/tau, which the user never wrote)."""
+    unit, top = _SHAFT_DAMPING[key]
+    value = nonnegative(f"shaft.{key}", value)
+    _si_at_most(f"shaft.{key}", value, top / factor, unit, f"ritzedu.limits.MAX_{key.upper()} in its units")
+    return value * factor
 
 
 def _with_stations(shaft, scales, mass_scale, L, disks, bearings, seals, supports, name):
@@ -188,8 +223,9 @@ def _with_stations(shaft, scales, mass_scale, L, disks, bearings, seals, support
 def _si_at_most(field, value, limit, unit, meaning):
     """``value`` (SI) unless beyond ``limit``: the message shows the value and limit in SI, as written."""
     if value > limit:
+        see = "" if "ritzedu.limits" in meaning else "; see ritzedu.limits"
         raise ModelError(f"{field} = {value!r} {unit}: beyond the limit {limit:.3g} {unit} for this shaft "
-                         f"({meaning}; see ritzedu.limits)")
+                         f"({meaning}{see})")
     return value
 
 
