@@ -32,7 +32,9 @@ from pathlib import Path
 import ritzedu
 
 ROOT = Path(ritzedu.__file__).parent
-PLOTTING_MAY_IMPORT = ("ritzedu.plotting", "ritzedu.results", "ritzedu.tables", "ritzedu.errors")
+#: (also the leaf helpers that import only ritzedu.errors: argument checks and the atomic file writer)
+PLOTTING_MAY_IMPORT = ("ritzedu.plotting", "ritzedu.results", "ritzedu.tables", "ritzedu.errors", "ritzedu._validate",
+                       "ritzedu._files")
 #: known function-local back edges (module, layer) that close a cycle between layers, left to their
 #: owners: the bearing contract builds test rotors (model) and reuses the contract helpers of
 #: ritzedu.testing, while model and testing import bearings. Listed so that any *new* cycle fails;

@@ -10,6 +10,8 @@ import pickle
 
 import matplotlib
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 import ritzedu as rz
 from ritzedu.errors import RitzeduError, UsageError
@@ -322,3 +324,60 @@ def test_assemble_fem_beyond_the_memory_budget_is_refused_before_allocating(ctx)
         rz.assemble_fem(ctx["rotor"], 100000)
     close = ctx["rotor"].replace(disks=ctx["rotor"].disks + (rz.Disk(0.5 + 2e-6, 0.1),))
     assert rz.assemble_fem(close, 80).n == 4 * 81  # within the budget: built
+
+
+# -- issue 22 (b): plot helpers check their arguments (a bad cmap was a raw matplotlib error) ----------------
+PLOT_CASES = [
+    ("stability map cmap", lambda c: c["smap"].plot(cmap="nope"), "cmap = 'nope'"),
+    ("stability map cmap 5", lambda c: c["smap"].plot(cmap=5), "cmap = 5: expected a matplotlib colormap"),
+    ("stability map label", lambda c: c["smap"].plot(label=5), "label = 5"),
+    ("stability map ax", lambda c: c["smap"].plot(ax=3), "ax = 3: expected a matplotlib Axes"),
+    ("stability map unknown keyword", lambda c: c["smap"].plot(camp="x"), "unknown argument 'camp' (did you mean 'cmap'?)"),
+    ("campbell max_frequency text", lambda c: c["camp"].plot(max_frequency="a"), "max_frequency = 'a'"),
+    ("campbell orders text", lambda c: c["camp"].plot(orders="x"), "orders = 'x'"),
+    ("stability max_frequency", lambda c: rz.stability(c["system"], max_speed=5.0, count=5).plot(max_frequency=-1),
+     "max_frequency = -1"),
+    ("unbalance log", lambda c: c["resp"].plot(log="maybe"), "log = 'maybe': expected True or False"),
+    ("unbalance labels", lambda c: c["resp"].plot(labels=3), "labels = 3"),
+    ("rotor labels", lambda c: c["rotor"].plot(labels="x"), "labels = 'x'"),
+]
+
+
+@pytest.fixture(scope="module")
+def plot_ctx(ctx):
+    out = dict(ctx)
+    out["smap"] = rz.stability_map(ctx["system"], "bearings[0].kyy", [300.0, 400.0], max_speed=5.0, count=5)
+    return out
+
+
+@pytest.mark.parametrize("call, named", [c[1:] for c in PLOT_CASES], ids=[c[0] for c in PLOT_CASES])
+def test_plot_helpers_refuse_bad_arguments_naming_them(plot_ctx, call, named):
+    import matplotlib.pyplot as plt
+
+    try:
+        test_misuse_raises_a_ritzedu_error_naming_the_argument(plot_ctx, call, named)
+    finally:
+        plt.close("all")
+
+
+BAD_PLOT_VALUES = ["nope", 5, -1, 0, 1.5, float("nan"), True, [], ("a",), {"a": 1}, (0.5, 2.0), [1, 2]]
+PLOT_KEYWORDS = ["ax", "cmap", "color", "max_frequency", "orders", "label", "labels", "count", "bins", "log",
+                 "unwrap", "peaks", "stations", "bogus", "x", "units", "critical"]
+
+
+@settings(max_examples=40, deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+@given(which=st.sampled_from(["camp", "smap", "resp", "rotor", "stab"]), keyword=st.sampled_from(PLOT_KEYWORDS),
+       value=st.sampled_from(BAD_PLOT_VALUES))
+def test_any_bad_plot_argument_is_a_ritzedu_error_never_a_foreign_one(plot_ctx, which, keyword, value):
+    import matplotlib.pyplot as plt
+
+    target = plot_ctx[which] if which != "stab" else rz.stability(plot_ctx["system"], max_speed=5.0, count=5)
+    try:
+        target.plot(**{keyword: value})
+    except RitzeduError as exc:
+        assert keyword in str(exc), str(exc)  # the argument is named
+    except Exception as exc:  # noqa: BLE001 - the point of the test
+        pytest.fail(f"{which}.plot({keyword}={value!r}) raised a foreign {type(exc).__name__}: {exc}")
+    finally:
+        plt.close("all")

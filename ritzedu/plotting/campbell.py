@@ -5,12 +5,14 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import AnalysisError
+from . import _arguments as _a
 
 __all__ = ["plot_campbell", "WHIRL_COLORS"]
 
 WHIRL_COLORS = {"forward": "tab:red", "backward": "tab:blue", "mixed": "tab:gray"}
 
 
+@_a.checked()
 def plot_campbell(result, ax=None, orders=(1,), max_frequency=None, branches=None, critical=True,
                   units="dimensionless"):
     """Draw a :class:`~ritzedu.analysis.CampbellResult` on ``ax`` (created if None); returns ``ax``.

@@ -4,11 +4,14 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import _arguments as _a
+
 __all__ = ["plot_convergence"]
 
 _MARKERS = "osd^v<>ph*"
 
 
+@_a.checked()
 def plot_convergence(result, ax=None, critical=None, kind=None):
     """Draw a :class:`~ritzedu.convergence.study.ConvergenceResult` on ``ax``; returns ``ax``.
 

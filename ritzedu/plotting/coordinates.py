@@ -4,11 +4,14 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import _arguments as _a
+
 __all__ = ["plot_coordinates"]
 
 _LABELS = {"v": "v", "alpha": r"$\alpha$", "w": "w", "beta": r"$\beta$"}
 
 
+@_a.checked()
 def plot_coordinates(study, ax=None, floor=1e-16):
     """Draw a :class:`~ritzedu.convergence.coordinates.CoordinateStudy`: one panel per field
     (v, alpha, w, beta), |q_j| relative against j on a log scale, one line per critical

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import _arguments as _a
+
 __all__ = ["plot_fem_convergence", "plot_error_against_dofs"]
 
 
@@ -45,6 +47,7 @@ def _axes(ax):
     return ax
 
 
+@_a.checked()
 def plot_fem_convergence(result, ax=None, critical=None, kind="error"):
     """Draw a :class:`~ritzedu.fem.convergence.FEMConvergence` on ``ax``; returns ``ax``.
 
@@ -71,6 +74,7 @@ def plot_fem_convergence(result, ax=None, critical=None, kind="error"):
     return _finish(ax, f"FE mesh refinement: {result.rotor.name} against {result.reference_label}", critical)
 
 
+@_a.checked()
 def plot_error_against_dofs(comparison, ax=None, critical=None):
     """Draw an :class:`~ritzedu.convergence.compare.ErrorComparison` (from
     :func:`ritzedu.convergence.compare_with_fem`): each Ritz family and the FE model,

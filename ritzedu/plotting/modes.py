@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import _arguments as _a
+
 __all__ = ["plot_ellipse_parameters", "plot_mode_3d", "plot_mode_orbits"]
 
 
@@ -20,6 +22,7 @@ def _axes(ax, rows, figsize, **kwargs):
     return np.atleast_1d(ax)
 
 
+@_a.checked()
 def plot_ellipse_parameters(shapes, ax=None, degrees=True, x=None):
     """a, b and theta along x for :class:`~ritzedu.analysis.modes.ModeShape` s (Figs. 6-8).
 
@@ -66,6 +69,7 @@ def _mark_stations(ax, rotor):
         ax.axvline(d.x, color="0.3", lw=1.2, ls="-", alpha=0.4)
 
 
+@_a.checked(count=_a.count)
 def plot_mode_3d(shape, ax=None, stations=21, snapshots=8, count=73):
     """3D view of a mode: the orbits at ``stations`` points along the shaft (x horizontal,
     v and w across) and the deflected shaft line at ``snapshots`` instants of one period.
@@ -98,6 +102,7 @@ def plot_mode_3d(shape, ax=None, stations=21, snapshots=8, count=73):
     return ax
 
 
+@_a.checked(stations=_a.stations)
 def plot_mode_orbits(shape, stations=(0.0, 0.25, 0.5, 0.75, 1.0), ax=None, count=73):
     """Orbits of the mode at a few stations, side by side on one axes (each centred at its x).
 

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import _arguments as _a
+
 __all__ = ["plot_unbalance_response", "plot_response_orbits", "plot_transient"]
 
 
@@ -12,6 +14,7 @@ def _label(response):
     return "nominal damping" if scale == 1.0 else f"damping x {scale:g}"
 
 
+@_a.checked(labels=_a.texts_or_none)
 def plot_unbalance_response(responses, x=1.0, ax=None, labels=None, log=True, critical=None, unwrap=True,
                             peaks=True):
     """Magnitude and phase of v and w at ``x`` against speed for one or more
@@ -50,6 +53,7 @@ def plot_unbalance_response(responses, x=1.0, ax=None, labels=None, log=True, cr
     return axes
 
 
+@_a.checked(stations=_a.stations)
 def plot_response_orbits(response, speed, stations=(0.0, 0.25, 0.5, 0.75, 1.0), ax=None, count=73):
     """Steady unbalance orbits at ``stations`` at the grid speed nearest ``speed`` (common scale)."""
     import matplotlib.pyplot as plt
@@ -71,6 +75,7 @@ def plot_response_orbits(response, speed, stations=(0.0, 0.25, 0.5, 0.75, 1.0), 
     return ax
 
 
+@_a.checked()
 def plot_transient(result, x=1.0, ax=None, steady=None):
     """Run-up envelope (largest radius per revolution) against speed and the orbit at ``x``.
 

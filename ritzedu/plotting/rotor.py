@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import _arguments as _a
+
 __all__ = ["plot_rotor", "shaft_outline", "draw_outline_strip"]
 
 
@@ -32,6 +34,7 @@ def _polygon(x0, x1, top, bottom, sign):
     return np.array([[x0, sign * bottom[0]], [x1, sign * bottom[1]], [x1, sign * top[1]], [x0, sign * top[0]]])
 
 
+@_a.checked(labels=_a.flag)
 def plot_rotor(rotor, ax=None, si=False, aspect=None, labels=True):
     """Draw ``rotor``: shaft sections (grey; bores white; sleeves lighter), disks (dark bars) and
     bearings (triangles under the shaft). ``aspect``: how much the diameters are magnified

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import _arguments as _a
+
 __all__ = ["plot_tornado", "plot_histograms", "plot_bands", "plot_scatter"]
 
 
@@ -15,6 +17,7 @@ def _axes(ax):
     return ax
 
 
+@_a.checked()
 def plot_tornado(labels, effects, ax=None, xlabel="change", change=None, top=12, color="C0"):
     """Horizontal bars of ``effects`` (one per label: the change of an output for +change of the
     parameter; the bar for -change is its mirror, to first order), largest |effect| on top."""
@@ -33,6 +36,7 @@ def plot_tornado(labels, effects, ax=None, xlabel="change", change=None, top=12,
     return ax
 
 
+@_a.checked(bins=_a.bins)
 def plot_histograms(frame, columns, ax=None, bins=30, estimate=None, reference=None):
     """Histograms of ``columns`` of a study's DataFrame on one axes; ``estimate``: optional
     ``{column: (mean, std)}`` drawn as normal densities (e.g. the first-order estimate).
@@ -64,6 +68,7 @@ def plot_histograms(frame, columns, ax=None, bins=30, estimate=None, reference=N
     return ax
 
 
+@_a.checked()
 def plot_bands(x, curves, ax=None, percentiles=(5, 50, 95), color="C0", label=None, nominal=None, logy=False):
     """Percentile band of ``curves`` ``(samples, points)`` over ``x``: the outer percentiles shaded,
     the middle one drawn; ``nominal`` ``(points,)`` drawn dashed."""
@@ -80,6 +85,7 @@ def plot_bands(x, curves, ax=None, percentiles=(5, 50, 95), color="C0", label=No
     return ax
 
 
+@_a.checked()
 def plot_scatter(frame, x, y, ax=None, estimate=None):
     """Output ``y`` against parameter ``x`` for each sample; ``estimate`` ``(xs, ys)`` drawn as a line."""
     ax = _axes(ax)
