@@ -160,3 +160,29 @@ def test_study_to_csv_is_atomic_and_refuses_bad_paths(tmp_path):
     assert out == tmp_path / "rows.csv"
     with pytest.raises(ValueError, match="path = None"):
         result.to_csv(None)
+
+
+# -- issue 22 (c): the safe read is public, for plugins that read their own files ---------------------------
+def test_plugins_read_model_files_through_the_public_safe_reader(tmp_path, monkeypatch):
+    import time
+
+    from ritzedu.bearings import read_model_file
+    from ritzedu.errors import ModelFileError
+
+    folder = tmp_path / "model"
+    folder.mkdir()
+    (folder / "map.csv").write_text("speed,k\n0,1\n")
+    (tmp_path / "secret.txt").write_text("sekrit-4711\n")
+    os.mkfifo(folder / "pipe.csv")
+    (folder / "big.csv").write_bytes(b"0" * 2000)
+    monkeypatch.delenv(_files.ROOTS_VARIABLE, raising=False)
+    with _files.reading_from(folder):  # as while a model file in ``folder`` loads
+        assert read_model_file("map.csv", "bearings[0] (model 'map'): file") == b"speed,k\n0,1\n"
+        for path, named in (("../secret.txt", "outside the model's folder"), (str(tmp_path / "secret.txt"), "outside"),
+                            ("pipe.csv", "is not a regular file"), ("big.csv", "beyond the limit of 1000 bytes"),
+                            ("missing.csv", "does not exist"), ("", "expected the path of a file")):
+            start = time.perf_counter()
+            with pytest.raises(ModelFileError, match=named) as info:
+                read_model_file(path, "bearings[0] (model 'map'): file", limit=1000)
+            assert time.perf_counter() - start < 5 and "sekrit" not in str(info.value)
+            assert "bearings[0] (model 'map'): file" in str(info.value)

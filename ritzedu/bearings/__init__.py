@@ -1,8 +1,9 @@
 """Bearing models: plugins of the entry-point group ``ritzedu.bearings``."""
 
+from .._files import read_model_file
 from .base import BearingModel, Parameter
 
-__all__ = ["BearingModel", "Parameter", "get_model", "available", "resolve"]
+__all__ = ["BearingModel", "Parameter", "get_model", "available", "resolve", "read_model_file"]
 
 
 def get_model(name: str):

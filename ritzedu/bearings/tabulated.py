@@ -117,10 +117,10 @@ def read_table(path, label="bearing 'tabulated'") -> dict:
     Raises :class:`ModelError` naming the bearing, the file, the row and the column
     for an unreadable file, an unknown or repeated column, a missing or non-numeric value.
     """
-    from .._files import TABLE_FILE_BYTES, read_bounded, resolve_inside
+    from .._files import read_model_file
 
     where = f"{label}: file {str(path)!r}"
-    data = read_bounded(resolve_inside(path, f"{label}: file"), TABLE_FILE_BYTES, where)
+    data = read_model_file(path, f"{label}: file")  # inside the model's folder, regular, bounded
     try:
         text = data.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
