@@ -13,7 +13,11 @@ The contract every command keeps:
 * warnings are shown as one line each, ``ritzedu: warning: ...`` (never a raw Python
   warning), after the output; none when the command ends with an error;
 * ``--json`` output is strict JSON (``null`` where a value is undefined or infinite);
-* output cut short by the reader (``ritzedu ... | head``) ends quietly.
+* output cut short by the reader (``ritzedu ... | head``) ends quietly;
+* a file option (``--csv``, ``--plot``, ``demo --out``, ``convert -o``) never names a file the
+  command reads (MODEL, FILE, a bearing's table: one error line, before any work), and every
+  file is written atomically (a temporary file in the same folder, then renamed), so that a
+  write that fails part-way (a full disk, a file-size limit) leaves the previous file as it was.
 """
 
 from __future__ import annotations
