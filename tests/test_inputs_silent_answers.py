@@ -5,6 +5,8 @@ Each test is one example of the issue, deterministic, and fails on the code befo
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 import ritzedu as rz
 from ritzedu.analysis.crossing import sign_brackets
@@ -96,3 +98,54 @@ def test_two_crossings_inside_one_grid_interval_are_found_at_the_default_grid():
     for count in (101, 201):  # both lay between the grid speeds 4.0 and 4.5 and were missed
         found = rz.campbell(system, max_speed=50.0, count=count).critical_speeds().speeds
         assert np.allclose(found, fine, rtol=1e-8), (count, found, fine)
+
+
+# -- issue 22 (d): heavy disks, light damping: the default grid finds what a dense grid finds ---------------------
+def _heavy_rotor(rng, heaviest):
+    """Two heavy disks (mass ratio 10^0.5 to 10^heaviest, polar gyration up to twice the transverse) on
+    two anisotropic, cross-coupled, lightly damped bearings (c from 1e-4 to 1e-2)."""
+    disks = tuple(rz.Disk(float(rng.uniform(0.0, 1.0)), float(10 ** rng.uniform(0.5, heaviest)),
+                          polar_gyration=float(g * rng.uniform(0.5, 2.0)), transverse_gyration=float(g))
+                  for g in rng.uniform(0.05, 0.4, 2))
+    bearings = tuple(rz.Bearing(x, "linear", {"kyy": float(rng.uniform(50, 2000)), "kzz": float(rng.uniform(50, 2000)),
+                                              "kyz": float(rng.uniform(-20, 20)), "kzy": float(rng.uniform(-20, 20)),
+                                              "cyy": float(10 ** rng.uniform(-4, -2)),
+                                              "czz": float(10 ** rng.uniform(-4, -2))})
+                     for x in (0.0, float(rng.uniform(0.4, 1.0))))
+    return rz.load("lee2002").replace(disks=disks, bearings=bearings)
+
+
+def test_a_heavy_disk_crossing_where_two_modes_change_character_is_found_at_the_default_grid():
+    # found by the property test below (the issue's heavy-disk miss): between the grid speeds 1.75 and
+    # 2.0 a backward and a forward mode of the 810-mass-ratio disk, 0.04 apart in frequency, change
+    # character; the mode followed from 1.75 became the forward one, which does not cross, and the
+    # backward mode's critical speed 1.8935 was dropped. Reference: the 1001-speed grid (steps of 0.05)
+    disks = (rz.Disk(0.7427044538885719, 33.676429027918324, 0.4444382378523355, 0.2686633320123803),
+             rz.Disk(0.8513410130861883, 810.1097681499433, 0.24279587428640892, 0.23972189206441286))
+    bearings = (rz.Bearing(0.0, "linear", {"kyy": 543.9815868313049, "kyz": 13.879848960817824,
+                                           "kzy": 17.62411667576145, "kzz": 1268.1805798524742,
+                                           "cyy": 0.003379377594676125, "czz": 0.004907052849422036}),
+                rz.Bearing(0.8969969787939034, "linear", {"kyy": 1725.4566490728573, "kyz": -13.597686015347472,
+                                                          "kzy": -0.08490220124637204, "kzz": 1020.51253495675,
+                                                          "cyy": 0.00029290156973522263, "czz": 0.000473923556969427}))
+    system = rz.assemble(rz.load("lee2002").replace(disks=disks, bearings=bearings), "legendre", 8)
+    found = rz.campbell(system, max_speed=3.0, count=13).critical_speeds()  # the default grid's 0.25 steps
+    assert any(abs(c.speed - 1.893533432736) < 1e-8 and c.whirl == "backward" for c in found), found.speeds
+    dense = rz.campbell(system, max_speed=3.0, count=61).critical_speeds()
+    assert np.allclose(found.speeds, dense.speeds, rtol=1e-8), (found.speeds, dense.speeds)
+
+
+@pytest.mark.slow
+@settings(max_examples=4, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
+@given(seed=st.integers(0, 10**6))
+def test_heavy_disk_rotors_lose_no_critical_speed_at_the_default_grid(seed):
+    """Random heavy-disk rotors (:func:`_heavy_rotor`, disks up to mass ratio 1000), legendre N = 8: the
+    critical speeds of the default search grid (search_count: steps of 0.25 up to 50) are those of a
+    grid five times denser (reference: the same refinement on the dense grid). Before the fix, one of
+    the first two such rotors (random seeds) lost a critical speed at the default grid."""
+    from ritzedu.analysis.critical import search_count
+
+    system = rz.assemble(_heavy_rotor(np.random.default_rng(seed), 3.0), "legendre", 8)
+    default = rz.campbell(system, max_speed=50.0, count=search_count(50.0)).critical_speeds().speeds
+    dense = rz.campbell(system, max_speed=50.0, count=5 * (search_count(50.0) - 1) + 1).critical_speeds().speeds
+    assert default.size == dense.size and np.allclose(default, dense, rtol=1e-6), (default, dense)

@@ -8,7 +8,11 @@ Im(lambda_j) - n Omega on the Campbell grid bracket the roots; each is refined t
 being re-identified at every trial speed by its eigenvector (MAC). A grid interval where the
 gap comes within a grid step (times n) of zero is searched on PIECES = 4 pieces, the mode
 followed by its eigenvector: two crossings inside one interval show no sign change at its ends
-(a branch dipping below the line and back, e.g. under a bearing that stiffens with speed).
+(a branch dipping below the line and back, e.g. under a bearing that stiffens with speed). A sign
+change that the mode followed from the interval's start does not resolve (that mode became
+another inside the interval: a forward and a backward mode of a heavy disk, close in frequency,
+change character there) is searched again from the mode at the interval's end, followed back in
+RESCUE_PIECES = 8 steps, so that no sign change of the grid is dropped unrefined.
 
 What counts as a critical speed (the rule):
 
@@ -219,16 +223,70 @@ def critical_speeds(result, orders=(1,), branches=None, xtol=1e-10, all_modes=Fa
                     continue
                 if i not in vectors:
                     vectors[i] = result.vectors_at(i)
+                hits = 0
                 for a, b, ref, lam, ga, gb in _pieces(system, speeds, g, i, j, vectors[i][:, k],
                                                      result.eigenvalues[i, k], order):
                     got = critical_crossing(system, a, b, ref, order, xtol, lam, guess=a + (b - a) * ga / (ga - gb))
-                    if got is None or any(abs(got[0] - r) <= 1e-9 * max(1.0, r) for r in roots):
-                        continue  # identity changed inside the interval, or a root already found
+                    if got is None:
+                        continue  # identity changed inside the interval
+                    hits += 1
+                    if any(abs(got[0] - r) <= 1e-9 * max(1.0, r) for r in roots):
+                        continue  # a root already found
+                    roots.append(got[0])
+                    c = critical_speed(system, got[0], order, k, got[1], got[2])
+                    if all_modes or not c.overdamped:
+                        found.append(c)
+                if hits or not g[i] * g[j] < 0:
+                    continue
+                # the grid branch changes sign here, but the mode followed from speeds[i] did not cross:
+                # it turned into another mode inside the interval. Search again from the other end
+                if j not in vectors:
+                    vectors[j] = result.vectors_at(j)
+                for got in _rescue(system, speeds, g, i, j, (result.eigenvalues[i, k], vectors[i][:, k]),
+                                   (result.eigenvalues[j, k], vectors[j][:, k]), order, xtol):
+                    if any(abs(got[0] - c.speed) <= 1e-9 * max(1.0, c.speed) and c.order == order for c in found):
+                        continue  # found on another branch (the grid's tracking swapped the two)
                     roots.append(got[0])
                     c = critical_speed(system, got[0], order, k, got[1], got[2])
                     if all_modes or not c.overdamped:
                         found.append(c)
     return CriticalSpeeds(found, system)
+
+
+#: steps in which a mode is followed across a grid interval whose sign change the first search left
+#: unresolved (:func:`_rescue`)
+RESCUE_PIECES = 8
+
+
+def _rescue(system, speeds, g, i, j, start, end, order, xtol):
+    """The crossings in [speeds[i], speeds[j]] of a grid sign change that the search from speeds[i]
+    did not resolve: the mode followed from speeds[i] by its eigenvector became another mode inside
+    the interval (two modes near each other in frequency, a forward and a backward one of a heavy disk
+    on anisotropic bearings, change character there; found on random heavy-disk rotors at the
+    default grid). The grid's mode at speeds[j] (``end``: eigenvalue, vector) is followed back to
+    speeds[i] in RESCUE_PIECES steps, then the mode at speeds[i] (``start``) forward in as many; the
+    sign changes of the followed gaps are refined. Yields ``(speed, eigenvalue, vector)``."""
+    from .crossing import critical_crossing, sign_brackets
+    from .tracking import follow
+
+    for (lam0, vec0), g0, t in ((end, g[j], np.linspace(speeds[j], speeds[i], RESCUE_PIECES + 1)),
+                                (start, g[i], np.linspace(speeds[i], speeds[j], RESCUE_PIECES + 1))):
+        states, gaps = [(lam0, vec0)], [g0]
+        for s in t[1:]:
+            lam, vec = follow(system, s, states[-1][1], states[-1][0])
+            states.append((lam, vec))
+            gaps.append(lam.imag - order * s)
+        hits = []
+        for p, q in sign_brackets(gaps):
+            a, b = sorted((t[p], t[q]))
+            ga, gb = (gaps[p], gaps[q]) if t[p] < t[q] else (gaps[q], gaps[p])
+            got = critical_crossing(system, a, b, states[p][1], order, xtol, states[p][0],
+                                    guess=a + (b - a) * ga / (ga - gb))
+            if got is not None:
+                hits.append(got)
+        if hits:
+            yield from hits
+            return
 
 
 #: widest step of a critical-speed search grid (dimensionless speed): find_critical_speeds'
