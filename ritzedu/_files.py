@@ -179,7 +179,8 @@ def writing(path, what: str, error=None):
     normally, the temporary file replaces ``path`` (``os.replace``: readers see the old file or
     the new one, never a part); when it raises, the temporary file is removed and ``path`` is as
     it was. A symbolic link is followed (its target is replaced). The new file gets the old
-    file's permissions, or the usual ones (``0o666`` less the umask) for a new file.
+    file's permissions, or the usual ones (``0o666`` less the umask) for a new file. A path that
+    is not a regular file (``/dev/null``, ``/dev/stdout``, a FIFO) is written directly.
 
     ``what`` names the output in errors (e.g. ``"--csv out.csv"``). An ``OSError`` on the way (a
     full disk, a file-size limit, a folder that cannot be written) becomes ``error`` (default
@@ -195,6 +196,12 @@ def writing(path, what: str, error=None):
         raise error(f"{what}: {text!r} is a file this command reads (an input); give another file name")
     target = os.path.realpath(text)
     folder, name = os.path.split(target)
+    if _special(text):  # /dev/null, /dev/stdout, a FIFO: a stream, not a file to keep; written directly
+        try:
+            yield text
+        except OSError as exc:
+            raise error(f"{what}: cannot write {text!r}: {getattr(exc, 'strerror', None) or exc}") from None
+        return
     tmp = None
     try:
         fd, tmp = _temporary(folder, name)
@@ -214,6 +221,15 @@ def writing(path, what: str, error=None):
         if tmp is not None:
             with contextlib.suppress(OSError):
                 os.unlink(tmp)
+
+
+def _special(path) -> bool:
+    """True when ``path`` exists and is not a regular file (a device such as /dev/null or
+    /dev/stdout, a FIFO): there is no previous file to keep, and no folder to rename in."""
+    try:
+        return not stat.S_ISREG(os.stat(path).st_mode) and not stat.S_ISDIR(os.stat(path).st_mode)
+    except (OSError, ValueError):
+        return False
 
 
 def _temporary(folder, name):

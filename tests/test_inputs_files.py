@@ -186,3 +186,11 @@ def test_plugins_read_model_files_through_the_public_safe_reader(tmp_path, monke
                 read_model_file(path, "bearings[0] (model 'map'): file", limit=1000)
             assert time.perf_counter() - start < 5 and "sekrit" not in str(info.value)
             assert "bearings[0] (model 'map'): file" in str(info.value)
+
+
+def test_a_stream_as_output_is_written_directly(capsys, tmp_path):
+    # /dev/null (and /dev/stdout, a FIFO) is not a file to keep: no temporary file next to it
+    assert main(["study", "lee2002", "--terms", "4", "--vary", "bearings[0].kyy=400,410", "--design", "grid",
+                 "--max-speed", "5", "--csv", os.devnull]) == 0
+    assert capsys.readouterr().err == ""
+    assert not [p for p in os.listdir(os.path.dirname(os.devnull)) if p.startswith(".null.")]
