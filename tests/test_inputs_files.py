@@ -194,3 +194,42 @@ def test_a_stream_as_output_is_written_directly(capsys, tmp_path):
                  "--max-speed", "5", "--csv", os.devnull]) == 0
     assert capsys.readouterr().err == ""
     assert not [p for p in os.listdir(os.path.dirname(os.devnull)) if p.startswith(".null.")]
+
+
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+
+@pytest.mark.slow
+@settings(max_examples=10, deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+@given(command=st.sampled_from(["study", "campbell", "converge"]),
+       target=st.sampled_from(["model", "./model", "absolute model", "table", "other", "new"]))
+def test_no_command_ever_changes_a_file_it_reads(tmp_path_factory, capsys, monkeypatch, command, target):
+    """Whatever output file a command is given, the files it reads (the model, a bearing's table)
+    are left byte for byte as they were; an output over one of them is one error line (exit 2);
+    any other output file is replaced whole."""
+    folder = tmp_path_factory.mktemp("outputs")
+    monkeypatch.chdir(folder)
+    ext = ".csv" if command == "study" else ".png"
+    table = "speed,kyy,kzz\n0,400,600\n100,400,600\n"
+    files = {"model" + ext: TABLE_MODEL.format(table="table" + ext), "table" + ext: table, "other" + ext: OLD}
+    for name, text in files.items():
+        (folder / name).write_text(text)
+    out = {"model": "model" + ext, "./model": "./model" + ext, "absolute model": str(folder / ("model" + ext)),
+           "table": "table" + ext, "other": "other" + ext, "new": "new" + ext}[target]
+    argv = {"study": ["study", "model.csv", "--terms", "4", "--vary", "bearings[1].kyy=400,410", "--design", "grid",
+                      "--max-speed", "5", "--csv", out],
+            "campbell": ["campbell", "model.png", "--terms", "4", "--speeds", "0:5:3", "--plot", out],
+            "converge": ["converge", "model.png", "--terms", "4:5", "--count", "11", "--max-speed", "5", "--plot", out]}
+    code = main(argv[command])
+    err = capsys.readouterr().err.strip().splitlines()
+    inputs = {"model" + ext, "table" + ext}
+    for name in inputs:
+        assert (folder / name).read_text() == files[name]
+    if target in ("model", "./model", "absolute model", "table"):
+        assert code == 2 and len(err) == 1 and err[0].startswith("ritzedu: error: "), err
+    else:
+        assert code == 0, err
+        assert (folder / out).read_bytes() != OLD.encode()
+    assert not [p for p in os.listdir(folder) if p.endswith(".tmp")]
