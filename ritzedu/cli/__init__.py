@@ -279,10 +279,10 @@ def _check_outputs(args):
     for k, (option, out) in enumerate(outputs):
         for name, given in inputs + outputs[:k]:
             try:
-                same = os.path.exists(out) and os.path.samefile(out, given)
+                same = os.path.exists(out) and os.path.exists(given) and os.path.samefile(out, given)
             except (OSError, ValueError):
                 same = False
-            if same or os.path.realpath(out) == os.path.realpath(given):
+            if same or (name not in _INPUT_ARGUMENTS.values() and os.path.realpath(out) == os.path.realpath(given)):
                 raise CLIError(f"{option} {out}: is the same file as {name} {given}; the command would write "
                                f"over its own {'input' if name in _INPUT_ARGUMENTS.values() else 'output'}: "
                                "give another file name")
