@@ -12,6 +12,8 @@ import numpy as np
 
 import matplotlib
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 import ritzedu as rz
 from ritzedu.errors import RitzeduError, UsageError
@@ -320,3 +322,113 @@ def test_issue_20_array_likes_that_are_well_formed_are_accepted(ctx):
     assert rz.Bearing(0.0, "linear", {"kyy": np.array(3.0)}).params["kyy"] == 3.0
     assert ctx["resp"].table(at=1.0) == ctx["resp"].table(x=1.0)
     assert len(ctx["camp"].to_dict(branches=1)["branches"]) == 1
+
+
+# -- issue 20 item 10: hangs and raw errors in the Python API ------------------------------------------
+def test_a_lambda_analysis_on_the_automatic_pool_runs_serially_with_a_warning(monkeypatch):
+    # the issue: samples=400 with the default executor hung in the process pool, or raised a bare
+    # PicklingError; the threshold and the core count are lowered/raised here so the pool is chosen
+    from ritzedu.studies import executors
+
+    monkeypatch.setattr(executors, "POOL_THRESHOLD", 4)
+    monkeypatch.setattr(executors.os, "cpu_count", lambda: 2)
+    system = rz.assemble(rz.load("lee2002"), "free-free-eb", 4)
+    with pytest.warns(rz.errors.RitzeduWarning, match="analysis = .*lambda.* cannot be sent to worker processes.*"
+                                                      "serially"):
+        result = rz.study(system, KYY, samples=6, seed=1, analysis=lambda s: {"n": s.n}, progress=False)
+    assert list(result.frame["n"]) == [system.n] * 6 and result.frame["error"].isna().all()
+
+
+def test_a_lambda_analysis_on_a_pool_asked_for_is_a_clear_error_before_any_sample():
+    import time
+
+    from ritzedu.studies.sampling import StudyError
+
+    system = rz.assemble(rz.load("lee2002"), "free-free-eb", 4)
+
+    def local(s):
+        return {"n": s.n}
+
+    for func in (lambda s: {"n": s.n}, local):
+        start = time.perf_counter()
+        with pytest.raises(StudyError, match="analysis = .*cannot be sent.*module level.*executor='serial'"):
+            rz.study(system, KYY, samples=6, seed=1, analysis=func, executor=2, progress=False)
+        assert time.perf_counter() - start < 10  # refused at once, never waiting on the pool
+
+
+def test_a_lambda_analysis_runs_on_threads_and_serially():
+    from concurrent.futures import ThreadPoolExecutor
+
+    system = rz.assemble(rz.load("lee2002"), "free-free-eb", 4)
+    with ThreadPoolExecutor(2) as pool:
+        threads = rz.study(system, KYY, samples=3, seed=1, analysis=lambda s: {"n": s.n}, executor=pool)
+    serial = rz.study(system, KYY, samples=3, seed=1, analysis=lambda s: {"n": s.n}, executor="serial")
+    assert list(threads.frame["n"]) == list(serial.frame["n"]) == [system.n] * 3
+
+
+def test_assemble_fem_beyond_the_memory_budget_is_refused_before_allocating(ctx):
+    # the issue: assemble_fem(rotor, 80 and more) on a rotor of close stations raised a bare MemoryError
+    from ritzedu.errors import BudgetError
+
+    with pytest.raises(BudgetError, match="elements = 100000: the finite-element model with 400004 coordinates "
+                                          "would need about .*use fewer elements"):
+        rz.assemble_fem(ctx["rotor"], 100000)
+    close = ctx["rotor"].replace(disks=ctx["rotor"].disks + (rz.Disk(0.5 + 2e-6, 0.1),))
+    assert rz.assemble_fem(close, 80).n == 4 * 81  # within the budget: built
+
+
+# -- issue 22 (b): plot helpers check their arguments (a bad cmap was a raw matplotlib error) ----------------
+PLOT_CASES = [
+    ("stability map cmap", lambda c: c["smap"].plot(cmap="nope"), "cmap = 'nope'"),
+    ("stability map cmap 5", lambda c: c["smap"].plot(cmap=5), "cmap = 5: expected a matplotlib colormap"),
+    ("stability map label", lambda c: c["smap"].plot(label=5), "label = 5"),
+    ("stability map ax", lambda c: c["smap"].plot(ax=3), "ax = 3: expected a matplotlib Axes"),
+    ("stability map unknown keyword", lambda c: c["smap"].plot(camp="x"), "unknown argument 'camp' (did you mean 'cmap'?)"),
+    ("campbell max_frequency text", lambda c: c["camp"].plot(max_frequency="a"), "max_frequency = 'a'"),
+    ("campbell orders text", lambda c: c["camp"].plot(orders="x"), "orders = 'x'"),
+    ("stability max_frequency", lambda c: rz.stability(c["system"], max_speed=5.0, count=5).plot(max_frequency=-1),
+     "max_frequency = -1"),
+    ("unbalance log", lambda c: c["resp"].plot(log="maybe"), "log = 'maybe': expected True or False"),
+    ("unbalance labels", lambda c: c["resp"].plot(labels=3), "labels = 3"),
+    ("rotor labels", lambda c: c["rotor"].plot(labels="x"), "labels = 'x'"),
+]
+
+
+@pytest.fixture(scope="module")
+def plot_ctx(ctx):
+    out = dict(ctx)
+    out["smap"] = rz.stability_map(ctx["system"], "bearings[0].kyy", [300.0, 400.0], max_speed=5.0, count=5)
+    return out
+
+
+@pytest.mark.parametrize("call, named", [c[1:] for c in PLOT_CASES], ids=[c[0] for c in PLOT_CASES])
+def test_plot_helpers_refuse_bad_arguments_naming_them(plot_ctx, call, named):
+    import matplotlib.pyplot as plt
+
+    try:
+        test_misuse_raises_a_ritzedu_error_naming_the_argument(plot_ctx, call, named)
+    finally:
+        plt.close("all")
+
+
+BAD_PLOT_VALUES = ["nope", 5, -1, 0, 1.5, float("nan"), True, [], ("a",), {"a": 1}, (0.5, 2.0), [1, 2]]
+PLOT_KEYWORDS = ["ax", "cmap", "color", "max_frequency", "orders", "label", "labels", "count", "bins", "log",
+                 "unwrap", "peaks", "stations", "bogus", "x", "units", "critical"]
+
+
+@settings(max_examples=40, deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+@given(which=st.sampled_from(["camp", "smap", "resp", "rotor", "stab"]), keyword=st.sampled_from(PLOT_KEYWORDS),
+       value=st.sampled_from(BAD_PLOT_VALUES))
+def test_any_bad_plot_argument_is_a_ritzedu_error_never_a_foreign_one(plot_ctx, which, keyword, value):
+    import matplotlib.pyplot as plt
+
+    target = plot_ctx[which] if which != "stab" else rz.stability(plot_ctx["system"], max_speed=5.0, count=5)
+    try:
+        target.plot(**{keyword: value})
+    except RitzeduError as exc:
+        assert keyword in str(exc), str(exc)  # the argument is named
+    except Exception as exc:  # noqa: BLE001 - the point of the test
+        pytest.fail(f"{which}.plot({keyword}={value!r}) raised a foreign {type(exc).__name__}: {exc}")
+    finally:
+        plt.close("all")

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from . import _positive_int as _count
-from . import SPEED_HELP, add_model_options, csv_path, nonempty, positive_speed, resolve_speed
+from . import SPEED_HELP, add_model_options, csv_path, load_model, nonempty, positive_speed, resolve_speed
 
 
 def register(sub):
@@ -42,9 +42,28 @@ def _vary(items):
     return out
 
 
+def _connect(address):
+    """A Dask client of the scheduler at ``address``; whatever fails on the way (no such host, a
+    refused connection, a ``tls://`` address without TLS settings: Dask raises a TypeError) is one
+    error line naming --scheduler."""
+    from . import CLIError
+    from ._contract import one_line
+
+    try:
+        from distributed import Client
+    except ImportError:
+        raise CLIError(f"--scheduler {address}: needs the 'distributed' package (pip install distributed)") from None
+    try:
+        return Client(address, timeout=10)
+    except Exception as exc:  # noqa: BLE001 - any failure to connect is the address's or the setup's
+        hint = (" (a tls:// address needs Dask's TLS settings: distributed.comm.tls in its configuration)"
+                if address.strip().lower().startswith("tls://") else "")
+        raise CLIError(f"--scheduler {address}: cannot connect: {type(exc).__name__}: {one_line(exc)}{hint}; "
+                       "expected the address of a running Dask scheduler, e.g. tcp://HOST:8786") from None
+
+
 def run(args):
     from ..assembly import assemble
-    from ..model import load
     from ..results import jsonable
     from ..studies import study
     from . import emit_json
@@ -56,14 +75,12 @@ def run(args):
 
         check_memory(args.workers * WORKER_BYTES, f"--workers {args.workers}: a pool of {args.workers} worker "
                      "processes", "use fewer workers")
-    system = assemble(load(args.model), basis=args.basis, terms=args.terms)
+    system = assemble(load_model(args), basis=args.basis, terms=args.terms)
     options = {"max_speed": resolve_speed(args.max_speed, system, "--max-speed")}
     client = None
     executor = args.workers
     if args.scheduler:
-        from distributed import Client
-
-        client = Client(args.scheduler, timeout=10)
+        client = _connect(args.scheduler)
         executor = client.get_executor()
     try:
         result = study(system, vary, design=args.design, samples=args.samples, seed=args.seed,
@@ -73,7 +90,10 @@ def run(args):
         if client is not None:
             client.close()
     if args.csv:
-        result.frame.to_csv(args.csv, index=False)
+        from .._files import writing
+
+        with writing(args.csv, "--csv") as tmp:
+            result.frame.to_csv(tmp, index=False)
     if args.json:
         emit_json(jsonable(result.to_dict()))
     else:

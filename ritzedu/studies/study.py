@@ -10,6 +10,8 @@ from ``seed``, so the rows are the same whichever executor evaluates them.
 
 from __future__ import annotations
 
+import os
+
 import numpy as np
 
 from .._api import speed_arguments
@@ -89,6 +91,18 @@ class StudyResult(Result):
         out = data.describe(percentiles=[0.05, 0.5, 0.95]).T
         out.insert(0, "nominal", [self.nominal.get(c, np.nan) for c in out.index])
         return out
+
+    def to_csv(self, path):
+        """Write :attr:`frame` (one row per sample, no index) to the CSV file ``path``, atomically: a
+        failed write (a full disk) leaves a previous file as it was. Returns the path."""
+        from .._files import writing
+        from .._validate import _show
+
+        if not isinstance(path, (str, os.PathLike)) or not str(path).strip() or "\x00" in str(path):
+            raise StudyError(f"path = {_show(path)}: expected the path of the CSV file to write")
+        with writing(path, "CSV file") as tmp:
+            self.frame.to_csv(tmp, index=False)
+        return path
 
     # -- result protocol ------------------------------------------------------------------
     def _columns(self):
@@ -221,14 +235,17 @@ def study(rotor, vary, design="monte-carlo", samples=100, seed=None, analysis="c
     analysis : "critical" | "campbell" | "stability" | "unbalance" or a function f(system) -> dict
     executor : None (serial below 400 samples, else a local process pool), "serial", an int (a process
         pool of that many workers) or any ``concurrent.futures.Executor`` (e.g. a Dask
-        ``client.get_executor()``); an executor you pass is not shut down
+        ``client.get_executor()``); an executor you pass is not shut down. A process pool needs an
+        ``analysis`` function it can pickle (defined at module level, not a lambda): one that is not
+        runs serially with a warning when the pool was chosen automatically, and is refused
+        (StudyError naming it) when you asked for the pool; threads and Dask take any function
     options : passed to the analysis (e.g. ``max_speed=50``, ``speeds=`` for unbalance)
     """
     from ..analysis.modal import as_system
     from .._validate import whole
     from ..model.edit import check_distinct, check_path
     from .analyses import make_analysis
-    from .executors import Job, make_executor, run
+    from .executors import Job, check_sendable, make_executor, run
 
     if seed is not None:
         whole("seed", seed, minimum=0, error=StudyError)
@@ -256,8 +273,10 @@ def study(rotor, vary, design="monte-carlo", samples=100, seed=None, analysis="c
     names, sizes = system.basis_names, system.sizes
     rotation = names["alpha"] if names["alpha"] != names["v"] else None
     job = Job(nominal_rotor, names["v"], sizes["v"], rotation, sizes["alpha"], paths, prepared)
+    automatic = executor is None
     executor, owned = make_executor(executor, len(table))
     try:
+        executor = check_sendable(job, executor, automatic)  # before any sample: a lambda hangs a process pool
         results, interrupted, seconds = run(job, table, executor, batch_size, progress)
     finally:
         if owned is not None:
