@@ -98,6 +98,8 @@ SLOW = {
     "test_estimate.py": ("test_estimate_bounds_the_true_error_for_every_family_and_size",
                          "test_estimate_is_never_below_the_true_error",
                          "test_reference_agrees_with_the_finite_element_model"),
+    "test_estimate_random.py": ("test_random_rotors_every_family", "test_three_disks_three_bearings"),
+    "test_accuracy_default.py": ("test_disk_at_a_shaft_end_the_issue_cases",),
     "test_cli_converge.py": ("test_converge_fem_bad_elements", "test_converge_with_fem_and_estimates"),
     "test_plugin_journal.py": ("*",),
     "test_plugin_chebyshev.py": ("*",),

@@ -25,8 +25,10 @@ def test_critical_json_schema(capsys):
     speeds = [c["speed"] for c in data["critical_speeds"]]
     assert speeds == sorted(speeds) and len(speeds) == 6
     for c in data["critical_speeds"]:
+        # the error estimate is part of the default output (issue 20 item 9)
         assert set(c) == {"speed", "log_decrement", "damping_ratio", "whirl", "speed_rad_s", "speed_rpm",
-                          "amplification_factor", "amplification_source"}
+                          "amplification_factor", "amplification_source", "error", "relative_error", "tail",
+                          "law", "rate", "history"}
         assert c["amplification_factor"] == pytest.approx(1 / (2 * c["damping_ratio"]))
         assert c["whirl"] in ("forward", "backward", "mixed")
         assert c["speed_rpm"] == pytest.approx(c["speed"] / 0.0016 * 60 / (2 * 3.141592653589793))

@@ -16,7 +16,7 @@ import ritzedu as rz
 from ritzedu.convergence.estimate import (CriticalSpeedEstimate, convergence_law, critical_speeds_with_errors,
                                           eigenvalues_with_errors, estimate_critical_speeds, format_with_error)
 from ritzedu.convergence.reference import match_speeds
-from ritzedu.convergence.tail import SAFETY, tail_estimate
+from ritzedu.convergence.tail import RHO_MAX, RHO_MIN, SAFETY, tail_estimate
 from ritzedu.convergence.leading import follow_critical_speeds, leading_block
 from ritzedu.convergence.rezoning import newton_crossings
 from ritzedu.bases.legendre import Legendre
@@ -138,19 +138,23 @@ def test_estimate_is_never_below_the_true_error(checked_cases):
     assert below == []
 
 
-def test_estimate_is_tight_median_overestimate_at_most_five(checked_cases, record_property):
+def test_estimate_is_tight_median_overestimate_at_most_sixteen(checked_cases, record_property):
+    # 3.7 before issue 20, when on rotors with several disks and bearings it was up to 13 times too
+    # small; the long baseline, the coordinates' floor and the rounds of a piecewise series made it
+    # honest there (tests/test_estimate_random.py) at this price
     ratios = np.array([e.error / t for r, f, n, e, t in checked_cases
                        if e.resolved and t >= MEASURABLE * e.speed])
     record_property("ratios", (float(ratios.min()), float(np.median(ratios)), float(ratios.max())))
     assert ratios.size >= 100  # most estimates are numbers, not "unresolved"
-    assert np.median(ratios) <= 5.0
+    assert np.median(ratios) <= 16.0
 
 
 def test_the_law_comes_from_the_family(assemblies):
     assert convergence_law(assemblies["lee2002", "legendre"]) == "algebraic"
     assert convergence_law(assemblies["lee2002", "piecewise-legendre"]) == "geometric"
     est = critical_speeds_with_errors(leading_block(assemblies["lee2002", "piecewise-legendre"], 10), **GRID)
-    assert {e.law for e in est} == {"geometric"} and all(4 <= e.rate <= 10 for e in est if e.resolved)
+    # the geometric rate is rho per round (one more degree on each element), RHO_MIN <= rho < RHO_MAX
+    assert {e.law for e in est} == {"geometric"} and all(RHO_MIN <= e.rate < RHO_MAX for e in est if e.resolved)
 
 
 def test_free_free_eb_at_ten_terms_the_paper_case(assemblies, references):
@@ -183,7 +187,7 @@ def test_tail_of_a_geometric_sequence_and_missing_entries():
     # Omega_n = 2 + 0.5^n: the error at N = 12 is 0.5^12 (closed form)
     seq = 2.0 + 0.5 ** np.arange(1, 13)
     fit = tail_estimate(seq, 12, "geometric")
-    assert 4.0 <= fit.rate <= 10.0
+    assert fit.rate == 0.5  # the ratio of successive rounds (period 1), exactly
     assert 0.5 ** 12 <= fit.error <= 10 * 0.5 ** 12
     # a mode lost below size 7 leaves sizes 7..12, five increments: enough; lost below 8: unresolved
     assert tail_estimate(np.r_[np.nan, seq[-6:]], 12, "geometric").resolved

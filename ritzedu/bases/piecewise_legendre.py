@@ -124,4 +124,7 @@ class PiecewiseLegendre(BasisFamily):
         degree = max([d for _, d in bubbles], default=1)
         return Basis(n, evaluate, degree + 1, tuple(vertices[1:-1]),
                      f"{self.name} ({field}, {vertices.size - 1} elements, N={n})",
-                     {"vertices": vertices, "hats": hats, "bubbles": bubbles})
+                     {"vertices": vertices, "hats": hats, "bubbles": bubbles,
+                      # functions per round (one bubble per element and degree): the convergence
+                      # estimate reads a piecewise series by rounds (ritzedu.convergence.tail)
+                      "round": vertices.size - 1})

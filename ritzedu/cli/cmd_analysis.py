@@ -13,7 +13,11 @@ def register(sub):
     p.add_argument("--max-speed", type=positive_speed, default=50.0, help="largest spin speed (default: 50; " + SPEED_HELP + ", e.g. 1500rad/s)")
     p.add_argument("--orders", default="1", help="comma-separated nX orders (default: 1)")
     p.add_argument("--estimate", action="store_true",
-                   help="attach an a-posteriori error estimate to each critical speed (hierarchical families)")
+                   help="require the a-posteriori error estimates (the default for hierarchical families; with "
+                        "this flag a family without them is an error)")
+    p.add_argument("--no-estimate", action="store_true",
+                   help="leave out the error estimates (they cost one continuation of each critical speed "
+                        "through the smaller series, about one more Campbell scan)")
     p.add_argument("--amplification", choices=("damping", "response"), default="damping",
                    help="amplification factor (API 684) of each critical speed: 'damping' (default) 1/(2 zeta); "
                         "'response' from the half-power points of the resolved unbalance response (eccentricity "
@@ -75,17 +79,24 @@ def run_critical(args):
 
         cs = amplification_from_response(cs, at=args.at)
         sources = amplification_sources(cs)
-    if args.estimate:
-        from ..convergence.estimate import estimate_critical_speeds
+    note = None
+    if args.estimate and args.no_estimate:
+        from . import CLIError
 
-        cs = estimate_critical_speeds(system, cs)
+        raise CLIError("--estimate and --no-estimate: give one of them")
+    if not args.no_estimate:
+        from ..convergence.estimate import with_estimates
+
+        cs, note = with_estimates(system, cs, required=args.estimate)
     if args.json:
         emit_json({"model": system.rotor.name, "basis": args.basis, "terms": args.terms,
-                   "critical_speeds": cs.to_dict()})
+                   "critical_speeds": cs.to_dict(), "accuracy": note})
     else:
         print(cs)
         if args.amplification == "response":
             print(sources)
+        if note:
+            print(note)
     return 0
 
 

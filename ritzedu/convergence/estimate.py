@@ -12,19 +12,27 @@ geometrically (piecewise families), as the basis family declares
 safety factor (theory: docs/theory/convergence.md). When the fields use
 different families, the slower law (algebraic) is assumed.
 
-On the rotors and families it was checked on (tests/test_estimate.py,
-benchmarks/bench_estimates.py) the estimate is never below the true error and
-is a few times larger in the median; the earlier rule (the largest increment
-times n^2/N, i.e. assuming the slowest rate 1/N everywhere) overestimated by 25
-times in the median and by up to 10^6 for the piecewise family.
+On the rotors and families it was checked on (tests/test_estimate.py, five
+rotors; tests/test_estimate_random.py, random rotors with several disks and
+anisotropic, cross-coupled, damped bearings; docs/theory/convergence.md) the
+estimate is never below the true error, and 11 to 15 times larger in the median
+(the rule before issue 20 was 3.7 times larger in the median on the five rotors,
+and up to 13 times too small on rotors with many stations).
 
 The generalized coordinates are the second, independent indicator (the
 paper's Fig. 5): ``tail`` is the largest of the last two relative coordinate
 magnitudes of the mode (worst field, :mod:`ritzedu.convergence.coordinates`).
+For a global (algebraic) series the error is taken at least TAIL_FACTOR = 4 times
+``tail`` times the speed: in a slow, pre-asymptotic regime (stations close
+together, a disk at a free end) the increments are small long before the error
+is, while the coordinates still show what is unresolved. On the rotors checked
+(664 global-family critical speeds at N = 10 to 20) the true relative error was a
+median 0.44 and at most 7 times ``tail``: neither the floor nor the increments
+alone bound every case, together they did.
 The estimate is infinite (reported as unresolved, never a number that could
 mislead) when the last coordinates are not below TAIL_UNRESOLVED = 0.1 of the
 largest (the series does not resolve the mode), when too few sizes remain once
-the smaller series have lost the mode, or for N < 7 (see
+the smaller series have lost the mode, or for N < 9 (see
 :mod:`ritzedu.convergence.tail`).
 
 Eigenvalues at one speed (:func:`eigenvalues_with_errors`) use the same rule
@@ -46,11 +54,15 @@ from ..analysis.critical import CriticalSpeeds
 from ..results import DEFAULT_BASIS, DEFAULT_TERMS
 from .tail import FIRST_SIZE, convergence_of, tail_estimate
 
-__all__ = ["TAIL_UNRESOLVED", "format_with_error", "convergence_law", "CriticalSpeedEstimate",
+__all__ = ["TAIL_UNRESOLVED", "ACCURACY_TOLERANCE", "accuracy_note", "with_estimates", "series_rounds", "format_with_error", "convergence_law", "CriticalSpeedEstimate",
            "CriticalSpeedEstimates", "estimate_critical_speeds", "critical_speeds_with_errors",
            "eigenvalues_with_errors"]
 
 TAIL_UNRESOLVED = 0.1
+#: a global series' error is at least this many times its last coordinates' relative magnitude
+TAIL_FACTOR = 4.0
+#: the relative error above which the command line warns (one line under the table)
+ACCURACY_TOLERANCE = 1e-3
 
 
 def format_with_error(value: float, error: float) -> str:
@@ -74,6 +86,21 @@ def convergence_law(system) -> str:
 
     laws = {convergence_of(get_family(name)) for name in system.basis_names.values()}
     return "geometric" if laws == {"geometric"} else "algebraic"
+
+
+def series_rounds(system) -> tuple:
+    """``(period, first)`` of ``system``'s series for :func:`~ritzedu.convergence.tail.tail_estimate`:
+    the functions per round its basis declares (``Basis.info["round"]``: a piecewise family adds one
+    bubble per element and degree, so its elements; 1 otherwise) and the first size with every
+    vertex function (``Basis.info["hats"]``; FIRST_SIZE without)."""
+    period = max(int(b.info.get("round", 1)) for b in system.bases.values())
+    first = max([len(b.info.get("hats", ())) for b in system.bases.values()] + [FIRST_SIZE])
+    return period, first
+
+
+def _tail(values, system, law):
+    period, first = series_rounds(system) if law == "geometric" else (1, FIRST_SIZE)
+    return tail_estimate(values, system.sizes["v"], law, period, first)
 
 
 @dataclass(frozen=True)
@@ -119,6 +146,10 @@ class CriticalSpeedEstimates(CriticalSpeeds):
     @property
     def errors(self):
         return np.array([e.error for e in self], dtype=float)
+
+    def with_errors(self):
+        """Already estimated: ``self``."""
+        return self
 
     # -- the result protocol ------------------------------------------------------
     def _title(self):
@@ -170,12 +201,46 @@ def estimate_critical_speeds(system, critical) -> CriticalSpeedEstimates:
     out = []
     for j, (c, tail) in enumerate(zip(critical, _tails(system, critical))):
         seq = np.append(speeds[:, j], c.speed)
-        fit = tail_estimate(seq, n, law)
+        fit = _tail(seq, system, law)
         error = fit.error if tail <= TAIL_UNRESOLVED else math.inf
+        if law == "algebraic":  # the coordinates' floor (module docstring)
+            error = max(error, TAIL_FACTOR * tail * abs(c.speed))
         rate = fit.rate if math.isfinite(error) else math.nan
         history = tuple((int(k), float(s)) for k, s in zip(ns, speeds[:, j]) if np.isfinite(s))
         out.append(CriticalSpeedEstimate(c.speed, error, c, history, tail, law, rate))
     return CriticalSpeedEstimates(out, system)
+
+
+def accuracy_note(estimates, tolerance=ACCURACY_TOLERANCE):
+    """One line on the critical speeds whose estimated relative error is above ``tolerance`` or
+    unresolved (``None`` when every one is within it)."""
+    above = [i + 1 for i, e in enumerate(estimates) if e.resolved and e.relative_error > tolerance]
+    unknown = [i + 1 for i, e in enumerate(estimates) if not e.resolved]
+    if not above and not unknown:
+        return None
+    parts = []
+    if above:
+        worst = max((e for e in estimates if e.resolved), key=lambda e: e.relative_error)
+        parts.append(f"critical speed {', '.join(map(str, above))}: estimated error above {tolerance:g} of the "
+                     f"speed (up to {worst.relative_error:.1e})")
+    if unknown:
+        parts.append(f"critical speed {', '.join(map(str, unknown))}: error unresolved")
+    return ("warning: " + "; ".join(parts) + "; raise --terms (or terms=), or use the piecewise-legendre "
+            "family, to resolve them")
+
+
+def with_estimates(system, critical, required=False):
+    """``(estimates, note)``: the critical speeds with their error estimates and the
+    :func:`accuracy_note`, or, for a family without leading blocks, ``(critical, note)`` saying
+    there is no estimate (an :class:`~ritzedu.errors.AnalysisError` when ``required``)."""
+    try:
+        system.check_hierarchical()
+    except AnalysisError as exc:
+        if required:
+            raise
+        return critical, f"no error estimate: {exc}; compare two sizes (ritzedu converge) instead"
+    estimates = estimate_critical_speeds(system, critical)
+    return estimates, accuracy_note(estimates)
 
 
 @speed_arguments("max_speed")
@@ -215,5 +280,5 @@ def eigenvalues_with_errors(model, speed, basis=DEFAULT_BASIS, terms=DEFAULT_TER
     lams = lams[::-1]  # increasing n, last row = size N
     if not np.all(np.isfinite(lams[-1])):
         raise AnalysisError("eigenvalues_with_errors: a mode of the full model was not found")
-    errors = np.array([tail_estimate(lams[:, j], n, law).error for j in range(lams.shape[1])])
+    errors = np.array([_tail(lams[:, j], system, law).error for j in range(lams.shape[1])])
     return lams[-1], errors
