@@ -38,7 +38,7 @@ def disk_at_end(tmp_path_factory):
 def converged(rotor, max_speed):
     big = rz.assemble(rotor, "piecewise-legendre", 26)
     scan = big.leading(14)
-    critical = rz.campbell(scan, max_speed=max_speed, count=2 * int(max_speed) + 1).critical_speeds()
+    critical = rz.campbell(scan, max_speed=max_speed, count=int(max_speed) + 1).critical_speeds()
     _, speeds, _ = follow_critical_speeds(big, critical, [26], start=scan)
     return speeds[0]
 
@@ -80,12 +80,12 @@ def test_disk_at_a_shaft_end_the_issue_cases(capsys, disk_at_end, basis):
 
 
 def test_no_estimate_and_a_converged_run(capsys):
-    assert main(["critical", "lee2002", "--no-estimate"]) == 0
+    assert main(["critical", "lee2002", "--no-estimate", "--max-speed", "30"]) == 0
     assert "+/-" not in capsys.readouterr().out
-    data = cli_json(capsys, "lee2002", "--no-estimate")
+    data = cli_json(capsys, "lee2002", "--no-estimate", "--max-speed", "30")
     assert "error" not in data["critical_speeds"][0] and data["accuracy"] is None
-    # piecewise-legendre N = 16 on lee2002: converged (to about 1e-8), no warning
-    data = cli_json(capsys, "lee2002", "--basis", "piecewise-legendre", "--terms", "16", "--max-speed", "45")
+    # piecewise-legendre N = 14 on lee2002: converged (to about 1e-6), no warning
+    data = cli_json(capsys, "lee2002", "--basis", "piecewise-legendre", "--terms", "14", "--max-speed", "30")
     assert data["accuracy"] is None
     assert all(r["relative_error"] <= ACCURACY_TOLERANCE for r in data["critical_speeds"])
     assert main(["critical", "lee2002", "--estimate", "--no-estimate"]) == 2

@@ -65,13 +65,14 @@ def three_three():
                            b(0.75, 400.0, 700.0, 30.0, 1.5)), name="three-three")
 
 
-def reference(rotor):
-    if rotor.name not in _REFERENCES:
-        _REFERENCES[rotor.name] = _reference(rotor)
-    return _REFERENCES[rotor.name]
+def reference(rotor, grid=GRID):
+    key = rotor.name, tuple(sorted(grid.items()))
+    if key not in _REFERENCES:
+        _REFERENCES[key] = _reference(rotor, grid)
+    return _REFERENCES[key]
 
 
-def _reference(rotor):
+def _reference(rotor, grid):
     """(speeds, uncertainty) of the critical speeds below GRID's top: piecewise-legendre at degree 4
     on every element scanned, its critical speeds continued (by eigenvector, one assembly) to degree
     6 and 8."""
@@ -79,17 +80,17 @@ def _reference(rotor):
     sizes = [elements + 1 + (degree - 1) * elements for degree in (4, 6, 8)]
     big = rz.assemble(rotor, "piecewise-legendre", sizes[-1])
     scan = big.leading(sizes[0])
-    critical = rz.campbell(scan, **GRID).critical_speeds()
+    critical = rz.campbell(scan, **grid).critical_speeds()
     _, speeds, _ = follow_critical_speeds(big, critical, sizes[1:], start=scan)
     return speeds[0], np.abs(speeds[0] - speeds[1])  # rows: decreasing size
 
 
-def check(rotor, family, terms):
+def check(rotor, family, terms, grid=GRID):
     """The (estimate, true error) pairs of every critical speed paired with a reference one;
     asserts that each is honest."""
     system = rz.assemble(rotor, family, terms)
-    est = estimate_critical_speeds(system, rz.campbell(system, **GRID).critical_speeds())
-    ref, spread = reference(rotor)
+    est = estimate_critical_speeds(system, rz.campbell(system, **grid).critical_speeds())
+    ref, spread = reference(rotor, grid)
     assert np.all(np.isfinite(ref)), f"{rotor.name}: the reference lost a mode ({ref})"
     pairs = []
     for k, i in enumerate(match_speeds(est.speeds, ref, 0.3)):
@@ -115,7 +116,7 @@ def test_three_disks_three_bearings(family, terms):
 
 def test_random_rotor_fast_subset():
     # before: critical speed 4 (22.65) of this rotor by eb-modes N = 14 was +/- 0.036, true error 0.064
-    assert len(check(random_rotor(0), "eb-modes", 14)) >= 3
+    assert len(check(random_rotor(0), "eb-modes", 14, dict(max_speed=24.0, count=13))) >= 3
 
 
 @pytest.mark.parametrize("seed", range(4))

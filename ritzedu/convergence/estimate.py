@@ -122,6 +122,12 @@ class CriticalSpeedEstimate:
     law: str = "algebraic"
     rate: float = math.nan
 
+    def __getattr__(self, name):
+        # the critical speed's own attributes (log_decrement, whirl, order, amplification_factor, ...)
+        if name == "critical" or name.startswith("__"):
+            raise AttributeError(name)
+        return getattr(self.critical, name)
+
     @property
     def relative_error(self) -> float:
         return self.error / abs(self.speed) if self.speed else math.inf
@@ -156,12 +162,17 @@ class CriticalSpeedEstimates(CriticalSpeeds):
         return f"Critical speeds of {self.system.rotor.name!r} with error estimates ({self.system.label})"
 
     def _columns(self):
-        return ["#", "critical speed +/- error", "rel. error", "log dec.", "whirl", "last coords", "law"]
+        head = super()._columns()
+        head[head.index("speed")] = "critical speed +/- error"
+        return head + ["rel. error", "last coords", "law"]
 
     def _rows(self):
-        return [[i + 1, str(e), f"{e.relative_error:.1e}" if e.resolved else "?",
-                 f"{e.critical.log_decrement:.3g}", e.critical.whirl, f"{e.tail:.1e}", e.law]
-                for i, e in enumerate(self)]
+        at = self._columns().index("critical speed +/- error")
+        rows = super()._rows()
+        for row, e in zip(rows, self):
+            row[at] = str(e)
+            row += [f"{e.relative_error:.1e}" if e.resolved else "?", f"{e.tail:.1e}", e.law]
+        return rows
 
     def __repr__(self):
         return f"<CriticalSpeedEstimates {[str(e) for e in self]}>"
@@ -225,8 +236,7 @@ def accuracy_note(estimates, tolerance=ACCURACY_TOLERANCE):
                      f"speed (up to {worst.relative_error:.1e})")
     if unknown:
         parts.append(f"critical speed {', '.join(map(str, unknown))}: error unresolved")
-    return ("warning: " + "; ".join(parts) + "; raise --terms (or terms=), or use the piecewise-legendre "
-            "family, to resolve them")
+    return "warning: " + "; ".join(parts) + "; raise --terms, or use --basis piecewise-legendre, to resolve them"
 
 
 def with_estimates(system, critical, required=False):
@@ -239,7 +249,12 @@ def with_estimates(system, critical, required=False):
         if required:
             raise
         return critical, f"no error estimate: {exc}; compare two sizes (ritzedu converge) instead"
-    estimates = estimate_critical_speeds(system, critical)
+    try:
+        estimates = estimate_critical_speeds(system, critical)
+    except AnalysisError as exc:
+        if required:
+            raise
+        return critical, f"no error estimate: {exc}"
     return estimates, accuracy_note(estimates)
 
 
@@ -268,7 +283,10 @@ def eigenvalues_with_errors(model, speed, basis=DEFAULT_BASIS, terms=DEFAULT_TER
     The same rule as for critical speeds, on the complex lambda_n of each mode
     followed down the leading-block models; errors bound |lambda_N - lambda_exact|
     (inf where unresolved). ``modes`` are indices into the half spectrum (ascending
-    frequency), default all.
+    frequency), default all. Unlike the critical speeds' estimates these carry no
+    coordinates' floor (TAIL_FACTOR), so on a global family in a slow regime they are the
+    less safe of the two; the random-rotor checks (docs/theory/convergence.md) were run on
+    critical speeds.
     """
     from .leading import follow_eigenvalues
     from ..analysis.modal import as_system
