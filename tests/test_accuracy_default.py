@@ -2,8 +2,8 @@
 
 ``ritzedu critical`` shows each speed with its a-posteriori error estimate
 (:mod:`ritzedu.convergence.estimate`) and one warning line when an estimate is above
-ACCURACY_TOLERANCE of its speed or unresolved; ``--no-estimate`` leaves it out; the Python
-result gets it from ``CriticalSpeeds.with_errors()``.
+ACCURACY_TOLERANCE of its speed or unresolved; ``--no-estimate`` leaves it out; in Python
+``rz.analysis.estimate_critical_speeds(system, critical)`` or ``rz.critical_speeds_with_errors``.
 
 The issue's example: lee2002 with its disk moved to x = 0, whose global families converge
 slowly (a disk at a shaft end), silently 1e-3 to 7e-3 off at N = 30. Reference: the
@@ -102,9 +102,13 @@ def test_a_family_without_leading_blocks_says_so(capsys, monkeypatch):
 
 
 def test_python_results_carry_it():
+    # the Python way to the same estimates: from the critical speeds of one assembly, or from a model
     system = rz.assemble(rz.load("lee2002"), "legendre", 12)
     critical = rz.campbell(system, max_speed=45.0, count=46).critical_speeds()
-    est = critical.with_errors()
-    assert isinstance(est, CriticalSpeedEstimates) and est.with_errors() is est
+    est = rz.analysis.estimate_critical_speeds(system, critical)
+    assert isinstance(est, CriticalSpeedEstimates)
     np.testing.assert_array_equal(est.speeds, critical.speeds)
     assert np.all(est.errors > 0) and "+/-" in str(est)
+    assert est[0].log_decrement == critical[0].log_decrement and est[0].whirl == critical[0].whirl
+    again = rz.critical_speeds_with_errors(system, max_speed=45.0, count=46)
+    np.testing.assert_allclose(again.errors, est.errors, rtol=1e-6)

@@ -120,15 +120,6 @@ class CriticalSpeeds(Result, Sequence):
 
         return convert(self.speeds, self.scales, unit)
 
-    def with_errors(self):
-        """These critical speeds with a-posteriori error estimates, a
-        :class:`~ritzedu.convergence.estimate.CriticalSpeedEstimates` (``errors``, ``30.7 +/- 0.3``):
-        each speed continued through the smaller series of the same assembly (a hierarchical
-        family; :class:`~ritzedu.errors.AnalysisError` otherwise). Theory: docs/theory/convergence.md."""
-        from ..convergence.estimate import estimate_critical_speeds
-
-        return estimate_critical_speeds(self.system, self)
-
     def _row(self, c, speed=None):
         """One critical speed's JSON row (``speed`` overrides ``c.speed``, e.g. by an estimate's)."""
         speed = c.speed if speed is None else speed

@@ -153,10 +153,6 @@ class CriticalSpeedEstimates(CriticalSpeeds):
     def errors(self):
         return np.array([e.error for e in self], dtype=float)
 
-    def with_errors(self):
-        """Already estimated: ``self``."""
-        return self
-
     # -- the result protocol ------------------------------------------------------
     def _title(self):
         return f"Critical speeds of {self.system.rotor.name!r} with error estimates ({self.system.label})"
