@@ -117,6 +117,24 @@ def test_every_lesson_page_links_its_notebook(built):
         assert f"jupyter lab lessons/{nb.name}" in page, nb.name
 
 
+@pytest.mark.slow
+def test_lesson_pages_link_the_theory_pages_they_cite(built):
+    """Every theory page a lesson links (tests/test_lesson_links.py) is an href of its page that exists."""
+    from test_lesson_links import markdown_cells, relative_targets
+
+    for nb in sorted((ROOT / "lessons").glob("[0-9][0-9]_*.ipynb")):
+        page_path = built / "lessons" / f"{nb.stem}.html"
+        page = page_path.read_text(encoding="utf-8")
+        hrefs = set(re.findall(r'href="([^"#?]+)(?:[#?][^"]*)?"', page))
+        local = [h for h in hrefs if not re.match(r"[a-z][a-z0-9+.-]*:", h)]
+        assert not [h for h in local if not (page_path.parent / html.unescape(h)).exists()], nb.name
+        cited = {Path(t.split("#")[0]).stem for text in markdown_cells(nb) for t in relative_targets(text)
+                 if "/docs/theory/" in t}
+        linked = {Path(h).stem for h in local if h.startswith("../theory/")}
+        assert cited <= linked, f"{nb.name}: {sorted(cited - linked)} cited but not linked"
+        assert "docs/theory/" not in _text(page_path), nb.name
+
+
 def test_lesson_copies_keep_the_lesson_and_add_the_note_and_the_working_folder():
     import json
 
@@ -129,7 +147,11 @@ def test_lesson_copies_keep_the_lesson_and_add_the_note_and_the_working_folder()
     assert copy["cells"][0]["metadata"]["tags"] == ["remove-cell"]
     assert "lessons" in copy["cells"][0]["source"]
     assert source.name in copy["cells"][2]["source"]
-    assert [c["source"] for c in copy["cells"][1:2] + copy["cells"][3:]] == [c["source"] for c in original["cells"]]
+    # the lesson's cells, with its links into docs/ retargeted from lessons/ to docs/lessons/
+    kept = ["".join(c["source"]) for c in copy["cells"][1:2] + copy["cells"][3:]]
+    assert kept == [rz_lessons.book_links("".join(c["source"])) if c["cell_type"] == "markdown"
+                    else "".join(c["source"]) for c in original["cells"]]
+    assert any("](../theory/energies.md)" in text for text in kept)
 
 
 @pytest.mark.slow

@@ -3,17 +3,34 @@
 Each copy gets two cells on top: a note with a download link to the notebook (as stored, without
 outputs) and how to open it in JupyterLab; and a hidden cell that moves the kernel into the real
 ``lessons/`` folder, so a lesson's relative paths (``../plugins/...``) mean what they mean when a
-student runs it. A copy is rewritten only when it would change, so Sphinx and the execution cache
-(myst-nb ``nb_execution_mode = "cache"``) re-run only lessons whose code changed, or all of them when
-the ritzedu package itself changed (its hash is in the hidden cell).
+student runs it. Links from a lesson into ``docs/`` (``[energies](../docs/theory/energies.md)``, right
+for JupyterLab) are retargeted for the copy's folder (:func:`book_links`). A copy is rewritten only
+when it would change, so Sphinx and the execution cache (myst-nb ``nb_execution_mode = "cache"``)
+re-run only lessons whose code changed, or all of them when the ritzedu package itself changed (its
+hash is in the hidden cell).
 """
 
 import functools
 import hashlib
 import json
+import re
 from pathlib import Path
 
 PATTERN = "[0-9][0-9]_*.ipynb"
+#: a lesson's link into the book's sources, as written for JupyterLab (relative to lessons/), e.g.
+#: ](../docs/theory/x.md) or ](../docs/theory/x.md#a-heading)
+DOCS_LINK = re.compile(r"\]\(\.\./docs/([^()\s]+)\)")
+
+
+def book_links(markdown: str) -> str:
+    """A lesson's markdown with its links into docs/ retargeted for the book's copy in docs/lessons/.
+
+    In the repository ``[energies](../docs/theory/energies.md)`` is relative to ``lessons/`` (so it opens
+    the page in JupyterLab); the copy lives in ``docs/lessons/``, where the same page is
+    ``../theory/energies.md``, which MyST turns into a link to the page's HTML (an unresolved target is a
+    warning, so the ``-W`` build fails on a link to a page that does not exist).
+    """
+    return DOCS_LINK.sub(r"](../\1)", markdown)
 
 
 def _note(name, source=None):
@@ -46,6 +63,11 @@ def package_hash(package: Path) -> str:
 def lesson_copy(source: Path) -> dict:
     nb = json.loads(source.read_text(encoding="utf-8"))
     cells = nb["cells"]
+    for cell in cells:
+        if cell["cell_type"] == "markdown":
+            text = "".join(cell["source"]) if isinstance(cell["source"], list) else cell["source"]
+            if book_links(text) != text:
+                cell["source"] = book_links(text)
     # the note goes after the title cell, so the page keeps the lesson's own title
     head = 1 if cells and cells[0]["cell_type"] == "markdown" else 0
     src = source.parent / "src" / f"{source.stem}.py"

@@ -55,8 +55,8 @@ print("time scale tau =", rotor.scales.tau, "s;  Omega = 1 is", rotor.scales.rpm
 #   - 2 r_L^2\,\Omega\,\dot\alpha\,\beta \Big]_{x = x_d} \tag{3}$$
 #
 # *Meaning:* translational inertia, rotary (Rayleigh) inertia, and the gyroscopic term that couples the
-# two rotations in proportion to the spin. **Sign convention** (theory: docs/theory/energies.md,
-# docs/theory/paper_slips.md): the printed paper writes this term with a **plus** sign in Eqs. (1) and
+# two rotations in proportion to the spin. **Sign convention** (theory: [energies](../docs/theory/energies.md),
+# [paper_slips](../docs/theory/paper_slips.md)): the printed paper writes this term with a **plus** sign in Eqs. (1) and
 # (3), and keeps that sign in the Ritz form of the kinetic energy, Eq. (8) — those three agree with each
 # other, so this is not a garbled print. But Lagrange's equations applied to them give a gyroscopic
 # matrix of the opposite sign to the paper's own Eq. (19): the printed Eqs. (1), (3), (8) are
@@ -209,5 +209,5 @@ print(bearing_force(rz.Bearing(0.0, "linear", {"kyy": 400, "kzz": 600, "kyz": 50
 # ## References
 # * N. L. Zirkelback and J. H. Ginsberg, *Ritz Series Analysis of Rotating Shaft System: Validation,
 #   Convergence, Mode Functions, and Unbalance Response*, J. Vib. Acoust. 124 (2002), Section 2, Eqs. 1–6.
-# * ritzedu's physics reference, theory: docs/theory/scaling.md and docs/theory/energies.md (variables, scaling, the sign of the gyroscopic term).
+# * ritzedu's physics reference, theory: [scaling](../docs/theory/scaling.md) and [energies](../docs/theory/energies.md) (variables, scaling, the sign of the gyroscopic term).
 # * Next: lesson 02, the Ritz series (Eq. 7) and the basis functions.

@@ -193,5 +193,5 @@ print(np.abs(gram(40, 40) - np.eye(40)).max(), np.abs(gram(40, 39) - np.eye(40))
 # %% [markdown]
 # ## References
 # * Zirkelback & Ginsberg (2002), Section 3 (Eq. 7) and Section 6 (the free-free beam functions).
-# * theory: docs/theory/ritz_series.md; the module docstrings of `ritzedu.bases.free_free_eb` and `ritzedu.bases.legendre`.
+# * theory: [ritz_series](../docs/theory/ritz_series.md); the module docstrings of `ritzedu.bases.free_free_eb` and `ritzedu.bases.legendre`.
 # * Next: lesson 03 assembles $M$, $K$, $C$ and $G$ from these functions.

@@ -36,7 +36,7 @@ print({name: (s.start, s.stop) for name, s in sl.items()})
 #
 # and $M = \mathrm{diag}(M^{(v)}, M^{(\alpha)}, M^{(w)}, M^{(\beta)})$ (Eq. (18)) in the order of Eq. (17).
 # *Meaning:* shaft and disk translational inertia, rotary inertia, and the polar inertia that the spin
-# turns into gyroscopic coupling. (The sign of the gyroscopic term: theory: docs/theory/energies.md; see lessons 01 and 13.)
+# turns into gyroscopic coupling. (The sign of the gyroscopic term: theory: [energies](../docs/theory/energies.md); see lessons 01 and 13.)
 # Because the basis is orthonormal, the shaft part of $M^{(v)}$ is the identity and the disk adds a
 # rank-one term:
 
@@ -222,6 +222,6 @@ print(count_zero(system.K_shaft), count_zero(system.K(0.0)))
 # %% [markdown]
 # ## References
 # * Zirkelback & Ginsberg (2002), Section 3, Eqs. 8–22.
-# * theory: docs/theory/matrices.md (block layout, row = equation, column = coordinate); `help(ritzedu.assembly.integrands)`
+# * theory: [matrices](../docs/theory/matrices.md) (block layout, row = equation, column = coordinate); `help(ritzedu.assembly.integrands)`
 #   lists the physics integrands with their equation numbers.
 # * Next: lesson 04 puts Eq. (16) into state-space form and solves the two eigenproblems.

@@ -153,6 +153,6 @@ print(to_rpm(critical.speeds[0], rotor.scales.tau), critical.to_dict()[0]["speed
 # ## References
 # * Zirkelback & Ginsberg (2002), Section 4 (critical speeds from the 1X line) and Section 6 (Fig. 3,
 #   Table 1; Lee's finite-element model, the paper's ref. [20]).
-# * theory: docs/theory/state_space.md, docs/theory/example.md; `help(ritzedu.widgets.fast_campbell)` for how
+# * theory: [state_space](../docs/theory/state_space.md), [example](../docs/theory/example.md); `help(ritzedu.widgets.fast_campbell)` for how
 #   the explorer stays fast.
 # * Next: lesson 06, log decrements and stability.

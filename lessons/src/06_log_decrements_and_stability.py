@@ -80,7 +80,7 @@ critical
 # ## 3. Cross-coupled bearings and the onset of instability
 #
 # A fluid-film bearing pushes back not only against a displacement but also *sideways*: with
-# $k_{yz} = +q$, $k_{zy} = -q$ (theory: docs/theory/energies.md, Eq. 6) the bearing force has a part
+# $k_{yz} = +q$, $k_{zy} = -q$ (theory: [energies](../docs/theory/energies.md), Eq. 6) the bearing force has a part
 # $(F_y, F_z) = q\,(-w, v)$, perpendicular to the displacement and turned in the sense of spin. On a
 # forward whirl orbit this force points along the motion and feeds energy in at a rate proportional to
 # $q$; the bearing damping takes energy out at a rate proportional to $c\,\omega$. The motion grows once
@@ -256,5 +256,5 @@ print(internal_onset(407.4))
 # * D. W. Childs, *Turbomachinery Rotordynamics* (Wiley, 1993), ch. 3: cross-coupled stiffness and
 #   half-frequency whirl. M. I. Friswell et al., *Dynamics of Rotating Machines* (CUP, 2010), §5.8:
 #   internal (rotating) damping.
-# * theory: docs/theory/energies.md, docs/theory/state_space.md, docs/theory/stability.md; `help(rz.stability)`, `help(rz.stability_map)`, `help(ritzedu.model.edit)`.
+# * theory: [energies](../docs/theory/energies.md), [state_space](../docs/theory/state_space.md), [stability](../docs/theory/stability.md); `help(rz.stability)`, `help(rz.stability_map)`, `help(ritzedu.model.edit)`.
 # * Next: lesson 07, convergence and the basis families.

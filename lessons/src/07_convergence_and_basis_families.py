@@ -26,7 +26,7 @@ rotor = rz.load("lee2002")
 # Recall the Ritz series (Eq. (7)): $v = \sum_{j=1}^{N}\psi_j(x)\,q^v_j$ and likewise for $w$, $\alpha$,
 # $\beta$. For a conservative, non-gyroscopic system (symmetric $M$ and $K$, no $G$, no damping, no
 # circulatory terms) the Ritz method is a minimum principle: each natural frequency is an upper bound
-# that can only fall as terms are added (Rayleigh's principle; theory: docs/theory/convergence.md).
+# that can only fall as terms are added (Rayleigh's principle; theory: [convergence](../docs/theory/convergence.md)).
 # Lee's rotor has gyroscopic coupling and nonconservative bearings, so — as the paper warns — that
 # guarantee is gone: a critical speed may approach its limit from either side, and not monotonically.
 # What remains is that the critical speeds settle as $N$ grows, which we now watch.
@@ -131,7 +131,7 @@ plt.show()
 # ## 5. End conditions
 #
 # Lee's rotor has free ends; a shaft **pinned** or **clamped** at an end needs functions that vanish
-# there (theory: docs/theory/ritz_series.md: geometric boundary conditions). The paper's free-free functions cannot do that and
+# there (theory: [ritz_series](../docs/theory/ritz_series.md): geometric boundary conditions). The paper's free-free functions cannot do that and
 # ritzedu says so; the end-condition adapted families can. For a bare pinned–pinned shaft the
 # Euler–Bernoulli frequencies are $(n\pi)^2$ (dimensionless), slightly lowered by shear and rotary
 # inertia:
@@ -313,4 +313,4 @@ legendre_10 = explorer.study["legendre"].speeds["legendre"][-1]
 #   J. Eng. Ind. 98 (1976) 593-600: the reference finite-element model of section 7.
 # * B. Szabó, I. Babuška, *Finite Element Analysis* (Wiley, 1991): the p-version and why breakpoints
 #   belong where the solution is not smooth.
-# * theory: docs/theory/ritz_series.md; `help(rz.convergence_study)`; `ritzedu bases` on the command line; lesson 11 (writing a family).
+# * theory: [ritz_series](../docs/theory/ritz_series.md); `help(rz.convergence_study)`; `ritzedu bases` on the command line; lesson 11 (writing a family).

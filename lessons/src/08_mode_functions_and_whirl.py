@@ -51,7 +51,7 @@ print("W at x = 0, 0.5, 1:", np.round(shape.fields["w"][[0, 50, 100]], 4))
 #
 # so the orbit is an ellipse with semi-major axis $a = |r_f| + |r_b|$, **signed** semi-minor axis
 # $b = |r_f| - |r_b|$ ($b > 0$: the section whirls forward, with the spin; $b < 0$: backward) and tilt
-# $\theta = \tfrac12(\arg r_f + \arg r_b)$ of the major axis from $+Y$ towards $+Z$ (theory: docs/theory/whirl.md).
+# $\theta = \tfrac12(\arg r_f + \arg r_b)$ of the major axis from $+Y$ towards $+Z$ (theory: [whirl](../docs/theory/whirl.md)).
 
 # %%
 V, W = shape.fields["v"][-1], shape.fields["w"][-1]      # at the disk, x = 1
@@ -187,5 +187,5 @@ whirl_3 = viewer.shape.whirl
 # ## References
 # * Zirkelback & Ginsberg (2002), Section 4 (Eq. 30) and Section 6 (Figs. 6–8); the elliptical
 #   parameters follow the paper's ref. [24] (Lee, *Vibration Analysis of Rotors*, Kluwer, 1993).
-# * theory: docs/theory/mode_functions.md, docs/theory/whirl.md; `help(rz.mode_shape)`, `help(ritzedu.analysis.modes)`.
+# * theory: [mode_functions](../docs/theory/mode_functions.md), [whirl](../docs/theory/whirl.md); `help(rz.mode_shape)`, `help(ritzedu.analysis.modes)`.
 # * Next: lesson 09, the unbalance response — which of these modes an unbalance excites.

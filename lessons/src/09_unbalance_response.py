@@ -37,7 +37,7 @@ unbalance
 #   \hat Q = \begin{bmatrix}\psi(x_d)\\ 0\\ -i\,\psi(x_d)\\ 0\end{bmatrix} m_d\,\varepsilon\,\Omega^2 \tag{35}$$
 #
 # The $-i$ in the $w$ rows is what makes the load rotate ($\sin\Omega t = \mathrm{Re}(-i e^{i\Omega t})$);
-# the printed Eq. (35) drops it (theory: docs/theory/unbalance.md, docs/theory/paper_slips.md).
+# the printed Eq. (35) drops it (theory: [unbalance](../docs/theory/unbalance.md), [paper_slips](../docs/theory/paper_slips.md)).
 
 # %%
 sl = system.slices
@@ -298,6 +298,6 @@ peaks_025 = explorer.peaks
 # %% [markdown]
 # ## References
 # * Zirkelback & Ginsberg (2002), Section 5 (Eqs. 31–38) and Section 6 (Fig. 9).
-# * theory: docs/theory/unbalance.md and docs/theory/paper_slips.md (the $-i$ of Eq. 35 and the sign in Eq. 37); `help(rz.unbalance_response)`,
+# * theory: [unbalance](../docs/theory/unbalance.md) and [paper_slips](../docs/theory/paper_slips.md) (the $-i$ of Eq. 35 and the sign in Eq. 37); `help(rz.unbalance_response)`,
 #   `help(ritzedu.response.transient)`.
 # * Next: lesson 10 — writing your own bearing model.

@@ -22,7 +22,7 @@ print("installed bearing models:", rz.bearings.available())
 # %% [markdown]
 # ## 1. What a bearing model is
 #
-# A bearing at $x_b$ exerts on the shaft (theory: docs/theory/energies.md, the virtual work of Eq. (6))
+# A bearing at $x_b$ exerts on the shaft (theory: [energies](../docs/theory/energies.md), the virtual work of Eq. (6))
 #
 # $$F_y = -(k_{yy}v + k_{yz}w + c_{yy}\dot v + c_{yz}\dot w),\qquad
 #   F_z = -(k_{zy}v + k_{zz}w + c_{zy}\dot v + c_{zz}\dot w),$$
@@ -42,7 +42,7 @@ for p in linear.parameters:
 
 # %% [markdown]
 # The *kind* is what lets ritzedu convert SI model files (stiffness scaled by $L^3/EI$, damping by
-# $L^3/(\tau EI)$, speed by $\tau$; theory: docs/theory/scaling.md), and the declared ranges are what turn a typo into a clear
+# $L^3/(\tau EI)$, speed by $\tau$; theory: [scaling](../docs/theory/scaling.md)), and the declared ranges are what turn a typo into a clear
 # error rather than a silently wrong rotor.
 #
 # ## 2. The example plugin: `plugins/ritzedu-journal`
@@ -237,7 +237,7 @@ print(stability_with_swirl(0.4).summary())
 # %% [markdown]
 # **Exercise 3.** SI model files are converted by the declared kinds. Write `dimensionless(k, c, length, EI, tau)`
 # returning `{"k": ..., "c": ...}`, the dimensionless stiffness and damping of a bearing with $k$ in N/m and
-# $c$ in N s/m, by hand (theory: docs/theory/scaling.md). Try $L = 0.6$ m, $EI = 6.4\cdot10^4$ N m²,
+# $c$ in N s/m, by hand (theory: [scaling](../docs/theory/scaling.md)). Try $L = 0.6$ m, $EI = 6.4\cdot10^4$ N m²,
 # $\tau = 0.0016$ s, $k = 2\cdot10^7$ N/m, $c = 800$ N s/m and compare with
 # `SwirlBearing.from_si({"k": 2e7, "c": 800.0}, rz.Scales(tau, length, flexural_rigidity))`. The check
 # converts a second machine too.

@@ -49,7 +49,7 @@ print("values at x = 0, 0.5, 1 (rows):\n", np.round(values, 4))
 
 # %% [markdown]
 # The functions vanish at $x = 0$, where a pinned end holds the displacement (a *geometric* boundary
-# condition, theory: docs/theory/ritz_series.md); nothing is imposed at the free end — the natural conditions come out of the
+# condition, theory: [ritz_series](../docs/theory/ritz_series.md)); nothing is imposed at the free end — the natural conditions come out of the
 # energy.
 #
 # ## 2. A family of our own: powers of $x$

@@ -286,6 +286,6 @@ print(most_influential(crit_sens, 0, {p: 0.05 * abs(v) for p, v in zip(crit_sens
 #   1995), ch. 7: eigenvalue sensitivities of non-self-adjoint systems.
 # * M. D. McKay, R. J. Beckman & W. J. Conover, "A comparison of three methods for selecting values of
 #   input variables...", *Technometrics* 21 (1979): Latin-hypercube sampling.
-# * Theory pages: docs/theory/state_space.md (Eqs. 24-28), docs/theory/stability.md.
+# * Theory pages: [state_space](../docs/theory/state_space.md) (Eqs. 24-28), [stability](../docs/theory/stability.md).
 # * `help(rz.sensitivity)`, `help(rz.critical_speed_sensitivity)`, `help(rz.study)`,
 #   `help(ritzedu.model.edit)`; `ritzedu study --help`.

@@ -9,7 +9,7 @@
 #
 # symbolically with sympy for $N = 2$ functions per field, and check that every entry equals what
 # `rz.assemble` builds numerically — to round-off. Along the way we see which sign of the gyroscopic
-# term the paper's Eq. (19) needs (theory: docs/theory/lagrange.md, docs/theory/paper_slips.md).
+# term the paper's Eq. (19) needs (theory: [lagrange](../docs/theory/lagrange.md), [paper_slips](../docs/theory/paper_slips.md)).
 
 # %%
 import numpy as np
@@ -282,6 +282,6 @@ print(bearing_block(psi, sp.Rational(1, 2), sp.Symbol("k")))
 # %% [markdown]
 # ## References
 # * Zirkelback & Ginsberg (2002), Eqs. (1)–(8), (16), (19)–(21).
-# * theory: docs/theory/lagrange.md (this derivation for general $N$), docs/theory/energies.md,
-#   docs/theory/matrices.md, docs/theory/paper_slips.md (the gyroscopic sign).
+# * theory: [lagrange](../docs/theory/lagrange.md) (this derivation for general $N$), [energies](../docs/theory/energies.md),
+#   [matrices](../docs/theory/matrices.md), [paper_slips](../docs/theory/paper_slips.md) (the gyroscopic sign).
 # * Next: lesson 03 builds the same matrices numerically for $N = 10$ and looks at their structure.

@@ -5,7 +5,7 @@
 # machine comes in metres, kilograms, newtons and seconds, and its answers are wanted in rpm, Hz and
 # micrometres. Here a laboratory test rig is given as an SI model file (`units = "SI"`), loaded with
 # `rz.loads`, analysed, and its results converted back — with every conversion written out, so that you
-# can see which dimensionless groups carry the physics (theory: docs/theory/scaling.md).
+# can see which dimensionless groups carry the physics (theory: [scaling](../docs/theory/scaling.md)).
 #
 # **Prerequisites:** lessons 01 (the scaling), 05 (critical speeds) and 09 (unbalance response).
 
@@ -259,5 +259,5 @@ print(f"{first_critical_hz(RIG):.2f} Hz")
 # %% [markdown]
 # ## References
 # * Zirkelback & Ginsberg (2002), Section 2 (the scaling) and Eq. (5).
-# * theory: docs/theory/scaling.md; the SI schema in `help(ritzedu.model.io)`.
+# * theory: [scaling](../docs/theory/scaling.md); the SI schema in `help(ritzedu.model.io)`.
 # * Lessons 05 (critical speeds), 09 (unbalance response, amplification factors).

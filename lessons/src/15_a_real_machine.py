@@ -5,14 +5,14 @@
 # steps up and down along its length, is bored hollow and carries impeller hubs, and its bearings and
 # seals change their stiffness and damping with speed. Here we load a real compressor rotor from a model
 # file, look at it, see what its steps do to the convergence of the Ritz series (theory:
-# docs/theory/sections.md), read its Campbell diagram with speed-dependent bearings and seals, and
+# [sections](../docs/theory/sections.md)), read its Campbell diagram with speed-dependent bearings and seals, and
 # compute its unbalance response at an impeller, in rpm and micrometres.
 #
 # The machine is the compressor example that ships with [ROSS](https://github.com/petrobras/ross), an
 # open-source rotordynamics package (Apache-2.0): `ross/tests/data/compressor_example.toml`, 91 shaft
 # elements on 55 nodes, 7 impeller disks, 2 fluid-film bearings and 12 seals, each a table of its
 # coefficients against speed. ritzedu reads ROSS's file itself (`rz.load(path)`; the map is stated in
-# `ritzedu.model.ross` and compared with ROSS in docs/validation/ross.md); the file comes with ROSS,
+# `ritzedu.model.ross` and compared with ROSS in [validation: ROSS](../docs/validation/ross.md)); the file comes with ROSS,
 # which the lessons' environment installs.
 #
 # **Prerequisites:** lessons 05 (Campbell diagram), 07 (convergence and basis families), 09 (unbalance
@@ -59,7 +59,7 @@ plt.show()
 # %% [markdown]
 # The drawing is made from the model itself (`rotor.plot()`, i.e. `ritzedu.plotting.rotor.plot_rotor`):
 # what you see is what the matrices integrate. Across the shaft, four dimensionless functions carry the
-# cross-section into the energies of lesson 01 (theory: docs/theory/sections.md), each a sum over the
+# cross-section into the energies of lesson 01 (theory: [sections](../docs/theory/sections.md)), each a sum over the
 # layers $k$ of the section that contains $x$:
 #
 # $$\begin{aligned}m(x) &= \sum_k \frac{\rho_k A_k}{\rho_\mathrm{ref} A_\mathrm{ref}}, &
@@ -130,7 +130,7 @@ plt.show()
 # bursts, each time every element gains a degree — from about 1e-3 to 1e-7 between $N = 100$ and
 # $N = 150$. For a quick Campbell diagram a global family at $N = 40$ is good to a few tenths of a
 # percent; for numbers to quote, use the piecewise family (or
-# `--estimate`, lesson 07). The table for a smaller stepped rig is in docs/theory/sections.md, and the
+# `--estimate`, lesson 07). The table for a smaller stepped rig is in the theory page [sections](../docs/theory/sections.md), and the
 # built-in example `stepped_rig` (7 sections and a sleeve, exercises 2 and 3) shows the same in a
 # fraction of the time.
 #
@@ -323,9 +323,9 @@ print(f"{highest_peak_rpm(rz.assemble(rig, 'legendre', 12), rig.disks[0].x, 8.0,
 # ## References
 # * Zirkelback & Ginsberg (2002): the energies (Eqs. 1–6), the Ritz series (Eq. 7) and the direct
 #   unbalance response (Eq. 37), which hold for a shaft of any cross-section along $x$.
-# * theory: docs/theory/sections.md (sections, layers, reference section, what a step does to the series);
-#   docs/theory/unbalance.md (the poles of Eq. 37 and the adaptive sweep).
+# * theory: [sections](../docs/theory/sections.md) (sections, layers, reference section, what a step does to the series);
+#   [unbalance](../docs/theory/unbalance.md) (the poles of Eq. 37 and the adaptive sweep).
 # * API Standard 684, *Rotordynamic Tutorial* (amplification factor and separation margin).
 # * ROSS, Rotordynamic Open Source Software (Petrobras; Apache-2.0): its `compressor_example.toml`, read by
-#   `ritzedu.model.ross`; docs/validation/ross.md compares the two programs on it.
+#   `ritzedu.model.ross`; [validation: ROSS](../docs/validation/ross.md) compares the two programs on it.
 # * Lessons 05 (Campbell diagram), 06 (cross-coupling), 07 (convergence), 09 (unbalance), 14 (SI units).
