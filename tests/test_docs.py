@@ -135,6 +135,24 @@ def test_lesson_pages_link_the_theory_pages_they_cite(built):
         assert "docs/theory/" not in _text(page_path), nb.name
 
 
+@pytest.mark.slow
+def test_lesson_pages_follow_the_syllabus_order(built):
+    """The lessons page, then the syllabus, then the lessons in the syllabus table's order: each page's
+    "next" link is the following one (the order read independently in tests/test_lessons_syllabus.py)."""
+    from test_lessons_syllabus import _table_numbers
+
+    stems = {p.name[:2]: p.stem for p in (ROOT / "lessons").glob("[0-9][0-9]_*.ipynb")}
+    order = [stems[n] for n in _table_numbers((ROOT / "lessons" / "README.md").read_text(encoding="utf-8"))]
+    pages = ["lessons.html", "lessons/syllabus.html"] + [f"lessons/{stem}.html" for stem in order]
+    for page, following in zip(pages, pages[1:]):
+        text = (built / page).read_text(encoding="utf-8")
+        link = re.search(r'<a class="right-next"\s+href="([^"#]+)"', text)
+        assert link, f"{page} has no next link"
+        assert (built / page).parent.joinpath(link[1]).resolve() == (built / following).resolve(), page
+    syllabus = _text(built / "lessons" / "syllabus.html")
+    assert "You will be able to" in syllabus and "13 From the energies to Eq. 16" in syllabus
+
+
 def test_lesson_copies_keep_the_lesson_and_add_the_note_and_the_working_folder():
     import json
 

@@ -79,13 +79,26 @@ def test_every_relative_link_of_a_lesson_exists(notebook):
 def test_the_book_copy_links_the_same_files_from_docs_lessons(notebook):
     import rz_lessons
 
-    copy = rz_lessons.lesson_copy(notebook)
-    book_dir = ROOT / "docs" / "lessons"
+    book_dir = (ROOT / "docs" / "lessons").resolve()
+
+    def in_repo(path):
+        """A file the copy links: a lesson next to it in docs/lessons/ is a copy of lessons/NN_*.ipynb."""
+        return LESSONS / path.name if path.parent == book_dir else path
+
     before = [(LESSONS / t.split("#")[0]).resolve() for text in markdown_cells(notebook)
-              for t in relative_targets(text) if "/docs/" in t]
-    after = [(book_dir / t.split("#")[0]).resolve()
+              for t in relative_targets(text)]
+    copy = rz_lessons.lesson_copy(notebook)
+    after = [in_repo((book_dir / t.split("#")[0]).resolve())
              for c in copy["cells"] if c["cell_type"] == "markdown"
              for t in relative_targets("".join(c["source"]))
              if not t.startswith("../../lessons/")]  # the note's download link
     assert after == before
     assert all(p.is_file() for p in after)
+
+
+def test_the_syllabus_links_resolve_and_cite_no_plain_path():
+    readme = (LESSONS / "README.md").read_text(encoding="utf-8")
+    targets = relative_targets(readme)
+    assert {t for t in targets if t.endswith(".ipynb")} == {nb.name for nb in NOTEBOOKS}
+    assert all((LESSONS / t.split("#")[0]).exists() for t in targets), targets
+    assert not plain_citations(readme)

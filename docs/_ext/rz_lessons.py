@@ -16,7 +16,13 @@ import json
 import re
 from pathlib import Path
 
+from docutils.statemachine import StringList
+from sphinx.directives.other import TocTree
+
 PATTERN = "[0-9][0-9]_*.ipynb"
+SYLLABUS = "syllabus.md"  # the copy of lessons/README.md in docs/lessons/
+#: a row of the syllabus table: "| 3 | [13 From the energies to Eq. 16](13_lagrange_to_eq16.ipynb) | ..."
+SYLLABUS_ROW = re.compile(r"^\|\s*(\d+)\s*\|\s*\[?(\d\d) [^|]*\|")
 #: a lesson's link into the book's sources, as written for JupyterLab (relative to lessons/), e.g.
 #: ](../docs/theory/x.md) or ](../docs/theory/x.md#a-heading)
 DOCS_LINK = re.compile(r"\]\(\.\./docs/([^()\s]+)\)")
@@ -81,6 +87,48 @@ def lesson_copy(source: Path) -> dict:
     return nb
 
 
+def syllabus_order(lessons: Path) -> list[str]:
+    """The lessons' file stems in the order of the syllabus table of ``lessons/README.md``.
+
+    Raises
+    ------
+    ValueError
+        When the table's "Order" column is not 1, 2, 3, ..., when a lesson file is not in the table
+        or is in it twice, or when the table names a lesson number that has no notebook.
+    """
+    files = {path.name[:2]: path.stem for path in sorted(lessons.glob(PATTERN))}
+    rows = [SYLLABUS_ROW.match(line) for line in (lessons / "README.md").read_text(encoding="utf-8").splitlines()]
+    rows = [(int(m[1]), m[2]) for m in rows if m]
+    where = f"the syllabus table of {lessons / 'README.md'}"
+    if [order for order, _ in rows] != list(range(1, len(rows) + 1)):
+        raise ValueError(f"{where}: the Order column must read 1, 2, 3, ...; it reads {[o for o, _ in rows]}")
+    numbers = [number for _, number in rows]
+    twice = sorted({n for n in numbers if numbers.count(n) > 1})
+    unknown = sorted(set(numbers) - set(files))
+    missing = sorted(set(files) - set(numbers))
+    if twice or unknown or missing:
+        raise ValueError(f"{where} must list every lesson notebook once: listed twice {twice}, "
+                         f"no such notebook {unknown}, not listed {[files[n] for n in missing]}")
+    return [files[number] for number in numbers]
+
+
+class LessonsToctree(TocTree):
+    """``ritzedu-lessons-toctree``: a toctree of the syllabus page and the lessons in syllabus order.
+
+    It takes the toctree's options; its entries come from :func:`syllabus_order` (``lessons/`` next to
+    the book's source folder), as absolute document names ``/lessons/NN_slug``.
+    """
+
+    has_content = False
+
+    def run(self):
+        lessons = Path(self.env.srcdir).parent / "lessons"
+        self.env.note_dependency(str(lessons / "README.md"))
+        entries = [f"/lessons/{Path(SYLLABUS).stem}"] + [f"/lessons/{stem}" for stem in syllabus_order(lessons)]
+        self.content = StringList(entries, source="lessons/README.md")
+        return super().run()
+
+
 def sync_lessons(app, config=None):
     src = Path(app.srcdir)
     lessons = src.parent / "lessons"
@@ -96,8 +144,13 @@ def sync_lessons(app, config=None):
     for stale in out.glob(PATTERN):
         if stale.name not in wanted:
             stale.unlink()
+    syllabus = book_links((lessons / "README.md").read_text(encoding="utf-8"))
+    target = out / SYLLABUS
+    if not target.exists() or target.read_text(encoding="utf-8") != syllabus:
+        target.write_text(syllabus, encoding="utf-8")
 
 
 def setup(app):
     app.connect("config-inited", sync_lessons)  # before Sphinx lists the sources
+    app.add_directive("ritzedu-lessons-toctree", LessonsToctree)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

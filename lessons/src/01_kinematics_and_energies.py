@@ -210,4 +210,4 @@ print(bearing_force(rz.Bearing(0.0, "linear", {"kyy": 400, "kzz": 600, "kyz": 50
 # * N. L. Zirkelback and J. H. Ginsberg, *Ritz Series Analysis of Rotating Shaft System: Validation,
 #   Convergence, Mode Functions, and Unbalance Response*, J. Vib. Acoust. 124 (2002), Section 2, Eqs. 1–6.
 # * ritzedu's physics reference, theory: [scaling](../docs/theory/scaling.md) and [energies](../docs/theory/energies.md) (variables, scaling, the sign of the gyroscopic term).
-# * Next: lesson 02, the Ritz series (Eq. 7) and the basis functions.
+# * Next: [lesson 02](02_ritz_series_and_bases.ipynb), the Ritz series (Eq. 7) and the basis functions.

@@ -194,4 +194,5 @@ print(np.abs(gram(40, 40) - np.eye(40)).max(), np.abs(gram(40, 39) - np.eye(40))
 # ## References
 # * Zirkelback & Ginsberg (2002), Section 3 (Eq. 7) and Section 6 (the free-free beam functions).
 # * theory: [ritz_series](../docs/theory/ritz_series.md); the module docstrings of `ritzedu.bases.free_free_eb` and `ritzedu.bases.legendre`.
-# * Next: lesson 03 assembles $M$, $K$, $C$ and $G$ from these functions.
+# * Next: [lesson 13](13_lagrange_to_eq16.ipynb) derives the equations of motion, Eq. (16), from the energies
+#   and these series; then [lesson 03](03_assembling_the_matrices.ipynb) assembles $M$, $K$, $C$ and $G$ from them.

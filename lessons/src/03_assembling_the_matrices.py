@@ -224,4 +224,4 @@ print(count_zero(system.K_shaft), count_zero(system.K(0.0)))
 # * Zirkelback & Ginsberg (2002), Section 3, Eqs. 8–22.
 # * theory: [matrices](../docs/theory/matrices.md) (block layout, row = equation, column = coordinate); `help(ritzedu.assembly.integrands)`
 #   lists the physics integrands with their equation numbers.
-# * Next: lesson 04 puts Eq. (16) into state-space form and solves the two eigenproblems.
+# * Next: [lesson 04](04_state_space_and_eigenproblems.ipynb) puts Eq. (16) into state-space form and solves the two eigenproblems.

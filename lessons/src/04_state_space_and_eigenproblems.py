@@ -185,4 +185,4 @@ print(max_real_part(rotor, 20.0), max_real_part(undamped(rotor), 20.0))
 # ## References
 # * Zirkelback & Ginsberg (2002), Section 4, Eqs. 23–29.
 # * theory: [state_space](../docs/theory/state_space.md); `help(ritzedu.analysis.eigen)` for the normalisation ritzedu uses.
-# * Next: lesson 05 follows the eigenvalues over speed — the Campbell diagram and the critical speeds.
+# * Next: [lesson 05](05_critical_speeds_and_campbell.ipynb) follows the eigenvalues over speed — the Campbell diagram and the critical speeds.

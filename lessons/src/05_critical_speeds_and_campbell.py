@@ -155,4 +155,4 @@ print(to_rpm(critical.speeds[0], rotor.scales.tau), critical.to_dict()[0]["speed
 #   Table 1; Lee's finite-element model, the paper's ref. [20]).
 # * theory: [state_space](../docs/theory/state_space.md), [example](../docs/theory/example.md); `help(ritzedu.widgets.fast_campbell)` for how
 #   the explorer stays fast.
-# * Next: lesson 06, log decrements and stability.
+# * Next: [lesson 06](06_log_decrements_and_stability.ipynb), log decrements and stability.

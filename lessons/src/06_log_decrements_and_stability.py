@@ -257,4 +257,4 @@ print(internal_onset(407.4))
 #   half-frequency whirl. M. I. Friswell et al., *Dynamics of Rotating Machines* (CUP, 2010), §5.8:
 #   internal (rotating) damping.
 # * theory: [energies](../docs/theory/energies.md), [state_space](../docs/theory/state_space.md), [stability](../docs/theory/stability.md); `help(rz.stability)`, `help(rz.stability_map)`, `help(ritzedu.model.edit)`.
-# * Next: lesson 07, convergence and the basis families.
+# * Next: [lesson 07](07_convergence_and_basis_families.ipynb), convergence and the basis families.

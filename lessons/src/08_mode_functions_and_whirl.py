@@ -188,4 +188,4 @@ whirl_3 = viewer.shape.whirl
 # * Zirkelback & Ginsberg (2002), Section 4 (Eq. 30) and Section 6 (Figs. 6–8); the elliptical
 #   parameters follow the paper's ref. [24] (Lee, *Vibration Analysis of Rotors*, Kluwer, 1993).
 # * theory: [mode_functions](../docs/theory/mode_functions.md), [whirl](../docs/theory/whirl.md); `help(rz.mode_shape)`, `help(ritzedu.analysis.modes)`.
-# * Next: lesson 09, the unbalance response — which of these modes an unbalance excites.
+# * Next: [lesson 09](09_unbalance_response.ipynb), the unbalance response — which of these modes an unbalance excites.

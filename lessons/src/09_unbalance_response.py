@@ -300,4 +300,5 @@ peaks_025 = explorer.peaks
 # * Zirkelback & Ginsberg (2002), Section 5 (Eqs. 31–38) and Section 6 (Fig. 9).
 # * theory: [unbalance](../docs/theory/unbalance.md) and [paper_slips](../docs/theory/paper_slips.md) (the $-i$ of Eq. 35 and the sign in Eq. 37); `help(rz.unbalance_response)`,
 #   `help(ritzedu.response.transient)`.
-# * Next: lesson 10 — writing your own bearing model.
+# * Next: [lesson 14](14_si_worked_example.ipynb), a worked example in SI units (rpm, Hz, micrometres); the plugin
+#   lessons 10 and 11 come last in the syllabus.

@@ -264,4 +264,4 @@ print(SwirlBearing.from_si({"k": 2e7, "c": 800.0}, rz.Scales(tau=0.0016, length=
 #   solution); F. W. Ocvirk, NACA TN 2808 (1952); D. W. Childs, *Turbomachinery Rotordynamics* (1993), ch. 3.
 # * Python Packaging User Guide, *Entry points specification*; `help(ritzedu.registry)`,
 #   `help(ritzedu.bearings.BearingModel)`.
-# * Next: lesson 11 — writing your own basis family.
+# * Next: [lesson 11](11_writing_a_basis_family.ipynb) — writing your own basis family.

@@ -284,4 +284,4 @@ print(bearing_block(psi, sp.Rational(1, 2), sp.Symbol("k")))
 # * Zirkelback & Ginsberg (2002), Eqs. (1)–(8), (16), (19)–(21).
 # * theory: [lagrange](../docs/theory/lagrange.md) (this derivation for general $N$), [energies](../docs/theory/energies.md),
 #   [matrices](../docs/theory/matrices.md), [paper_slips](../docs/theory/paper_slips.md) (the gyroscopic sign).
-# * Next: lesson 03 builds the same matrices numerically for $N = 10$ and looks at their structure.
+# * Next: [lesson 03](03_assembling_the_matrices.ipynb) builds the same matrices numerically for $N = 10$ and looks at their structure.
