@@ -102,3 +102,11 @@ def test_the_syllabus_links_resolve_and_cite_no_plain_path():
     assert {t for t in targets if t.endswith(".ipynb")} == {nb.name for nb in NOTEBOOKS}
     assert all((LESSONS / t.split("#")[0]).exists() for t in targets), targets
     assert not plain_citations(readme)
+
+
+@pytest.mark.parametrize("readme", sorted((ROOT / "plugins").glob("*/README.md")), ids=lambda p: p.parent.name)
+def test_the_example_plugins_readmes_link_the_theory_pages(readme):
+    text = readme.read_text(encoding="utf-8")
+    assert not plain_citations(text), f"{readme}: write [name](../../docs/theory/name.md)"
+    for target in relative_targets(text):
+        assert (readme.parent / target.split("#")[0]).exists(), f"{readme}: no file {target}"
