@@ -90,8 +90,10 @@ numpydoc_validation_checks = set()
 numpydoc_xref_param_type = False
 
 html_theme = "pydata_sphinx_theme"
-html_title = "ritzedu"
+html_title = f"ritzedu {release}"  # the version in every page's title and in the navbar
+# no repository icon: the project has no public address; the install page says where it comes from
 html_theme_options = {
+    "logo": {"text": f"ritzedu {release}"},
     "navigation_depth": 3,
     "show_toc_level": 2,
     "secondary_sidebar_items": ["page-toc"],

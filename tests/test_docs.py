@@ -153,6 +153,28 @@ def test_lesson_pages_follow_the_syllabus_order(built):
     assert "You will be able to" in syllabus and "13 From the energies to Eq. 16" in syllabus
 
 
+@pytest.mark.slow
+def test_reference_pages_and_the_version_are_in_the_book(built):
+    import ritzedu
+
+    for page in ("getting_started", "install", "bibliography", "changelog"):
+        assert (built / f"{page}.html").is_file(), page
+        assert f"{page}.html" in (built / "index.html").read_text(encoding="utf-8"), page
+    for page in ("index.html", "theory/matrices.html", "lessons/syllabus.html"):
+        text = (built / page).read_text(encoding="utf-8")
+        assert f"ritzedu {ritzedu.__version__}" in text, page  # the title and the navbar
+    bibliography = (built / "bibliography.html").read_text(encoding="utf-8")
+    assert 'href="https://doi.org/10.1115/1.1501081"' in bibliography  # the seed paper (its first page)
+    assert "API Standard 684" in bibliography
+
+
+def test_the_changelog_names_the_packages_version():
+    import ritzedu
+
+    versions = re.findall(r"^## (\S+)", (DOCS / "changelog.md").read_text(encoding="utf-8"), re.M)
+    assert versions and versions[0] == ritzedu.__version__, versions
+
+
 def test_lesson_copies_keep_the_lesson_and_add_the_note_and_the_working_folder():
     import json
 
