@@ -195,3 +195,37 @@ def test_every_display_equation_fits_its_column_at_1366_px(browser, open_page):
 def test_at_phone_width_no_display_equation_runs_off_the_screen(open_page, path):
     bad = _clipped(open_page, path, 390)
     assert bad == [], f"{path} at 390 px: display equations clipped (number, width, column): {bad[:3]}"
+
+
+_LESSON_LAYOUT = """() => {
+    const cut = [], images = [];
+    for (const pre of document.querySelectorAll('div.cell_input pre')) {
+        if (pre.scrollWidth > pre.clientWidth + 1) cut.push(pre.textContent.split('\\n')[0].slice(0, 60));
+    }
+    for (const img of document.querySelectorAll('div.cell_output img')) {
+        const r = img.getBoundingClientRect();
+        images.push([img.getAttribute('src'), img.getAttribute('alt') || '', r.width, img.naturalWidth]);
+    }
+    return [cut, images];
+}"""
+
+
+def test_lesson_code_fits_the_column_and_figures_are_sharp_with_alt_text(browser, open_page):
+    """No lesson code line is cut off at 1366 px (rz.css wraps cell inputs); each lesson figure is an
+    SVG (rz_lessons sets the inline backend) with an alt text that names the lesson, not a file hash."""
+    book = browser[0]
+    cut, figures = {}, 0
+    for path in sorted(p.relative_to(book).as_posix() for p in (book / "lessons").glob("[0-9][0-9]_*.html")):
+        page = open_page(path)
+        _assert_offline(page)
+        lines, images = page.page.evaluate(_LESSON_LAYOUT)
+        if lines:
+            cut[path] = lines
+        for src, alt, width, natural in images:
+            figures += 1
+            assert src.endswith(".svg"), f"{path}: figure {src} is not an SVG"
+            assert alt.startswith("Figure of Lesson") and not alt.startswith(src.rsplit("/", 1)[-1][:8]), \
+                f"{path}: figure {src} has alt text {alt!r}"
+            assert width <= 1366, f"{path}: figure {src} is {width} px wide"
+    assert figures > 20, f"only {figures} lesson figures: was the book built with its lessons executed?"
+    assert cut == {}, f"lesson code lines cut off at the column edge: {cut}"

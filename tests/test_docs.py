@@ -206,3 +206,21 @@ def test_benchmarks_page_describes_every_benchmark_and_shows_the_recorded_runs(b
         else:
             assert f"run.py {script.stem}" in page, script.name
     assert "cores" in page
+
+
+def test_lesson_copies_draw_svg_figures_with_alt_text():
+    """The book's copies set the inline backend to SVG in their hidden first cell and give every code
+    cell's images an alt text naming the lesson and section (tests/test_book_offline.py checks the
+    executed pages); rz.css wraps long code lines of the cells instead of cutting them off."""
+    import rz_lessons
+
+    for source in sorted((ROOT / "lessons").glob("[0-9][0-9]_*.ipynb")):
+        copy = rz_lessons.lesson_copy(source)
+        assert "InlineBackend.figure_formats = ['svg']" in copy["cells"][0]["source"], source.name
+        number = source.name[:2]
+        for cell in copy["cells"][1:]:
+            if cell["cell_type"] == "code":
+                alt = cell["metadata"]["mystnb"]["image"]["alt"]
+                assert alt.startswith(f"Figure of Lesson {number}"), (source.name, alt)
+    css = (DOCS / "_static" / "rz.css").read_text(encoding="utf-8")
+    assert re.search(r"div\.cell_input div\.highlight pre\s*\{[^}]*white-space:\s*pre-wrap", css)

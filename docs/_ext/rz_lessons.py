@@ -20,6 +20,10 @@ from docutils.statemachine import StringList
 from sphinx.directives.other import TocTree
 
 PATTERN = "[0-9][0-9]_*.ipynb"
+#: the book's lesson figures are SVG: text stays sharp at any zoom (the notebooks' own 100 dpi PNGs,
+#: shrunk to the column, made labels a few pixels high); in the hidden first cell, so a change re-runs
+FIGURES = ("%config InlineBackend.figure_formats = ['svg']  "
+           "# the book's figures: SVG")
 SYLLABUS = "syllabus.md"  # the copy of lessons/README.md in docs/lessons/
 #: a row of the syllabus table: "| 3 | [13 From the energies to Eq. 16](13_lagrange_to_eq16.ipynb) | ..."
 SYLLABUS_ROW = re.compile(r"^\|\s*(\d+)\s*\|\s*\[?(\d\d) [^|]*\|")
@@ -66,6 +70,29 @@ def package_hash(package: Path) -> str:
     return digest.hexdigest()[:16]
 
 
+def _title(cells) -> str:
+    first = "".join(cells[0]["source"]) if cells and cells[0]["cell_type"] == "markdown" else ""
+    return first.lstrip("# ").splitlines()[0].strip() if first.strip() else "a lesson"
+
+
+def describe_figures(cells, title: str):
+    """Give every code cell's figures an alt text: the lesson and the section they are drawn in.
+
+    Without it an image's alt text is its file name, a hash. Set as myst-nb's cell-level image option
+    (``metadata.mystnb.image.alt``), which applies to the image outputs only; a cell that has its own
+    image options keeps them.
+    """
+    section = ""
+    for cell in cells:
+        text = "".join(cell["source"]) if isinstance(cell["source"], list) else cell["source"]
+        if cell["cell_type"] == "markdown":
+            headings = [line.lstrip("#").strip() for line in text.splitlines() if re.match(r"#{2,4} ", line)]
+            section = headings[-1] if headings else section
+        elif cell["cell_type"] == "code":
+            options = cell.setdefault("metadata", {}).setdefault("mystnb", {}).setdefault("image", {})
+            options.setdefault("alt", f"Figure of {title}" + (f", section {section}" if section else ""))
+
+
 def lesson_copy(source: Path) -> dict:
     nb = json.loads(source.read_text(encoding="utf-8"))
     cells = nb["cells"]
@@ -74,12 +101,14 @@ def lesson_copy(source: Path) -> dict:
             text = "".join(cell["source"]) if isinstance(cell["source"], list) else cell["source"]
             if book_links(text) != text:
                 cell["source"] = book_links(text)
+    describe_figures(cells, title=_title(cells))
     # the note goes after the title cell, so the page keeps the lesson's own title
     head = 1 if cells and cells[0]["cell_type"] == "markdown" else 0
     src = source.parent / "src" / f"{source.stem}.py"
     note = {"cell_type": "markdown", "metadata": {}, "source": _note(source.name, src.name if src.is_file() else None)}
     chdir = {"cell_type": "code", "execution_count": None, "metadata": {"tags": ["remove-cell"]},
              "outputs": [], "source": "import os\nos.chdir(os.path.join('..', '..', 'lessons'))\n"
+                                      f"{FIGURES}\n"
                                       f"# ritzedu sources {package_hash(source.parent.parent / 'ritzedu')}"}
     if (nb.get("nbformat"), nb.get("nbformat_minor", 0)) >= (4, 5):
         note["id"], chdir["id"] = "ritzedu-docs-note", "ritzedu-docs-chdir"
