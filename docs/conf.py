@@ -75,7 +75,10 @@ nb_execution_excludepatterns = []
 # puts a text/html <figure> in its bundle) and the html builder never picks the live widget view
 nb_ipywidgets_js = {}
 nb_mime_priority_overrides = [("html", "application/vnd.jupyter.widget-view+json", None),
-                              ("html", "application/vnd.jupyter.widget-state+json", None)]
+                              ("html", "application/vnd.jupyter.widget-state+json", None),
+                              # sympy's expressions (lesson 13) as formulas typeset by MathJax, not as
+                              # the PNG that IPython renders beside them (unreadable when shrunk)
+                              ("html", "text/latex", 45)]
 
 # API reference
 autosummary_generate = True

@@ -9,8 +9,10 @@ request that is not a local file aborted (and recorded), and checks
 * on theory pages every formula is typeset by MathJax (no ``\\begin``, ``\\frac``, ``$$`` left in
   the visible text, no MathJax error box);
 * a lesson page with an explorer shows the explorer's static figure (and no empty widget area);
-* at 1366 px (a laptop) every display equation fits its column, with its number; at phone width
-  (390 px) it fits or scrolls sideways inside the column, never past the screen's edge.
+* at 1366 px (a laptop) every display equation of the text fits its column, with its number (a
+  formula computed by a lesson's cell, as sympy's, may scroll sideways inside the column); at phone
+  width (390 px) it fits or scrolls sideways inside the column, never past the screen's edge;
+* lesson code lines wrap instead of being cut off, and lesson figures are SVG with an alt text.
 
 It needs the book built with its lessons executed (``python -m sphinx -W -b html docs
 docs/_build/html``, as ``.ci/run`` does just before running this file), named by ``RITZEDU_BOOK``
@@ -166,7 +168,10 @@ _CLIPPED = """() => {
         const r = m.getBoundingClientRect();
         const inside = r.right <= document.documentElement.clientWidth + 1 && r.left >= -1;
         const eqno = (m.parentElement.querySelector('.eqno') || {}).textContent || '';
-        if (!(inside && (fits || (scrolls && !mustFit)))) bad.push([eqno.replace('#', ''), m.scrollWidth, m.clientWidth]);
+        // a formula a lesson computes (sympy's output, lesson 13) may be wider than any column: it
+        // scrolls, as a wide table does; the formulas the text writes must fit
+        const output = m.closest('div.cell_output') !== null;
+        if (!(inside && (fits || (scrolls && (!mustFit || output))))) bad.push([eqno.replace('#', ''), m.scrollWidth, m.clientWidth]);
     }
     return bad;
 }"""
@@ -202,7 +207,8 @@ _LESSON_LAYOUT = """() => {
     for (const pre of document.querySelectorAll('div.cell_input pre')) {
         if (pre.scrollWidth > pre.clientWidth + 1) cut.push(pre.textContent.split('\\n')[0].slice(0, 60));
     }
-    for (const img of document.querySelectorAll('div.cell_output img')) {
+    // an explorer's static figure is the widget's own picture (checked above), not a matplotlib output
+    for (const img of document.querySelectorAll('div.cell_output img:not(figure.rz-explorer-static img)')) {
         const r = img.getBoundingClientRect();
         images.push([img.getAttribute('src'), img.getAttribute('alt') || '', r.width, img.naturalWidth]);
     }
