@@ -75,7 +75,10 @@ nb_execution_excludepatterns = []
 # puts a text/html <figure> in its bundle) and the html builder never picks the live widget view
 nb_ipywidgets_js = {}
 nb_mime_priority_overrides = [("html", "application/vnd.jupyter.widget-view+json", None),
-                              ("html", "application/vnd.jupyter.widget-state+json", None)]
+                              ("html", "application/vnd.jupyter.widget-state+json", None),
+                              # sympy's expressions (lesson 13) as formulas typeset by MathJax, not as
+                              # the PNG that IPython renders beside them (unreadable when shrunk)
+                              ("html", "text/latex", 45)]
 
 # API reference
 autosummary_generate = True
@@ -90,8 +93,10 @@ numpydoc_validation_checks = set()
 numpydoc_xref_param_type = False
 
 html_theme = "pydata_sphinx_theme"
-html_title = "ritzedu"
+html_title = f"ritzedu {release}"  # the version in every page's title and in the navbar
+# no repository icon: the project has no public address; the install page says where it comes from
 html_theme_options = {
+    "logo": {"text": f"ritzedu {release}"},
     "navigation_depth": 3,
     "show_toc_level": 2,
     "secondary_sidebar_items": ["page-toc"],

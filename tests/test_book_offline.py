@@ -9,8 +9,10 @@ request that is not a local file aborted (and recorded), and checks
 * on theory pages every formula is typeset by MathJax (no ``\\begin``, ``\\frac``, ``$$`` left in
   the visible text, no MathJax error box);
 * a lesson page with an explorer shows the explorer's static figure (and no empty widget area);
-* at 1366 px (a laptop) every display equation fits its column, with its number; at phone width
-  (390 px) it fits or scrolls sideways inside the column, never past the screen's edge.
+* at 1366 px (a laptop) every display equation of the text fits its column, with its number (a
+  formula computed by a lesson's cell, as sympy's, may scroll sideways inside the column); at phone
+  width (390 px) it fits or scrolls sideways inside the column, never past the screen's edge;
+* lesson code lines wrap instead of being cut off, and lesson figures are SVG with an alt text.
 
 It needs the book built with its lessons executed (``python -m sphinx -W -b html docs
 docs/_build/html``, as ``.ci/run`` does just before running this file), named by ``RITZEDU_BOOK``
@@ -166,7 +168,10 @@ _CLIPPED = """() => {
         const r = m.getBoundingClientRect();
         const inside = r.right <= document.documentElement.clientWidth + 1 && r.left >= -1;
         const eqno = (m.parentElement.querySelector('.eqno') || {}).textContent || '';
-        if (!(inside && (fits || (scrolls && !mustFit)))) bad.push([eqno.replace('#', ''), m.scrollWidth, m.clientWidth]);
+        // a formula a lesson computes (sympy's output, lesson 13) may be wider than any column: it
+        // scrolls, as a wide table does; the formulas the text writes must fit
+        const output = m.closest('div.cell_output') !== null;
+        if (!(inside && (fits || (scrolls && (!mustFit || output))))) bad.push([eqno.replace('#', ''), m.scrollWidth, m.clientWidth]);
     }
     return bad;
 }"""
@@ -195,3 +200,38 @@ def test_every_display_equation_fits_its_column_at_1366_px(browser, open_page):
 def test_at_phone_width_no_display_equation_runs_off_the_screen(open_page, path):
     bad = _clipped(open_page, path, 390)
     assert bad == [], f"{path} at 390 px: display equations clipped (number, width, column): {bad[:3]}"
+
+
+_LESSON_LAYOUT = """() => {
+    const cut = [], images = [];
+    for (const pre of document.querySelectorAll('div.cell_input pre')) {
+        if (pre.scrollWidth > pre.clientWidth + 1) cut.push(pre.textContent.split('\\n')[0].slice(0, 60));
+    }
+    // an explorer's static figure is the widget's own picture (checked above), not a matplotlib output
+    for (const img of document.querySelectorAll('div.cell_output img:not(figure.rz-explorer-static img)')) {
+        const r = img.getBoundingClientRect();
+        images.push([img.getAttribute('src'), img.getAttribute('alt') || '', r.width, img.naturalWidth]);
+    }
+    return [cut, images];
+}"""
+
+
+def test_lesson_code_fits_the_column_and_figures_are_sharp_with_alt_text(browser, open_page):
+    """No lesson code line is cut off at 1366 px (rz.css wraps cell inputs); each lesson figure is an
+    SVG (rz_lessons sets the inline backend) with an alt text that names the lesson, not a file hash."""
+    book = browser[0]
+    cut, figures = {}, 0
+    for path in sorted(p.relative_to(book).as_posix() for p in (book / "lessons").glob("[0-9][0-9]_*.html")):
+        page = open_page(path)
+        _assert_offline(page)
+        lines, images = page.page.evaluate(_LESSON_LAYOUT)
+        if lines:
+            cut[path] = lines
+        for src, alt, width, natural in images:
+            figures += 1
+            assert src.endswith(".svg"), f"{path}: figure {src} is not an SVG"
+            assert alt.startswith("Figure of Lesson") and not alt.startswith(src.rsplit("/", 1)[-1][:8]), \
+                f"{path}: figure {src} has alt text {alt!r}"
+            assert width <= 1366, f"{path}: figure {src} is {width} px wide"
+    assert figures > 20, f"only {figures} lesson figures: was the book built with its lessons executed?"
+    assert cut == {}, f"lesson code lines cut off at the column edge: {cut}"

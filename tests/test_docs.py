@@ -117,6 +117,64 @@ def test_every_lesson_page_links_its_notebook(built):
         assert f"jupyter lab lessons/{nb.name}" in page, nb.name
 
 
+@pytest.mark.slow
+def test_lesson_pages_link_the_theory_pages_they_cite(built):
+    """Every theory page a lesson links (tests/test_lesson_links.py) is an href of its page that exists."""
+    from test_lesson_links import markdown_cells, relative_targets
+
+    for nb in sorted((ROOT / "lessons").glob("[0-9][0-9]_*.ipynb")):
+        page_path = built / "lessons" / f"{nb.stem}.html"
+        page = page_path.read_text(encoding="utf-8")
+        hrefs = set(re.findall(r'href="([^"#?]+)(?:[#?][^"]*)?"', page))
+        local = [h for h in hrefs if not re.match(r"[a-z][a-z0-9+.-]*:", h)]
+        assert not [h for h in local if not (page_path.parent / html.unescape(h)).exists()], nb.name
+        cited = {Path(t.split("#")[0]).stem for text in markdown_cells(nb) for t in relative_targets(text)
+                 if "/docs/theory/" in t}
+        linked = {Path(h).stem for h in local if h.startswith("../theory/")}
+        assert cited <= linked, f"{nb.name}: {sorted(cited - linked)} cited but not linked"
+        assert "docs/theory/" not in _text(page_path), nb.name
+
+
+@pytest.mark.slow
+def test_lesson_pages_follow_the_syllabus_order(built):
+    """The lessons page, then the syllabus, then the lessons in the syllabus table's order: each page's
+    "next" link is the following one (the order read independently in tests/test_lessons_syllabus.py)."""
+    from test_lessons_syllabus import _table_numbers
+
+    stems = {p.name[:2]: p.stem for p in (ROOT / "lessons").glob("[0-9][0-9]_*.ipynb")}
+    order = [stems[n] for n in _table_numbers((ROOT / "lessons" / "README.md").read_text(encoding="utf-8"))]
+    pages = ["lessons.html", "lessons/syllabus.html"] + [f"lessons/{stem}.html" for stem in order]
+    for page, following in zip(pages, pages[1:]):
+        text = (built / page).read_text(encoding="utf-8")
+        link = re.search(r'<a class="right-next"\s+href="([^"#]+)"', text)
+        assert link, f"{page} has no next link"
+        assert (built / page).parent.joinpath(link[1]).resolve() == (built / following).resolve(), page
+    syllabus = _text(built / "lessons" / "syllabus.html")
+    assert "You will be able to" in syllabus and "13 From the energies to Eq. 16" in syllabus
+
+
+@pytest.mark.slow
+def test_reference_pages_and_the_version_are_in_the_book(built):
+    import ritzedu
+
+    for page in ("getting_started", "install", "bibliography", "changelog"):
+        assert (built / f"{page}.html").is_file(), page
+        assert f"{page}.html" in (built / "index.html").read_text(encoding="utf-8"), page
+    for page in ("index.html", "theory/matrices.html", "lessons/syllabus.html"):
+        text = (built / page).read_text(encoding="utf-8")
+        assert f"ritzedu {ritzedu.__version__}" in text, page  # the title and the navbar
+    bibliography = (built / "bibliography.html").read_text(encoding="utf-8")
+    assert 'href="https://doi.org/10.1115/1.1501081"' in bibliography  # the seed paper (its first page)
+    assert "API Standard 684" in bibliography
+
+
+def test_the_changelog_names_the_packages_version():
+    import ritzedu
+
+    versions = re.findall(r"^## (\S+)", (DOCS / "changelog.md").read_text(encoding="utf-8"), re.M)
+    assert versions and versions[0] == ritzedu.__version__, versions
+
+
 def test_lesson_copies_keep_the_lesson_and_add_the_note_and_the_working_folder():
     import json
 
@@ -129,7 +187,11 @@ def test_lesson_copies_keep_the_lesson_and_add_the_note_and_the_working_folder()
     assert copy["cells"][0]["metadata"]["tags"] == ["remove-cell"]
     assert "lessons" in copy["cells"][0]["source"]
     assert source.name in copy["cells"][2]["source"]
-    assert [c["source"] for c in copy["cells"][1:2] + copy["cells"][3:]] == [c["source"] for c in original["cells"]]
+    # the lesson's cells, with its links into docs/ retargeted from lessons/ to docs/lessons/
+    kept = ["".join(c["source"]) for c in copy["cells"][1:2] + copy["cells"][3:]]
+    assert kept == [rz_lessons.book_links("".join(c["source"])) if c["cell_type"] == "markdown"
+                    else "".join(c["source"]) for c in original["cells"]]
+    assert any("](../theory/energies.md)" in text for text in kept)
 
 
 @pytest.mark.slow
@@ -144,3 +206,21 @@ def test_benchmarks_page_describes_every_benchmark_and_shows_the_recorded_runs(b
         else:
             assert f"run.py {script.stem}" in page, script.name
     assert "cores" in page
+
+
+def test_lesson_copies_draw_svg_figures_with_alt_text():
+    """The book's copies set the inline backend to SVG in their hidden first cell and give every code
+    cell's images an alt text naming the lesson and section (tests/test_book_offline.py checks the
+    executed pages); rz.css wraps long code lines of the cells instead of cutting them off."""
+    import rz_lessons
+
+    for source in sorted((ROOT / "lessons").glob("[0-9][0-9]_*.ipynb")):
+        copy = rz_lessons.lesson_copy(source)
+        assert "InlineBackend.figure_formats = ['svg']" in copy["cells"][0]["source"], source.name
+        number = source.name[:2]
+        for cell in copy["cells"][1:]:
+            if cell["cell_type"] == "code":
+                alt = cell["metadata"]["mystnb"]["image"]["alt"]
+                assert alt.startswith(f"Figure of Lesson {number}"), (source.name, alt)
+    css = (DOCS / "_static" / "rz.css").read_text(encoding="utf-8")
+    assert re.search(r"div\.cell_input div\.highlight pre\s*\{[^}]*white-space:\s*pre-wrap", css)
