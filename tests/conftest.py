@@ -110,8 +110,18 @@ SLOW = {
 }
 
 
+# The files that take longest (minutes each on a 2-core machine). The suite runs on every core with one
+# file per worker (pyproject: -n auto --dist loadfile), and a worker takes files in collection order:
+# these go first, so that the run does not end with one long file on one core while the others idle.
+LONGEST_FIRST = ("test_ross_validation.py", "test_rotor_modes.py", "test_shear_rigid.py", "test_lesson_exercises.py",
+                 "test_estimate.py", "test_lessons.py", "test_docs.py", "test_sections.py", "test_estimate_random.py",
+                 "test_station_sensitivity.py", "test_inputs_silent_answers.py", "test_widgets_more.py")
+
+
 def pytest_collection_modifyitems(config, items):
     for item in items:
         prefixes = SLOW.get(item.path.name, ())
         if "*" in prefixes or item.name.startswith(tuple(prefixes)):
             item.add_marker(pytest.mark.slow)
+    rank = {name: i for i, name in enumerate(LONGEST_FIRST)}
+    items.sort(key=lambda item: rank.get(item.path.name, len(rank)))  # stable: the order within a file stays
