@@ -163,8 +163,12 @@ def test_cli_refuses_in_one_line(tmp_path, capsys, change, message):
 
 def test_cli_convert_output_checks(tmp_path, capsys):
     src = _write_ross(tmp_path, small())
+    before = src.read_bytes()
     assert main(["convert", str(src), "-o", str(src)]) == 2
-    assert "is the ROSS file itself" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    # the check every command shares (an output never replaces an input): it names -o and says why
+    assert "-o" in err and "would write over its own input" in err and len(err.strip().splitlines()) == 1
+    assert src.read_bytes() == before
     assert main(["convert", str(src), "-o", str(tmp_path / "x.txt")]) == 2
     assert "ends in .toml" in capsys.readouterr().err
 
