@@ -69,6 +69,10 @@ def _grid_count(max_speed):
 def run_critical(args):
     from ..analysis import campbell
 
+    if args.estimate and args.no_estimate:  # before any work
+        from . import CLIError
+
+        raise CLIError("--estimate and --no-estimate: give one of them")
     orders = _orders(args.orders)
     system = build_system(args)
     max_speed = resolve_speed(args.max_speed, system, "--max-speed")
@@ -80,10 +84,6 @@ def run_critical(args):
         cs = amplification_from_response(cs, at=args.at)
         sources = amplification_sources(cs)
     note = None
-    if args.estimate and args.no_estimate:
-        from . import CLIError
-
-        raise CLIError("--estimate and --no-estimate: give one of them")
     if not args.no_estimate:
         from ..convergence.estimate import with_estimates
 
