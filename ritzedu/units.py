@@ -104,17 +104,112 @@ class Speed:
 
 
 def rpm(value) -> Speed:
-    """A spin speed in revolutions per minute (1 rpm = 2 pi / 60 rad/s)."""
+    """A spin speed in revolutions per minute (1 rpm = 2 pi / 60 rad/s).
+
+    Any analysis's speed argument accepts it on a model with scales: the analysis makes it
+    dimensionless, Omega = omega tau (theory: docs/theory/scaling.md, Eq. (1.1)), with tau
+    from ``rotor.scales``; results stay dimensionless.
+
+    Parameters
+    ----------
+    value : float or array_like of float
+        The speed(s) in rpm; finite. The sign is checked by the analysis that uses it
+        (speeds from 0 up).
+
+    Returns
+    -------
+    Speed
+        ``value`` with the unit ``"rpm"``; ``.rad_per_s`` converts, ``.dimensionless(tau)``
+        gives Omega.
+
+    Raises
+    ------
+    UsageError
+        ``value`` is not a finite number or array of numbers (a bool is refused).
+
+    See Also
+    --------
+    rad_per_s, hz : the other units.
+    modal : an analysis taking a speed in units.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> speed = rz.rpm(4775)
+    >>> print(speed, f"= {speed.rad_per_s:.2f} rad/s")
+    4775 rpm = 500.04 rad/s
+    >>> round(rz.modal("lee2002", speed, terms=6).speed, 4)
+    0.8001
+    """
     return Speed(value, "rpm")
 
 
 def rad_per_s(value) -> Speed:
-    """A spin speed in rad/s."""
+    """A spin speed in rad/s.
+
+    On a model with scales, an analysis turns it into Omega = omega tau (theory:
+    docs/theory/scaling.md, Eq. (1.1)), tau in s from ``rotor.scales``.
+
+    Parameters
+    ----------
+    value : float or array_like of float
+        The angular speed(s) in rad/s; finite (negative values are refused by the analyses).
+
+    Returns
+    -------
+    Speed
+        ``value`` with the unit ``"rad/s"``.
+
+    Raises
+    ------
+    UsageError
+        ``value`` is not a finite number or an array of finite numbers.
+
+    See Also
+    --------
+    rpm, hz : the other units.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> speed = rz.rad_per_s(500)
+    >>> speed.dimensionless(0.0016)  # tau = 0.0016 s (the lee2002 rotor)
+    0.8
+    """
     return Speed(value, "rad/s")
 
 
 def hz(value) -> Speed:
-    """A spin speed in Hz, revolutions per second (1 Hz = 2 pi rad/s)."""
+    """A spin speed in Hz, revolutions per second (1 Hz = 2 pi rad/s).
+
+    As for :func:`rpm`: an analysis on a model with scales makes it dimensionless,
+    Omega = 2 pi f tau (theory: docs/theory/scaling.md, Eq. (1.1)).
+
+    Parameters
+    ----------
+    value : float or array_like of float
+        The rotation rate(s) in revolutions per second; finite.
+
+    Returns
+    -------
+    Speed
+        ``value`` with the unit ``"Hz"``.
+
+    Raises
+    ------
+    UsageError
+        ``value`` is not a finite number or array of numbers.
+
+    See Also
+    --------
+    rpm, rad_per_s : the other units.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> f"{rz.hz(80).rad_per_s:.3f}"
+    '502.655'
+    """
     return Speed(value, "Hz")
 
 

@@ -81,13 +81,73 @@ _SUPPORTS = schema.names("supports")
 
 
 def examples() -> list[str]:
-    """Names of the built-in example models."""
+    """Names of the built-in example models.
+
+    The models ship with the package as TOML files; any of these names can be given wherever a
+    model is expected (:func:`load`, :func:`~ritzedu.modal`, the CLI).
+
+    Returns
+    -------
+    list of str
+        The example names, sorted.
+
+    See Also
+    --------
+    load : read one of them (or a TOML file) as a Rotor.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> rz.examples()  # doctest: +ELLIPSIS
+    [...'lee2002'...]
+    """
     folder = resources.files("ritzedu.model") / "examples"
     return sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".toml"))
 
 
 def load(source) -> Rotor:
-    """A :class:`Rotor` from a TOML path or a built-in example name (see :func:`examples`)."""
+    """A :class:`Rotor` from a TOML path or a built-in example name (see :func:`examples`).
+
+    A path ending in ``.json`` is read as a rotor saved by ROSS; any other existing path, or one
+    ending in ``.toml``, as a ritzedu model file (UTF-8, a leading byte-order mark allowed; relative
+    file paths inside it are read from the file's folder); otherwise ``source`` must be the name of
+    a built-in example. The model is dimensionless (theory: docs/theory/scaling.md, Eq. (1.1));
+    a ``[scales]`` table in the file gives the SI scales (``rotor.scales``).
+
+    Parameters
+    ----------
+    source : str, path-like or Rotor
+        A TOML (or ROSS JSON) file path, or an example name such as ``"lee2002"``; at most 4096
+        characters, no NUL. A Rotor is returned unchanged.
+
+    Returns
+    -------
+    Rotor
+        The validated model: shaft, supports, disks, bearings (and seals), and its scales if known.
+
+    Raises
+    ------
+    ModelFileError
+        ``source`` is not a Rotor, a path or a name; the file cannot be read, is too large, is not
+        UTF-8, not valid TOML (or JSON), or describes an invalid model (the message names the
+        field); or the name is neither a file nor an example (the message lists the examples).
+
+    See Also
+    --------
+    loads : the same from TOML text.
+    save, dumps : write a Rotor back as TOML.
+    examples : the built-in example names.
+    assemble : the Ritz matrices of the rotor.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> rotor = rz.load("lee2002")
+    >>> rotor.name, len(rotor.disks), len(rotor.bearings)
+    ('lee2002', 1, 2)
+    >>> rotor.scales.tau
+    0.0016
+    """
     if isinstance(source, Rotor):
         return source
     if not isinstance(source, (str, Path)):
@@ -148,7 +208,40 @@ _MAX_FILE_BYTES = 10_000_000
 
 def loads(text: str, source: str = "<string>", folder=None) -> Rotor:
     """A :class:`Rotor` from TOML text; relative file paths in it are read from ``folder``
-    (default: the working directory). A leading byte-order mark is ignored."""
+    (default: the working directory). A leading byte-order mark is ignored.
+
+    Parameters
+    ----------
+    text : str
+        The model file's text (the format of ``docs/reference/model_files.rst``).
+    source : str, optional
+        What the text is called in error messages (default ``"<string>"``).
+    folder : path-like, optional
+        Folder that relative file paths in the model are read from (default: the working directory).
+
+    Returns
+    -------
+    Rotor
+        The validated, dimensionless model.
+
+    Raises
+    ------
+    ModelFileError
+        ``text`` is not a str, is not valid TOML, is nested too deeply, or describes an invalid
+        model (the message names the field and what would be right).
+
+    See Also
+    --------
+    load : the same from a file or an example name.
+    dumps : the inverse, a Rotor as TOML text.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> rotor = rz.loads(rz.dumps(rz.load("lee2002")))
+    >>> rotor.name, rotor.disks[0].mass_ratio
+    ('lee2002', 0.4775)
+    """
     if not isinstance(text, str):
         raise ModelFileError(f"{source}: expected TOML text (str), got {type(text).__name__}")
     try:
@@ -346,7 +439,42 @@ def _end(end: EndSupport):
 
 
 def dumps(rotor: Rotor) -> str:
-    """TOML text of the dimensionless model (with ``[scales]`` when known)."""
+    """TOML text of the dimensionless model (with ``[scales]`` when known).
+
+    Bearing parameters equal to their model's default are left out; seals are written after the
+    bearings. :func:`loads` reads the text back to an equal model.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The model to write.
+
+    Returns
+    -------
+    str
+        The model file's text, ending in a newline.
+
+    Raises
+    ------
+    UsageError
+        ``rotor`` is not a ritzedu Rotor.
+
+    See Also
+    --------
+    save : write the text to a file.
+    loads : read it back.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> print(rz.dumps(rz.load("lee2002")))  # doctest: +ELLIPSIS
+    name = "lee2002"
+    <BLANKLINE>
+    [shaft]
+    kappa_prime = 2738.0
+    radius = 0.02499
+    ...
+    """
     if not isinstance(rotor, Rotor):
         from ..errors import UsageError
 
@@ -388,7 +516,43 @@ def dumps(rotor: Rotor) -> str:
 
 
 def save(rotor: Rotor, path) -> Path:
-    """Write ``rotor`` to ``path`` as TOML (see :func:`dumps`); returns the path."""
+    """Write ``rotor`` to ``path`` as TOML (see :func:`dumps`); returns the path.
+
+    The write is atomic: when it fails, an existing file at ``path`` is kept as it was.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The model to write.
+    path : str or pathlib.Path
+        The TOML file to write (created or replaced).
+
+    Returns
+    -------
+    pathlib.Path
+        ``path``.
+
+    Raises
+    ------
+    UsageError
+        ``rotor`` is not a ritzedu Rotor.
+    ModelFileError
+        ``path`` is not a usable path, or the file cannot be written.
+
+    See Also
+    --------
+    dumps : the text written.
+    load : read the file back.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> import ritzedu as rz
+    >>> folder = tempfile.mkdtemp()
+    >>> path = rz.save(rz.load("lee2002"), pathlib.Path(folder) / "rotor.toml")
+    >>> rz.load(path).name
+    'lee2002'
+    """
     text = dumps(rotor)
     if not isinstance(path, (str, Path)) or not str(path).strip() or "\x00" in str(path):
         raise ModelFileError(f"path = {_show(path)}: expected the path of the TOML file to write")
