@@ -19,7 +19,7 @@ import ritzedu as rz  # noqa: E402
 #: functions of ritzedu.__all__ whose docstrings have the full numpydoc sections
 DOCUMENTED = [
     "load", "loads", "dumps", "save", "examples",
-    "rpm", "hz", "rad_per_s",
+    "rpm", "hz", "rad_per_s", "assemble", "modal", "campbell", "find_critical_speeds", "stability",
 ]
 
 FLAGS = doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE

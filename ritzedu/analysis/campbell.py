@@ -162,12 +162,67 @@ def campbell(model, speeds=None, basis=DEFAULT_BASIS, terms=DEFAULT_TERMS, max_s
              keep_vectors=False, **kwargs) -> CampbellResult:
     """Eigenvalue branches of ``model`` over ``speeds`` (default ``linspace(0, max_speed, count)``).
 
-    ``model`` is a RitzSystem, Rotor, TOML path or example name; ``speeds`` is a
-    ``"START:STOP:COUNT"`` string or an increasing sequence. Memory is per speed unless
-    ``keep_vectors`` (every eigenvector, (s, 2n, n) complex) is asked for.
-    Speeds are dimensionless (Omega = omega tau), or on a model with scales (SI) also in units:
-    ``rz.rpm(4775)``, ``rz.rad_per_s(500)``, ``rz.hz(80)``, ``"500rad/s"``, ``"0:1500rad/s:100"`` or
-    ``(rz.rpm(0), rz.rpm(14000))`` (see :mod:`ritzedu.units`).
+    At each speed the eigenproblem (theory: docs/theory/state_space.md, Eq. (7.3)) is solved as
+    in :func:`modal`, and the modes are matched to the previous speed's by their eigenvectors, so
+    each column is one branch followed through crossings and veerings; frequencies and log
+    decrements as in Eq. (7.6), whirl as in docs/theory/whirl.md, Eq. (8.2). Memory is per speed
+    unless ``keep_vectors`` (every eigenvector, (s, 2n, n) complex) is asked for.
+
+    Parameters
+    ----------
+    model : RitzSystem, Rotor, str or path-like
+        The model: an assembled system, a Rotor, a TOML file or an example name (``"lee2002"``).
+    speeds : str, sequence of float or of Speed, optional
+        ``"START:STOP:COUNT"`` or a strictly increasing 1-D sequence, each speed from 0 to
+        ``ritzedu.limits.MAX_SPEED``; dimensionless (Omega = omega tau), or on a model with
+        scales (SI) also in units: ``rz.rpm(4775)``, ``rz.rad_per_s(500)``, ``rz.hz(80)``,
+        ``"500rad/s"``, ``"0:1500rad/s:100"`` or ``(rz.rpm(0), rz.rpm(14000))`` (see
+        :mod:`ritzedu.units`). Default: ``linspace(0, max_speed, count)``.
+    basis : str or BasisFamily, default "free-free-eb"
+        Basis family when ``model`` is not yet assembled (see :func:`assemble`).
+    terms : int, default 10
+        N, functions per displacement series, >= 1 (see :func:`assemble`).
+    max_speed : float or Speed, default 50.0
+        Top of the default grid, > 0 (dimensionless or in units).
+    count : int, default 201
+        Number of speeds of the default grid, >= 2.
+    keep_vectors : bool, default False
+        Keep every eigenvector (memory (s, 2n, n) complex) instead of recomputing on demand.
+    **kwargs
+        Other :func:`assemble` keywords (``rotation_basis``, ``rotation_terms``, ``points``);
+        refused for an already assembled system.
+
+    Returns
+    -------
+    CampbellResult
+        ``speeds`` (s,), ``eigenvalues``, ``frequencies``, ``log_decrements`` and ``whirl``
+        (s, n) by branch, ``rigid`` (rigid-body branches); ``.critical_speeds()``, ``.plot()``,
+        ``.table()``.
+
+    Raises
+    ------
+    AnalysisError
+        Malformed, negative, non-increasing or too large speeds, ``count`` < 2 or
+        ``max_speed`` <= 0.
+    BudgetError
+        The sweep would exceed the time or memory budget (fewer speeds or terms).
+    UsageError, ModelFileError, RegistryError, BasisError
+        A wrong keyword or ``model``, an unreadable model file, a bad basis (see :func:`assemble`).
+
+    See Also
+    --------
+    find_critical_speeds : where the branches cross Omega (or order * Omega).
+    stability : where a branch's Re(lambda) changes sign.
+    modal : one speed.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> diagram = rz.campbell("lee2002", max_speed=20, count=21, terms=6)
+    >>> diagram.frequencies.shape
+    (21, 24)
+    >>> f"{diagram.frequencies[0, 0]:.3f} -> {diagram.frequencies[-1, 0]:.3f}", str(diagram.whirl[-1, 0])
+    ('4.064 -> 3.895', 'backward')
     """
     from .budget import check_sweep
     from .modal import as_system

@@ -367,9 +367,66 @@ def _pieces(system, speeds, g, i, j, vector, eigenvalue, order):
 @speed_arguments("max_speed")
 def find_critical_speeds(model, max_speed=50.0, count=201, orders=(1,), basis=DEFAULT_BASIS, terms=DEFAULT_TERMS,
                          speeds=None, all_modes=False, **kwargs) -> CriticalSpeeds:
-    """Critical speeds of ``model`` up to ``max_speed`` (dimensionless, or on a model with scales (SI) also in
-    units: ``rz.rpm(4775)``, ``rz.rad_per_s(500)``, ``rz.hz(80)``, ``"500rad/s"``; see
-    :mod:`ritzedu.units`)."""
+    """Critical speeds of ``model`` up to ``max_speed``.
+
+    The speeds where a whirl frequency equals order * Omega (theory: docs/theory/whirl.md,
+    Eq. (8.3) for order 1): the branches of :func:`campbell` are bracketed on the grid and each
+    crossing refined by a root search on the tracked branch. Overdamped modes are left out unless
+    ``all_modes``; rigid-body branches always.
+
+    Parameters
+    ----------
+    model : RitzSystem, Rotor, str or path-like
+        The model: an assembled system, a Rotor, a TOML file or an example name (``"lee2002"``).
+    max_speed : float or Speed, default 50.0
+        Top of the speed range, > 0: dimensionless, or on a model with scales (SI) also in units:
+        ``rz.rpm(4775)``, ``rz.rad_per_s(500)``, ``rz.hz(80)``, ``"500rad/s"`` (see
+        :mod:`ritzedu.units`).
+    count : int, default 201
+        Number of speeds of the bracketing grid, >= 2.
+    orders : sequence of int, default (1,)
+        Excitation orders (whole numbers >= 1): 1 for the synchronous 1X line, 2 for 2X, ...
+    basis : str or BasisFamily, default "free-free-eb"
+        Basis family when ``model`` is not yet assembled (see :func:`assemble`).
+    terms : int, default 10
+        N, functions per displacement series, >= 1 (see :func:`assemble`).
+    speeds : str or sequence, optional
+        An explicit bracketing grid instead of ``max_speed`` and ``count`` (as in :func:`campbell`).
+    all_modes : bool, default False
+        Keep crossings of overdamped modes as well.
+    **kwargs
+        Other :func:`assemble` keywords (``rotation_basis``, ``rotation_terms``, ``points``);
+        refused for an already assembled system.
+
+    Returns
+    -------
+    CriticalSpeeds
+        A read-only sequence of :class:`~ritzedu.analysis.CriticalSpeed` in ascending speed, each
+        with ``speed``, ``order``, ``branch``, ``eigenvalue``, ``log_decrement``,
+        ``damping_ratio``, ``whirl`` and ``amplification_factor``; ``.table()``, ``.to_dict()``.
+
+    Raises
+    ------
+    AnalysisError
+        An order that is not a whole number >= 1, or bad speeds (see :func:`campbell`).
+    BudgetError
+        The Campbell sweep underneath would exceed the time or memory budget.
+    UsageError, ModelFileError, RegistryError, BasisError
+        A wrong keyword or ``model``, an unreadable model file, a bad basis (see :func:`assemble`).
+
+    See Also
+    --------
+    campbell : the branches they come from.
+    critical_mode_shapes : the mode shapes at the critical speeds.
+    critical_speeds_with_errors : with a convergence error estimate.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> critical = rz.find_critical_speeds("lee2002", max_speed=20, count=21, terms=6)
+    >>> [(f"{c.speed:.3f}", c.whirl) for c in critical]
+    [('4.049', 'backward'), ('4.193', 'forward')]
+    """
     from .campbell import campbell
 
     return campbell(model, speeds=speeds, basis=basis, terms=terms, max_speed=max_speed, count=count,

@@ -209,9 +209,64 @@ class ModalResult(Result, EigenvalueQuantities):
 def modal(model, speed, basis=DEFAULT_BASIS, terms=DEFAULT_TERMS, form="auto", **kwargs) -> ModalResult:
     """Eigen-analysis of ``model`` (system, Rotor, file or example name) at ``speed``.
 
-    ``speed`` is dimensionless (Omega = omega tau), or on a model with scales (SI) also in units:
-    ``rz.rpm(4775)``, ``rz.rad_per_s(500)``, ``rz.hz(80)``, ``"500rad/s"`` (see :mod:`ritzedu.units`). Results
-    stay dimensionless; with scales, ``to_dict()`` and the table add the frequencies in rad/s and Hz."""
+    Solves the right and left eigenproblems (theory: docs/theory/state_space.md, Eq. (7.3), the
+    paper's Eq. 27) of the first-order form (7.1) (the paper's Eqs. 24-25), or (7.2) when K is
+    singular, and keeps one mode per conjugate pair in ascending whirl frequency. The right
+    eigenvectors are normalised to q^H M q = 1 and the left ones bi-orthonormal to them, Eq. (7.4)
+    (the paper's Eq. 28); frequency, log decrement and damping ratio follow from Eq. (7.6) (the
+    paper's Eq. 29). Results stay dimensionless (frequencies in units of 1/tau); with scales,
+    ``to_dict()`` and the table add the frequencies in rad/s and Hz.
+
+    Parameters
+    ----------
+    model : RitzSystem, Rotor, str or path-like
+        The model: an assembled system, a Rotor, a TOML file or an example name (``"lee2002"``).
+    speed : float, Speed or str
+        Spin speed Omega = omega tau, dimensionless, from 0 to ``ritzedu.limits.MAX_SPEED``; on a
+        model with scales (SI) also in units: ``rz.rpm(4775)``, ``rz.rad_per_s(500)``,
+        ``rz.hz(80)``, ``"500rad/s"`` (see :mod:`ritzedu.units`).
+    basis : str or BasisFamily, default "free-free-eb"
+        Basis family when ``model`` is not yet assembled (see :func:`assemble`).
+    terms : int, default 10
+        N, functions per displacement series, >= 1 (see :func:`assemble`).
+    form : {"auto", "paper", "identity"}, default "auto"
+        State-space form: the paper's (7.1) unless K is singular ("auto"), or forced.
+    **kwargs
+        Other :func:`assemble` keywords (``rotation_basis``, ``rotation_terms``, ``points``);
+        refused for an already assembled system.
+
+    Returns
+    -------
+    ModalResult
+        ``eigenvalues`` (complex, Im >= 0), ``frequencies``, ``log_decrements``,
+        ``damping_ratios``, ``whirl`` and ``whirl_ratios`` per mode, right ``vectors`` and
+        ``left_vectors`` (state [q; q_t]), ``rigid_body`` and ``stable``; ``.table()``,
+        ``.plot()``, ``.to_dict()``.
+
+    Raises
+    ------
+    AnalysisError
+        ``speed`` not finite or outside [0, MAX_SPEED], or an unknown ``form``.
+    UsageError, ModelFileError, RegistryError, BasisError
+        A wrong keyword or ``model``, an unreadable model file, a bad basis (see :func:`assemble`).
+
+    See Also
+    --------
+    campbell : the same over a range of speeds.
+    mode_shape : one mode's shape along the shaft.
+    stability : the onset speed of instability.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> result = rz.modal("lee2002", 10.0, terms=6)
+    >>> [f"{f:.3f}" for f in result.frequencies[:2]]
+    ['3.997', '4.244']
+    >>> [f"{d:.4f}" for d in result.log_decrements[:2]], list(result.whirl[:2])
+    (['0.0184', '0.0140'], ['backward', 'forward'])
+    >>> f"{rz.modal('lee2002', rz.rpm(4775), terms=6).speed:.4f}"  # 4775 rpm with tau = 1.6 ms
+    '0.8001'
+    """
     from .._api import speed as checked_speed
 
     speed = checked_speed(speed)

@@ -232,11 +232,67 @@ def stability(model, max_speed=50.0, count=201, speeds=None, basis=DEFAULT_BASIS
               tolerance=TOLERANCE, xtol=1e-10, **kwargs) -> StabilityResult:
     """Onset speed of instability of ``model`` (system, Rotor, file or example name).
 
-    Branches are tracked over ``speeds`` (default ``linspace(0, max_speed, count)``);
-    each sign change of Re(lambda) is refined to ``xtol`` by Brent's method
-    (:func:`~ritzedu.analysis.crossing.onset_crossing`). Rigid-body branches are skipped.
-    ``max_speed`` and ``speeds`` are dimensionless, or on a model with scales (SI) also in units:
-    ``rz.rpm(4775)``, ``rz.rad_per_s(500)``, ``rz.hz(80)``, ``"500rad/s"`` (see :mod:`ritzedu.units`).
+    Branches are tracked over ``speeds`` (default ``linspace(0, max_speed, count)``) as in
+    :func:`campbell`; each sign change of Re(lambda) is refined to ``xtol`` by Brent's method
+    (:func:`~ritzedu.analysis.crossing.onset_crossing`). A mode counts as unstable when
+    Re(lambda) > ``tolerance`` * max(1, abs(lambda)), so that the round-off of an undamped model
+    is not an instability. Rigid-body branches are skipped. The mechanisms are those of
+    docs/theory/stability.md: cross-coupled bearings, Eq. (11.1), and the circulatory term of
+    internal damping, Eqs. (11.2)-(11.4).
+
+    Parameters
+    ----------
+    model : RitzSystem, Rotor, str or path-like
+        The model: an assembled system, a Rotor, a TOML file or an example name (``"lee2002"``).
+    max_speed : float or Speed, default 50.0
+        Top of the default grid, > 0: dimensionless, or on a model with scales (SI) also in
+        units: ``rz.rpm(4775)``, ``rz.rad_per_s(500)``, ``rz.hz(80)``, ``"500rad/s"`` (see
+        :mod:`ritzedu.units`).
+    count : int, default 201
+        Number of speeds of the default grid, >= 2.
+    speeds : str or sequence, optional
+        An explicit grid (as in :func:`campbell`), dimensionless or in units.
+    basis : str or BasisFamily, default "free-free-eb"
+        Basis family when ``model`` is not yet assembled (see :func:`assemble`).
+    terms : int, default 10
+        N, functions per displacement series, >= 1 (see :func:`assemble`).
+    tolerance : float, default 1e-9
+        Relative growth threshold, >= 0 (dimensionless).
+    xtol : float, default 1e-10
+        Absolute tolerance of each refined crossing speed (dimensionless).
+    **kwargs
+        Other :func:`assemble` keywords (``rotation_basis``, ``rotation_terms``, ``points``);
+        refused for an already assembled system.
+
+    Returns
+    -------
+    StabilityResult
+        ``onset_speed`` (None when stable on the whole range; the first speed when unstable from
+        the start), the onset ``mode``, ``branch``, ``whirl``, ``eigenvalue`` and ``frequency``,
+        every ``crossings`` (onset or restabilising), ``growth_rates`` (s, b), ``stable``.
+
+    Raises
+    ------
+    AnalysisError
+        A negative ``tolerance``, or bad speeds (see :func:`campbell`).
+    BudgetError
+        The sweep would exceed the time or memory budget.
+    UsageError, ModelFileError, RegistryError, BasisError
+        A wrong keyword or ``model``, an unreadable model file, a bad basis (see :func:`assemble`).
+
+    See Also
+    --------
+    stability_map : the onset speed over a model parameter.
+    onset_speed_sensitivity : its derivative with respect to a parameter.
+    campbell : the branches.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> f"{rz.stability('crosscoupled', max_speed=20, count=21, terms=6).onset_speed:.3f}"
+    '10.024'
+    >>> rz.stability("lee2002", max_speed=20, count=21, terms=6).onset_speed is None
+    True
     """
     from .._validate import nonnegative
     from ..errors import AnalysisError

@@ -51,28 +51,73 @@ def assemble(rotor, basis=DEFAULT_BASIS, terms: int = DEFAULT_TERMS, rotation_ba
              points=None, **unknown) -> RitzSystem:
     """Assemble the Ritz model of ``rotor`` (theory: docs/theory/matrices.md).
 
+    Each of the four fields v, alpha, w, beta is a Ritz series (theory: docs/theory/ritz_series.md,
+    Eq. (3.1), the paper's Eq. 7), and the dimensionless matrices are the integrals of products of
+    the basis functions: the inertia M (Eqs. (4.1)-(4.2) of docs/theory/matrices.md, the paper's
+    Eqs. 9, 10, 18), the gyroscopic G1 per unit speed (4.3) (Eq. 19), the stiffness of shaft and
+    bearings (4.4)-(4.5) (Eqs. 13, 20) and the damping (4.6) (Eq. 21), for the equations of motion
+    (4.7). The quadrature is split at every disk, bearing, section boundary and basis breakpoint,
+    with enough points per segment to integrate every product exactly (polynomials; two more for a
+    tapered section's properties) or to round-off (transcendental functions). A shaft of sections
+    enters through its properties along x (theory: docs/theory/sections.md).
+
+    A shaft stiff in shear (min s(x)/e(x) >= 1e7, kappa' for a uniform shaft) gives its
+    shear-rigid, Euler-Bernoulli form (alpha = v', beta = -w', Eq. (4.8)), a
+    :class:`~ritzedu.assembly.shear_rigid.ShearRigidSystem`: the shear penalty of order kappa'
+    would drown the low modes in round-off (theory: docs/theory/matrices.md, "The shear-rigid
+    limit").
+
     Parameters
     ----------
     rotor : Rotor
-    basis : str or BasisFamily
-        Family for the displacements v, w (and the rotations unless ``rotation_basis``).
-    terms : int
-        N, the number of functions in each displacement series (Eq. 7).
-    rotation_basis, rotation_terms : optional family and size for alpha and beta.
+        The dimensionless model (see :func:`load`).
+    basis : str or BasisFamily, default "free-free-eb"
+        Family for the displacements v, w (and the rotations unless ``rotation_basis``): a
+        registered name (``ritzedu bases`` lists them) or a family object.
+    terms : int, default 10
+        N, the number of functions in each displacement series (Eq. 7); a whole number >= 1.
+    rotation_basis : str or BasisFamily, optional
+        Family for the rotations alpha and beta (default: ``basis``).
+    rotation_terms : int, optional
+        Number of functions in each rotation series, >= 1 (default: ``terms``).
     points : int, optional
-        Gauss points per segment, at least (and by default) what the bases say is exact; fewer
-        are refused (under-integrated matrices have spurious modes).
+        Gauss points per segment, 1 to 1000: at least (and by default) what the bases say is
+        exact; fewer are refused (under-integrated matrices have spurious modes).
 
-    The quadrature is split at every disk, bearing, section boundary and basis breakpoint, with
-    enough points per segment to integrate every product exactly (polynomials; two more for a
-    tapered section's properties) or to round-off (transcendental functions). A shaft of
-    sections enters through its properties along x (theory: docs/theory/sections.md).
+    Returns
+    -------
+    RitzSystem
+        The assembled system: ``M``, ``G1``, ``K_shaft``, the bearings' coefficients and the state
+        matrices at any speed; ``n`` coordinates (4N for equal series), all dimensionless. A
+        :class:`~ritzedu.assembly.shear_rigid.ShearRigidSystem` for a shear-rigid shaft.
 
-    A shaft stiff in shear (min s(x)/e(x) >= 1e7, kappa' for a uniform shaft) gives its
-    shear-rigid, Euler-Bernoulli form (alpha = v', beta = -w'), a
-    :class:`~ritzedu.assembly.shear_rigid.ShearRigidSystem`: the shear penalty of order kappa'
-    would drown the low modes in round-off (theory: docs/theory/matrices.md, "The shear-rigid
-    limit"). Raises :class:`~ritzedu.errors.BasisError` for a family that cannot carry it.
+    Raises
+    ------
+    UsageError
+        ``rotor`` is not a Rotor, or a keyword is unknown.
+    BasisError
+        ``terms``, ``rotation_terms`` or ``points`` is not a whole number in range, too few points
+        are asked for, or the family cannot carry the shear-rigid form.
+    RegistryError
+        ``basis`` names no registered family (the message lists those installed).
+    BudgetError
+        The matrices would exceed the memory budget (use fewer terms, disks or bearings).
+
+    See Also
+    --------
+    load : the rotor from a file or an example name.
+    modal : the eigen-analysis of the system at one speed.
+    assemble_fem : the finite-element reference model.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import ritzedu as rz
+    >>> system = rz.assemble(rz.load("lee2002"), "free-free-eb", 6)
+    >>> system.n, system.M.shape, system.label
+    (24, (24, 24), 'free-free-eb N=6')
+    >>> bool(np.allclose(system.M, system.M.T)), bool(np.allclose(system.G1, -system.G1.T))
+    (True, True)
     """
     from .._validate import check_keywords
     from ..model import Rotor
