@@ -20,6 +20,7 @@ import ritzedu as rz  # noqa: E402
 DOCUMENTED = [
     "load", "loads", "dumps", "save", "examples",
     "rpm", "hz", "rad_per_s", "assemble", "modal", "campbell", "find_critical_speeds", "stability",
+    "unbalance_response", "mode_shape", "mode_shapes",
 ]
 
 FLAGS = doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE

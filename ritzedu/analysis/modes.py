@@ -221,14 +221,112 @@ class ModeShape(Result):
 def mode_shape(model, speed, mode=0, x=None, normalize="peak", basis=DEFAULT_BASIS, terms=DEFAULT_TERMS, **kwargs):
     """The ``mode``-th mode (0 = lowest frequency) of ``model`` at ``speed`` as a :class:`ModeShape`.
 
-    ``speed`` is dimensionless, or on a model with scales (SI) also in units: ``rz.rpm(4775)``,
-    ``rz.rad_per_s(500)``, ``rz.hz(80)``, ``"500rad/s"`` (see :mod:`ritzedu.units`)."""
+    The mode functions are the Ritz series evaluated with the mode's eigenvector (theory:
+    docs/theory/mode_functions.md, Eq. (9.1), the paper's Eq. 30); at each station the motion
+    is an ellipse, Eqs. (9.2)-(9.3), with semi-axes a, b and angle theta; its whirl as in
+    docs/theory/whirl.md, Eq. (8.2).
+
+    Parameters
+    ----------
+    model : RitzSystem, Rotor, str or path-like
+        An assembled system, a Rotor, a TOML file or an example name (``"lee2002"``).
+    speed : float, Speed or str
+        Spin speed, dimensionless (0 to ``ritzedu.limits.MAX_SPEED``), or on a model with scales
+        (SI) also in units: ``rz.rpm(4775)``, ``rz.rad_per_s(500)``, ``rz.hz(80)``,
+        ``"500rad/s"`` (see :mod:`ritzedu.units`).
+    mode : int, default 0
+        0-based index of the mode in :func:`modal` order (ascending frequency), 0 to n - 1.
+    x : float or array_like, optional
+        Stations x = X/L in [0, 1] (default: 101 equally spaced).
+    normalize : {"peak", "mass"}, default "peak"
+        "peak": largest ellipse semi-axis a on the shaft = 1; "mass": q^H M q = 1.
+    basis : str or BasisFamily, default "free-free-eb"
+        Basis family when ``model`` is not yet assembled (see :func:`assemble`).
+    terms : int, default 10
+        N, functions per displacement series (see :func:`assemble`).
+    **kwargs
+        Other :func:`assemble` keywords.
+
+    Returns
+    -------
+    ModeShape
+        ``frequency``, ``eigenvalue``, ``whirl`` and ``whirl_ratio``; along ``x`` the complex
+        ``fields`` v, alpha, w, beta and the ellipse ``a``, ``b``, ``theta``; ``.plot()``.
+
+    Raises
+    ------
+    AnalysisError
+        ``mode`` out of range, an unknown ``normalize``, stations outside [0, 1], or a bad
+        ``speed``.
+    UsageError, ModelFileError, RegistryError, BasisError
+        As for :func:`modal`.
+
+    See Also
+    --------
+    mode_shapes : several modes at once.
+    critical_mode_shapes : the modes at the critical speeds.
+    modal : the eigen-analysis.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> shape = rz.mode_shape("lee2002", 10.0, mode=0, terms=6)
+    >>> f"{shape.frequency:.3f}", shape.whirl, f"{shape.whirl_ratio:.3f}"
+    ('3.997', 'backward', '-0.884')
+    >>> shape.x.shape, round(float(shape.a.max()), 6)
+    ((101,), 1.0)
+    """
     return mode_shapes(model, speed, [mode], x, normalize, basis, terms, **kwargs)[0]
 
 
 @speed_arguments("speed")
 def mode_shapes(model, speed, modes=(0, 1), x=None, normalize="peak", basis=DEFAULT_BASIS, terms=DEFAULT_TERMS, **kwargs):
-    """Several modes at one speed: a list of :class:`ModeShape` (``modes`` are 0-based indices)."""
+    """Several modes at one speed: a list of :class:`ModeShape` (``modes`` are 0-based indices).
+
+    One eigen-analysis (:func:`modal`) for all of them; each shape as in :func:`mode_shape`
+    (theory: docs/theory/mode_functions.md, Eqs. (9.1)-(9.3)).
+
+    Parameters
+    ----------
+    model : RitzSystem, Rotor, str or path-like
+        An assembled system, a Rotor, a TOML file or an example name.
+    speed : float, Speed or str
+        Spin speed, dimensionless or in units (as for :func:`mode_shape`).
+    modes : sequence of int, default (0, 1)
+        0-based mode indices in ascending frequency, each 0 to n - 1.
+    x : float or array_like, optional
+        Stations in [0, 1] (default: 101 equally spaced).
+    normalize : {"peak", "mass"}, default "peak"
+        Normalisation of each shape (see :func:`mode_shape`).
+    basis : str or BasisFamily, default "free-free-eb"
+        Basis family when ``model`` is not yet assembled.
+    terms : int, default 10
+        N, functions per displacement series.
+    **kwargs
+        Other :func:`assemble` keywords.
+
+    Returns
+    -------
+    list of ModeShape
+        One per entry of ``modes``, in that order.
+
+    Raises
+    ------
+    AnalysisError
+        A mode index out of range (the message gives the range), or the errors of
+        :func:`mode_shape`.
+
+    See Also
+    --------
+    mode_shape : one mode.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> shapes = rz.mode_shapes("lee2002", 10.0, modes=(0, 1, 2), terms=6)
+    >>> [(s.mode, s.whirl) for s in shapes]
+    [(0, 'backward'), (1, 'forward'), (2, 'backward')]
+    """
     from ..errors import AnalysisError
     from .modal import modal
 

@@ -280,23 +280,92 @@ def unbalance_response(model, speeds, unbalances=None, eccentricity=1e-3, method
                        **kwargs) -> UnbalanceResponse:
     """Steady unbalance response of ``model`` (system, Rotor, file or example name).
 
-    ``speeds``: ``(start, stop)`` or ``"START:STOP"`` for an adaptive sweep that
-    resolves every resonance peak of |v| and |w| at station ``at`` (each peak's speed
-    and magnitude to a relative ``rtol``, the speed certified against round-off: a peak
-    whose top is flat within round-off over more than that says ``refined`` False and
-    gives its ``speed_error``; on top of a ``coarse``-point uniform grid; see
-    :mod:`ritzedu.response.sweep`), or explicit speeds: ``"START:STOP:COUNT"`` or an
-    increasing sequence (list or array). ``unbalances``: a sequence of
-    :class:`Unbalance` (default: ``eccentricity`` on every disk, phase 0).
-    ``method``: ``"direct"`` (Eq. 37) or ``"modal"`` (Eq. 34, optionally with
-    ``modes`` = k lowest modes kept); an adaptive sweep chooses its speeds by the
-    direct route either way. ``damping_scale`` multiplies C (0.01: the paper's 1 % case).
-    Speeds are dimensionless, or on a model with scales (SI) also in units: ``rz.rpm(4775)``,
-    ``rz.rad_per_s(500)``, ``rz.hz(80)``, ``"500rad/s"``, ``"0:1500rad/s"`` or ``(rz.rpm(0), rz.rpm(14000))``
-    (see :mod:`ritzedu.units`).
+    The unbalance load (theory: docs/theory/unbalance.md, Eqs. (10.1)-(10.2)) is synchronous,
+    so the steady response is q = Re(q_hat exp(i Omega t)) with q_hat from the direct route,
+    Eq. (10.3) (the paper's Eq. 37), or the modal route, Eq. (10.4) (the paper's Eq. 34: the
+    bi-orthogonal modes of docs/theory/state_space.md, optionally only the ``modes`` lowest).
+    An adaptive sweep (``speeds`` a pair) resolves every resonance peak of abs(v) and abs(w) at
+    station ``at`` (each peak's speed and magnitude to a relative ``rtol``, the speed certified
+    against round-off: a peak whose top is flat within round-off over more than that says
+    ``refined`` False and gives its ``speed_error``; on top of a ``coarse``-point uniform grid;
+    see :mod:`ritzedu.response.sweep`), with the half-power points and amplification factor of
+    Eq. (10.5); it chooses its speeds by the direct route either way.
 
-    Example: ``rz.unbalance_response("lee2002", speeds=(1, 45)).plot(x=1.0)`` draws Fig. 9's
-    nominal curve with both peaks near 4 resolved; ``.peaks["w"]`` lists them.
+    Parameters
+    ----------
+    model : RitzSystem, Rotor, str or path-like
+        An assembled system, a Rotor, a TOML file or an example name (``"lee2002"``).
+    speeds : tuple, str or sequence
+        ``(start, stop)`` or ``"START:STOP"`` for an adaptive sweep, or explicit speeds:
+        ``"START:STOP:COUNT"`` or an increasing sequence (list or array); from 0 to
+        ``ritzedu.limits.MAX_SPEED``. Dimensionless, or on a model with scales (SI) also in units:
+        ``rz.rpm(4775)``, ``rz.rad_per_s(500)``, ``rz.hz(80)``, ``"500rad/s"``,
+        ``"0:1500rad/s"`` or ``(rz.rpm(0), rz.rpm(14000))`` (see :mod:`ritzedu.units`).
+    unbalances : Unbalance or sequence of Unbalance, optional
+        The unbalances (station, mass ratio, eccentricity, phase); default: ``eccentricity`` on
+        every disk, phase 0.
+    eccentricity : float, default 1e-3
+        Disk eccentricity scaled by the shaft length L (dimensionless), for the default unbalances.
+    method : {"direct", "modal"}, default "direct"
+        The route: Eq. (10.3) or Eq. (10.4).
+    modes : int, optional
+        With ``method="modal"``, keep only the k lowest modes (1 to n); the result then holds the
+        relative truncation error against the direct route. None keeps all.
+    damping_scale : float, default 1.0
+        Factor on the damping matrix C (0.01: the paper's 1 % case).
+    basis : str or BasisFamily, default "free-free-eb"
+        Basis family when ``model`` is not yet assembled (see :func:`assemble`).
+    terms : int, default 10
+        N, functions per displacement series (see :func:`assemble`).
+    at : float, default 1.0
+        Station x = X/L in [0, 1] whose peaks an adaptive sweep resolves.
+    rtol : float, default 1e-4
+        Relative tolerance of the peaks of an adaptive sweep, > 0.
+    coarse : int, default 101
+        Speeds of the adaptive sweep's starting uniform grid, >= 3.
+    **kwargs
+        Other :func:`assemble` keywords (``rotation_basis``, ``rotation_terms``, ``points``).
+
+    Returns
+    -------
+    UnbalanceResponse
+        ``speeds`` (s,), the complex coordinates ``q`` (s, n), fields and magnitudes along the
+        shaft (``magnitude(x, "w")``, ``phase_deg``, ``orbit``, ``ellipse``), ``peaks`` (adaptive
+        sweeps: per field, the refined peaks with half-power points and amplification factor),
+        ``truncation_error`` (modal route with ``modes``); ``.plot(x=...)``, ``.table()``.
+
+    Raises
+    ------
+    AnalysisError
+        An unknown ``method``, ``modes`` with the direct route or out of range, ``at`` outside
+        [0, 1], ``rtol`` <= 0, ``coarse`` < 3, bad speeds, or a rotor without disks and no
+        ``unbalances``.
+    BudgetError
+        Too many speeds for the sweep budget.
+    UsageError, ModelFileError, RegistryError, BasisError
+        A wrong keyword or ``model``, an unreadable model file, or a bad basis.
+
+    See Also
+    --------
+    run_up_response : the response during a run-up through the critical speeds.
+    find_critical_speeds : where the peaks come from.
+    ritzedu.Unbalance : one unbalance.
+
+    Examples
+    --------
+    ``rz.unbalance_response("lee2002", speeds=(1, 45)).plot(x=1.0)`` draws Fig. 9's nominal curve
+    with both peaks near 4 resolved; ``.peaks["w"]`` lists them. With fewer terms and a shorter
+    range:
+
+    >>> import ritzedu as rz
+    >>> response = rz.unbalance_response("lee2002", speeds=(1, 10), terms=6)
+    >>> [f"{p.speed:.3f}" for p in response.peaks["w"]]
+    ['3.959', '4.056', '4.193']
+    >>> f"{response.peaks['w'][-1].magnitude:.3f}"
+    '0.252'
+    >>> grid = rz.unbalance_response("lee2002", "1:10:10", terms=6)
+    >>> grid.q.shape, f"{grid.magnitude(1.0, 'w')[0]:.3e}"
+    ((10, 24), '4.568e-05')
     """
     if method not in METHODS:
         raise AnalysisError(f"method = {method!r}: expected 'direct' or 'modal'")
