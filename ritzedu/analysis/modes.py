@@ -344,9 +344,43 @@ def mode_shapes(model, speed, modes=(0, 1), x=None, normalize="peak", basis=DEFA
 def critical_mode_shapes(critical, which=None, x=None, normalize="peak"):
     """Mode shapes at critical speeds (the paper's Figs. 6-8).
 
-    ``critical`` is a :class:`~ritzedu.analysis.CriticalSpeeds`; ``which`` the
-    0-based indices to take (default all). The mode at each critical speed is
-    the one whose eigenvalue there is closest to the critical speed's eigenvalue.
+    The mode at each critical speed is the one whose eigenvalue there is closest to the critical
+    speed's eigenvalue; its shape as in :func:`mode_shape` (theory: docs/theory/mode_functions.md,
+    Eqs. (9.1)-(9.3)), labelled "critical speed i (speed, whirl)".
+
+    Parameters
+    ----------
+    critical : CriticalSpeeds
+        The result of :func:`find_critical_speeds` (its system is reused, not reassembled).
+    which : int or sequence of int, optional
+        0-based indices of the critical speeds to take, each 0 to ``len(critical) - 1``
+        (default all).
+    x : float or array_like, optional
+        Stations x = X/L in [0, 1] (default: 101 equally spaced).
+    normalize : {"peak", "mass"}, default "peak"
+        "peak": largest ellipse semi-axis on the shaft = 1; "mass": q^H M q = 1.
+
+    Returns
+    -------
+    list of ModeShape
+        One per critical speed taken, in the order of ``which``.
+
+    Raises
+    ------
+    AnalysisError
+        An index in ``which`` out of range, an unknown ``normalize`` or stations outside [0, 1].
+
+    See Also
+    --------
+    find_critical_speeds : the critical speeds.
+    mode_shape : a mode at any speed.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> critical = rz.find_critical_speeds("lee2002", max_speed=20, count=21, terms=6)
+    >>> [(f"{s.frequency:.3f}", s.whirl) for s in rz.critical_mode_shapes(critical)]
+    [('4.049', 'backward'), ('4.193', 'forward')]
     """
     from .modal import modal
 

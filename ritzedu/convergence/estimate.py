@@ -259,8 +259,58 @@ def critical_speeds_with_errors(model, basis=DEFAULT_BASIS, terms=DEFAULT_TERMS,
                                 orders=(1,), **kwargs) -> CriticalSpeedEstimates:
     """Critical speeds of ``model`` up to ``max_speed``, each with an error estimate.
 
-    ``model`` is a RitzSystem, Rotor, TOML path or example name; one assembly
-    with ``basis`` and ``terms`` (a hierarchical family) serves all sizes.
+    One assembly with ``basis`` and ``terms`` (a hierarchical family) serves all sizes: the
+    size-n models, n < N, are its leading blocks, so each critical speed's sequence Omega_n,
+    n = 4, ..., N, comes from one assembly. The error of Omega_N is the tail of the increments
+    still to come, Eq. (12.1) of docs/theory/convergence.md, extrapolated from the observed
+    decay (algebraic or geometric, as the family declares) with a safety factor, and for a
+    global series at least 4 times the coordinates' tail times the speed (see the module
+    docstring).
+
+    Parameters
+    ----------
+    model : RitzSystem, Rotor, str or path-like
+        An assembled system, a Rotor, a TOML file or an example name (``"lee2002"``).
+    basis : str or BasisFamily, default "free-free-eb"
+        A hierarchical (nested) family (see :func:`assemble`).
+    terms : int, default 10
+        N, the largest size; the estimates need several sizes below it.
+    max_speed : float or Speed, default 50.0
+        Top of the speed range, > 0: dimensionless, or on a model with scales also in units
+        (``rz.rpm(4775)``, ``"500rad/s"``; see :mod:`ritzedu.units`).
+    count : int, default 201
+        Speeds of the bracketing grid, >= 2.
+    orders : sequence of int, default (1,)
+        Excitation orders, whole numbers >= 1.
+    **kwargs
+        Other :func:`assemble` keywords.
+
+    Returns
+    -------
+    CriticalSpeedEstimates
+        A read-only sequence of ``CriticalSpeedEstimate`` in ascending speed (``speed``,
+        ``error``, ``critical``, ``history`` of (n, Omega_n), ``tail``, ``law``), with
+        ``speeds``, ``errors`` (dimensionless; inf where unresolved), ``.table()``.
+
+    Raises
+    ------
+    AnalysisError
+        A family that is not hierarchical, or bad speeds or orders (see
+        :func:`find_critical_speeds`).
+    UsageError, ModelFileError, RegistryError, BasisError
+        A wrong keyword or ``model``, an unreadable model file, or a bad basis.
+
+    See Also
+    --------
+    find_critical_speeds : the critical speeds alone.
+    convergence_study : the speeds against N for several families.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> estimates = rz.critical_speeds_with_errors("lee2002", max_speed=20, count=21, terms=10)
+    >>> [f"{c.speed:.3f} +/- {c.error:.2f}" for c in estimates]
+    ['4.031 +/- 0.04', '4.175 +/- 0.04']
     """
     from ..analysis.campbell import campbell
     from .leading import check_hierarchical

@@ -252,13 +252,57 @@ class SensitivityResult(Result):
 def sensitivity(model, speed, parameters=None, basis="free-free-eb", terms=10, form=None) -> SensitivityResult:
     """d lambda_j / dp of every mode of ``model`` at ``speed`` for each parameter path.
 
-    ``model``: a RitzSystem, Rotor, model file or example name; ``parameters``: paths
-    such as ``"bearings[0].kyy"``, ``"disks[0].mass_ratio"``, ``"shaft.kappa_prime"``
-    (default: every scalar parameter of the rotor). One eigen-solve (right and left
-    eigenvectors) serves every parameter; see the module docstring for the formula.
-    ``form``: None (the left eigenvectors from the inverse of the right ones,
-    :mod:`ritzedu.studies.modes`), or ``"paper"`` / ``"identity"`` / ``"auto"`` to use the
-    left eigenvectors of that state-space pencil (:class:`~ritzedu.analysis.ModalResult`).
+    One eigen-solve (right and left eigenvectors) serves every parameter: d lambda/dp =
+    Phi_L^T (dR/dp - lambda dS/dp) Phi (theory: docs/theory/state_space.md, Eq. (7.7); Eq. (7.8)
+    in second-order form; repeated eigenvalues as in its "Repeated eigenvalues" section); see
+    the module docstring for how dR/dp is obtained.
+
+    Parameters
+    ----------
+    model : RitzSystem, Rotor, str or path-like
+        An assembled system, a Rotor, a model file or an example name.
+    speed : float, Speed or str
+        Spin speed, dimensionless, >= 0 (or in units on a model with scales).
+    parameters : sequence of str, optional
+        Paths such as ``"bearings[0].kyy"``, ``"disks[0].mass_ratio"``, ``"shaft.kappa_prime"``
+        (default: every scalar parameter of the rotor).
+    basis : str or BasisFamily, default "free-free-eb"
+        Basis family when ``model`` is not yet assembled.
+    terms : int, default 10
+        N, functions per displacement series.
+    form : {None, "paper", "identity", "auto"}, default None
+        None: the left eigenvectors from the inverse of the right ones
+        (:mod:`ritzedu.studies.modes`); otherwise the left eigenvectors of that state-space
+        pencil (:class:`~ritzedu.analysis.ModalResult`).
+
+    Returns
+    -------
+    SensitivityResult
+        ``eigenvalues`` (m,), ``derivatives`` (m, P) complex d lambda_j/dp, ``relative`` (m, P)
+        p d lambda_j/dp, ``speed_derivatives`` (m,) d lambda_j/dOmega, ``whirl``, ``methods``
+        and ``repeated`` (1-based mode numbers sharing a repeated eigenvalue: their rows are the
+        one-sided derivatives of the branches that split from it); dimensionless.
+
+    Raises
+    ------
+    AnalysisError, ModelError
+        A negative ``speed``, or a malformed ``parameters`` list or path.
+
+    Warns
+    -----
+    RuntimeWarning
+        When modes share repeated eigenvalues (their rows are branch derivatives).
+
+    See Also
+    --------
+    critical_speed_sensitivity, onset_speed_sensitivity : derivatives of speeds.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> result = rz.sensitivity("lee2002", 10.0, ["bearings[0].kyy"], terms=6)
+    >>> result.derivatives.shape, f"{result.derivatives[0, 0].imag:.2e}"
+    ((24, 1), '9.74e-05')
     """
     from .._validate import nonnegative
     from ..analysis.eigen import classify_modes

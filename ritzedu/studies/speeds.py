@@ -122,7 +122,59 @@ class SpeedSensitivity(Result):
 @speed_arguments("max_speed")
 def critical_speed_sensitivity(model, parameters=None, critical_speeds=None, max_speed=50.0, orders=(1,),
                                basis="free-free-eb", terms=10) -> SpeedSensitivity:
-    """dOmega_c/dp of every critical speed of ``model`` (found up to ``max_speed`` unless given)."""
+    """dOmega_c/dp of every critical speed of ``model`` (found up to ``max_speed`` unless given).
+
+    A critical speed of order n solves Im lambda(Omega, p) - n Omega = 0, so by the
+    implicit-function theorem dOmega_c/dp = -Im(d lambda/dp) / (Im(d lambda/dOmega) - n),
+    with both partial derivatives of lambda from one eigen-solve and the left eigenvector
+    (theory: docs/theory/state_space.md, Eqs. (7.7)-(7.8)).
+
+    Parameters
+    ----------
+    model : RitzSystem, Rotor, str or path-like
+        An assembled system, a Rotor, a TOML file or an example name.
+    parameters : sequence of str, optional
+        Parameter paths such as ``"bearings[0].kyy"``, ``"disks[0].mass_ratio"``,
+        ``"shaft.kappa_prime"`` (default: every scalar parameter of the rotor).
+    critical_speeds : CriticalSpeeds, optional
+        The critical speeds to differentiate (default: :func:`find_critical_speeds` up to
+        ``max_speed``).
+    max_speed : float or Speed, default 50.0
+        Top of the search when ``critical_speeds`` is not given (dimensionless or in units).
+    orders : sequence of int, default (1,)
+        Excitation orders of that search, whole numbers >= 1.
+    basis : str or BasisFamily, default "free-free-eb"
+        Basis family when ``model`` is not yet assembled.
+    terms : int, default 10
+        N, functions per displacement series.
+
+    Returns
+    -------
+    SpeedSensitivity
+        ``speeds`` (K,), ``orders``, ``whirl``, ``parameters`` (P,) and their ``values``,
+        ``derivatives`` (K, P) dOmega_c/dp and ``relative`` (K, P) p dOmega_c/dp, all
+        dimensionless; ``.plot()`` draws a tornado chart.
+
+    Raises
+    ------
+    UsageError
+        ``critical_speeds`` is not a result of :func:`find_critical_speeds`.
+    AnalysisError, ModelError
+        An empty or malformed ``parameters`` list, or a path naming no scalar parameter.
+
+    See Also
+    --------
+    sensitivity : d lambda/dp of every mode at one speed.
+    onset_speed_sensitivity : the same for the onset speed.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> result = rz.critical_speed_sensitivity("lee2002", ["bearings[0].kyy", "disks[0].mass_ratio"],
+    ...                                        max_speed=20, terms=6)
+    >>> [[f"{d:.4f}" for d in row] for row in result.relative]
+    [['0.0487', '-1.5416'], ['0.0064', '-1.5911']]
+    """
     from ..analysis import find_critical_speeds
     from ..analysis.critical import search_count
     from ..analysis.eigen import classify_modes
@@ -151,7 +203,54 @@ def critical_speed_sensitivity(model, parameters=None, critical_speeds=None, max
 @speed_arguments("max_speed")
 def onset_speed_sensitivity(model, parameters=None, max_speed=50.0, count=201, basis="free-free-eb",
                             terms=10) -> SpeedSensitivity:
-    """dOmega_o/dp of the onset speed of instability (none when stable up to ``max_speed``)."""
+    """dOmega_o/dp of the onset speed of instability (none when stable up to ``max_speed``).
+
+    The onset speed solves Re lambda(Omega, p) = 0 (theory: docs/theory/stability.md), so
+    dOmega_o/dp = -Re(d lambda/dp) / Re(d lambda/dOmega), with the eigenvalue derivatives of
+    docs/theory/state_space.md, Eqs. (7.7)-(7.8), from one eigen-solve at the onset found by
+    :func:`stability`.
+
+    Parameters
+    ----------
+    model : RitzSystem, Rotor, str or path-like
+        An assembled system, a Rotor, a TOML file or an example name.
+    parameters : sequence of str, optional
+        Parameter paths, e.g. ``"bearings[0].kyz[1]"`` (an entry of a speed-dependent
+        coefficient) or ``"shaft.internal_damping"`` (default: every scalar parameter).
+    max_speed : float or Speed, default 50.0
+        Top of the stability search, > 0 (dimensionless or in units).
+    count : int, default 201
+        Speeds of the search grid, >= 2.
+    basis : str or BasisFamily, default "free-free-eb"
+        Family of the Ritz series (ignored for an assembled system).
+    terms : int, default 10
+        N, the size of each displacement series, >= 1.
+
+    Returns
+    -------
+    SpeedSensitivity
+        ``kind="onset"``: one row (``speeds`` (1,), ``derivatives`` (1, P), ``relative``) at
+        the onset, or none (0 rows) when the rotor is stable up to ``max_speed`` or unstable
+        from the start.
+
+    Raises
+    ------
+    AnalysisError, ModelError
+        A malformed ``parameters`` list or path, or bad speeds (see :func:`stability`).
+
+    See Also
+    --------
+    stability : the onset speed.
+    stability_map : the onset speed over a grid of parameter values.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> result = rz.onset_speed_sensitivity("crosscoupled", ["bearings[0].kyz[1]"], max_speed=15,
+    ...                                     count=11, terms=6)
+    >>> f"{result.speeds[0]:.3f}", f"{result.derivatives[0, 0]:.4f}"
+    ('10.024', '-0.1003')
+    """
     from ..analysis import stability
     from ..analysis.modal import as_system
 
