@@ -417,14 +417,72 @@ def stability_map(model, parameter, values, speeds=None, max_speed=50.0, count=1
                   terms=DEFAULT_TERMS, tolerance=TOLERANCE, xtol=1e-8, **kwargs) -> StabilityMap:
     """Growth rate and onset speed over a grid of ``parameter`` values and speeds.
 
-    ``parameter`` is a path (``"bearings[0].kyz"``, ``"bearings[*].kyz"``,
-    ``"shaft.internal_damping"``; see :mod:`ritzedu.model.edit`), a dict
-    ``{path: factor}`` setting several fields from one value (e.g.
-    ``{"bearings[*].kyz": 1, "bearings[*].kzy": -1}`` for a skew cross-coupling q),
-    or a function ``(rotor, value) -> rotor``. ``model`` is a Rotor, file, example
-    name or RitzSystem (whose basis and sizes are then kept). ``speeds`` and ``max_speed`` are
-    dimensionless, or on a model with scales (SI) also in units: ``rz.rpm(4775)``, ``rz.rad_per_s(500)``,
-    ``rz.hz(80)``, ``"500rad/s"`` (see :mod:`ritzedu.units`).
+    For each value the rotor is changed, reassembled, and at every speed the largest Re(lambda)
+    over the non-rigid modes is the growth rate; the first unstable speed is refined by Brent's
+    method to ``xtol``. A mode counts as unstable when Re(lambda) > ``tolerance`` *
+    max(1, abs(lambda)). The mechanisms: docs/theory/stability.md, Eqs. (11.1)-(11.4).
+
+    Parameters
+    ----------
+    model : Rotor, str, path-like or RitzSystem
+        A Rotor, file, example name or RitzSystem (whose basis and sizes are then kept).
+    parameter : str, dict or callable
+        A path (``"bearings[0].kyz"``, ``"bearings[*].kyz"``, ``"shaft.internal_damping"``; see
+        :mod:`ritzedu.model.edit`), a dict ``{path: factor}`` setting several fields from one
+        value (e.g. ``{"bearings[*].kyz": 1, "bearings[*].kzy": -1}`` for a skew cross-coupling
+        q), or a function ``(rotor, value) -> rotor``.
+    values : sequence of float
+        The parameter values (in the parameter's own dimensionless units).
+    speeds : str or sequence, optional
+        The speed grid (as in :func:`campbell`); default ``linspace(0, max_speed, count)``.
+        ``speeds`` and ``max_speed`` are dimensionless, or on a model with scales (SI) also in
+        units: ``rz.rpm(4775)``, ``rz.rad_per_s(500)``, ``rz.hz(80)``, ``"500rad/s"`` (see
+        :mod:`ritzedu.units`).
+    max_speed : float or Speed, default 50.0
+        Top of the default grid, > 0.
+    count : int, default 101
+        Speeds of the default grid, >= 2.
+    basis : str or BasisFamily, default "free-free-eb"
+        Basis family for a model that is not a RitzSystem.
+    terms : int, default 10
+        N, functions per displacement series.
+    tolerance : float, default 1e-9
+        Relative growth threshold (dimensionless), >= 0.
+    xtol : float, default 1e-8
+        Tolerance of each refined onset speed (dimensionless).
+    **kwargs
+        Other :func:`assemble` keywords.
+
+    Returns
+    -------
+    StabilityMap
+        ``values`` (p,), ``speeds`` (s,), ``max_real`` (p, s) growth rates, ``stable`` (p, s),
+        ``onset_speeds`` (p,) (NaN when stable over the whole range; the first speed when
+        unstable from the start) and ``onset_whirl``; ``.plot()``.
+
+    Raises
+    ------
+    AnalysisError
+        ``values`` not numbers, or bad speeds.
+    TypeError
+        ``parameter`` is neither a path, a dict nor a function.
+    ModelError
+        A path naming no parameter, or a value the model refuses.
+    BudgetError
+        The map would exceed the sweep budget.
+
+    See Also
+    --------
+    stability : one model's onset speed.
+    onset_speed_sensitivity : the slope of the onset speed.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> skew = {"bearings[*].kyz[1]": 1, "bearings[*].kzy[1]": -1}  # kyz = -kzy at the speed 50 grid point
+    >>> result = rz.stability_map("crosscoupled", skew, [15, 25], max_speed=20, count=11, terms=6)
+    >>> [f"{s:.3f}" for s in result.onset_speeds], result.max_real.shape
+    (['16.713', '10.024'], (2, 11))
     """
     from .campbell import speed_grid
 

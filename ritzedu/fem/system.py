@@ -137,15 +137,45 @@ def check_fem_memory(elements) -> None:
 def assemble_fem(rotor, elements: int = DEFAULT_ELEMENTS) -> FEMSystem:
     """The finite-element model of ``rotor`` with ``elements`` Timoshenko elements.
 
+    The independent reference for the Ritz results: the same energies (theory:
+    docs/theory/energies.md) discretised by finite elements, giving the same matrices as the Ritz
+    assembly's (docs/theory/matrices.md, Eqs. (4.1)-(4.7)) in nodal coordinates. Disks add their
+    mass and rotary inertia at their nodes; held end dofs are removed. The result works with
+    every analysis (:func:`modal`, :func:`campbell`, ...) like a RitzSystem.
+
     Parameters
     ----------
     rotor : Rotor
-    elements : int
-        Total number of elements (at least one per segment between the ends,
-        disks and bearings); they are shared among the segments by length.
+        The dimensionless model.
+    elements : int, default 20
+        Total number of elements, >= 2 and at least one per segment between the ends, disks,
+        bearings and section boundaries; they are shared among the segments by length.
 
-    Returns a :class:`FEMSystem` with ``n = 4 (elements + 1)`` coordinates less
-    the held end dofs; all matrices are dimensionless (theory: docs/theory/matrices.md).
+    Returns
+    -------
+    FEMSystem
+        ``n = 4 (elements + 1)`` coordinates less the held end dofs; all matrices dimensionless.
+
+    Raises
+    ------
+    UsageError
+        ``rotor`` is not a Rotor.
+    ModelError
+        ``elements`` is not a whole number large enough for the segments.
+    BudgetError
+        The matrices would exceed the memory budget.
+
+    See Also
+    --------
+    assemble : the Ritz model.
+    modal : analyse either.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> fem = rz.assemble_fem(rz.load("lee2002"), 8)
+    >>> fem.n, [f"{f:.3f}" for f in rz.modal(fem, 10.0).frequencies[:2]]
+    (36, ['3.973', '4.224'])
     """
     from ..model import Rotor
 

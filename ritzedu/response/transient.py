@@ -254,6 +254,56 @@ def unbalance_transient(model, speed, duration, dt=None, unbalances=None, eccent
 
 @speed_arguments("start", "stop")
 def run_up_response(model, start, stop, acceleration, **kwargs) -> TransientResult:
-    """Run-up through the critical speeds from ``start`` to ``stop`` at ``acceleration`` (from rest)."""
+    """Run-up through the critical speeds from ``start`` to ``stop`` at ``acceleration`` (from rest).
+
+    The speed rises as Omega(t) = start + acceleration t until t = (stop - start) / acceleration,
+    then stays at ``stop``; the unbalance load of docs/theory/unbalance.md, Eq. (10.1), at the
+    running angle (with the terms of the angular acceleration unless ``acceleration_terms=False``)
+    drives the equations of motion (docs/theory/matrices.md, Eq. (4.7)), integrated by Newmark's
+    method (:func:`~ritzedu.response.transient.unbalance_transient`) up to the end of the ramp.
+
+    Parameters
+    ----------
+    model : RitzSystem, Rotor, str or path-like
+        An assembled system, a Rotor, a TOML file or an example name.
+    start : float or Speed
+        Speed at t = 0, >= 0: dimensionless, or on a model with scales also in units
+        (``rz.rpm(...)``, see :mod:`ritzedu.units`).
+    stop : float or Speed
+        Final speed, > ``start``.
+    acceleration : float
+        dOmega/dt, > 0 (dimensionless, units of 1/tau^2).
+    **kwargs
+        Passed to :func:`~ritzedu.response.transient.unbalance_transient`: ``dt``,
+        ``unbalances``, ``eccentricity`` (default 1e-3 on every disk), ``damping_scale``,
+        ``acceleration_terms``, ``every``, ``points_per_revolution`` (default 200, for the
+        default ``dt``), ``initial`` (``"rest"`` or ``"steady"``), ``basis``, ``terms`` and the
+        other :func:`assemble` keywords.
+
+    Returns
+    -------
+    TransientResult
+        ``times`` (T,), ``speeds`` (T,) Omega(t), ``angles`` (T,), ``q`` and ``qdot`` (T, n)
+        real; ``radius(x)``, ``envelope``, ``orbit``, ``.plot()``.
+
+    Raises
+    ------
+    AnalysisError
+        Not 0 <= start < stop with acceleration > 0, or an unknown ``initial``.
+    UsageError, ModelFileError, RegistryError, BasisError
+        A wrong keyword or ``model``, an unreadable model file, or a bad basis.
+
+    See Also
+    --------
+    unbalance_response : the steady response at constant speeds.
+    find_critical_speeds : the speeds the run-up passes.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> run = rz.run_up_response("lee2002", 2.0, 6.0, 2.0, terms=6)
+    >>> f"{run.times[-1]:.3f}", f"{run.speeds[0]:.1f} -> {run.speeds[-1]:.1f}", run.q.shape[1]
+    ('2.000', '2.0 -> 6.0', 24)
+    """
     profile = run_up(start, stop, acceleration)
     return unbalance_transient(model, profile, profile.duration, **kwargs)
