@@ -131,9 +131,54 @@ def coordinate_study(model, basis=DEFAULT_BASIS, terms=DEFAULT_TERMS, critical=N
                      normalize="field", **kwargs) -> CoordinateStudy:
     """Relative generalized-coordinate magnitudes at the critical speeds of ``model``.
 
-    ``model`` is a RitzSystem, Rotor, TOML path or example name (assembled with
-    ``basis``, ``terms``); ``critical`` are its CriticalSpeeds (found on
-    ``linspace(0, max_speed, count)`` when not given).
+    The paper's Fig. 5: at each critical speed, the magnitudes of the mode's Ritz coordinates
+    (the coefficients of the series, docs/theory/ritz_series.md, Eq. (3.1)) by field; coordinates
+    that fall off with the index show a converged series. Fields whose largest coordinate is
+    negligible against the mode's give NaN.
+
+    Parameters
+    ----------
+    model : RitzSystem, Rotor, str or path-like
+        An assembled system, a Rotor, a TOML path or an example name.
+    basis : str or BasisFamily, default "free-free-eb"
+        Basis family when ``model`` is not yet assembled.
+    terms : int, default 10
+        N, functions per displacement series.
+    critical : CriticalSpeeds, optional
+        The critical speeds to analyse (default: found on ``linspace(0, max_speed, count)``).
+    max_speed : float or Speed, default 50.0
+        Top of that search (dimensionless or in units).
+    count : int, default 201
+        Speeds of the search grid, >= 2.
+    normalize : {"field", "mode"}, default "field"
+        Divide by each field's largest coordinate, or by the mode's largest.
+    **kwargs
+        Other :func:`assemble` keywords.
+
+    Returns
+    -------
+    CoordinateStudy
+        ``critical``, ``magnitudes`` (dict field -> (c, N_f), row k for critical speed k),
+        ``last_ratio``, ``orders_of_magnitude``; ``.plot()``.
+
+    Raises
+    ------
+    AnalysisError
+        An unknown ``normalize``, or bad speeds.
+    UsageError, ModelFileError, RegistryError, BasisError
+        A wrong keyword or ``model``, an unreadable model file, or a bad basis.
+
+    See Also
+    --------
+    convergence_study : the critical speeds against N.
+    critical_speeds_with_errors : the error estimate that uses these coordinates.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> study = rz.coordinate_study("lee2002", terms=6, max_speed=20, count=21)
+    >>> study.magnitudes["v"].shape, [f"{m:.2f}" for m in study.magnitudes["v"][0, :3]]
+    ((2, 6), ['0.73', '1.00', '0.45'])
     """
     from ..analysis.campbell import campbell
     from .leading import mode_at

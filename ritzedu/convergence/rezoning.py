@@ -71,7 +71,50 @@ def rezoning_study(model, bases=(DEFAULT_BASIS,), terms=range(2, 21), max_speed=
                    reference=None, match=0.05, **kwargs):
     """Critical speeds and log decrements against N, one assembly per family.
 
-    Same parameters and result as :func:`~ritzedu.convergence.study.convergence_study`.
+    Same parameters and result as :func:`~ritzedu.convergence.study.convergence_study`, but
+    for hierarchical families the size-n models are the leading blocks of one size-max(N)
+    assembly, so the study costs one assembly per family; with a
+    non-hierarchical family it falls back to :func:`convergence_study`.
+
+    Parameters
+    ----------
+    model : Rotor, str or path-like
+        The rotor, or the model file or example name to load.
+    bases : sequence of str or BasisFamily, default ("free-free-eb",)
+        The families compared (at least one); hierarchical ones share one assembly.
+    terms : sequence of int or str, default range(2, 21)
+        Sizes N to report, as a sequence or as ``"START:STOP[:STEP]"`` text.
+    max_speed : float or Speed, default 50.0
+        Top of the 1X search grid (dimensionless or in units).
+    count : int, default 101
+        Speeds of that grid, >= 2.
+    reference : None, sequence of float, tuple or str, optional
+        As in :func:`convergence_study`.
+    match : float, default 0.05
+        Relative distance for attributing a crossing to a column.
+    **kwargs
+        Passed to :func:`~ritzedu.assembly.assemble`.
+
+    Returns
+    -------
+    ConvergenceResult
+        As :func:`convergence_study`'s.
+
+    Raises
+    ------
+    AnalysisError, RegistryError, ModelFileError
+        As for :func:`convergence_study`.
+
+    See Also
+    --------
+    convergence_study : one assembly per (family, N).
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> study = rz.rezoning_study("lee2002", terms=[4, 6, 8], max_speed=20, count=21)
+    >>> [f"{s:.3f}" for s in study.speeds["free-free-eb"][:, 0]]
+    ['4.154', '4.049', '4.034']
     """
     from ..bases import get_family
     from ..model import Rotor, load

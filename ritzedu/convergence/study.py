@@ -172,18 +172,60 @@ def convergence_study(model, bases=(DEFAULT_BASIS,), terms=range(4, 21), max_spe
                       reference=None, match=0.05, **kwargs) -> ConvergenceResult:
     """Critical speeds and log decrements against N for each family in ``bases``.
 
+    Each (family, N) is assembled and its 1X critical speeds found (theory: docs/theory/whirl.md,
+    Eq. (8.3)); the crossings are attributed to columns (the reference speeds, or the last run's)
+    within a relative distance ``match``, giving the paper's convergence tables (Section 6;
+    theory: docs/theory/convergence.md, Eq. (12.1) for the error of a converging sequence). A
+    family that cannot be built at some N (a :class:`~ritzedu.errors.BasisError`) leaves NaN
+    there and its message in ``failures``.
+
     Parameters
     ----------
-    model : Rotor, TOML path or example name
-    bases : family names (or families)
-    terms : N values, a sequence or ``"START:STOP[:STEP]"``
-    max_speed, count : the speed grid searched for 1X crossings (dimensionless)
-    reference : None; known critical speeds; or ``(family, N)`` / ``"family:N"`` to compute them
-    match : relative distance within which a crossing is attributed to a column
-    **kwargs : passed to :func:`~ritzedu.assembly.assemble` (e.g. ``rotation_basis``)
+    model : Rotor, str or path-like
+        A Rotor, TOML path or example name.
+    bases : sequence of str or BasisFamily, default ("free-free-eb",)
+        Family names (or families); at least one.
+    terms : sequence of int or str, default range(4, 21)
+        The N values, a sequence or ``"START:STOP[:STEP]"``.
+    max_speed : float or Speed, default 50.0
+        Top of the speed grid searched for 1X crossings (dimensionless or in units).
+    count : int, default 101
+        Speeds of that grid, >= 2.
+    reference : None, sequence of float, tuple or str, optional
+        None; known critical speeds (numbers or CriticalSpeed objects); or ``(family, N)`` /
+        ``"family:N"`` to compute them.
+    match : float, default 0.05
+        Relative distance within which a crossing is attributed to a column (dimensionless).
+    **kwargs
+        Passed to :func:`~ritzedu.assembly.assemble` (e.g. ``rotation_basis``).
 
-    A family that cannot be built at some N (a :class:`~ritzedu.errors.BasisError`)
-    leaves NaN there and its message in ``failures``.
+    Returns
+    -------
+    ConvergenceResult
+        ``terms`` (t,), per family ``speeds``, ``log_decrements`` and ``whirl`` (t, c) (NaN where
+        a run has no crossing in a column), ``columns``, ``reference``, ``failures``;
+        ``.table()``, ``.plot()``.
+
+    Raises
+    ------
+    AnalysisError
+        No family, malformed ``terms``, or a study beyond the work budget (``BudgetError``).
+    RegistryError
+        An unknown family name.
+    ModelFileError
+        ``model`` is neither a Rotor, a model file nor an example.
+
+    See Also
+    --------
+    rezoning_study : the same from one assembly per family.
+    critical_speeds_with_errors : an error estimate from one N.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> study = rz.convergence_study("lee2002", terms=[4, 6, 8], max_speed=20, count=21)
+    >>> [[f"{s:.3f}" for s in row] for row in study.speeds["free-free-eb"]]
+    [['4.154', '4.309'], ['4.049', '4.193'], ['4.034', '4.179']]
     """
     from ..bases import get_family
     from ..model import Rotor, load
