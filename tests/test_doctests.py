@@ -22,7 +22,7 @@ DOCUMENTED = [
     "rpm", "hz", "rad_per_s", "assemble", "modal", "campbell", "find_critical_speeds", "stability",
     "unbalance_response", "mode_shape", "mode_shapes", "critical_mode_shapes", "critical_speeds_with_errors",
     "critical_speed_sensitivity", "onset_speed_sensitivity", "sensitivity", "stability_map", "assemble_fem",
-    "run_up_response", "convergence_study", "rezoning_study", "coordinate_study",
+    "run_up_response", "convergence_study", "rezoning_study", "coordinate_study", "study",
 ]
 
 FLAGS = doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE

@@ -224,22 +224,76 @@ def study(rotor, vary, design="monte-carlo", samples=100, seed=None, analysis="c
           basis="free-free-eb", terms=10, batch_size=None, progress=None, **options) -> StudyResult:
     """Run ``analysis`` on samples of the parameters in ``vary`` (see the module docstring).
 
+    Each sample sets the parameters (paths as in :mod:`ritzedu.model.edit`), reassembles the
+    rotor with the nominal system's basis and sizes and runs the analysis (critical speeds,
+    docs/theory/whirl.md, Eq. (8.3); Campbell; stability, docs/theory/stability.md; unbalance,
+    docs/theory/unbalance.md); the critical and stability analyses also give the nominal speed
+    sensitivities (docs/theory/state_space.md, Eq. (7.7)).
+
     Parameters
     ----------
-    rotor : Rotor, model file, example name or RitzSystem (whose basis and sizes are kept)
-    vary : dict path -> values (a list), a frozen scipy.stats distribution, or text such as
-        ``"normal(407.4, 20)"`` (see :mod:`ritzedu.studies.sampling`)
-    design : "grid" | "monte-carlo" | "latin-hypercube"
-    samples : rows of a Monte Carlo / LHS design; points per distribution axis of a grid
-    seed : int or None, the numpy ``default_rng`` seed
-    analysis : "critical" | "campbell" | "stability" | "unbalance" or a function f(system) -> dict
-    executor : None (serial below 400 samples, else a local process pool), "serial", an int (a process
+    rotor : Rotor, str, path-like or RitzSystem
+        A Rotor, model file, example name or RitzSystem (whose basis and sizes are kept).
+    vary : dict
+        Path -> values (a list), a frozen scipy.stats distribution, or text such as
+        ``"normal(407.4, 20)"`` (see :mod:`ritzedu.studies.sampling`); at least one path.
+    design : {"grid", "monte-carlo", "latin-hypercube"}, default "monte-carlo"
+        How the samples are drawn.
+    samples : int, default 100
+        Rows of a Monte Carlo / LHS design; points per distribution axis of a grid.
+    seed : int, optional
+        The numpy ``default_rng`` seed, >= 0 (None: a fresh one).
+    analysis : {"critical", "campbell", "stability", "unbalance"} or callable, default "critical"
+        The analysis, or a function ``f(system) -> dict`` of outputs.
+    executor : None, "serial", int or concurrent.futures.Executor, optional
+        None (serial below 400 samples, else a local process pool), "serial", an int (a process
         pool of that many workers) or any ``concurrent.futures.Executor`` (e.g. a Dask
-        ``client.get_executor()``); an executor you pass is not shut down. A process pool needs an
-        ``analysis`` function it can pickle (defined at module level, not a lambda): one that is not
-        runs serially with a warning when the pool was chosen automatically, and is refused
-        (StudyError naming it) when you asked for the pool; threads and Dask take any function
-    options : passed to the analysis (e.g. ``max_speed=50``, ``speeds=`` for unbalance)
+        ``client.get_executor()``); an executor you pass is not shut down. A process pool needs
+        an ``analysis`` function it can pickle (defined at module level, not a lambda): one that
+        is not runs serially with a warning when the pool was chosen automatically, and is
+        refused (StudyError naming it) when you asked for the pool; threads and Dask take any
+        function.
+    basis : str or BasisFamily, default "free-free-eb"
+        Basis family when ``rotor`` is not a RitzSystem.
+    terms : int, default 10
+        N, functions per displacement series.
+    batch_size : int, optional
+        Samples submitted together (default: about 8 batches per worker, at most 200 samples).
+    progress : bool, optional
+        True, False or None (a tqdm.auto bar when the study runs longer than a second).
+    **options
+        Passed to the analysis (e.g. ``max_speed=50``, ``speeds=`` for unbalance); speeds may
+        carry units on a rotor with scales.
+
+    Returns
+    -------
+    StudyResult
+        ``frame`` (a pandas DataFrame, one row per sample: parameters, outputs, error),
+        ``parameters``, ``outputs``, ``nominal`` and ``nominal_values``, ``curves``,
+        ``sensitivity``, ``interrupted``, ``seconds``; ``.plot()``, ``.table()``.
+
+    Raises
+    ------
+    StudyError
+        ``vary`` empty or not a dict, a path that names nothing or repeats, a distribution that
+        cannot be parsed, a value outside a parameter's range, an unknown design or analysis,
+        a bad ``seed``, or an unpicklable function for a process pool you asked for.
+    UsageError, ModelFileError, RegistryError, BasisError
+        A wrong ``rotor``, an unreadable model file, or a bad basis.
+
+    See Also
+    --------
+    sensitivity : derivatives instead of samples.
+    stability_map : one parameter on a grid against speed.
+    critical_speed_sensitivity : the slopes of the critical speeds.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> result = rz.study("lee2002", {"bearings[0].kyy": [380.0, 430.0]}, design="grid", terms=6,
+    ...                   max_speed=20)
+    >>> [f"{s:.3f}" for s in result.frame["critical_speed_1"]]
+    ['4.045', '4.051']
     """
     from ..analysis.modal import as_system
     from .._validate import whole
