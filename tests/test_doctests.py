@@ -25,11 +25,14 @@ DOCUMENTED = [
     "run_up_response", "convergence_study", "rezoning_study", "coordinate_study", "study",
 ]
 
+#: documented the same way, but whose Examples are skipped: they need a slow optional import (ROSS)
+SECTIONS_ONLY = ["from_ross"]
+
 FLAGS = doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE
 
 
 def test_documented_names_are_public_functions():
-    missing = [n for n in DOCUMENTED if n not in rz.__all__ or not inspect.isfunction(getattr(rz, n))]
+    missing = [n for n in DOCUMENTED + SECTIONS_ONLY if n not in rz.__all__ or not inspect.isfunction(getattr(rz, n))]
     assert not missing, f"not top-level functions of ritzedu.__all__: {missing}"
 
 
@@ -46,7 +49,7 @@ def test_examples_run(name):
     assert result.failed == 0, f"{name}: {result.failed} of {result.attempted} examples failed:\n" + "".join(report)
 
 
-@pytest.mark.parametrize("name", DOCUMENTED)
+@pytest.mark.parametrize("name", DOCUMENTED + SECTIONS_ONLY)
 def test_numpydoc_sections(name):
     func = getattr(rz, name)
     doc = numpydoc.FunctionDoc(func)

@@ -389,7 +389,43 @@ def from_ross(rotor, name="rotor"):
 
     Reads the element objects (so bearings whose files keep only their physical inputs, e.g.
     ``BallBearingElement``, convert too, through the coefficients ROSS computed) into the
-    layout of a ROSS file and maps it as :func:`to_si` does.
+    layout of a ROSS file and maps it as :func:`to_si` does: the SI shaft, disks and bearings
+    are made dimensionless by the scales of docs/theory/scaling.md, Eq. (1.1), which the rotor
+    keeps (``rotor.scales``), so speeds in units work on it.
+
+    Parameters
+    ----------
+    rotor : ross.Rotor
+        A rotor built with ROSS (``pip install ross-rotordynamics``).
+    name : str, default "rotor"
+        The model's name (a ``tag`` in the ROSS parameters takes precedence).
+
+    Returns
+    -------
+    Rotor
+        The dimensionless ritzedu model, with its SI scales.
+
+    Raises
+    ------
+    ModelError
+        ROSS is not installed, or ``rotor`` is not a ``ross.Rotor``.
+    ModelFileError
+        An element that does not map onto the model (one line naming the element and what would
+        be right); what is dropped as safe is a RitzeduWarning instead.
+
+    See Also
+    --------
+    load : reads a ROSS rotor saved as JSON as well.
+    modal : analyse the converted rotor.
+
+    Examples
+    --------
+    Not run in the test suite: importing ROSS takes several seconds.
+
+    >>> import ross  # doctest: +SKIP
+    >>> import ritzedu as rz
+    >>> rotor = rz.from_ross(ross.rotor_example(), name="ross example")  # doctest: +SKIP
+    >>> rz.modal(rotor, rz.rpm(3000)).frequencies_in("Hz")[:2]  # doctest: +SKIP
     """
     from .ross_live import rotor_tables
     from .io import loads_dict
