@@ -138,8 +138,9 @@ def assemble_fem(rotor, elements: int = DEFAULT_ELEMENTS) -> FEMSystem:
     """The finite-element model of ``rotor`` with ``elements`` Timoshenko elements.
 
     The independent reference for the Ritz results: the same energies (theory:
-    docs/theory/energies.md) discretised by finite elements, giving the same matrices as the Ritz
-    assembly's (docs/theory/matrices.md, Eqs. (4.1)-(4.7)) in nodal coordinates. Disks add their
+    docs/theory/energies.md) discretised by finite elements: inertia, gyroscopic, stiffness and
+    damping matrices of the kinds in docs/theory/matrices.md, Eqs. (4.1)-(4.7), in nodal
+    coordinates instead of Ritz coefficients. Disks add their
     mass and rotary inertia at their nodes; held end dofs are removed. The result works with
     every analysis (:func:`modal`, :func:`campbell`, ...) like a RitzSystem.
 
