@@ -164,3 +164,73 @@ def test_every_equation_and_figure_is_taught_or_planned():
     assert set(range(1, 39)) <= equations, f"equations neither taught nor planned: {sorted(set(range(1, 39)) - equations)}"
     wanted = {("Fig", n) for n in range(3, 10)} | {("Table", 1)}
     assert wanted <= figures, f"figures/tables neither taught nor planned: {sorted(wanted - figures)}"
+
+
+# --- every number the prose states is printed by a cell ------------------------------------------------
+
+PROSE = Path(__file__).resolve().parent / "lesson_prose"
+# a decimal number or a percentage in the prose (code spans, link targets and equation tags removed)
+_NUMBER = re.compile(r"(?<![\w.])-?\d+\.\d+(?:\s?%)?|(?<![\w.])\d+\s?%")
+_NOT_PROSE = (re.compile(r"`[^`]*`"), re.compile(r"\]\([^)]*\)"), re.compile(r"\\tag\{[^}]*\}"),
+              re.compile(r"(?:Eqs?\.|Sections?|§|Figs?\.|Table|[Ll]esson|\()\s*\(?\d+\.\d+"))
+
+
+def _prose(nb) -> str:
+    """The lesson's markdown, solutions excluded (what a student reads as the lesson's claims)."""
+    return "\n".join(c.source for c in nb.cells
+                     if c.cell_type == "markdown" and "exercise-solution" not in c.metadata.get("tags", []))
+
+
+def _printed(nb) -> str:
+    """Everything the executed lesson's code cells print or display as text."""
+    parts = []
+    for cell in nb.cells:
+        for out in cell.get("outputs", []):
+            parts.append(out.get("text", ""))
+            parts.append(out.get("data", {}).get("text/plain", ""))
+    return "\n".join(parts)
+
+
+def _claims(path):
+    """``tests/lesson_prose/NN.txt``: ``prose text => printed text`` claims and ``number : reason`` exemptions.
+
+    A claim says that ``prose text`` is in the lesson's markdown and ``printed text`` in the output of
+    one of its cells (``=> printed text`` may be left out when the two are the same). An exemption says
+    why a number of the prose is not a result a cell could print (a parameter the lesson sets, a
+    tolerance the prompt chooses, the paper's value quoted for comparison).
+    """
+    file = PROSE / f"{path.name[:2]}.txt"
+    claims, exempt = [], {}
+    if file.exists():
+        for line in file.read_text(encoding="utf-8").splitlines():
+            line = line.strip()
+            if not line or line.startswith("#"):
+                continue
+            if "=>" in line:
+                prose, printed = (part.strip() for part in line.split("=>", 1))
+                claims.append((prose, printed))
+            elif " : " in line:
+                number, reason = (part.strip() for part in line.split(" : ", 1))
+                assert reason, f"{file.name}: exemption of {number!r} without a reason"
+                exempt[number] = reason
+            else:
+                claims.append((line, line))
+    return claims, exempt
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
+def test_prose_numbers_are_printed(path):
+    """Each number the prose quotes is printed by a cell of the same run, or says why it is not a result."""
+    nb, _, _ = _run(path)
+    prose, printed = _prose(nb), _printed(nb)
+    claims, exempt = _claims(path)
+    for text, shown in claims:
+        assert text in prose, f"{path.name}: the claim {text!r} is not (or no longer) in the lesson's prose"
+        assert shown in printed, f"{path.name}: the prose says {text!r}, but no cell prints {shown!r}"
+    scanned = prose
+    for pattern in _NOT_PROSE:
+        scanned = pattern.sub("", scanned)
+    for number in _NUMBER.findall(scanned):
+        covered = number in exempt or any(number in text for text, _ in claims)
+        assert covered, (f"{path.name}: the prose states {number!r}; print it from a cell and add a claim "
+                         f"to tests/lesson_prose/{path.name[:2]}.txt, or exempt it there with a reason")

@@ -86,13 +86,47 @@ def require(condition, message: str) -> None:
         raise Hint(message)
 
 
+def _band(relative: float) -> str:
+    """A relative difference as a coarse band: the size of the miss, never the value it misses."""
+    for limit, text in ((1e-3, "less than 0.1 %"), (1e-2, "0.1-1 %"), (1e-1, "1-10 %"), (1.0, "10-100 %")):
+        if relative < limit:
+            return text
+    return "more than 100 %"
+
+
+def _direction(got: np.ndarray, want: np.ndarray, what: str) -> str:
+    """Where ``got`` and ``want`` differ most, in which direction and by roughly how much.
+
+    The hint names the entry (for an array) and says "too large" / "too small" / "of the wrong sign"
+    with a band of the relative difference, so a student learns where to look without being handed
+    the expected value.
+    """
+    difference = np.abs(got - want)
+    index = np.unravel_index(int(np.argmax(difference)), got.shape) if got.ndim else ()
+    g, w = complex(got[index]), complex(want[index])
+    where = f"{what}[{', '.join(map(str, index))}]" if index else what
+    scale = float(np.max(np.abs(want))) or 1.0
+    relative = abs(g - w) / max(abs(w), 1e-3 * scale)
+    if w.imag == 0 and g.imag == 0:
+        if w.real != 0 and np.sign(g.real) != np.sign(w.real):
+            return f"{where} has the wrong sign"
+        side = "too large" if abs(g.real) > abs(w.real) else "too small"
+        return f"{where} is {side} in magnitude by {_band(relative)}"
+    return f"{where} is off by {_band(relative)} (as a complex number)"
+
+
 def close(got, want, what: str, rtol: float = 1e-8, atol: float = 0.0) -> np.ndarray:
-    """``got`` has ``want``'s shape and agrees with it; otherwise a hint naming ``what``."""
+    """``got`` has ``want``'s shape and agrees with it; otherwise a hint naming ``what``.
+
+    ``got`` is converted with ``np.asarray`` to plain numbers first, so an object that claims to be
+    equal to everything is not a number here. The hint says which entry is off, in which direction
+    and by roughly how much (a band such as "1-10 %"), never the value the check computed.
+    """
     want = np.asarray(want)
     try:
         got = np.asarray(got)
         if got.dtype.kind not in "biufc":
-            got = got.astype(float)
+            got = got.astype(complex if want.dtype.kind == "c" else float)
     except (TypeError, ValueError):
         raise Hint(f"{what} should be a number or array of numbers, not {type(got).__name__}") from None
     if got.shape != want.shape:
@@ -100,9 +134,7 @@ def close(got, want, what: str, rtol: float = 1e-8, atol: float = 0.0) -> np.nda
     if not np.all(np.isfinite(got)):
         raise Hint(f"{what} contains inf or nan")
     if not np.allclose(got, want, rtol=rtol, atol=atol):
-        worst = np.max(np.abs(got - want))
-        shown = np.array2string(want, precision=6, threshold=6) if want.size > 1 else f"{want.item():.8g}"
-        raise Hint(f"{what} is off by up to {worst:.3g}; the check computes {shown}")
+        raise Hint(_direction(got, want, what))
     return got
 
 
