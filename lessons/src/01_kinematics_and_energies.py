@@ -111,7 +111,20 @@ print("by hand from Eqs. (1)-(3): 1/2 (1 + mu_d) =", 0.5 * (1 + disk.mass_ratio)
 
 # %%
 kappa, nu, r = 10 / 9, 0.3, rotor.shaft.radius
-print("Eq. (5):", 2 * kappa / ((1 + nu) * r**2), "  model file:", rotor.shaft.kappa_prime)
+from_r = 2 * kappa / ((1 + nu) * r**2)
+print(f"Eq. (5) with the file's r = {r}: kappa' = {from_r:.2f};  model file: kappa' = {rotor.shaft.kappa_prime}")
+
+# %% [markdown]
+# The two differ because the paper gives $\kappa' = 2738$ and the model file keeps that value, while $r$
+# is derived from it by Eq. (5) and stored rounded to four significant digits. Solving Eq. (5) for $r$
+# without rounding recovers the paper's value; the rounding moves $\kappa'$ by a few parts in ten
+# thousand. In the model $\kappa'$ sets the shear stiffness and $r$ only the rotary and polar inertia
+# ($r^2/4$, $r^2/2$ in Eq. (1)), so the rounding is harmless:
+
+# %%
+r_exact = np.sqrt(2 * kappa / ((1 + nu) * rotor.shaft.kappa_prime))
+print(f"r from Eq. (5) and kappa' = 2738: {r_exact:.7f}, rounded to 4 digits: {r_exact:.4g}")
+print(f"kappa' from the rounded r is off by {abs(from_r / rotor.shaft.kappa_prime - 1):.2%}")
 
 # %%
 # pure bending without shear: alpha = x - 1/2 and v = (x - 1/2)^2 / 2, so v' = alpha and alpha' = 1
@@ -121,6 +134,17 @@ print("V = 1/2 q^T K_shaft q =", 0.5 * q @ system.K_shaft @ q, "  by hand from E
 # %% [markdown]
 # **Try changing** the bending field to $\alpha = (x - 1/2)^2$, $v = (x-1/2)^3/3$ (still no shear) and
 # predict $V$ first: $\frac12\int_0^1 4(x-\frac12)^2 dx = 1/6$.
+
+# %% [markdown]
+# **Why?** A slender shaft has a large $\kappa'$. Why does that make the shear term of Eq. (4) force
+# $v' \approx \alpha$, and what does the model become in the limit $\kappa' \to \infty$?
+
+# %% [markdown] tags=["written-answer"]
+# The shear term costs $\frac12\kappa'\int (v' - \alpha)^2 dx$: with $\kappa'$ in the thousands any shear
+# strain stores far more energy than bending with the same rotations, so the motions of low energy (the
+# low modes) keep $v' - \alpha$ and $w' + \beta$ small. As $\kappa' \to \infty$ the shear strain must vanish,
+# the rotations become the slopes ($\alpha = v'$, $\beta = -w'$), and the Timoshenko model reduces to an
+# Euler-Bernoulli beam with rotary inertia (a Rayleigh beam).
 
 # %% [markdown]
 # ## 4. Bearing virtual work — Eq. (6)

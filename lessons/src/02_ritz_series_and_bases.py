@@ -82,7 +82,7 @@ print("N = 30: max |G - I| =", np.abs(gram - np.eye(30)).max())
 # difference stays of order 1: near $x = 1$ two numbers of size $e^{\beta}$ cancel, and with a relative
 # rounding error of $10^{-16}$ the result carries an absolute error of about $10^{-16} e^{\beta}$. With
 # $\beta_k \approx (k + \tfrac12)\pi$ that error reaches about $10^{-2}$ at $k = 10$ ($N = 12$) and swamps
-# the function ($|\psi| \le 2$) by $N \approx 14$. ritzedu evaluates an algebraically equal form in which every
+# the function ($|\psi| \le 2$) by $N = 14$. ritzedu evaluates an algebraically equal form in which every
 # term is bounded (see `help(ritzedu.bases.free_free_eb)`). Let us see the textbook form fail:
 
 # %%
@@ -95,14 +95,15 @@ K = 22
 stable = eb.build(K + 2, "displacement").values(x)[:, 2:]     # ritzedu's flexible modes, (401, K)
 roots = free_free_roots(K)
 error = [np.abs(textbook_mode(x, roots[k]) - stable[:, k]).max() for k in range(K)]
-for k in (4, 8, 10, 12, 14, 16):
+for k in (4, 8, 9, 10, 11, 12, 14):
     print(f"N = {k + 2:2d} (beta = {roots[k - 1]:6.2f}): max error of the textbook form {error[k - 1]:.1e}")
 
 fig, ax = plt.subplots(figsize=(6, 3.5))
 ax.semilogy(np.arange(1, K + 1) + 2, error, "o-", label="textbook cosh/sinh form")
 ax.semilogy(np.arange(1, K + 1) + 2, 1e-16 * np.exp(roots), "k--", label=r"$10^{-16} e^{\beta}$")
 ax.axhline(2.0, color="gray", lw=0.8)
-ax.set_xlabel("N (index of the last function)"); ax.set_ylabel("max error on [0, 1]")
+ax.axhline(0.02, color="gray", lw=0.8, ls=":")
+ax.set_xlabel("N (index of the last function)"); ax.set_ylabel("max error on the 401 points of x")
 ax.legend(); ax.grid(alpha=0.3)
 plt.show()
 
@@ -123,6 +124,17 @@ plt.show()
 # %% [markdown]
 # **Try changing** `N` in the plots, or build `"legendre"` with 100 terms and repeat the Gram check with
 # 100 Gauss points. Which family has a built-in limit (`max_terms`), and why might it need one?
+
+# %% [markdown]
+# **Why?** The textbook formula and ritzedu's form are algebraically equal. Why does only one of them fail
+# at large $N$, and why near $x = 1$ rather than near $x = 0$? Answer in two or three sentences.
+
+# %% [markdown] tags=["written-answer"]
+# In the textbook form $\cosh\beta x$ and $s\sinh\beta x$ are each of size about $e^{\beta x}/2$ while
+# their difference is of order 1, so the subtraction cancels almost every digit: the rounding error of
+# about $10^{-16} e^{\beta x}$ is what is left, and it grows with $x$ and with $\beta \approx (k + \frac12)\pi$.
+# Near $x = 0$ the terms are of order 1 and nothing cancels. ritzedu's form rewrites the growing terms as
+# decaying exponentials such as $e^{-\beta(1 - x)}$, so no term is large and nothing has to cancel.
 
 # %% [markdown]
 # ## 5. Exercises
@@ -149,10 +161,12 @@ def flexible_values(n, x):
 print(np.abs(flexible_values(40, np.array([0.0, 1.0]))).round(12).max())
 
 # %% [markdown]
-# **Exercise 2.** Using `textbook_mode` and `free_free_roots`, write `first_failure(tolerance)`: the smallest
-# $N$ (index of the last function, $N = k + 2$) at which the textbook form's value at $x = 1$ is wrong by more
-# than `tolerance`, i.e. $\big||\psi(1)| - 2\big| >$ `tolerance`. What is `first_failure(0.02)` (1 %)? The check
-# tries three tolerances.
+# **Exercise 2.** Using `textbook_mode`, `free_free_roots` and ritzedu's basis `eb`, write
+# `first_failure(tolerance)`: the smallest $N$ (index of the last function, $N = k + 2$) at which the textbook
+# form's largest error on the lesson's grid `x` (the 401 points of the plots) exceeds `tolerance` — the
+# quantity of the table and the figure above. What is `first_failure(0.02)` (the dotted line, 1 % of
+# $|\psi| \le 2$)? The check tries several tolerances; measure on `x`, not at one point: the error at a single
+# point can be zero by luck of rounding.
 
 # %% tags=["exercise-starter"]
 def first_failure(tolerance):
@@ -163,10 +177,12 @@ lesson02.ex2(first_failure)
 
 # %% tags=["exercise-solution"]
 def first_failure(tolerance):
-    r40 = free_free_roots(40)
-    return next(k + 3 for k in range(40) if abs(abs(textbook_mode(1.0, r40[k])) - 2.0) > tolerance)
+    for k, beta in enumerate(free_free_roots(30)):           # N = k + 3 for k = 0, 1, ...
+        psi = eb.build(k + 3, "displacement").values(x)[:, -1]
+        if np.abs(textbook_mode(x, beta) - psi).max() > tolerance:
+            return k + 3
 
-print(first_failure(0.02))
+print("first_failure(0.02) =", first_failure(0.02))
 
 # %% [markdown]
 # **Exercise 3.** Products of two Legendre polynomials of degree $\le 39$ have degree $\le 78$, which an

@@ -220,6 +220,18 @@ def count_zero(A):
 print(count_zero(system.K_shaft), count_zero(system.K(0.0)))
 
 # %% [markdown]
+# **Why?** Why does `K_shaft` have exactly four zero eigenvalues, and why does adding the bearings remove all
+# of them? Answer in two or three sentences.
+
+# %% [markdown] tags=["written-answer"]
+# A zero eigenvalue of the shaft stiffness is a motion with no strain energy: by Eq. (4) it needs
+# $\alpha' = 0$ and $v' = \alpha$ (and likewise $\beta' = 0$, $w' = -\beta$), so $\alpha$ is constant and $v$
+# linear, a rigid translation plus a rigid rotation in each plane: two per plane, four in all, and both lie
+# in the span of any basis that contains 1 and $x$. The bearings add $\sum_b k\,\psi(x_b)\psi(x_b)^T$:
+# two bearings at different stations resist both the translation and the rotation in each plane, so no
+# rigid motion is left free and $K(0)$ is positive definite.
+
+# %% [markdown]
 # ## References
 # * Zirkelback & Ginsberg (2002), Section 3, Eqs. 8–22.
 # * theory: [matrices](../docs/theory/matrices.md) (block layout, row = equation, column = coordinate); `help(ritzedu.assembly.integrands)`

@@ -182,6 +182,17 @@ def max_real_part(rotor, speed):
 print(max_real_part(rotor, 20.0), max_real_part(undamped(rotor), 20.0))
 
 # %% [markdown]
+# **Why?** $G = \Omega G_1$ couples the two planes and changes every whirl frequency with speed. Why can it
+# not give an eigenvalue a real part (neither damp nor excite a mode) when $C = 0$ and $K$ is symmetric?
+
+# %% [markdown] tags=["written-answer"]
+# The gyroscopic force $-G\dot q$ does no work: $\dot q^T G \dot q = 0$ because $G$ is skew-symmetric, so the
+# energy $\frac12\dot q^T M\dot q + \frac12 q^T K q$ is conserved. A mode $q = \hat q e^{\lambda t}$ with
+# $\mathrm{Re}\,\lambda \ne 0$ would make that energy grow or decay exponentially, so every eigenvalue is
+# imaginary. (With cross-coupled bearings $K$ is not symmetric, its skew part does work, and a real part
+# appears without any damping: lesson 06.)
+
+# %% [markdown]
 # ## References
 # * Zirkelback & Ginsberg (2002), Section 4, Eqs. 23–29.
 # * theory: [state_space](../docs/theory/state_space.md); `help(ritzedu.analysis.eigen)` for the normalisation ritzedu uses.

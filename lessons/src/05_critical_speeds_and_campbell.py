@@ -33,10 +33,22 @@ diagram
 # %% [markdown]
 # ## 2. The critical speed map — Fig. 3
 
+# %% [markdown]
+# The first two critical speeds lie close together near $\Omega = 4$: at the scale of the whole map their
+# circles overlap, so the right panel enlarges that corner. Each circle carries its number in the table
+# below.
+
 # %%
-fig, ax = plt.subplots(figsize=(7, 5))
-diagram.plot(ax=ax)          # forward branches red, backward blue, the 1X line dashed
-ax.set_title("Fig. 3: critical speed map of Lee's overhung rotor (Ritz, N = 10)")
+fig, (ax, zoom) = plt.subplots(1, 2, figsize=(11, 4.8), gridspec_kw={"width_ratios": [3, 2]})
+diagram.plot(ax=ax)          # forward branches red, backward blue, mixed grey, the 1X line dashed
+diagram.plot(ax=zoom)
+zoom.set_xlim(3.8, 4.4); zoom.set_ylim(3.8, 4.4); zoom.get_legend().remove()
+zoom.set_title(r"enlarged near $\Omega = 4$", fontsize="medium")
+for number, c in enumerate(diagram.critical_speeds(), 1):
+    target = zoom if c.speed < 10 else ax
+    target.annotate(str(number), (c.speed, c.frequency), textcoords="offset points", xytext=(6, -12))
+ax.set_title("Fig. 3: critical speed map of Lee's overhung rotor (Ritz, N = 10)", fontsize="medium")
+fig.tight_layout()
 plt.show()
 
 # %% [markdown]
@@ -62,6 +74,39 @@ assert np.all((speeds[2:] > 25) & (speeds[2:] < 45)), f"four should lie in (25, 
 assert abs(zeta.max() - 0.122) < 0.005, f"largest damping ratio {zeta.max():.4f}, the paper says about 0.122"
 print(f"{len(critical)} critical speeds; whirl {whirl[0]}, {whirl[1]} at {speeds[0]:.4f}, {speeds[1]:.4f};",
       f"{np.sum((speeds > 25) & (speeds < 45))} between 25 and 45; largest damping ratio {zeta.max():.4f}")
+
+# %% [markdown]
+# **A "mixed" branch with a "backward" critical speed.** The grey branch of Fig. 3 is the one that
+# crosses the 1X line at critical speed 4, which the table calls *backward*. Both labels are right: the
+# whirl of a mode is not fixed along its branch. The branch's colour is its whirl at most speeds of the
+# map, the table's label its whirl at the crossing. The whirl ratio (+1 a forward circle, -1 a backward
+# circle, 0 a straight line; lesson 08) along that branch:
+
+# %%
+branch = critical[3].branch
+for speed in (0.0, 10.0, 20.0, 25.0, 30.0, 40.0, 50.0):
+    i = int(np.argmin(np.abs(diagram.speeds - speed)))
+    print(f"Omega = {diagram.speeds[i]:4.1f}: whirl ratio {diagram.whirl_ratios[i, branch]:+.3f}")
+print(f"at critical speed 4 (Omega = {critical[3].speed:.2f}): whirl ratio {critical[3].whirl_ratio:+.3f},",
+      critical[3].whirl)
+
+# %% [markdown]
+# At rest the mode whirls in a straight line (the bearings are stiffer in $Z$ than in $Y$), with speed it
+# opens into a flat forward ellipse, turns back through a line near $\Omega \approx 25$ and is a flat
+# backward ellipse where it meets the 1X line. Near the crossing the gyroscopic coupling mixes it with
+# its neighbour, which is how a branch changes its whirl without ever crossing another.
+
+# %% [markdown]
+# **Why?** Why can a whirl frequency that falls with speed belong to a mode labelled forward at some
+# speeds? Answer in a sentence or two.
+
+# %% [markdown] tags=["written-answer"]
+# The label describes the orbit, the sense in which the shaft's centre turns, not the slope of the
+# branch. With bearings stiffer in $Z$ than in $Y$ every mode is a mix of a forward and a backward circle
+# (lesson 08): at rest the two are equal and the orbit is a line; the gyroscopic coupling $\Omega G_1$
+# shifts the balance as the speed changes, and on this branch it tips from forward to backward while the
+# frequency goes on falling. Only the whirl at the crossing with the 1X line matters for unbalance
+# (lesson 09), which is why the table reports that one.
 
 # %% [markdown]
 # These are the paper's statements in words, and they hold. Whether the numbers themselves are
@@ -118,18 +163,22 @@ def rest_frequencies(k):
 print(rest_frequencies(407.4))
 
 # %% [markdown]
-# **Exercise 2.** The explorer is the package: set its $k_{yy}$ slider to 600 with `explorer.set(kyy=600.0)` and
-# store `explorer.critical.speeds` in `explorer_speeds`. The check reads the slider and recomputes the table.
+# **Exercise 2.** The explorer is the package. Write `speeds_at(kyy)`: move the explorer's $k_{yy}$ slider to
+# `kyy` (`explorer.set(kyy=...)`) and return the critical speeds of its table, `explorer.critical.speeds`. Try
+# `speeds_at(600.0)`. The check calls it with other values and compares with `rz.campbell` for the rotor with
+# that $k_{yy}$ on both bearings and every other slider at its starting value; it puts $k_{yy}$ back afterwards.
 
 # %% tags=["exercise-starter"]
-explorer_speeds = ...  # your code here
+def speeds_at(kyy):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-lesson05.ex2(explorer, explorer_speeds)
+lesson05.ex2(explorer, speeds_at)
 
 # %% tags=["exercise-solution"]
-explorer.set(kyy=600.0)
-explorer_speeds = explorer.critical.speeds
+def speeds_at(kyy):
+    explorer.set(kyy=kyy)
+    return explorer.critical.speeds
 
 # %% [markdown]
 # **Exercise 3.** Write `to_rpm(speed, tau)`: a dimensionless spin speed $\Omega$ is in units of $1/\tau$ rad/s, so

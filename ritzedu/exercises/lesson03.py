@@ -4,7 +4,7 @@ import functools
 
 import numpy as np
 
-from . import call, close, exercise, lesson_rotor, require, second_rotor
+from . import Hint, call, close, exercise, lesson_rotor, require, second_rotor
 
 
 @functools.lru_cache(maxsize=None)
@@ -51,9 +51,17 @@ def ex3(count_zero):
     """Zero eigenvalues of K_shaft (4), K(0) (0) and matrices the check builds with a known count."""
     system = _system("lesson")
     cases = [(system.K_shaft, 4, "K_shaft"), (system.K(0.0), 0, "K(0)"),
+             (_system("second").K_shaft, 4, "K_shaft of a second rotor"),
              (_with_zeros(12, 3, 1), 3, "a 12 x 12 matrix with 3 zero eigenvalues"),
              (_with_zeros(9, 1, 2), 1, "a 9 x 9 matrix with 1 zero eigenvalue")]
     for A, want, what in cases:
-        got = call(count_zero, A, name="count_zero")
-        require(got == want, f"count_zero({what}) = {got}, expected {want}")
+        got = call(count_zero, A.copy(), name="count_zero")
+        try:
+            count = int(got)
+        except (TypeError, ValueError):
+            raise Hint(f"count_zero({what}) should return an integer, not {type(got).__name__}") from None
+        require(count == got, f"count_zero({what}) should return a whole number")
+        require(count <= want, f"count_zero({what}) counts too many zero eigenvalues (threshold 1e-8 times the "
+                               "largest magnitude, not an absolute one)")
+        require(count >= want, f"count_zero({what}) counts too few zero eigenvalues (compare magnitudes |lambda|)")
     return "four rigid-body motions for the free shaft (two per plane); the bearings hold all of them."
