@@ -75,3 +75,22 @@ def test_a_gap_in_the_order_column_stops_the_build(lessons_copy):
     _edit_readme(lessons_copy, "| 3 | [13 ", "| 4 | [13 ")
     with pytest.raises(ValueError, match="Order column must read 1, 2, 3"):
         rz_lessons.syllabus_order(lessons_copy)
+
+
+_NEXT = re.compile(r"Next:\s*\[lesson (\d\d)\]\((\d\d_[a-z0-9_]+)\.ipynb\)")
+
+
+def test_each_lesson_links_the_next_one_in_the_syllabus_order():
+    """The notebooks' own "Next:" links (last cell of each source) follow the syllabus, not the file numbers."""
+    order = rz_lessons.syllabus_order(LESSONS)
+    for stem, successor in zip(order, order[1:] + [None]):
+        source = (LESSONS / "src" / f"{stem}.py").read_text(encoding="utf-8")
+        last_cell = source.rsplit("# %%", 1)[1]
+        links = _NEXT.findall(source)
+        if successor is None:
+            assert not links, f"{stem} is the syllabus's last lesson but links a next one: {links}"
+            continue
+        assert links, f"{stem}: its last cell should say 'Next: [lesson {successor[:2]}]({successor}.ipynb)'"
+        assert all(link == (successor[:2], successor) for link in links), \
+            f"{stem} links the next lesson {links}; the syllabus's next is {successor}"
+        assert _NEXT.search(last_cell), f"{stem}: the 'Next:' link should be in the lesson's last cell"

@@ -314,3 +314,4 @@ legendre_10 = explorer.study["legendre"].speeds["legendre"][-1]
 # * B. Szabó, I. Babuška, *Finite Element Analysis* (Wiley, 1991): the p-version and why breakpoints
 #   belong where the solution is not smooth.
 # * theory: [ritz_series](../docs/theory/ritz_series.md); `help(rz.convergence_study)`; `ritzedu bases` on the command line; lesson 11 (writing a family).
+# * Next: [lesson 08](08_mode_functions_and_whirl.ipynb), mode functions and whirl ellipses.

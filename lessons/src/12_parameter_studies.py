@@ -289,3 +289,4 @@ print(most_influential(crit_sens, 0, {p: 0.05 * abs(v) for p, v in zip(crit_sens
 # * Theory pages: [state_space](../docs/theory/state_space.md) (Eqs. 24-28), [stability](../docs/theory/stability.md).
 # * `help(rz.sensitivity)`, `help(rz.critical_speed_sensitivity)`, `help(rz.study)`,
 #   `help(ritzedu.model.edit)`; `ritzedu study --help`.
+# * Next: [lesson 10](10_writing_a_bearing_plugin.ipynb), writing a bearing plugin.

@@ -261,3 +261,4 @@ print(f"{first_critical_hz(RIG):.2f} Hz")
 # * Zirkelback & Ginsberg (2002), Section 2 (the scaling) and Eq. (5).
 # * theory: [scaling](../docs/theory/scaling.md); the SI schema in `help(ritzedu.model.io)`.
 # * Lessons 05 (critical speeds), 09 (unbalance response, amplification factors).
+# * Next: [lesson 15](15_a_real_machine.ipynb), a real machine: ROSS's compressor rotor in SI units.

@@ -329,3 +329,4 @@ print(f"{highest_peak_rpm(rz.assemble(rig, 'legendre', 12), rig.disks[0].x, 8.0,
 # * ROSS, Rotordynamic Open Source Software (Petrobras; Apache-2.0): its `compressor_example.toml`, read by
 #   `ritzedu.model.ross`; [validation: ROSS](../docs/validation/ross.md) compares the two programs on it.
 # * Lessons 05 (Campbell diagram), 06 (cross-coupling), 07 (convergence), 09 (unbalance), 14 (SI units).
+# * Next: [lesson 12](12_parameter_studies.ipynb), parameter studies with `ritzedu.studies`.
