@@ -68,7 +68,8 @@ print("(k + 1/2) pi   :", np.round((np.arange(1, 9) + 0.5) * np.pi, 6))
 # (not ritzedu's) and compare it with the identity.
 
 # %%
-nodes, weights = np.polynomial.legendre.leggauss(200)
+points = 200
+nodes, weights = np.polynomial.legendre.leggauss(points)
 xg, wg = 0.5 * (nodes + 1.0), 0.5 * weights          # mapped to [0, 1]
 big = eb.build(30, "displacement")
 B = big.values(xg)

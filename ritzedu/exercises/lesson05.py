@@ -65,7 +65,7 @@ def ex2(explorer, speeds_at):
             close(got, want, f"speeds_at({kyy}){where}", rtol=1e-7)
     finally:
         if start is not None:
-            explorer.set(kyy=start)
+            explorer.set(**{"kyy": start})  # put back what the check moved
     return "the explorer's table is ritzedu.campbell's, for the changed rotor (k_yy put back)."
 
 
