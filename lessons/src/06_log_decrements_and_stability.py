@@ -65,6 +65,8 @@ ax1.set(xlabel=r"spin speed $\Omega$", ylabel=r"log decrement $\delta$ (Eq. 29)"
 ax2.set(xlabel=r"spin speed $\Omega$", ylabel=r"damping ratio $\zeta$", yscale="log")
 ax1.legend(fontsize="small"); ax1.grid(alpha=0.3); ax2.grid(alpha=0.3)
 plt.show()
+print(f"damping ratios at the critical speeds: {', '.join(f'{c.damping_ratio:.3f}' for c in critical)}; "
+      f"largest {max(c.damping_ratio for c in critical):.3f}")
 critical
 
 # %% [markdown]
@@ -98,7 +100,10 @@ for speed in (0.0, 10.0, 20.0):
 onset = rz.stability(cc, max_speed=60.0, count=61, terms=8)
 print(onset)
 print(f"whirl frequency / spin speed at the onset: {onset.frequency / onset.onset_speed:.3f}")
-onset.plot(max_frequency=40.0)
+ax = onset.plot(max_frequency=40.0)
+growth = onset.growth_rates[:, onset.branch]       # the branch that goes unstable
+ax.set_ylim(3 * growth.min(), 2 * growth.max())    # zoom on it: the other branches decay far faster
+ax.set_title("crosscoupled: growth rates near zero (zoomed on the unstable branch)")
 plt.show()
 
 def describe(result):
@@ -141,9 +146,18 @@ smap.plot(label=r"cross-coupling $q$ ($k_{yz} = -k_{zy} = q$)")
 plt.show()
 smap
 
+# %%
+c_bearing = rotor.bearings[0].params["cyy"]
+first_forward = next(c for c in critical if c.whirl == "forward")
+print(f"estimate of the threshold: q = c omega = {c_bearing:.4g} x {first_forward.speed:.3g} = "
+      f"{c_bearing * first_forward.speed:.3g}")
+unstable = ~np.isnan(smap.onset_speeds)
+print(f"stable up to speed 50 for q <= {smap.values[~unstable].max():g}; unstable from q = "
+      f"{smap.values[unstable].min():g}")
+
 # %% [markdown]
 # Small $q$ is absorbed by the bearing damping. The threshold is close to the estimate of section 3,
-# $q \approx c\,\omega = 5.093 \times 4.17 \approx 21$ for the first forward mode; above it the rotor goes
+# $q \approx c\,\omega$ for the first forward mode (printed above: about 21); above it the rotor goes
 # unstable at a low speed — as soon as the gyroscopic effect has turned the first modes into forward
 # and backward whirls (at rest the unequal bearing stiffnesses keep the orbits nearly flat) — and the
 # larger $q$, the lower the onset speed. Compare the `crosscoupled` example, whose $q$ grows with speed.
@@ -175,12 +189,30 @@ describe(internal)
 # stiffness, so every mode with $\omega \gtrsim 2/\eta$ (here 40) is **overdamped** — its eigenvalues are
 # real, its "frequency" 0 — and those branches come first in ascending frequency at speed 0. Counted
 # among the oscillating modes it is the lowest one at speed 0 (the frequency printed), and at the onset
-# it whirls forward at a frequency close to the forward critical speed.
-print("forward critical speed of the same rotor:", critical.speeds[1])
+# it whirls forward at a frequency close to the forward critical speed of the same rotor without
+# internal damping:
+
+# %%
+forward = next(c for c in critical if c.whirl == "forward")
+print(f"onset whirl frequency {internal.frequency:.4g}; forward critical speed without internal damping "
+      f"{forward.speed:.4g}")
 
 # %% [markdown]
 # **Try changing** $\eta$ (0.01, 0.1) and the bearing damping: does the onset move? Then make the
 # bearings isotropic ($k_{zz} = k_{yy}$): anisotropic supports are known to *raise* the onset speed.
+#
+# **Why?** Bearing damping stabilises every mode at every speed, yet internal (shaft) damping destabilises
+# forward whirl above the critical speed. What is the difference between the two? Answer in two or three
+# sentences below.
+
+# %% [markdown] tags=["written-answer"]
+# Bearing damping acts on the absolute velocity of the journal, which is fixed in space, so it always
+# removes energy from any whirl. Internal damping acts on the strain rate in the *rotating* shaft, which
+# sees a forward whirl at the relative frequency $\omega - \Omega$: below the critical speed
+# ($\Omega < \omega$) it still opposes the motion, above it ($\Omega > \omega$) the shaft turns faster than
+# the orbit and the damping force points along the motion, feeding energy from the spin into the whirl
+# (the circulatory term $\Omega\,\eta\,K_{\mathrm{circ}}$). Backward whirl is always seen at
+# $\omega + \Omega > 0$ and stays damped.
 
 # %% [markdown]
 # ## 6. Exercises
@@ -207,7 +239,8 @@ print(zeta_from_delta(critical[2].log_decrement), critical[2].damping_ratio)
 # %% [markdown]
 # **Exercise 2.** Write `onset_for(q)`: give both bearings of Lee's rotor the constant cross-coupling $q$
 # ($k_{yz} = q$, $k_{zy} = -q$), run `rz.stability` up to speed 50 with `count=51, terms=8`, and return the onset
-# speed. Compare `onset_for(40.0)` with the stability map of section 4; the check recomputes two values of $q$.
+# speed (`None` when the rotor stays stable up to 50, as `rz.stability` reports it). Compare `onset_for(40.0)` with
+# the stability map of section 4; the check tries other values of $q$, one of them small.
 
 # %% tags=["exercise-starter"]
 def onset_for(q):

@@ -53,11 +53,27 @@ plt.show()
 
 # %% [markdown]
 # A `nan` means that run had no crossing near that column (at small $N$ some modes are missing or far
-# off). From about $N = 8$ the critical speeds change little and the log decrements, which converge more
-# slowly, settle too — the paper's conclusion: "although their convergence rates differ, the two
-# quantities have obviously converged by $N = 10$". But look at the relative change of
-# critical speed 4 between the last two runs: rezoning says how much the answer *moves*, not how far it
-# is from the truth. A better family tells us more.
+# off). How much does each step of $N$ move the answers? The relative change from one run to the next:
+
+# %%
+speeds_n, decs_n = study.speeds["free-free-eb"], study.log_decrements["free-free-eb"]
+for i in range(1, len(study.terms)):
+    moved = np.abs(speeds_n[i] / speeds_n[i - 1] - 1)
+    if np.isnan(moved).any():
+        continue                                             # a critical speed missing at the smaller N
+    order = np.argsort(moved)[::-1]
+    decs = np.max(np.abs(decs_n[i] / decs_n[i - 1] - 1))
+    print(f"N = {study.terms[i - 1]} -> {study.terms[i]}: critical speed {order[0] + 1} moves {100 * moved[order[0]]:.2f} %, "
+          f"the others at most {100 * moved[order[1]]:.2f} %; log decrements up to {100 * decs:.1f} %")
+
+# %% [markdown]
+# From $N = 8$ to $10$ critical speed 4 still moves by 2.05 %, the others by at most 0.62 %; from $10$ to
+# $12$ it moves by 0.89 %, the others at most 0.27 %. The log decrements converge more slowly (up to
+# 11.0 % and then 4.5 % per step). The paper concludes "although their convergence rates
+# differ, the two quantities have obviously converged by $N = 10$" — true for five critical speeds, but
+# critical speed 4 is still moving at $N = 10$, and rezoning says only how much the answer *moves*, not
+# how far it is from the truth. A better family tells us more (section 7 finds critical speed 4 at
+# $N = 10$ 2.7 % high).
 
 # %% [markdown]
 # ## 2. The basis families
@@ -220,7 +236,7 @@ assert np.sum(np.abs(off) > 0.01) == 1 and 0.015 < abs(off[worst]) < 0.035
 # %% [markdown]
 # The numbers explain the paper's sentence. The two references, by different methods, agree with each
 # other to about $10^{-4}$ or better, so they are the converged answer; against them five of the
-# $N = 10$ critical speeds are within 1 % and **one** — critical speed 4, as printed — is 2.5–3 % high.
+# $N = 10$ critical speeds are within 1 % and **one** — critical speed 4, as printed — is 2.7 % high.
 # It is the mode of section 4 above whose shear strain jumps at the bearing $x = 0.5$, which smooth
 # beam modes cannot follow. So the "2.5 %" is the truncation error of the paper's basis at $N = 10$ for
 # that mode, not a difference between the Ritz and finite-element *models*: refined, both give the
@@ -228,6 +244,19 @@ assert np.sum(np.abs(off) > 0.01) == 1 and 0.015 < abs(off[worst]) < 0.035
 #
 # **Try changing** `elements` to 5 and 40: the FE error falls roughly like $h^2$ (the element's shear
 # strain is constant), while the piecewise Ritz family of section 3 converges exponentially in $N$.
+#
+# **Why?** Rezoning (section 1) moves critical speed 4 by less than 1 % from $N = 10$ to $12$, yet at
+# $N = 10$ it is 2.7 % high. Why can the step-to-step change be smaller than the error, and why is it this mode?
+# Answer below.
+
+# %% [markdown] tags=["written-answer"]
+# Rezoning measures the increment between successive $N$, not the distance to the limit: when a sequence
+# converges slowly (algebraically, like $1/N$ here), the remaining error is the sum of all the increments
+# still to come, which can be several times the last one. Critical speed 4 converges slowest because its
+# mode has a kink in the displacement slope at the bearing $x = 0.5$ (the shear force jumps by the bearing
+# force); the smooth free-free beam functions can only round the kink off, so their coefficients decay
+# slowly. A basis that can represent the kink (the piecewise family) or an independent method (FE) is
+# needed to see the true error.
 
 # %% [markdown]
 # ## 8. The convergence explorer
@@ -251,8 +280,8 @@ explorer
 # **Exercise 1.** Write `terms_to_stay(study, name, tolerance)`: the smallest $N$ of `study.terms` from which the
 # largest relative error over the critical speeds (`study.errors(name)`, one row per $N$) is below `tolerance`
 # and *stays* there for every larger $N$ (a critical speed not found, `nan`, counts as not converged);
-`None` if it never does. Apply it to `families` (section 3) for the
-# piecewise family and $10^{-3}$. The check also hands it a study whose errors dip and rise again.
+# `None` if it never does. Apply it to `families` (section 3) for the
+# piecewise family and $10^{-3}$. The check hands it studies of its own, whose errors dip and rise again.
 
 # %% tags=["exercise-starter"]
 def terms_to_stay(study, name, tolerance):
@@ -260,7 +289,7 @@ def terms_to_stay(study, name, tolerance):
 
 # %% tags=["exercise-check"]
 from ritzedu.exercises import lesson07
-lesson07.ex1(terms_to_stay, families)
+lesson07.ex1(terms_to_stay)
 
 # %% tags=["exercise-solution"]
 def terms_to_stay(study, name, tolerance):
@@ -290,20 +319,25 @@ def cantilever_frequency(shaft):
 print(cantilever_frequency(bare.shaft))
 
 # %% [markdown]
-# **Exercise 3.** Use the explorer: show the `legendre` family alone for $N$ from 4 to 10 with
-# `explorer.set(bases=("legendre",), terms=(4, 10))`, then store the critical speeds it finds at $N = 10$
-# (the last row of `explorer.study["legendre"].speeds["legendre"]`) in `legendre_10`. The check reads the
-# explorer's controls and solves $N = 10$ directly.
+# **Exercise 3.** Drive an explorer from code: write `explorer_speeds(explorer, n)`, which shows the `legendre`
+# family alone for $N$ from 4 to `n` with `explorer.set(bases=("legendre",), terms=(4, n))` and returns the
+# critical speeds the explorer then holds at $N = n$ (the last row of
+# `explorer.study["legendre"].speeds["legendre"]`). Try `explorer_speeds(explorer, 10)` on the explorer above.
+# The check builds an explorer of its own, on another rotor, and solves that $N$ directly.
 
 # %% tags=["exercise-starter"]
-legendre_10 = ...  # your code here
+def explorer_speeds(explorer, n):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-lesson07.ex3(explorer, legendre_10)
+lesson07.ex3(explorer_speeds)
 
 # %% tags=["exercise-solution"]
-explorer.set(bases=("legendre",), terms=(4, 10))
-legendre_10 = explorer.study["legendre"].speeds["legendre"][-1]
+def explorer_speeds(explorer, n):
+    explorer.set(bases=("legendre",), terms=(4, n))
+    return explorer.study["legendre"].speeds["legendre"][-1]
+
+explorer_speeds(explorer, 10)
 
 # %% [markdown]
 # ## References

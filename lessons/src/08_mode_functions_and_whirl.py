@@ -93,8 +93,9 @@ print("Figs. 6-8: all three observations hold.")
 # %% [markdown]
 # ## 4. Orbits and a 3D view
 #
-# The orbit of each section over one period (a dot marks $t = 0$), then the whole shaft: orbits at 21
-# stations and the deflected shaft line at eight instants (red: $t = 0$).
+# The orbit of each section over one period (its station $x$ above it; a dot marks $t = 0$ and an arrow the
+# sense of the motion, counter-clockwise from $+Y$ towards $+Z$ being forward), then the whole shaft: orbits at
+# 21 stations and the deflected shaft line at eight instants (red: $t = 0$).
 
 # %%
 shapes[1].plot(kind="orbits", stations=(0.0, 0.25, 0.5, 0.75, 1.0))
@@ -105,6 +106,18 @@ plt.show()
 # %% [markdown]
 # **Try changing** the mode (`shapes[3]`, the mixed one) and the stations of the orbit plot: where does
 # the orbit turn from forward to backward? It passes through a straight line ($b = 0$) on the way.
+#
+# **Why?** Why can one mode whirl forward on part of the shaft and backward on another, while the whole
+# shaft turns at one frequency? Answer below.
+
+# %% [markdown] tags=["written-answer"]
+# Every section moves at the same frequency, but on its own ellipse: the motion is the sum of a forward
+# circle $r_f e^{i\omega t}$ and a backward circle $r_b e^{-i\omega t}$ whose radii vary along the shaft
+# with the mode functions $V(x)$ and $W(x)$. Where $|r_f| > |r_b|$ the section whirls forward ($b > 0$),
+# where $|r_b| > |r_f|$ backward. With unequal bearing stiffnesses ($k_{yy} \ne k_{zz}$) and the disk's
+# gyroscopic moments, $V$ and $W$ are not related by a fixed factor $\pm i$ along the shaft, so the
+# balance between the two circles changes with $x$; where it passes through $|r_f| = |r_b|$ the orbit
+# degenerates to a straight line ($b = 0$) and the sense of whirl reverses.
 
 # %% [markdown]
 # ## 5. The mode and whirl viewer
@@ -128,8 +141,7 @@ viewer
 # %% [markdown]
 # **Exercise 1.** Write `tilt(V, W)`: the tilt $\theta$ (in degrees) of the orbit with complex amplitudes $V$, $W$,
 # computed by hand from $r_f$ and $r_b$ and folded into $(-90°, 90°]$. Try it on critical mode 2 at $x = 0.5$
-# (`shapes[1].fields["v"][50]` and `...["w"][50]`). The check also uses other modes and stations, and ellipses
-# it tilted itself.
+# (`shapes[1].fields["v"][50]` and `...["w"][50]`). The check uses ellipses it tilted itself.
 
 # %% tags=["exercise-starter"]
 def tilt(V, W):
@@ -137,7 +149,7 @@ def tilt(V, W):
 
 # %% tags=["exercise-check"]
 from ritzedu.exercises import lesson08
-lesson08.ex1(tilt, shapes)
+lesson08.ex1(tilt)
 
 # %% tags=["exercise-solution"]
 def tilt(V, W):
@@ -151,14 +163,14 @@ print(tilt(shapes[1].fields["v"][50], shapes[1].fields["w"][50]), shapes[1].thet
 # **Exercise 2.** The orbit is an ellipse: its largest distance from the axis is $a$ and its smallest $|b|$. Write
 # `orbit_radii(shape, x)`: take the orbit at station `x` with `shape.orbit([x], count=721)` (two arrays $y$,
 # $z$, one row per station) and return the largest and smallest radius $\sqrt{y^2+z^2}$. Try critical mode 6
-# at $x = 0.75$ (`shapes[5]`).
+# at $x = 0.75$ (`shapes[5]`). The check uses modes of another rotor.
 
 # %% tags=["exercise-starter"]
 def orbit_radii(shape, x):
     return ...  # your code here
 
 # %% tags=["exercise-check"]
-lesson08.ex2(orbit_radii, shapes)
+lesson08.ex2(orbit_radii)
 
 # %% tags=["exercise-solution"]
 def orbit_radii(shape, x):
@@ -169,19 +181,26 @@ def orbit_radii(shape, x):
 print(orbit_radii(shapes[5], 0.75))
 
 # %% [markdown]
-# **Exercise 3.** With the viewer, show critical mode 3: set the speed to `critical.speeds[2]` and the mode
-# number to `shapes[2].mode + 1` in one call, `viewer.set(speed=..., mode=...)`; store the viewer's whirl label
-# `viewer.shape.whirl` in `whirl_3`. The check reads the viewer's controls and its curve.
+# **Exercise 3.** Drive the viewer from code: write `show_critical(viewer, critical, j)`, which shows critical
+# mode `j` (1-based, as in Table 1) — set the speed to critical speed `j` and the mode number to that
+# critical mode's `mode + 1` (`rz.critical_mode_shapes(critical, which=[j - 1])[0].mode + 1`) in one call,
+# `viewer.set(speed=..., mode=...)` — and returns the viewer's whirl label `viewer.shape.whirl`. Try
+# `show_critical(viewer, critical, 3)`. The check builds a viewer of its own, on another rotor.
 
 # %% tags=["exercise-starter"]
-whirl_3 = ...  # your code here
+def show_critical(viewer, critical, j):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-lesson08.ex3(viewer, whirl_3, critical)
+lesson08.ex3(show_critical)
 
 # %% tags=["exercise-solution"]
-viewer.set(speed=float(critical.speeds[2]), mode=shapes[2].mode + 1)
-whirl_3 = viewer.shape.whirl
+def show_critical(viewer, critical, j):
+    mode = rz.critical_mode_shapes(critical, which=[j - 1])[0].mode
+    viewer.set(speed=float(critical.speeds[j - 1]), mode=mode + 1)
+    return viewer.shape.whirl
+
+show_critical(viewer, critical, 3)
 
 # %% [markdown]
 # ## References

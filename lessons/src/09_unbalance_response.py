@@ -103,18 +103,25 @@ print("relative difference modal vs direct:", np.abs(q_modal - q_direct).max() /
 # speeds where the curve bends, and refines every peak to a relative $10^{-4}$ in magnitude. A fixed
 # grid of 201 speeds steps 0.25 apart — wider than the half-power bandwidth of the first two peaks with
 # 1 % damping (printed below) — so it would miss their height by orders of magnitude.
+#
+# The phase rows show the phase of $v$ against the $y$ component of the force and of $w$ against the
+# $z$ component (a lag is negative), wrapped into $(-180°, 180°]$ — the same convention as the explorer of
+# section 6, so a jump of 360° in either picture is only the wrap, not a change of the motion.
 
 # %%
 nominal = rz.unbalance_response(system, (0.0, 50.0), unbalances=[unbalance])
 light = rz.unbalance_response(system, (0.0, 50.0), unbalances=[unbalance], damping_scale=0.01)
 print(f"adaptive sweep: {len(nominal.speeds)} speeds (nominal), {len(light.speeds)} (1 % damping)")
+bandwidth = [p.speed / p.amplification_factor for p in light.peaks["v"][:2]]
+print(f"half-power bandwidths of the first two peaks with 1 % damping: {bandwidth[0]:.2g} and {bandwidth[1]:.2g}")
 grid = "0:50:51"
 modal_route = rz.unbalance_response(system, grid, unbalances=[unbalance], method="modal")
 direct_grid = rz.unbalance_response(system, grid, unbalances=[unbalance])
 print("largest relative difference, modal vs direct over all speeds:",
       np.abs(modal_route.q - direct_grid.q).max() / np.abs(direct_grid.q).max())
-axes = rz.plotting.plot_unbalance_response([nominal, light], x=1.0, critical=critical)
-axes[0, 0].figure.suptitle("Fig. 9: unbalance response at the disk (x = 1); circles: refined peaks")
+axes = rz.plotting.plot_unbalance_response([nominal, light], x=1.0, critical=critical, unwrap=False)
+axes[0, 0].figure.suptitle("Fig. 9: unbalance response at the disk (x = 1); circles: refined peaks;\n"
+                           "phase against the force component, lag negative, in (-180, 180] deg")
 plt.show()
 light.peaks
 
@@ -128,6 +135,7 @@ def nearest(speed):
     i = int(np.argmin(np.abs(critical.speeds - speed)))
     return i, critical[i]
 
+print(f"damping ratios at the critical speeds (Table 1): {', '.join(f'{c.damping_ratio:.3f}' for c in critical)}")
 for label, response in (("nominal damping", nominal), ("1 % damping", light)):
     print(label)
     for p in response.peaks["v"]:
@@ -176,8 +184,18 @@ for p in nominal_v[:2]:
 
 # %% [markdown]
 # **Try changing** the unbalance position, e.g. `rz.Unbalance(0.5, 0.4775, 1e-3)` (over the second
-# bearing): which resonances disappear? And compare $v$ with $w$: why are they different (hint:
-# $k_{yy} \neq k_{zz}$)?
+# bearing): which resonances disappear?
+#
+# **Why?** Compare $v$ with $w$ in the figure: why do their peaks differ, although the unbalance load has
+# the same magnitude in both directions (hint: $k_{yy} \neq k_{zz}$)? Answer below.
+
+# %% [markdown] tags=["written-answer"]
+# The rotating load is the same in $y$ and $z$, but the supports are not: with $k_{yy} \neq k_{zz}$ the
+# rotor is stiffer in one direction, so its natural modes are not circular whirls but ellipses with
+# different $y$ and $z$ amplitudes, and the two lowest modes split into a backward and a forward
+# critical speed. Near each critical speed the response takes the shape of that mode, so $|v|$ and $|w|$
+# peak to different heights (and the softer direction responds more); with isotropic bearings the orbit
+# would be a circle and $|v| = |w|$.
 
 # %% [markdown]
 # ## 5. Truncating the modal sum
@@ -260,40 +278,48 @@ def disk_amplitude(system, Q0, speed, x):
 print(disk_amplitude(system, Q0, critical.speeds[1], 1.0))
 
 # %% [markdown]
-# **Exercise 2.** Write `smallest_k(tolerance)`: the smallest number of kept modes $k$ among 10, 15, 20, 25, 30, 35
-# for which the modal route's truncation error stays below `tolerance` at every speed of `"0:50:51"`. Try
-# `smallest_k(1e-4)`; the check recomputes it for two tolerances.
+# **Exercise 2.** Write `smallest_k(system, unbalance, tolerance)`: the smallest number of kept modes $k$ among
+# 4, 8, 12, 16, 20 for which the modal route's truncation error
+# (`rz.unbalance_response(system, "0:50:6", unbalances=[unbalance], method="modal", modes=k).truncation_error`)
+# stays below `tolerance` at every speed; `None` if none of them does. Try
+# `smallest_k(system, unbalance, 1e-2)`; the check uses a rotor of its own.
 
 # %% tags=["exercise-starter"]
-def smallest_k(tolerance):
+def smallest_k(system, unbalance, tolerance):
     return ...  # your code here
 
 # %% tags=["exercise-check"]
 lesson09.ex2(smallest_k)
 
 # %% tags=["exercise-solution"]
-def smallest_k(tolerance):
-    for k in (10, 15, 20, 25, 30, 35):
-        r = rz.unbalance_response(system, "0:50:51", unbalances=[unbalance], method="modal", modes=k)
+def smallest_k(system, unbalance, tolerance):
+    for k in (4, 8, 12, 16, 20):
+        r = rz.unbalance_response(system, "0:50:6", unbalances=[unbalance], method="modal", modes=k)
         if r.truncation_error.max() < tolerance:
             return k
+    return None
 
-print(smallest_k(1e-4))
+print(smallest_k(system, unbalance, 1e-2))
 
 # %% [markdown]
-# **Exercise 3.** With the explorer, cut the damping to 1 % and look at the response at the bearing-free span
-# point $x = 0.25$: `explorer.set(damping_scale=0.01, at=0.25)`. Store the peak speeds `explorer.peaks` in
-# `peaks_025`. The check reads the explorer's controls and recomputes the response.
+# **Exercise 3.** Drive the explorer from code: write `peaks_at(explorer, x)`, which cuts the damping to 1 % and
+# shows the response at station `x` in one call, `explorer.set(damping_scale=0.01, at=x)`, and returns the
+# peak speeds the explorer then lists, `explorer.peaks`. Try `peaks_at(explorer, 0.25)` (a point of the
+# bearing-free span). The check builds an explorer of its own, on another rotor, and recomputes the response.
 
 # %% tags=["exercise-starter"]
-peaks_025 = ...  # your code here
+def peaks_at(explorer, x):
+    return ...  # your code here
 
 # %% tags=["exercise-check"]
-lesson09.ex3(explorer, peaks_025)
+lesson09.ex3(peaks_at)
 
 # %% tags=["exercise-solution"]
-explorer.set(damping_scale=0.01, at=0.25)
-peaks_025 = explorer.peaks
+def peaks_at(explorer, x):
+    explorer.set(damping_scale=0.01, at=x)
+    return explorer.peaks
+
+peaks_at(explorer, 0.25)
 
 # %% [markdown]
 # ## References

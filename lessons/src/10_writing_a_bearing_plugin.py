@@ -185,7 +185,18 @@ print(rz.dumps(ours).split("[[bearings]]")[1])
 
 # %% [markdown]
 # **Try changing** the swirl ratio $f$ to 0.3 and 0.45: the onset speed is the forward whirl frequency
-# divided by $f$ — why? (Energy in per cycle $\propto f c\Omega$, energy out $\propto c\,\omega$.)
+# divided by $f$.
+#
+# **Why?** Why is the onset speed the forward whirl frequency divided by $f$, whatever the damping $c$?
+# Answer below (hint: energy in per cycle $\propto f c\Omega$, energy out $\propto c\,\omega$).
+
+# %% [markdown] tags=["written-answer"]
+# On a forward circular whirl of frequency $\omega$ and radius $r$ the swirl bearing's force is
+# $c$ times the journal's velocity relative to the fluid, $(\omega - f\Omega)\,r$. The work it does per
+# cycle is therefore proportional to $c\,(\omega - f\Omega)$: negative (damping) while $f\Omega < \omega$
+# and positive (driving) once $f\Omega > \omega$. The onset is where it changes sign,
+# $\Omega = \omega / f$; $c$ multiplies both the energy fed in and the energy taken out, so it cancels,
+# and the unstable mode whirls at $\omega = f\,\Omega$ at the onset.
 
 # %% [markdown]
 # ## 7. Exercises

@@ -1,4 +1,10 @@
-"""Checks of lesson 10 (writing a bearing plugin): the student's class, analysis and conversion, rerun."""
+"""Checks of lesson 10 (writing a bearing plugin): the student's class, analysis and conversion, rerun.
+
+Feedback only (grading happens elsewhere). Exercise 1 builds new instances of the student's class;
+exercise 2 compares with the same rotor on tabulated bearings (the cross-coupling f c Omega as a straight
+line in speed, exact for a linear table), not with the student's own result object; exercise 3 compares
+with ritzedu's conversion by declared kind.
+"""
 
 import numpy as np
 
@@ -23,20 +29,31 @@ def ex1(spring):
     return "a model only answers: what are K and C at this speed?"
 
 
+def _tabulated(f):
+    """The crosscoupled rotor on tabulated bearings with k_yz = -k_zy = f c Omega (k = 100, c = 1)."""
+    from ritzedu.model import Bearing, load
+
+    cc, top = load("crosscoupled"), 60.0
+    table = {"speeds": [0.0, top], "kyy": [100.0, 100.0], "kzz": [100.0, 100.0], "kyz": [0.0, f * top],
+             "kzy": [0.0, -f * top], "cyy": [1.0, 1.0], "czz": [1.0, 1.0], "outside": "linear"}
+    return cc.replace(bearings=tuple(Bearing(b.x, "tabulated", table) for b in cc.bearings))
+
+
 @exercise(2)
 def ex2(stability_with_swirl):
-    """For two swirl ratios: the bearings carry f, the onset is recomputed, and the whirl ratio is f."""
+    """For two swirl ratios: the onset and its whirl frequency, against tabulated bearings with the same law."""
     from ritzedu.analysis import stability
 
     for f in (0.4, 0.3):
         result = call(stability_with_swirl, f, name="stability_with_swirl")
-        rotor = result.system.rotor
-        require(all(b.model == "swirl" and b.params.get("swirl") == f for b in rotor.bearings),
-                f"stability_with_swirl({f}) should use the 'swirl' model with swirl = {f} on every bearing")
-        again = stability(rotor, max_speed=60.0, count=61, terms=8)
-        require(result.onset_speed is not None, f"no onset found for f = {f} below speed 60")
-        close(result.onset_speed, again.onset_speed, f"the onset speed for f = {f}", rtol=1e-8)
-        close(result.frequency / result.onset_speed, f, f"whirl frequency / onset speed for f = {f}", rtol=1e-5)
+        require(hasattr(result, "onset_speed") and hasattr(result, "frequency"),
+                f"stability_with_swirl({f}) should return what rz.stability returns")
+        want = stability(_tabulated(f), max_speed=60.0, count=61, terms=8)
+        require(result.onset_speed is not None, f"stability_with_swirl({f}) finds no onset below speed 60, but "
+                                                "the rotor does go unstable there (is swirl = f on every bearing?)")
+        close(result.onset_speed, want.onset_speed, f"stability_with_swirl({f}).onset_speed (compared with "
+                                                    "tabulated bearings of the same law)", rtol=1e-7)
+        close(result.frequency, want.frequency, f"stability_with_swirl({f}).frequency", rtol=1e-7)
     return "the unstable mode whirls at f times the spin speed: energy in ~ f c Omega, out ~ c omega."
 
 

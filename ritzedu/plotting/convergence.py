@@ -43,7 +43,8 @@ def plot_convergence(result, ax=None, critical=None, kind=None):
     which = "all critical speeds (largest error)" if critical is None else f"critical speed {critical}"
     if kind == "error":
         ax.set_ylabel(f"relative error, {which}")
-        ax.set_title(f"Rezoning: {result.rotor.name} against {result.reference_label or 'reference'}")
+        label = result.reference_label if result.reference_label not in ("", "given") else "the given reference"
+        ax.set_title(f"Rezoning: {result.rotor.name} against {label}")
     else:
         ax.set_ylabel("critical speed (dimensionless)")
         ax.set_title(f"Rezoning: {result.rotor.name}")

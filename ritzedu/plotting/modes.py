@@ -108,7 +108,8 @@ def plot_mode_orbits(shape, stations=(0.0, 0.25, 0.5, 0.75, 1.0), ax=None, count
 
     Each orbit is drawn to the same size, so that its shape and sense show even where the mode barely
     moves; its semi-major axis a (the mode's scale: largest a on the shaft = 1 for "peak"
-    normalization) is written under it. A dot marks t = 0."""
+    normalization) is written under it, its station x above it. A dot marks t = 0 and an arrow the
+    sense of the motion from there (counter-clockwise, +Y towards +Z: forward whirl)."""
     import matplotlib.pyplot as plt
 
     if ax is None:
@@ -120,10 +121,15 @@ def plot_mode_orbits(shape, stations=(0.0, 0.25, 0.5, 0.75, 1.0), ax=None, count
     for i, x0 in enumerate(stations):
         ax.plot(x0 + scale * y[i] / size[i], scale * z[i] / size[i], color="tab:blue")
         ax.plot(x0 + scale * y[i, 0] / size[i], scale * z[i, 0] / size[i], "ko", ms=3)
+        k = max(1, (y.shape[1] - 1) // 10)               # a tenth of a period later: the sense of whirl
+        ax.annotate("", (x0 + scale * y[i, k] / size[i], scale * z[i, k] / size[i]),
+                    (x0 + scale * y[i, 0] / size[i], scale * z[i, 0] / size[i]),
+                    arrowprops={"arrowstyle": "->", "color": "k", "lw": 1.2})
         ax.annotate(f"a = {size[i]:.2g}", (x0, -1.3 * scale), ha="center", va="top", fontsize="small")
+        ax.annotate(f"x = {x0:g}", (x0, 1.3 * scale), ha="center", va="bottom", fontsize="small")
     ax.set_aspect("equal")
-    ax.set_ylim(-1.9 * scale, 1.2 * scale)
-    ax.set_xlabel("x (orbits drawn to one size, a under each: Y to the right, Z up, dot at t = 0)")
+    ax.set_ylim(-1.9 * scale, 1.9 * scale)
+    ax.set_xlabel("x (orbits drawn to one size, a under each: Y to the right, Z up, dot at t = 0, arrow: sense)")
     ax.set_yticks([])
     ax.set_title(f"Orbits of {_name(shape)}")
     return ax

@@ -64,7 +64,7 @@ class ConvergenceExplorer(Explorer):
             self.reference_label = f"{reference[0]} N={int(reference[1])}"
             self.reference_speeds = ref.columns
         else:  # given critical speeds (numbers or a CriticalSpeeds)
-            self.reference_label = "reference"
+            self.reference_label = "the given speeds"
             self.reference_speeds = np.array([getattr(c, "speed", c) for c in reference], dtype=float)
         self._cache = {}
         self.table = W.HTML()
@@ -149,7 +149,7 @@ class ConvergenceExplorer(Explorer):
                 line.set_visible(not relative)
             self._background = None
         self.heading.set_text(f"colours: {', '.join(self.study)}; markers: critical speed; "
-                              f"reference {self.reference_label}")
+                              f"reference: {self.reference_label}")
         self.table.value = ("<table><caption>at the largest N: largest relative distance from "
                             f"{self.reference_label}</caption><tr><th>family</th><th>N</th>"
                             "<th>max rel. difference</th><th>missing</th></tr>" + "".join(rows) + "</table>")
