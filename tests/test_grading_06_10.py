@@ -392,7 +392,7 @@ def test_09_2_solution_and_another_method_pass():
 def test_09_2_cheats_fail():
     system, unbalance, _ = _lesson_case()
     for cheat in (lambda *a: 12, lambda *a: None, lambda *a: AlwaysEqual(12), lambda *a: FloatSub(12.0),
-                  lambda s, u, t: {1e-2: 8, 1e-4: 16}.get(t, 12)):
+                  lambda s, u, t: {0.1: 8, 6e-5: 16, 1e-5: None}.get(t, 12)):
         fails(lesson09.ex2, cheat)
 
 
@@ -499,3 +499,74 @@ def test_10_3_cheats_fail():
                   lambda *a: table.get(a, lesson),
                   lambda k, c, L, EI, tau: {"k": k * L**3 / EI, "c": c * L**3 / EI}):   # tau forgotten
         fails(lesson10.ex3, cheat)
+
+
+# --- the tolerances of the hidden tests, over random rotors ----------------------------------------
+
+def _random_rotor(rng):
+    """Lee's rotor with the disk, shaft and both bearings drawn at random (anisotropic, cross-coupled, damped)."""
+    from ritzedu.model.edit import with_parameters
+
+    rotor = with_parameters(_lee(), {"disks[0].mass_ratio": rng.uniform(0.1, 0.8), "disks[0].x": rng.uniform(0.6, 1.0),
+                                     "shaft.kappa_prime": rng.uniform(800.0, 4000.0)})
+    for i in range(2):
+        q = rng.uniform(-30.0, 30.0)
+        rotor = rotor.with_bearing(i, kyy=rng.uniform(150.0, 1200.0), kzz=rng.uniform(150.0, 1200.0), kyz=q, kzy=-q,
+                                   cyy=rng.uniform(0.5, 8.0), czz=rng.uniform(0.5, 8.0))
+    return rotor
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_08_2_sampling_bounds_hold_for_the_solution_on_random_rotors(seed):
+    """The 721-point orbit's extremes lie within the bounds lesson08.ex2 derives from the half-step pi/720."""
+    rng = np.random.default_rng(seed)
+    system = rz.assemble(_random_rotor(rng), "free-free-eb", 6)
+    for _ in range(3):
+        shape = rz.mode_shape(system, rng.uniform(0.0, 40.0), int(rng.integers(0, 6)))
+        x = rng.uniform(0.0, 1.0)
+        r_max, r_min = orbit_radii(shape, x)
+        a, b, _ = shape.ellipse_at(np.array([x]))
+        a, b = float(a[0]), abs(float(b[0]))
+        half = np.pi / 720
+        assert a * np.cos(half) * (1 - 1e-9) <= r_max <= a * (1 + 1e-9)
+        assert b * (1 - 1e-9) <= r_min <= np.sqrt(b**2 + (a**2 - b**2) * np.sin(half) ** 2) * (1 + 1e-9)
+
+
+# --- the package plots the lessons rely on -----------------------------------------------------------
+
+def test_orbit_plot_marks_the_sense_of_whirl_and_names_each_station():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    system = rz.assemble(_lee(), "free-free-eb", 6)
+    stations = (0.0, 0.3, 0.7, 1.0)
+    for mode in (0, 1):                                                 # backward and forward at speed 4
+        shape = rz.mode_shape(system, 4.1, mode)
+        ax = rz.plotting.plot_mode_orbits(shape, stations=stations)
+        texts = [t.get_text() for t in ax.texts]
+        assert [t for t in texts if t.startswith("x = ")] == [f"x = {x:g}" for x in stations]
+        arrows = [t for t in ax.texts if t.arrow_patch is not None]
+        assert len(arrows) == len(stations)
+        # each arrow turns the way the section whirls: its cross product with the start point has the sign of b
+        for arrow, x in zip(arrows, stations):
+            (x1, y1), (x0, y0) = arrow.xy, arrow.xyann
+            centre = x
+            turn = (x0 - centre) * y1 - y0 * (x1 - centre)
+            b = shape.ellipse_at(np.array([x]))[1][0]
+            assert np.sign(turn) == np.sign(b)
+        plt.close("all")
+
+
+def test_rezoning_plot_title_names_a_given_reference_plainly():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    study = rz.convergence_study(_lee(), bases=("free-free-eb",), terms=(4, 6), max_speed=50.0, count=11,
+                                 reference=[4.03, 4.17])
+    ax = study.plot(kind="error")
+    assert "against the given reference" in ax.get_title() and "against given" not in ax.get_title()
+    plt.close("all")

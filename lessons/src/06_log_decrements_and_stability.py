@@ -121,7 +121,8 @@ describe(onset)
 
 # %% [markdown]
 # `rz.stability` follows each branch (by mode identity, as in lesson 05) and refines the speed where its
-# real part crosses zero with Brent's method. The onset mode whirls **forward** at half the spin speed.
+# real part crosses zero with Brent's method. (The plot is zoomed on the branch that goes unstable: the
+# other branches decay much faster, and on their scale its crossing would sit flat on the zero line.) The onset mode whirls **forward** at half the spin speed.
 #
 # **What "branch" means.** The report names the unstable mode by its *branch*: the index (from 1) of
 # the tracked eigenvalue branch in the Campbell result the analysis ran on. With $N = 8$ functions per

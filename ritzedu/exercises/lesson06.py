@@ -39,7 +39,8 @@ def ex2(onset_for):
                                  "rz.stability reports no onset (None)")
             continue
         require(got is not None, f"onset_for({q}) is None, but at this q the rotor goes unstable below speed 50")
-        close(got, want, f"onset_for({q}) (compared with rz.stability_map at q = {q})", rtol=1e-6)
+        close(got, want, f"onset_for({q}) (compared with rz.stability_map at q = {q}; the prompt fixes "
+                         "max_speed=50, count=51, terms=8)", rtol=1e-6)
     return "the larger the cross-coupling, the lower the onset speed; small q is absorbed by the damping."
 
 
@@ -62,6 +63,7 @@ def ex3(internal_onset):
         require(got is not None, f"internal_onset({k}) is None: with these bearings the rotor should go "
                                  "unstable below speed 10 (check the damping you removed and eta = 0.01)")
         close(got, _forward_critical(k), f"internal_onset({k}) (compared with the forward critical speed of "
-                                         f"the same rotor without internal damping)", rtol=1e-6)
+                                         "the same rotor without internal damping; the prompt fixes N = 10, "
+                                         "max_speed=10, count=41)", rtol=1e-6)
     return ("the rotating shaft sees the forward whirl at omega - Omega, which changes sign at the "
             "critical speed.")

@@ -54,7 +54,7 @@ def _worst(k):
 def ex2(smallest_k):
     """On a second rotor: the answer is enough (error below the tolerance) and no smaller candidate is."""
     system, unbalance, _ = _case("second", 6)
-    for tolerance in (1e-2, 1e-4):
+    for tolerance in (0.1, 6e-5, 1e-5):   # answers 8, 16 and None on this rotor
         got = call(smallest_k, system, unbalance, tolerance, name="smallest_k", allow_none=True)
         where = f"on the check's rotor, smallest_k(system, unbalance, {tolerance:g})"
         if got is None:
