@@ -37,7 +37,7 @@ def ex2(onset_for):
         want = rz.stability(_coupled(q), max_speed=50.0, count=51, terms=8).onset_speed
         got = call(onset_for, q, what="onset_for")
         if want is None:
-            check(got is None, f"onset_for({q}): the rotor stays stable up to speed 50, so the onset is None")
+            check(got is None, f"onset_for({q}) is not right")
         else:
             check(got is not None, f"onset_for({q}) is None, but the rotor goes unstable below speed 50")
             agree(number(got, f"onset_for({q})"), want, f"onset_for({q})", rtol=1e-6)

@@ -54,7 +54,7 @@ def ex1(terms_to_stay):
             got = call(terms_to_stay, study, name, tolerance, what="terms_to_stay")
             what = f"terms_to_stay on a study of the test's ({name!r}, tolerance {tolerance:g})"
             if want is None:
-                check(got is None, f"{what}: the errors never stay below the tolerance, so the answer is None")
+                check(got is None, f"{what} is not right")
             else:
                 check(got is not None, f"{what} is None, but the errors do stay below the tolerance from some N")
                 check(integer(got, what) == want, f"{what} is not right")

@@ -49,7 +49,7 @@ def ex2(smallest_k):
         want = next((k for k in _CANDIDATES if worst[k] < tolerance), None)
         got = call(smallest_k, system, unbalance, tolerance, what="smallest_k")
         what = f"smallest_k on a rotor of the test's (tolerance {tolerance:.3g})"
-        check(want is not None or got is None, f"{what}: no k of {_CANDIDATES} is enough, so the answer is None")
+        check(want is not None or got is None, f"{what} is not right")
         check(want is None or (got is not None and integer(got, what) == want), f"{what} is not right")
 
 

@@ -35,8 +35,8 @@ def ex2(onset_for):
     for q, want in zip(qs, smap.onset_speeds):
         got = call(onset_for, q, name="onset_for", allow_none=True)   # None: stable up to speed 50
         if np.isnan(want):
-            require(got is None, f"onset_for({q}): at this q the rotor stays stable up to speed 50, so "
-                                 "rz.stability reports no onset (None)")
+            require(got is None, f"onset_for({q}) is off: at this q the rotor stays stable up to speed 50 "
+                                 "(the prompt says what to return then)")
             continue
         require(got is not None, f"onset_for({q}) is None, but at this q the rotor goes unstable below speed 50")
         close(got, want, f"onset_for({q}) (compared with rz.stability_map at q = {q}; the prompt fixes "

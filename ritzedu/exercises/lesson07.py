@@ -39,7 +39,8 @@ def ex1(terms_to_stay):
             got = call(terms_to_stay, study, "made-up", tol, name="terms_to_stay", allow_none=True)
             where = f"on a study the check made up (its errors {label}), terms_to_stay(study, 'made-up', {tol:g})"
             if want is None:
-                require(got is None, f"{where} should be None: the errors never stay below {tol:g}")
+                require(got is None, f"{where} is off: on this study the errors never stay below {tol:g} "
+                                     "(the prompt says what to return then)")
                 continue
             require(got is not None, f"{where} is None, but the errors do stay below {tol:g} from some N")
             got = float(close(got, 0.0, where, atol=1e300))    # converted to a plain number

@@ -58,7 +58,7 @@ def ex2(smallest_k):
         got = call(smallest_k, system, unbalance, tolerance, name="smallest_k", allow_none=True)
         where = f"on the check's rotor, smallest_k(system, unbalance, {tolerance:g})"
         if got is None:
-            require(_worst(CANDIDATES[-1]) >= tolerance, f"{where} is None, but k = {CANDIDATES[-1]} is enough")
+            require(_worst(CANDIDATES[-1]) >= tolerance, f"{where} is None, but one of the k is enough")
             continue
         k = float(close(got, 0.0, where, atol=1e300))      # converted to a plain number
         require(k in CANDIDATES, f"{where} should be one of {CANDIDATES} (or None)")
