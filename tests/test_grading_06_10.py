@@ -168,7 +168,14 @@ def test_06_2_cheats_fail():
 @pytest.mark.slow
 def test_06_3_solution_and_another_method_pass():
     lesson06.ex3(internal_onset)
-    lesson06.ex3(lesson06._forward_critical)                         # the forward critical speed itself
+    from ritzedu.model.edit import with_parameters
+
+    def by_paths(k):                                                  # every field by its path, in one edit
+        rotor = with_parameters(_lee(), {"bearings[*].kyy": k, "bearings[*].kzz": k, "bearings[*].cyy": 0.0,
+                                         "bearings[*].czz": 0.0, "shaft.internal_damping": 0.01})
+        return rz.stability(rotor, max_speed=10.0, count=41).onset_speed
+
+    lesson06.ex3(by_paths)
 
 
 def test_06_3_cheats_fail():

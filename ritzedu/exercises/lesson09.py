@@ -77,12 +77,12 @@ def ex3(peaks_at):
 
     system, unbalance, _ = _case("second", 8)
     explorer = UnbalanceExplorer(system, max_speed=50.0, count=101)
-    x = 0.4
-    got = call(peaks_at, explorer, x, name="peaks_at")
-    values = explorer.values()
-    require(np.isclose(values["damping_scale"], 0.01) and np.isclose(values["at"], x),
-            f"on the check's explorer, peaks_at(explorer, {x}) leaves it at damping scale "
-            f"{values['damping_scale']:.3g} and x = {values['at']:.3g}; use explorer.set(damping_scale=0.01, at=x)")
-    ref = unbalance_response(system, (0.0, 50.0), unbalances=[unbalance], damping_scale=0.01, at=x, coarse=101)
-    close(got, [p.speed for p in ref.peaks["v"]], f"peaks_at(explorer, {x}) on the check's rotor", rtol=1e-8)
+    for x in (0.4, 0.7):
+        got = call(peaks_at, explorer, x, name="peaks_at")
+        values = explorer.values()
+        require(np.isclose(values["damping_scale"], 0.01) and np.isclose(values["at"], x),
+                f"on the check's explorer, peaks_at(explorer, {x}) leaves it at damping scale "
+                f"{values['damping_scale']:.3g} and x = {values['at']:.3g}; use explorer.set(damping_scale=0.01, at=x)")
+        ref = unbalance_response(system, (0.0, 50.0), unbalances=[unbalance], damping_scale=0.01, at=x, coarse=101)
+        close(got, [p.speed for p in ref.peaks["v"]], f"peaks_at(explorer, {x}) on the check's rotor", rtol=1e-8)
     return "the explorer shows rz.unbalance_response at the chosen x."
