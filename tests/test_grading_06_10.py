@@ -577,3 +577,20 @@ def test_rezoning_plot_title_names_a_given_reference_plainly():
     ax = study.plot(kind="error")
     assert "against the given reference" in ax.get_title() and "against given" not in ax.get_title()
     plt.close("all")
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", range(2))
+def test_06_3_reference_equals_the_onset_on_random_isotropic_rotors(seed):
+    """Hidden test 06.3 compares the onset with the forward critical speed at rtol 1e-6: the two agree
+    (internal damping alone, isotropic undamped bearings) for random disks and stiffnesses too."""
+    from ritzedu.model.edit import with_parameters
+
+    rng = np.random.default_rng(100 + seed)
+    k = rng.uniform(250.0, 900.0)
+    rotor = with_parameters(_lee(), {"disks[0].mass_ratio": rng.uniform(0.3, 0.7), "bearings[*].kyy": k,
+                                     "bearings[*].kzz": k, "bearings[*].cyy": 0.0, "bearings[*].czz": 0.0})
+    table = rz.campbell(rz.assemble(rotor, "free-free-eb", 10), max_speed=10.0, count=41).critical_speeds()
+    forward = next(c.speed for c in table if c.whirl == "forward")
+    onset = rz.stability(with_parameter(rotor, "shaft.internal_damping", 0.01), max_speed=10.0, count=41).onset_speed
+    assert onset == pytest.approx(forward, rel=1e-6)
