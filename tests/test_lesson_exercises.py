@@ -84,7 +84,13 @@ PROMPT = {
     ("12", 2): [{"most_influential": const(p)} for p in
                 ("bearings[0].kyy", "bearings[1].kyy", "bearings[1].kzz", "disks[0].mass_ratio")],
     ("13", 1): [{"mass_matrix": lambda psi: __import__("sympy").eye(4 * len(psi))},
-                {"mass_matrix": lambda psi: __import__("sympy").eye(4 * len(psi)) * 1.4775}],
+                {"mass_matrix": lambda psi: __import__("sympy").eye(4 * len(psi)) * 1.4775},
+                # every shaft integral taken as a delta: right for an orthonormal basis only (disk terms kept)
+                {"mass_matrix": lambda psi, sp=__import__("sympy"): (lambda at, x, mu, r, rT: sp.diag(
+                    sp.eye(len(psi)) + mu * at * at.T, r**2 / 4 * sp.eye(len(psi)) + mu * rT**2 * at * at.T,
+                    sp.eye(len(psi)) + mu * at * at.T, r**2 / 4 * sp.eye(len(psi)) + mu * rT**2 * at * at.T))(
+                    sp.Matrix([p.subs(sp.Symbol("x", real=True), sp.Symbol("x_d", real=True)) for p in psi]),
+                    *sp.symbols("x mu_d r r_T", real=True))}],
     ("13", 2): [{"bearing_block": lambda psi, xb, k: __import__("sympy").zeros(len(psi))},
                 {"bearing_block": lambda psi, xb, k: k * __import__("sympy").eye(len(psi))}],
     ("14", 1): [{"to_micrometres": lambda a, rotor: a * 0.8 * 1e6}, {"to_micrometres": const(275.73066218531324)}],

@@ -115,6 +115,7 @@ except AssertionError as err:
 # families use orthogonal (Legendre) polynomials.
 
 # %%
+conditions = {}
 for n in (5, 6, 7):
     for ends in (("free", "free"), ("pinned", "free")):
         b = Monomials().build(n, "displacement", *ends)
@@ -122,9 +123,12 @@ for n in (5, 6, 7):
         F = b.values(0.5 * (xg + 1))
         G = F.T @ (0.5 * wg[:, None] * F)
         d = np.sqrt(np.diag(G))
-        cond = np.linalg.cond(G / np.outer(d, d))
+        cond = conditions[n, ends] = np.linalg.cond(G / np.outer(d, d))
         print(f"N = {n}, {ends[0]:6s}-{ends[1]}: scaled Gram condition {cond:8.2e}",
               "fails" if cond > testing.MAX_GRAM_CONDITION else "passes")
+free = ("free", "free")
+print(f"growth per added function (free-free): {conditions[6, free] / conditions[5, free]:.0f} and "
+      f"{conditions[7, free] / conditions[6, free]:.0f} times; e^3.5 = {np.exp(3.5):.0f}")
 
 # %% [markdown]
 # In a plugin you would run the same checks under pytest:
@@ -218,8 +222,7 @@ lesson11.ex1(largest_n)
 
 # %% tags=["exercise-solution"]
 def scaled_hilbert_condition(n):
-    i = np.arange(1, n + 1)
-    H = 1.0 / (i[:, None] + i[None, :] - 1)
+    H = 1.0 / (np.add.outer(np.arange(n), np.arange(n)) + 1.0)     # H_ij = 1 / (i + j - 1), i, j from 1
     d = np.sqrt(np.diag(H))
     return np.linalg.cond(H / np.outer(d, d))
 
@@ -271,6 +274,9 @@ print(shape_error(Short, 4))
 # basis family (a name or a family object) at $N = 10$ (`rz.campbell(..., max_speed=50, count=26).critical_speeds().speeds`).
 # Compare `speeds_with(Chebyshev)` with `speeds_with("legendre")`. The check runs it on the installed
 # Chebyshev family and on the beam modes.
+#
+# **Why** do Chebyshev and Legendre polynomials give the same critical speeds to round-off, while the
+# free-free beam functions at the same $N$ do not? Answer in two or three sentences below the solution.
 
 # %% tags=["exercise-starter"]
 def speeds_with(family):
@@ -284,6 +290,15 @@ def speeds_with(family):
     return rz.campbell(rz.assemble(rotor, family, 10), max_speed=50.0, count=26).critical_speeds().speeds
 
 print(speeds_with(Chebyshev) / speeds_with("legendre") - 1)
+
+# %% [markdown] tags=["written-answer"]
+# The Ritz method finds the stationary point of the energy over the **space** the functions span, not
+# over the particular functions: any basis of the same space gives the same matrices up to a change of
+# coordinates $q = T\tilde q$ ($M \to T^T M T$, ...), hence the same eigenvalues. Chebyshev $T_k(2x-1)$
+# and Legendre polynomials of degree below $N$ both span all polynomials of degree below $N$, so they
+# agree to round-off. The free-free beam functions span a different $N$-dimensional space (two rigid-body
+# functions and hyperbolic-trigonometric modes), so their approximation error, and their critical
+# speeds, differ.
 
 # %% [markdown]
 # ## References

@@ -27,7 +27,7 @@ system = rz.assemble(rotor, "free-free-eb", 10)
 # %% [markdown]
 # ## 1. The derivative of an eigenvalue — Eqs. (24)-(28) differentiated
 #
-# The state-space form of lesson 04, $S\dot X - R X = F$ (Eq. (24), with $S$ from Eq. (25) and $R$ from Eq. (26)),
+# The state-space form of lesson 04, $S\dot X - R X = F$ (Eq. (24), with $S$ and $R$ from Eq. (25) and $F = [0;\ Q]$ from Eq. (26)),
 # has the eigenproblem $R\,\Phi_j = \lambda_j S\,\Phi_j$ and the left eigenvectors
 # $R^T \Phi^L_j = \lambda_j S^T \Phi^L_j$ (Eq. (27)), normalised so that $\Phi^{L\,T}_j S\,\Phi_n = \delta_{jn}$ (Eq. (28)).
 # Let a parameter $p$ (a bearing stiffness, a disk mass...) change. Differentiate $R\Phi_j = \lambda_j S\Phi_j$:
@@ -161,11 +161,56 @@ mc.plot(kind="histogram", ax=axes[1], columns=["critical_speed_3", "critical_spe
 plt.tight_layout(); plt.show()
 
 # %% [markdown]
-# At $\pm 5\,\%$ the linear estimate and the Monte Carlo spread agree to a few per cent: for small
-# tolerances, **one** sensitivity solve replaces hundreds of samples. The Monte Carlo study remains the
-# check — and the only honest answer when the response is not linear.
+# How close is close? A standard deviation estimated from $n$ samples has a relative standard error of
+# about $1/\sqrt{2(n-1)}$, so the Monte Carlo column itself is uncertain by a few per cent. To tell that
+# sampling error from a real failure of the linear estimate, evaluate the **linear model on the same
+# samples**, $\Omega_c + \sum_p \partial\Omega_c/\partial p\,\Delta p$ for each row: it has the same
+# sampling error as the Monte Carlo column but no nonlinearity.
+
+# %%
+columns = [f"critical_speed_{i + 1}" for i in range(len(k_sens.speeds))]
+shifts = mc.frame[list(nominal)].to_numpy() - np.array(list(nominal.values()))
+same_samples = k_sens.speeds + shifts @ k_sens.derivatives.T       # the linear model, row by row
+n_samples = len(mc.frame)
+print(f"relative standard error of a standard deviation from {n_samples} samples: {100 / np.sqrt(2 * (n_samples - 1)):.1f} %")
+print("                   Monte Carlo      linear, same samples   Monte Carlo")
+print("                   vs first order   vs first order         vs linear, same samples")
+for i, column in enumerate(columns):
+    full, linear = mc.frame[column].std(), same_samples[:, i].std(ddof=1)
+    print(f"{column}   {100 * (full / sigma_linear[i] - 1):+6.1f} %         {100 * (linear / sigma_linear[i] - 1):+6.1f} %"
+          f"                {100 * (full / linear - 1):+6.1f} %")
+mean_shift = mc.frame["critical_speed_4"].mean() - k_sens.speeds[3]
+print(f"critical_speed_4: Monte Carlo mean - nominal = {mean_shift:+.4f} = {mean_shift / sigma_linear[3]:+.2f} first-order standard deviations")
+
+# %% [markdown]
+# For five of the six critical speeds the Monte Carlo standard deviation lies $+2.6\,\%$ to $+7.6\,\%$
+# above the first-order one, within about one and a half standard errors of a 200-sample estimate, and
+# the linear model on the same samples shows the same excess (it agrees with the full model to within
+# 1 %, 3.4 % for critical speed 5): that difference is sampling error, not a flaw of the estimate. For
+# these, **one** sensitivity solve replaces hundreds of samples.
+#
+# Critical speed 4 is the exception: its Monte Carlo spread is 12.2 % above first order and 16.3 % above
+# the linear model on the same samples, and its mean moved from the nominal value by a third of a
+# standard deviation — which no linear function of zero-mean scatter can do. At $\pm 5\,\%$ this strongly
+# damped bending mode is already outside the range where the straight line is enough. The Monte Carlo
+# study remains the check — and the only honest answer when the response is not linear.
 #
 # **Try changing** `0.025` to `0.10`: which standard deviations still agree?
+#
+# **Why** does a nonlinear dependence show up as a shifted mean and a larger spread, while the
+# first-order estimate can only ever give a normal distribution centred on the nominal value? Answer
+# in a few sentences.
+
+# %% [markdown] tags=["written-answer"]
+# To first order $\Omega_c \approx \Omega_{c,0} + \sum_p \partial\Omega_c/\partial p\,\Delta p$ is a linear
+# combination of zero-mean normal variables: normal, centred on $\Omega_{c,0}$, with
+# $\sigma^2 = \sum_p (\partial\Omega_c/\partial p\,\sigma_p)^2$. The second-order terms
+# $\tfrac12\sum_{p,q}\partial^2\Omega_c/\partial p\,\partial q\,\Delta p\,\Delta q$ have a non-zero mean
+# ($\tfrac12\sum_p \partial^2\Omega_c/\partial p^2\,\sigma_p^2$), which shifts the mean, and add a variance of
+# order $\sigma_p^4$ (plus their covariance with the linear part), which widens or narrows the spread and
+# skews the distribution. The first-order formula has no place for either; the Monte Carlo study, which
+# evaluates the full model at every sample, sees both. Comparing with the linear model on the same
+# samples removes the sampling error, so what is left is the curvature.
 
 # %% [markdown]
 # ## 4. Where the linear estimate stops being enough
@@ -238,7 +283,8 @@ plt.tight_layout(); plt.show()
 # **Exercise 1.** Write `linear_sigma(sens, sigmas)`: given a `SpeedSensitivity` (from
 # `rz.critical_speed_sensitivity`) and a dict `{path: standard deviation}` for *its* parameters, return the
 # first-order standard deviations of all its critical speeds (an array, one per critical speed). The check
-# calls it on a new sensitivity (other parameters and tolerances) and compares with a Monte Carlo study.
+# calls it on new sensitivities (other parameters and tolerances) and compares with finite differences of
+# the full model's critical speeds.
 
 # %% tags=["exercise-starter"]
 def linear_sigma(sens, sigmas):

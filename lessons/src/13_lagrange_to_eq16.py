@@ -90,7 +90,8 @@ def generalized_force(coordinate):
         total += Fy * sp.diff(vb, coordinate) + Fz * sp.diff(wb, coordinate)
     return total
 
-T_shaft
+# T_shaft is long: show its terms one per row (their sum is T_shaft), so the display fits the page
+sp.Matrix(sp.Add.make_args(T_shaft))
 
 # %% [markdown]
 # ## 4. Lagrange's equations, and the matrices read off them
@@ -120,7 +121,8 @@ sl = {f: slice(i * N, (i + 1) * N) for i, f in enumerate(FIELDS)}
 G_ab = sp.simplify(CG_sym[sl["alpha"], sl["beta"]])
 G_ba = sp.simplify(CG_sym[sl["beta"], sl["alpha"]])
 print("G_ab + G_ba^T = 0:", sp.simplify(G_ab + G_ba.T) == sp.zeros(N))
-G_ab
+# the entries one per row (j, k, G_ab[j, k]): a 2 x 2 matrix of long entries would overflow the page
+sp.Matrix([[j + 1, k + 1, sp.factor(G_ab[j, k])] for j in range(N) for k in range(N)])
 
 # %% [markdown]
 # and the shaft's shear coupling between $v$ and $\alpha$ (Eq. 20's $K_{v\alpha} = -\kappa' I[\psi'\phi]$),
@@ -224,14 +226,75 @@ for s in (-1, +1):
 # `rz.assemble(rotor, "legendre", 3)` still holds to round-off, it just takes sympy a little longer.
 
 # %% [markdown]
-# ## 7. Exercises
+# ## 7. The general case: a basis that is not orthonormal
+#
+# With the orthonormal Legendre functions every shaft integral $\int_0^1\psi_i\psi_j\,dx$ collapsed to
+# $\delta_{ij}$, which hides the structure of Eqs. (9)–(13). Take instead the plain powers
+# $\psi = \phi = [1, x, x^2]$: the integrals $I[\psi\psi]$, $I[\psi'\psi']$, $I[\psi'\phi]$, $I[\phi\phi]$,
+# $I[\phi'\phi']$ are full matrices ($I[\psi\psi]$ is the Hilbert matrix of lesson 11), and the shaft's
+# stiffness, read off $V$ as in section 4, is built from them block by block (Eq. 20):
+#
+# $$K_{vv} = \kappa' I[\psi'\psi'],\quad K_{v\alpha} = -\kappa' I[\psi'\phi],\quad
+#   K_{\alpha\alpha} = I[\phi'\phi'] + \kappa' I[\phi\phi],\quad K_{ww} = K_{vv},\quad K_{w\beta} = -K_{v\alpha},
+#   \quad K_{\beta\beta} = K_{\alpha\alpha}.$$
+
+# %%
+general = [sp.Integer(1), x, x**2]
+n3 = len(general)
+slopes = [dx(f) for f in general]
+integral = lambda a, b: sp.Matrix(n3, n3, lambda i, j: sp.integrate(a[i] * b[j], (x, 0, 1)))
+I_pp, I_dd, I_dp = integral(general, general), integral(slopes, slopes), integral(slopes, general)
+print("I[psi psi] =", I_pp.tolist(), "(the Hilbert matrix)")
+print("I[psi' psi'] =", I_dd.tolist())
+print("I[psi' phi] =", I_dp.tolist())
+Z = sp.zeros(n3)
+K_general = sp.BlockMatrix([[kp * I_dd, -kp * I_dp, Z, Z], [-kp * I_dp.T, I_dd + kp * I_pp, Z, Z],
+                            [Z, Z, kp * I_dd, kp * I_dp], [Z, Z, kp * I_dp.T, I_dd + kp * I_pp]]).as_explicit()
+
+# %% [markdown]
+# `rz.assemble` has no family of plain powers, but it need not: $[1, x, x^2]$ spans the same space as the
+# first three orthonormal Legendre functions $P_j$, so $\psi = T P$ with $T_{ij} = \int_0^1 \psi_i P_j\,dx$,
+# and every matrix transforms by congruence, $K_\psi = B K_P B^T$ with $B = \mathrm{diag}(T, T, T, T)$. For
+# the shaft alone (bearings set to zero, so that only the integrals of Eqs. 9–13 enter):
+
+# %%
+legendre3 = [sp.sqrt(2 * j + 1) * sp.legendre(j, 2 * x - 1) for j in range(n3)]
+T_map = np.array(integral(general, legendre3).evalf(), dtype=float)
+B = np.kron(np.eye(4), T_map)
+bare = rotor
+for i, b in enumerate(rotor.bearings):
+    bare = bare.with_bearing(i, **{name: 0.0 for name in b.params})
+K_P = rz.assemble(bare, "legendre", n3).K(0.0)
+K_num = np.array(K_general.subs(kp, rotor.shaft.kappa_prime).evalf(), dtype=float)
+print(f"K from the integrals for [1, x, x^2] vs B K_P B^T: largest relative difference "
+      f"{np.abs(K_num - B @ K_P @ B.T).max() / np.abs(K_num).max():.1e}")
+
+# %% [markdown]
+# The two agree to round-off: the integrals of Eqs. (9)–(13) hold for any basis, orthonormal or not.
+# Exercise 1 asks for the mass matrix in the same generality, and its check uses such bases.
+#
+# **Why** do the matrices change with the basis while the natural frequencies of the model do not (as
+# long as the functions span the same space)? And why would one still prefer an orthonormal basis?
+# Answer in a few sentences.
+
+# %% [markdown] tags=["written-answer"]
+# A change of basis within the same space is a change of coordinates $q_P = B^T q_\psi$; it multiplies
+# every matrix of Eq. (16) by the same congruence, $M_\psi = B M_P B^T$ and likewise $C$, $G$, $K$, so
+# $\det(\lambda^2 M + \lambda(C + G) + K)$ only gains the factor $\det(B)^2 \neq 0$ and the eigenvalues are
+# unchanged. An orthonormal basis still matters numerically: its Gram matrix $I[\psi\psi]$ is the
+# identity, while the powers' Hilbert matrix becomes ill-conditioned quickly (lesson 11), so round-off
+# in the eigen-solve grows with $N$ for the powers and not for the orthonormal functions.
+
+# %% [markdown]
+# ## 8. Exercises
 
 # %% [markdown]
 # **Exercise 1.** The derivation above is mechanical, so it can be reused: write `mass_matrix(psi)`,
 # the symbolic mass matrix $M$ from Lagrange's equations for a list `psi` of displacement functions
 # of `x` (use the same list for the rotations), with the symbols `r`, `mu`, `rT`, `xd` of this lesson —
 # for instance by $M_{jk} = \partial^2 T / \partial\dot q_j\,\partial\dot q_k$. The check evaluates it
-# for bases of its own choice and compares with `rz.assemble`.
+# for bases of its own choice, orthonormal and not (such as $[1, x, x^2]$, through the congruence of
+# section 7), and compares with `rz.assemble`.
 
 # %% tags=["exercise-starter"]
 def mass_matrix(psi):

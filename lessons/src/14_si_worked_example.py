@@ -132,7 +132,7 @@ critical
 # %% [markdown]
 # The table's own rpm column is the same conversion. The first two critical speeds — the shaft on
 # its bearings, backward then forward, split by the horizontal/vertical stiffness difference — lie
-# within a few thousand rpm; a rig that runs to, say, 6000 rpm must cross them.
+# at 3671 and 3968 rpm; a rig that runs to, say, 6000 rpm must cross them.
 #
 # The conversion also runs the other way. This model carries its scales, so every speed argument
 # takes a unit: `rz.rpm(6000)`, `rz.rad_per_s(600)`, `rz.hz(100)` or a string such as `"6000rpm"`
@@ -157,7 +157,7 @@ e = U / m_disk                        # m
 print(f"eccentricity e = U / m = {e * 1e6:.2f} um  ->  dimensionless e/L = {e / L:.3e}")
 unbalance = rz.Unbalance.on_disk(rig, 0, eccentricity=e / L)
 top = 1.2 * critical.speeds[1]
-response = rz.unbalance_response(system, (0.0, top), unbalances=[unbalance])
+response = rz.unbalance_response(system, (0.0, top), unbalances=[unbalance], at=rig.disks[0].x)   # peaks at the disk
 rpm = 60 * response.speeds / (2 * np.pi * tau)
 um = {name: response.magnitude(rig.disks[0].x, name) * L * 1e6 for name in ("v", "w")}
 
@@ -171,15 +171,17 @@ ax.set(xlabel="spin speed (rpm)", ylabel="amplitude (micrometres)",
 ax.legend(loc="lower right"); ax.grid(alpha=0.3, which="both")
 plt.show()
 
+print(f"at the disk, x = {rig.disks[0].x:.4g} (X = {rig.disks[0].x * L:.4g} m):")
 for p in response.peaks["v"] + response.peaks["w"]:
     print(f"peak of |{p.field}|: {p.magnitude * L * 1e6:8.1f} um at {60 * p.speed / (2 * np.pi * tau):6.0f} rpm"
-          f" ({p.speed / (2 * np.pi * tau):5.1f} Hz)")
+          f" ({p.speed / (2 * np.pi * tau):5.1f} Hz), {p.magnitude * L / e:5.1f} times e")
 
 # %% [markdown]
 # At low speed the amplitude grows like $\Omega^2$ (the load is $m e\,\Omega^2$); well above the
 # critical speeds it would settle towards the order of $e$ itself (about 8 µm here), the disk turning
-# about its centre of mass. At the critical speeds the amplification factor of lesson 09 multiplies it
-# to tens of micrometres.
+# about its centre of mass. At the critical speeds the amplification of lesson 09 multiplies it to
+# hundreds of micrometres: the tallest peaks at the disk are 275.7 µm horizontally ($|v|$, 34 times $e$,
+# at the first critical speed) and 635.7 µm vertically ($|w|$, 78 times $e$, at the second).
 #
 # ## 5. The dimensionless groups at work: a rig twice the size
 #
@@ -212,14 +214,25 @@ assert same and np.allclose(big_critical.speeds, critical.speeds, rtol=1e-9)
 # **Try changing** the bearing stiffness in the SI file (e.g. `kyy = 2.0e7`): which dimensionless group
 # moves, and which critical speeds follow it? Then halve the shaft diameter: four groups move at once
 # ($\tau$, $\kappa'$, $r$ and $\mu_d$) — which dominates the change in rpm?
+#
+# **Why** does the rig twice the size reach its critical speeds at half the rpm, although its
+# dimensionless model is the same rotor? Say how $\tau$ scales with the size, from its definition.
+
+# %% [markdown] tags=["written-answer"]
+# The dimensionless critical speeds $\Omega$ are the same, and a speed in rad/s is $\Omega/\tau$. With
+# $\tau = \sqrt{\rho A L^4/(E I)}$, $A \propto d^2$ and $I \propto d^4$, scaling every length by 2 gives
+# $\rho A L^4/(EI) \propto d^2 L^4 / d^4 \propto L^2$ (the material unchanged), so $\tau \propto L$ doubles
+# and every critical speed in rad/s, Hz or rpm halves. Physically: the mass grows like $L^3$, the bending
+# stiffness $EI/L^3$ only like $L$, so the natural frequencies $\sqrt{k/m}$ fall like $1/L$.
 
 # %% [markdown]
 # ## 6. Exercises
 
 # %% [markdown]
 # **Exercise 1.** Write `to_micrometres(amplitude, rotor)`: a dimensionless displacement amplitude of
-# `rotor` (scaled by its length) in micrometres. Apply it to the largest `response.magnitude(0.75, "v")`.
-# The check also converts for the rig twice the size.
+# `rotor` (scaled by its length) in micrometres. Apply it to the largest horizontal amplitude at the disk,
+# `response.magnitude(rig.disks[0].x, "v")` (the station of section 4's figure and peaks). The check also
+# converts for the rig twice the size and for other amplitudes.
 
 # %% tags=["exercise-starter"]
 def to_micrometres(amplitude, rotor):
@@ -233,7 +246,7 @@ lesson14.ex1(to_micrometres, rig, big_rig)
 def to_micrometres(amplitude, rotor):
     return amplitude * rotor.scales.length * 1e6
 
-print(to_micrometres(response.magnitude(0.75, "v").max(), rig))
+print(to_micrometres(response.magnitude(rig.disks[0].x, "v").max(), rig))
 
 # %% [markdown]
 # **Exercise 2.** Write `first_critical_hz(toml_text)`: load an SI model file with `rz.loads`, assemble it

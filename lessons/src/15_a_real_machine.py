@@ -113,6 +113,12 @@ for family, terms in runs.items():
     errors[family] = [np.max(np.abs(rz.modal(rz.assemble(machine, family, n), speed=speed).frequencies[:6]
                                     / reference - 1)) for n in terms]
     print(f"{family:20s}", "  ".join(f"N={n}: {e:.1e}" for n, e in zip(terms, errors[family])))
+gains = np.array(errors["rotor-modes"][:-1]) / np.array(errors["rotor-modes"][1:])
+print("rotor-modes: each ten more terms gain a factor of", " and ".join(f"{g:.0f}" for g in gains))
+try:
+    rz.assemble(machine, "piecewise-legendre", 40)
+except rz.errors.BasisError as err:
+    print(err)
 
 fig, ax = plt.subplots(figsize=(6, 4))
 for family, terms in runs.items():
@@ -142,8 +148,8 @@ plt.show()
 # the corrections at the eleven soft seals, ten to a thousand times softer than the bearings, come only
 # after the first eight modes, since a soft support barely changes the low modes (the family's
 # docstring, `help(ritzedu.assembly.rotor_modes)`, has the rule and the table). So $N = 10$ is already
-# a few parts in ten thousand off, and each ten more terms gain a factor of about fifty. On
-# `stepped_rig` it is within about a part in a million at $N = 10$ (exercise 2 shows it).
+# a few parts in ten thousand off, and the next ten terms gain a factor of about sixty, the ten after
+# them about twenty. On `stepped_rig` it does better still at $N = 10$ (exercise 2 measures it).
 #
 # **Try changing** the speed, or add `"timoshenko"` and `"eb-modes"` to `runs`. Then run the same
 # comparison on `rz.load("stepped_rig")` with terms up to 50.
@@ -179,6 +185,7 @@ ax = diagram.plot(max_frequency=25.0, units="rpm")        # max_frequency stays 
 ax.set_title("compressor: Campbell diagram (legendre, N = 40)")
 plt.show()
 print(critical)
+print("critical speeds in Hz:", np.round(critical.speeds_in("Hz"), 1))
 
 # %% [markdown]
 # The flat pair near 160 Hz ($\Omega \approx 10.5$) is the first bending mode of the shaft on its
@@ -279,6 +286,9 @@ plt.show()
 # first four whirl frequencies of `rotor` at `speed` (`rz.modal(...).frequencies[:4]`) with basis
 # `family` and `n` terms, against `piecewise-legendre` with 60 terms. Try it on `rig` with `"legendre"`
 # at $N = 20$; the check also runs it on another stepped rotor, at another speed, with other families.
+#
+# **Why** is `legendre` still far off at $N = 20$ on this rig while `rotor-modes` is close at $N = 10$?
+# Answer in two or three sentences below the solution.
 
 # %% tags=["exercise-starter"]
 def frequency_error(rotor, family, n, speed):
@@ -295,6 +305,14 @@ def frequency_error(rotor, family, n, speed):
 
 print(f"legendre, N = 20: {frequency_error(rig, 'legendre', 20, 20.0):.2e}")
 print(f"rotor-modes, N = 10: {frequency_error(rig, 'rotor-modes', 10, 20.0):.2e}")
+
+# %% [markdown] tags=["written-answer"]
+# At every step of the shaft the bending stiffness $e(x)$ and the shear stiffness $s(x)$ jump while the
+# bending moment $e\,\phi'$ and the shear force stay continuous, so the exact mode has a kink (a jump
+# of $\phi'$ and of $v'$) there. A global smooth basis (Legendre polynomials) can approach a kink only
+# algebraically, so its error falls slowly with $N$. `rotor-modes` is built from the rotor's own modes at
+# rest (from a fine piecewise model) plus static corrections at the stations: its functions already carry
+# every kink, so a handful of them spans the low modes almost exactly.
 
 # %% [markdown]
 # **Exercise 3.** Write `highest_peak_rpm(system, at, low, high)`: run the adaptive unbalance response of

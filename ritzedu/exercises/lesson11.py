@@ -1,27 +1,41 @@
-"""Checks of lesson 11 (writing a basis family): the student's functions on the check's inputs."""
+"""Checks of lesson 11 (writing a basis family): the student's functions on the check's inputs.
+
+Exercise 1 is judged by its defining property (the answer is within the limit and the next N is not),
+with the condition numbers taken another way than the prompt's (the eigenvalues of the scaled Hilbert
+matrix from ``scipy.linalg.hilbert``); exercise 3 against ``find_critical_speeds`` on another grid.
+"""
 
 import numpy as np
 
 from . import call, close, exercise, require
 
 
-def _scaled_hilbert_condition(n):
-    i = np.arange(1, n + 1)
-    H = 1.0 / (i[:, None] + i[None, :] - 1)
-    d = np.sqrt(np.diag(H))
-    return np.linalg.cond(H / np.outer(d, d))
+def _condition(n):
+    """Scaled Hilbert condition number as the ratio of the extreme eigenvalues (symmetric, positive)."""
+    from scipy.linalg import eigvalsh, hilbert
+
+    H = hilbert(n)
+    inverse_root = np.diag(np.diag(H) ** -0.5)
+    eig = eigvalsh(inverse_root @ H @ inverse_root)
+    return eig[-1] / eig[0]
 
 
 @exercise(1)
 def ex1(largest_n):
     """The largest N (2..12) whose scaled Hilbert matrix is conditioned within a limit, for three limits."""
     for limit in (1e8, 1e4, 1e12):
-        want = max(n for n in range(2, 13) if _scaled_hilbert_condition(n) <= limit)
         got = call(largest_n, limit, name="largest_n")
-        require(got == want, f"largest_n({limit:g}) = {got}, but the scaled condition number at N = {want + 1} "
-                             f"is {_scaled_hilbert_condition(want + 1):.3g} and at N = {want} "
-                             f"{_scaled_hilbert_condition(want):.3g}")
-    return f"N = {largest_n(1e8)} within ritzedu's limit 1e8: the contract's independence check agrees."
+        try:
+            n = int(got)
+        except (TypeError, ValueError):
+            n = None
+        require(n is not None and n == got and 2 <= n <= 12,
+                f"largest_n({limit:g}) should be a whole number from 2 to 12, not {got!r}")
+        require(_condition(n) <= limit, f"largest_n({limit:g}) is too large: at that N the scaled condition "
+                                        "number already exceeds the limit")
+        require(n == 12 or _condition(n + 1) > limit,
+                f"largest_n({limit:g}) is too small: the next N is still within the limit")
+    return "the scaled Hilbert matrix loses a factor of about 30 per added power: the contract's limit stops at 6."
 
 
 def _too_short():
@@ -45,30 +59,29 @@ def ex2(shape_error, Short):
 
     for family, name, n in ((Short, "short", 4), (Short, "short", 6), (_too_short(), "too-short", 5)):
         message = call(shape_error, family, n, name="shape_error")
-        require(isinstance(message, str), f"shape_error({name}, {n}) should return the message, a str")
+        require(type(message) is str, f"shape_error({name}, {n}) should return the message, a str")
         require(f"'{name}'" in message and f"expected {n}" in message,
                 f"shape_error({name}, {n}) returned {message!r}: the message of the BasisError, str(err)")
     sound = call(shape_error, type(get_family("legendre")), 5, name="shape_error", allow_none=True)
-    require(sound is None, f"shape_error(legendre, 5) = {sound!r}: a sound family should give None")
+    require(sound is None, f"shape_error(legendre, 5) = {sound!r}: a sound family should give None "
+                           "(None is the right answer when the check passes)")
     return "the error names the family and what was wrong."
 
 
 @exercise(3)
 def ex3(speeds_with):
     """Critical speeds at N = 10 from the student's function: Chebyshev equals Legendre; free-free recomputed."""
-    from ritzedu.analysis import campbell
-    from ritzedu.assembly import assemble
+    from ritzedu.analysis.critical import find_critical_speeds
     from ritzedu.bases import get_family
-    from ritzedu.model import load
 
-    rotor = load("lee2002")
+    from . import lesson_rotor
 
-    def direct(family):
-        return campbell(assemble(rotor, family, 10), max_speed=50.0, count=26).critical_speeds().speeds
+    def found(family):  # another route to the same roots: find_critical_speeds on a finer bracketing grid
+        return find_critical_speeds(lesson_rotor(), max_speed=50.0, count=51, basis=family, terms=10).speeds
 
-    leg = direct("legendre")
+    leg = found("legendre")
     close(call(speeds_with, get_family("chebyshev"), name="speeds_with"), leg,
-          "speeds_with(chebyshev) (against Legendre, N = 10)", rtol=1e-7)
-    close(call(speeds_with, "free-free-eb", name="speeds_with"), direct("free-free-eb"),
-          "speeds_with('free-free-eb')", rtol=1e-9)
+          "speeds_with(chebyshev) (against Legendre; the prompt fixes Lee's rotor and N = 10)", rtol=1e-7)
+    close(call(speeds_with, "free-free-eb", name="speeds_with"), found("free-free-eb"),
+          "speeds_with('free-free-eb') (Lee's rotor, N = 10)", rtol=1e-8)
     return "Chebyshev and Legendre polynomials span the same space; beam modes do not."

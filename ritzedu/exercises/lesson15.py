@@ -68,13 +68,19 @@ def bare_rig():
     return loads(head + tail.split("material = \"bronze\"\n", 1)[1], source="bare check rig")
 
 
-def _agree(got, want, what, rtol):
-    """``got`` is one finite number within ``rtol`` of ``want``; the hint never shows ``want``."""
+def _one_number(got, what):
+    """``got`` converted to one finite float (an object claiming equality is not a number here)."""
     try:
         got = float(np.asarray(got, dtype=float).reshape(()))
     except (TypeError, ValueError):
         raise Hint(f"{what} should be one number, not {type(got).__name__} {np.shape(got)}") from None
     require(np.isfinite(got), f"{what} is not finite")
+    return got
+
+
+def _agree(got, want, what, rtol):
+    """``got`` is one finite number within ``rtol`` of ``want``; the hint never shows ``want``."""
+    got = _one_number(got, what)
     if abs(got - want) > rtol * abs(want):
         raise Hint(f"{what} is too {'large' if got > want else 'small'}")
     return got
@@ -107,46 +113,59 @@ def ex1(shaft_mass_kg, rig):
     return "the integral of m(x), section by section, times the mass scale rho A_ref L = tau^2 E I_ref / L^3."
 
 
-def _frequency_error(rotor, family, n, speed):
-    from ritzedu.analysis import modal
+@functools.lru_cache(maxsize=None)
+def _frequencies(which, family, n, speed):
+    """The first four whirl frequencies of the check's rig ("other") or the lesson's ("stepped_rig")."""
+    from ritzedu.analysis.modal import ModalResult
     from ritzedu.assembly import assemble
+    from ritzedu.model import load
 
-    exact = modal(assemble(rotor, "piecewise-legendre", 60), speed=speed).frequencies[:4]
-    approx = modal(assemble(rotor, family, n), speed=speed).frequencies[:4]
-    return float(np.max(np.abs(approx / exact - 1)))
+    rotor = other_rig() if which == "other" else load(which)
+    return ModalResult(assemble(rotor, family, n), speed).frequencies[:4]
 
 
 @exercise(2)
 def ex2(frequency_error, rig):
     """The student's error on the lesson's rig and on the check's rig, other families, N and speeds."""
-    cases = ((other_rig(), "the check's rig", "free-free-eb", 14, 7.5),
-             (other_rig(), "the check's rig", "piecewise-legendre", 24, 15.0),
-             (other_rig(), "the check's rig", "rotor-modes", 8, 12.0), (rig, "the lesson's rig", "legendre", 20, 20.0))
-    for rotor, what, family, n, speed in cases:
-        want = _frequency_error(rotor, family, n, speed)
+    from ritzedu.model import load
+
+    cases = (("other", "the check's rig", "free-free-eb", 14, 7.5), ("other", "the check's rig", "piecewise-legendre", 24, 15.0),
+             ("other", "the check's rig", "rotor-modes", 8, 12.0), ("stepped_rig", "the lesson's rig", "legendre", 20, 20.0))
+    for which, what, family, n, speed in cases:
+        exact, approx = _frequencies(which, "piecewise-legendre", 60, speed), _frequencies(which, family, n, speed)
+        want = max(abs(a - e) / e for a, e in zip(approx, exact))
+        rotor = other_rig() if which == "other" else load(which)
         got = call(frequency_error, rotor, family, n, speed, name="frequency_error")
-        _agree(got, want, f"frequency_error for {what}, {family!r}, N = {n}, speed {speed}", rtol=1e-6)
+        _agree(got, want, f"frequency_error for {what}, {family!r}, N = {n}, speed {speed} (the prompt fixes "
+               "four frequencies and piecewise-legendre N = 60 as the reference)", rtol=1e-6)
     return "the global families stay algebraically slow across the steps; the piecewise family and rotor-modes do not."
 
 
-def _highest_peak_rpm(system, at, low, high):
+@functools.lru_cache(maxsize=None)
+def _case(k):
+    """(what, system, at, low, high, peaks of |w|) of the check's k-th case (constant bearings)."""
+    from ritzedu.assembly import assemble
     from ritzedu.response import unbalance_response
 
-    response = unbalance_response(system, speeds=(low, high), at=at)
-    top = max(response.peaks["w"], key=lambda p: p.magnitude)
-    return float(system.rotor.scales.rpm(top.speed))
+    what, rotor, family, n, at, low, high = (
+        ("the check's rig", other_rig(), "piecewise-legendre", 24, 0.5, 2.0, 20.0),
+        ("the paper's rotor", lesson_rotor(), "free-free-eb", 10, 1.0, 1.0, 45.0),
+        ("the paper's rotor", lesson_rotor(), "free-free-eb", 10, 0.25, 20.0, 45.0))[k]
+    system = assemble(rotor, family, n)
+    return what, system, at, low, high, tuple(unbalance_response(system, speeds=(low, high), at=at).peaks["w"])
 
 
 @exercise(3)
 def ex3(highest_peak_rpm):
-    """The tallest |w| peak in rpm for systems and stations of the check's choosing (constant bearings)."""
-    from ritzedu.assembly import assemble
-
-    cases = ((assemble(other_rig(), "piecewise-legendre", 24), "the check's rig", 0.5, 2.0, 20.0),
-             (assemble(lesson_rotor(), "free-free-eb", 10), "the paper's rotor", 1.0, 1.0, 45.0),
-             (assemble(lesson_rotor(), "free-free-eb", 10), "the paper's rotor", 0.25, 20.0, 45.0))
-    for system, what, at, low, high in cases:
-        want = _highest_peak_rpm(system, at, low, high)
-        got = call(highest_peak_rpm, system, at, low, high, name="highest_peak_rpm")
-        _agree(got, want, f"highest_peak_rpm for {what} at x = {at} between {low} and {high}", rtol=1e-6)
+    """The answer, back in dimensionless speed, is the refined |w| peak with the largest magnitude."""
+    for k in range(3):
+        what, system, at, low, high, peaks = _case(k)
+        label = f"highest_peak_rpm for {what} at x = {at} between {low} and {high}"
+        got = _one_number(call(highest_peak_rpm, system, at, low, high, name="highest_peak_rpm"), label)
+        speed = got * 2 * np.pi * system.rotor.scales.tau / 60.0          # rpm -> dimensionless
+        hits = [p for p in peaks if abs(p.speed - speed) <= 1e-6 * p.speed]
+        require(hits, f"{label}: that speed is not one of the refined peaks of |w| there (convert with "
+                      "60 / (2 pi tau), and look at the station asked for)")
+        require(hits[0].magnitude >= max(p.magnitude for p in peaks),
+                f"{label}: that is a peak of |w|, but not the tallest one")
     return "the tallest refined peak of |w|, converted with 60 / (2 pi tau)."
