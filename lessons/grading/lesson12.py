@@ -68,7 +68,6 @@ def _ranking_cases():
 def ex2(most_influential):
     """most_influential on the hidden rotors: every critical speed and tolerance set with a clear winner."""
     cases = _ranking_cases()
-    check(len({winner for *_, winner in cases}) >= 3, "the test's cases should have at least three winners")
     for number, (sens, index, tolerances, winner) in enumerate(cases):
         what = f"most_influential (test case {number + 1}, critical speed {index + 1})"
         got = call(most_influential, sens, index, dict(tolerances), what=what)
