@@ -186,13 +186,19 @@ ax.set_title("compressor: Campbell diagram (legendre, N = 40)")
 plt.show()
 print(critical)
 print("critical speeds in Hz:", np.round(critical.speeds_in("Hz"), 1))
+# the branches that are overdamped (zero frequency) at rest and start to whirl below 25 on the plot
+lam, grid = np.asarray(diagram.eigenvalues), np.asarray(diagram.speeds)
+starts = [int(np.argmax(np.abs(lam[:, k].imag) > 1e-6)) for k in range(lam.shape[1])
+          if abs(lam[0, k].imag) < 1e-9 and 1e-6 < lam[:, k].imag.max() < 25.0]
+print(f"{len(starts)} branches start to whirl between {machine.scales.rpm(grid[min(starts) - 1]):.0f} and "
+      f"{machine.scales.rpm(grid[max(starts)]):.0f} rpm (neighbouring speeds of the grid)")
 
 # %% [markdown]
 # The flat pair near 160 Hz ($\Omega \approx 10.5$) is the first bending mode of the shaft on its
 # bearings; it crosses the 1X line near 10 000 rpm, a heavily damped backward and a forward critical speed. Their amplification
 # factors are small: the bearings damp this mode well (API 684 counts a critical speed with an
-# amplification factor below 2.5 as critically damped). The branches that climb steeply from zero near
-# 4 600 rpm belong to modes that are overdamped at low speed (zero frequency) and start to whirl as the
+# amplification factor below 2.5 as critically damped). The four branches that climb steeply from zero
+# between about 4 600 and 5 200 rpm belong to modes that are overdamped at low speed (zero frequency) and start to whirl as the
 # supports change with speed; where they cross the 1X line they are still so heavily damped that the
 # table does not count them as critical speeds. This is the seals' and bearings' speed dependence at
 # work — a Campbell diagram of constant coefficients has no such branches.
