@@ -231,8 +231,8 @@ assert same and np.allclose(big_critical.speeds, critical.speeds, rtol=1e-9)
 # %% [markdown]
 # **Exercise 1.** Write `to_micrometres(amplitude, rotor)`: a dimensionless displacement amplitude of
 # `rotor` (scaled by its length) in micrometres. Apply it to the largest horizontal amplitude at the disk,
-# `response.magnitude(rig.disks[0].x, "v")` (the station of section 4's figure and peaks). The check also
-# converts for the rig twice the size and for other amplitudes.
+# `response.magnitude(rig.disks[0].x, "v")` (the station of section 4's figure and peaks). The check
+# converts other amplitudes for rotors of its own, of other lengths.
 
 # %% tags=["exercise-starter"]
 def to_micrometres(amplitude, rotor):

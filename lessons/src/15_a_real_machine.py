@@ -254,7 +254,7 @@ for p in response.peaks["v"] + response.peaks["w"]:
 # no disks) in kilograms. Integrate the dimensionless mass per length $m(x)$
 # (`rotor.shaft.properties(x).mass`) over $0 \le x \le 1$ — it jumps at the steps, so integrate section by
 # section — and multiply by the mass scale $\rho_\mathrm{ref} A_\mathrm{ref} L = \tau^2 E I_\mathrm{ref}/L^3$
-# (`rotor.scales`). Apply it to `machine`; the check also weighs shafts of its own making.
+# (`rotor.scales`). Apply it to `machine`; the check weighs shafts of its own making.
 
 # %% tags=["exercise-starter"]
 def shaft_mass_kg(rotor):

@@ -105,9 +105,11 @@ def _mass_by_geometry(rotor):
 
 @exercise(1)
 def ex1(shaft_mass_kg, rig):
-    """The shaft's mass of the check's rigs and the lesson's, from the layers' geometry (exact volumes)."""
+    """The shaft's mass of rotors the check loads itself, from the layers' geometry (exact volumes)."""
+    from ritzedu.model import load
+
     for what, rotor in (("the check's stepped rig", other_rig()), ("the check's rig without its sleeve", bare_rig()),
-                        ("the lesson's rig", rig)):
+                        ("the built-in stepped_rig", load("stepped_rig"))):
         _agree(call(shaft_mass_kg, rotor, name="shaft_mass_kg"), _mass_by_geometry(rotor),
                f"shaft_mass_kg for {what}", rtol=1e-6)
     return "the integral of m(x), section by section, times the mass scale rho A_ref L = tau^2 E I_ref / L^3."
