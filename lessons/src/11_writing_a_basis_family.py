@@ -237,8 +237,8 @@ print("N =", n_max, "passes the contract's independence check")
 # **Exercise 2.** A broken family: `Short` builds one function too few (an off-by-one that is easy to make).
 # Write `shape_error(family, n)`: run `testing.check_shapes(family, "displacement", "free", "free", n=n)`, catch
 # the error — a `rz.errors.BasisError`, raised by `BasisFamily.build` before any array is used — and return
-# its message (`str(err)`), or `None` if the check passes. The check calls it on `Short`, on a broken family
-# of its own and on a sound one.
+# its message (`str(err)`), or `None` if the check passes. The check calls it on broken families of its
+# own (too few functions, too many) and on a sound one.
 
 # %% tags=["exercise-starter"]
 class Short(Monomials):

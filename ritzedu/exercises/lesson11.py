@@ -38,29 +38,28 @@ def ex1(largest_n):
     return "the scaled Hilbert matrix loses a factor of about 30 per added power: the contract's limit stops at 6."
 
 
-def _too_short():
+def _broken(name, extra):
+    """A family of the check's making that builds ``extra`` functions more (or fewer) than asked for."""
     from ritzedu.bases import get_family
 
-    base = type(get_family("legendre"))
-
-    class TooShort(base):
-        name = "too-short"
-
+    class Broken(type(get_family("legendre"))):
         def functions(self, n, field, left, right, rotor=None):
-            return super().functions(n - 1, field, left, right, rotor)
+            return super().functions(n + extra, field, left, right, rotor)
 
-    return TooShort
+    Broken.name = name
+    return Broken
 
 
 @exercise(2)
 def ex2(shape_error, Short):
-    """The student's function catches BasisError for two broken families and sizes, and None for a sound one."""
+    """The student's function catches BasisError for broken families of the check's making, None for a sound one."""
     from ritzedu.bases import get_family
 
-    for family, name, n in ((Short, "short", 4), (Short, "short", 6), (_too_short(), "too-short", 5)):
-        message = call(shape_error, family, n, name="shape_error")
-        require(type(message) is str, f"shape_error({name}, {n}) should return the message, a str")
-        require(f"'{name}'" in message and f"expected {n}" in message,
+    for name, extra, n in (("too-short", -1, 4), ("too-short", -1, 6), ("too-long", 1, 5)):
+        message = call(shape_error, _broken(name, extra), n, name="shape_error", allow_none=True)
+        require(type(message) is str, f"shape_error({name}, {n}) should return the error's message, a str (this "
+                                      "family is broken: None is only for a family whose check passes)")
+        require(f"'{name}'" in message and f"returned {n + extra} functions" in message and f"expected {n}" in message,
                 f"shape_error({name}, {n}) returned {message!r}: the message of the BasisError, str(err)")
     sound = call(shape_error, type(get_family("legendre")), 5, name="shape_error", allow_none=True)
     require(sound is None, f"shape_error(legendre, 5) = {sound!r}: a sound family should give None "
