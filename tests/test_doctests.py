@@ -1,14 +1,24 @@
-"""The numpydoc docstrings of the top-level functions: their sections are there and their Examples run.
+"""The numpydoc docstrings of the public API: their sections are there and every Examples section runs.
 
-Each function listed in ``DOCUMENTED`` has a docstring with Parameters (where it takes any), Returns
-and Examples sections, parsed by numpydoc's own parser (what the book renders), and the Examples are
-run with the standard :mod:`doctest` module: the printed output must match what the docstring shows
-(rounded values, so the same on every machine). A function joins the list once its docstring is
-written; the rest of ``ritzedu.__all__``'s functions still have the short form.
+* Every Examples section of the public API (each module the API reference documents, found by
+  :mod:`doctest`'s finder: module, function, class and method docstrings) is run with the standard
+  :mod:`doctest` module: the printed output must match what the docstring shows (rounded values, so
+  the same on every machine). The reference of each shown value is the code itself at the time of
+  writing; what the test guards is that the book's examples run as printed.
+* Each function listed in ``DOCUMENTED`` has a docstring with Parameters (where it takes any), Returns
+  and Examples sections, parsed by numpydoc's own parser (what the book renders).
+* Every public class (``ritzedu.__all__``'s classes and the result classes the reference lists) has
+  Parameters/Attributes entries whose type slot holds a type (a few words) and whose description is
+  in the description slot (the book shows the type slot in italics beside the name); each class of
+  ``DOCUMENTED_CLASSES`` also has Parameters or Attributes, See Also and Examples sections.
 """
 
 import doctest
+import importlib
 import inspect
+import re
+import sys
+from pathlib import Path
 
 import pytest
 
@@ -30,23 +40,97 @@ SECTIONS_ONLY = ["from_ross"]
 
 FLAGS = doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "docs" / "_ext"))
+import rz_api  # noqa: E402  the book's own list of what the API reference documents
 
-def test_documented_names_are_public_functions():
-    missing = [n for n in DOCUMENTED + SECTIONS_ONLY if n not in rz.__all__ or not inspect.isfunction(getattr(rz, n))]
-    assert not missing, f"not top-level functions of ritzedu.__all__: {missing}"
+#: doctests skipped by name: they need a slow optional import (ROSS)
+SKIPPED_EXAMPLES = {"ritzedu.model.ross.from_ross"}
+
+#: modules whose docstrings are in the book: those the API pages walk, and the ones on its own
+EXAMPLE_MODULES = sorted({m.__name__ for m in rz_api._modules()} | {"ritzedu", "ritzedu.exercises"})
 
 
-@pytest.mark.parametrize("name", DOCUMENTED)
-def test_examples_run(name):
-    func = getattr(rz, name)
-    tests = [t for t in doctest.DocTestFinder(recurse=False).find(func, name, globs={}) if t.examples]
-    assert tests, f"{name}: no doctest examples found in its docstring"
+def _public_classes():
+    named = [f"ritzedu.{n}" for n in rz_api.public_names() if inspect.isclass(getattr(rz, n))]
+    found = {}
+    for q in named + rz_api.result_classes():
+        module, _, name = q.rpartition(".")
+        obj = getattr(importlib.import_module(module), name)
+        found.setdefault(f"{obj.__module__}.{obj.__qualname__}", obj)
+    return found
+
+
+PUBLIC_CLASSES = _public_classes()
+
+#: classes whose docstrings have the full numpydoc sections (Parameters or Attributes, See Also, Examples)
+DOCUMENTED_CLASSES = [
+    "ritzedu.analysis.campbell.CampbellResult",
+]
+
+
+def _run(tests, label):
     report = []
     runner = doctest.DocTestRunner(optionflags=FLAGS)
     for test in tests:
         runner.run(test, out=report.append)
     result = runner.summarize(verbose=False)
-    assert result.failed == 0, f"{name}: {result.failed} of {result.attempted} examples failed:\n" + "".join(report)
+    assert result.failed == 0, f"{label}: {result.failed} of {result.attempted} examples failed:\n" + "".join(report)
+
+
+def _examples():
+    found = {}
+    for module in EXAMPLE_MODULES:
+        for test in doctest.DocTestFinder().find(importlib.import_module(module), module, globs={}):
+            if test.examples and test.name not in SKIPPED_EXAMPLES:
+                found.setdefault(test.name, test)  # a name re-exported by a package: run once
+    return found
+
+
+EXAMPLES = _examples()
+
+
+def test_examples_are_found():
+    # the finder sees the function examples (a broken walk would make the test below vacuous)
+    assert {"ritzedu.analysis.modal.modal", "ritzedu.analysis.campbell.CampbellResult"} <= set(EXAMPLES)
+
+
+@pytest.mark.parametrize("name", sorted(EXAMPLES))
+def test_every_example_of_the_api_runs(name):
+    _run([EXAMPLES[name]], name)
+
+
+#: a type slot: a few words of names and literals, shapes in parentheses not counted
+#: (``ndarray of complex, shape (s, b), or None``)
+_TYPE_WORDS = 8
+
+
+@pytest.mark.parametrize("qualname", sorted(PUBLIC_CLASSES))
+def test_class_entries_have_a_type_and_a_description(qualname):
+    doc = numpydoc.ClassDoc(PUBLIC_CLASSES[qualname], config={"show_class_members": False})
+    wrong = [f"{section} {p.name!r}: type {p.type!r}" + ("" if p.desc else ", no description")
+             for section in ("Parameters", "Attributes") for p in doc[section]
+             if not p.desc or len(re.sub(r"\([^)]*\)", "", p.type).split()) > _TYPE_WORDS
+             or re.search(r"[.;]\s|->", p.type)]
+    assert not wrong, (f"{qualname}: an entry's description sits in its type slot (write 'name : type' "
+                       "then the description indented below it): " + "; ".join(wrong))
+
+
+@pytest.mark.parametrize("qualname", DOCUMENTED_CLASSES)
+def test_class_sections(qualname):
+    doc = numpydoc.ClassDoc(PUBLIC_CLASSES[qualname], config={"show_class_members": False})
+    missing = [s for s in ("Summary", "See Also", "Examples") if not doc[s]]
+    if not doc["Parameters"] and not doc["Attributes"]:
+        missing.append("Parameters or Attributes")
+    assert not missing, f"{qualname}: its docstring has no {', '.join(missing)} section"
+
+
+def test_documented_classes_are_public():
+    assert not set(DOCUMENTED_CLASSES) - set(PUBLIC_CLASSES)
+
+
+def test_documented_names_are_public_functions():
+    missing = [n for n in DOCUMENTED + SECTIONS_ONLY if n not in rz.__all__ or not inspect.isfunction(getattr(rz, n))]
+    assert not missing, f"not top-level functions of ritzedu.__all__: {missing}"
 
 
 @pytest.mark.parametrize("name", DOCUMENTED + SECTIONS_ONLY)

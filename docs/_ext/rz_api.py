@@ -4,7 +4,11 @@
 * the result classes: every public class in a ritzedu module that derives from
   ``ritzedu.results.Result`` (and, while not every result class does yet, one with a ``table`` or
   ``plot`` method outside the widgets), documented where it is defined;
-* the plugin-facing modules (registry, testing, errors, bases, bearings, model schema).
+* the modules the lessons and plugin authors use (registry, bearings, bases, errors, results,
+  widgets, plotting, the exercises' checking mechanism, testing, validation, the model schema);
+
+all grouped by task (``GROUPS``: model, assembly, analysis, response, convergence, studies, plugins,
+widgets, plotting, exercises, testing), each name in the group of the module that defines it.
 
 autosummary (``autosummary_generate = True``) then writes one page per entry under api/generated/.
 The page is regenerated on every build (at config-inited, before Sphinx lists the sources) and is not tracked.
@@ -16,9 +20,7 @@ import pkgutil
 import re
 from pathlib import Path
 
-SKIP_MODULES = ("ritzedu.__main__", "ritzedu.cli", "ritzedu.widgets")
-PLUGIN_MODULES = ["ritzedu.registry", "ritzedu.testing", "ritzedu.errors", "ritzedu.results",
-                  "ritzedu.bases", "ritzedu.bearings", "ritzedu.model.schema"]
+SKIP_MODULES = ("ritzedu.__main__", "ritzedu.cli", "ritzedu.widgets", "ritzedu.exercises.lesson")
 
 
 def public_names():
@@ -54,6 +56,65 @@ def result_classes():
     return sorted(found, key=lambda q: (q.rsplit(".", 1)[1], q))
 
 
+#: the task groups of the reference, in reading order: (title, intro, module prefixes of the
+#: top-level names and result classes it takes, modules documented whole on it)
+GROUPS = [
+    ("Model: rotors, units and model files",
+     "Describe a rotor (shaft of sections, disks, bearings, supports, unbalance), convert speeds, "
+     "read and write model files (:doc:`../reference/model_files`).",
+     ("ritzedu.model", "ritzedu.units", "ritzedu.response.forcing"), ["ritzedu.model.schema"]),
+    ("Assembly: bases and the Ritz matrices",
+     "The Ritz series and the matrices M, K, C, G (theory: :doc:`../theory/ritz_series`, "
+     ":doc:`../theory/matrices`).",
+     ("ritzedu.assembly", "ritzedu.bases"), []),
+    ("Analysis: modes, Campbell diagrams, critical speeds, stability",
+     "The state-space eigenproblem and what is read from it (theory: :doc:`../theory/state_space`, "
+     ":doc:`../theory/whirl`, :doc:`../theory/stability`).",
+     ("ritzedu.analysis",), []),
+    ("Response: unbalance and run-up",
+     "Forced response to unbalance, steady and transient (theory: :doc:`../theory/unbalance`).",
+     ("ritzedu.response",), []),
+    ("Convergence",
+     "How fast the series converge, error estimates and the finite-element reference (theory: "
+     ":doc:`../theory/convergence`).",
+     ("ritzedu.convergence", "ritzedu.fem"), []),
+    ("Studies: sensitivities and uncertainty",
+     "Parameter sensitivities of the critical speeds and the onset of instability, and sampled "
+     "studies of uncertain inputs.",
+     ("ritzedu.studies",), []),
+    ("Plugins: registries, bearing models, basis families, errors, results",
+     "The modules a plugin author works with (:doc:`../plugins`).",
+     ("ritzedu.bearings", "ritzedu.registry", "ritzedu.errors", "ritzedu.results"),
+     ["ritzedu.registry", "ritzedu.bearings", "ritzedu.bases", "ritzedu.errors", "ritzedu.results"]),
+    ("Widgets: the lessons' explorers",
+     "Interactive explorers (ipywidgets; live in JupyterLab, a static figure in the book).",
+     ("ritzedu.widgets",), ["ritzedu.widgets"]),
+    ("Plotting",
+     "The matplotlib figures behind every result's ``plot()``.",
+     ("ritzedu.plotting",), ["ritzedu.plotting"]),
+    ("Exercises: the lessons' self-checks",
+     "How a lesson's exercise is checked: :func:`~ritzedu.exercises.exercise`, "
+     ":class:`~ritzedu.exercises.Hint` and :class:`~ritzedu.exercises.Verdict`.",
+     ("ritzedu.exercises",), ["ritzedu.exercises"]),
+    ("Testing and validation",
+     "Contract tests a plugin runs against its basis family or bearing model, and the validation "
+     "cases of the book.",
+     ("ritzedu.testing", "ritzedu.validation"), ["ritzedu.testing", "ritzedu.validation"]),
+]
+
+
+def _group_of(module):
+    """The index of the group whose prefixes take ``module`` (the longest prefix wins)."""
+    best, length = None, -1
+    for i, (_, _, prefixes, _) in enumerate(GROUPS):
+        for prefix in prefixes:
+            if (module == prefix or module.startswith(prefix + ".")) and len(prefix) > length:
+                best, length = i, len(prefix)
+    if best is None:
+        raise ValueError(f"{module} is in no group of docs/_ext/rz_api.py GROUPS; add its prefix")
+    return best
+
+
 def _autosummary(names):
     lines = [".. autosummary::", "   :toctree: generated", "   :nosignatures:", ""]
     lines += [f"   {name}" for name in names]
@@ -68,32 +129,43 @@ def render():
     import ritzedu
 
     top = public_names()
-    functions = [n for n in top if not inspect.isclass(getattr(ritzedu, n))]
-    classes = [n for n in top if inspect.isclass(getattr(ritzedu, n))]
-    documented = {f"{getattr(ritzedu, n).__module__}.{getattr(ritzedu, n).__qualname__}" for n in classes}
-    results = [q for q in result_classes() if q not in documented]
-    modules = [m for m in PLUGIN_MODULES if importlib.util.find_spec(m) is not None]
+    documented = {f"{getattr(ritzedu, n).__module__}.{getattr(ritzedu, n).__qualname__}"
+                  for n in top if inspect.isclass(getattr(ritzedu, n))}
+    entries = [[] for _ in GROUPS]  # (kind, name) per group
+    for n in top:
+        obj = getattr(ritzedu, n)
+        kind = "class" if inspect.isclass(obj) else "function"
+        entries[_group_of(obj.__module__)].append((kind, f"ritzedu.{n}"))
+    for q in result_classes():
+        if q not in documented:
+            entries[_group_of(q.rsplit(".", 1)[0])].append(("result", q))
     parts = [
         ".. This page is generated by docs/_ext/rz_api.py on every build; do not edit.\n",
         _heading("API reference", "="),
         "Everything ``import ritzedu as rz`` offers (``rz.__all__``), every result class, and the "
-        "modules a plugin author works with. Quantities are dimensionless unless a docstring says "
-        "otherwise (theory: :doc:`../theory/scaling`).\n",
-        _heading("Functions", "-"),
-        _autosummary([f"ritzedu.{n}" for n in functions]),
-        _heading("Classes", "-"),
-        _autosummary([f"ritzedu.{n}" for n in classes]),
-        _heading("Result classes", "-"),
-        "Results of the analyses, documented where they are defined. Each has ``table()``, "
-        "``to_dict()`` and ``plot(ax=None)`` (``ritzedu.results.Result``).\n",
-        _autosummary(results),
-        _heading("Modules for plugin authors", "-"),
-        _autosummary(modules),
+        "modules the lessons and plugin authors work with, grouped by task. Quantities are "
+        "dimensionless unless a docstring says otherwise (theory: :doc:`../theory/scaling`). "
+        "Every result class has ``table()``, ``to_dict()`` and ``plot(ax=None)`` "
+        "(:class:`ritzedu.results.Result`).\n",
     ]
+    for (title, intro, _, modules), items in zip(GROUPS, entries):
+        modules = [m for m in modules if importlib.util.find_spec(m) is not None]
+        if not items and not modules:
+            continue
+        parts += [_heading(title, "-"), intro + "\n"]
+        for kind, label in (("function", "Functions"), ("class", "Classes"), ("result", "Result classes")):
+            names = [name for k, name in items if k == kind]
+            if names:
+                parts += [f"**{label}**\n", _autosummary(names)]
+        if modules:
+            parts += ["**Modules**\n", _autosummary(modules)]
     return "\n".join(parts)
 
 
 def write_api_page(app, config=None):
+    # a module page leaves out what has its own page: the top-level names and the result classes
+    context = app.config.autosummary_context
+    context["toplevel"] = sorted(set(context.get("toplevel", [])) | {q.rsplit(".", 1)[1] for q in result_classes()})
     target = Path(app.srcdir) / "api" / "index.rst"
     target.parent.mkdir(exist_ok=True)
     text = render()

@@ -48,17 +48,62 @@ def speed_grid(spec=None, max_speed=50.0, count=201, system=None):
 class CampbellResult(Result, EigenvalueQuantities):
     """Tracked eigenvalue branches over a speed grid.
 
+    Made by :func:`~ritzedu.campbell`: at each speed the state-space eigenproblem (theory:
+    docs/theory/state_space.md, Eq. (7.3)) is solved and the modes are matched to the previous
+    speed's by their eigenvectors, so column k is one branch followed through crossings;
+    frequencies and log decrements as in Eq. (7.6), whirl as in docs/theory/whirl.md, Eq. (8.2).
+    Everything is dimensionless (frequencies and speeds in units of 1/tau); ``table()`` and
+    ``to_dict()`` add Hz, rad/s and rpm when the rotor has scales.
+
+    Parameters
+    ----------
+    system : RitzSystem
+        The assembled model the eigenvalues belong to.
+    speeds : array_like of float, shape (s,)
+        Dimensionless spin speeds Omega, increasing, >= 0.
+    eigenvalues : ndarray of complex, shape (s, b)
+        Eigenvalue of branch k at speed i, Im >= 0.
+    vectors : ndarray of complex, shape (s, 2n, b), or None
+        Right (state) eigenvectors, or None when they are recomputed on demand.
+    whirl_ratios : ndarray of float, shape (s, b)
+        Whirl ratio of each branch at each speed, -1 (backward) to 1 (forward).
+    whirl : ndarray of str, shape (s, b)
+        ``"forward"``, ``"backward"`` or ``"mixed"``.
+    rigid : ndarray of bool, shape (s, b), optional
+        True for rigid-body modes (no strain energy within round-off); default all False.
+
     Attributes
     ----------
-    speeds : (s,) dimensionless spin speeds
-    eigenvalues : (s, b) complex, branch k at speed i (Im >= 0)
-    vectors : (s, 2n, b) complex right eigenvectors (state), only with ``keep_vectors=True``
-        (else None; :meth:`vectors_at` gives one speed's)
-    whirl_ratios : (s, b); whirl : (s, b) labels
-    rigid : (s, b) True for rigid-body modes (no strain energy within round-off)
-    frequencies, log_decrements, damping_ratios : (s, b)
+    speeds, eigenvalues, vectors, whirl_ratios, whirl, rigid : ndarray
+        The arrays above, read-only.
+    frequencies : ndarray of float, shape (s, b)
+        Whirl frequencies Im(lambda), dimensionless (inherited).
+    log_decrements : ndarray of float, shape (s, b)
+        Logarithmic decrements -2 pi Re(lambda)/Im(lambda) (inherited; inf where Im = 0).
+    damping_ratios : ndarray of float, shape (s, b)
+        Damping ratios -Re(lambda)/abs(lambda) (inherited).
 
-    Arrays are read-only.
+    See Also
+    --------
+    ritzedu.campbell : computes it.
+    ritzedu.find_critical_speeds : the crossings with the 1X line from a model.
+    ritzedu.plotting.plot_campbell : what ``plot()`` draws.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> diagram = rz.campbell("lee2002", max_speed=20, count=21, terms=6)
+    >>> diagram.n_branches, diagram.speeds.size
+    (24, 21)
+    >>> diagram.branch_whirl(0)
+    'backward'
+    >>> [f"{c.speed:.3f}" for c in diagram.critical_speeds()][:2]
+    ['4.049', '4.193']
+    >>> print(diagram.table(rows=2))  # inherited from ritzedu.results.Result
+    branch  freq. at first speed  freq. at last speed  Hz at first  Hz at last     whirl
+    ...
+         1               4.06422               3.8947      404.275     387.413  backward
+         2               4.17694              4.34836      415.488      432.54   forward
     """
 
     def __init__(self, system, speeds, eigenvalues, vectors, whirl_ratios, whirl, rigid=None):
@@ -72,11 +117,23 @@ class CampbellResult(Result, EigenvalueQuantities):
 
     @property
     def n_branches(self):
+        """Number of tracked branches b (int)."""
         return self.eigenvalues.shape[1]
 
     def vectors_at(self, i):
         """Right eigenvectors (2n, b) of the branches at speed index ``i`` (kept, or recomputed:
-        the same eigensolve gives the same eigenvalues, each branch takes its own)."""
+        the same eigensolve gives the same eigenvalues, each branch takes its own).
+
+        Parameters
+        ----------
+        i : int
+            Index into ``speeds``, 0 to s - 1.
+
+        Returns
+        -------
+        ndarray of complex, shape (2n, b)
+            Column k is branch k's state eigenvector at ``speeds[i]``.
+        """
         if self.vectors is not None:
             return self.vectors[i]
         lam, vec = eigensolve(self.system, self.speeds[i])
@@ -86,7 +143,23 @@ class CampbellResult(Result, EigenvalueQuantities):
         return vec[:, pick]
 
     def branch_whirl(self, k):
-        """Dominant whirl label of branch k over the speed range (majority of speeds > 0)."""
+        """Dominant whirl label of branch k over the speed range (majority of speeds > 0).
+
+        Parameters
+        ----------
+        k : int
+            0-based branch index, 0 to b - 1.
+
+        Returns
+        -------
+        str
+            ``"forward"``, ``"backward"`` or ``"mixed"``.
+
+        Raises
+        ------
+        UsageError
+            When ``k`` is not a branch index.
+        """
         from .._api import index
 
         k = index(k, self.n_branches, "branch", "branches")
@@ -95,7 +168,24 @@ class CampbellResult(Result, EigenvalueQuantities):
 
     def critical_speeds(self, orders=(1,), branches=None, xtol=1e-10, all_modes=False):
         """Crossings of the branches with the lines Im(lambda) = order * Omega (see
-        :func:`ritzedu.analysis.critical.critical_speeds`: overdamped modes only with ``all_modes``)."""
+        :func:`ritzedu.analysis.critical.critical_speeds`: overdamped modes only with ``all_modes``).
+
+        Parameters
+        ----------
+        orders : sequence of int, default (1,)
+            Orders n of the lines Im(lambda) = n Omega (1: synchronous, 1X), each >= 1.
+        branches : sequence of int, optional
+            0-based branches to search (default all).
+        xtol : float, default 1e-10
+            Tolerance of each crossing in dimensionless speed, > 0.
+        all_modes : bool, default False
+            Also report overdamped modes (damping ratio >= 0.9 at the crossing).
+
+        Returns
+        -------
+        CriticalSpeeds
+            The crossings, by increasing speed (theory: docs/theory/whirl.md).
+        """
         from .critical import critical_speeds
 
         return critical_speeds(self, orders=orders, branches=branches, xtol=xtol, all_modes=all_modes)
@@ -103,7 +193,18 @@ class CampbellResult(Result, EigenvalueQuantities):
     def to_dict(self, branches=None):
         """Strict JSON data: speeds and, per branch, frequency, log_decrement (null where
         infinite: a non-oscillating mode), whirl and rigid_body. When the model has scales, also
-        speeds_rad_s and speeds_rpm, and per branch frequency_rad_s and frequency_hz."""
+        speeds_rad_s and speeds_rpm, and per branch frequency_rad_s and frequency_hz.
+
+        Parameters
+        ----------
+        branches : sequence of int, optional
+            0-based branches to include (default all).
+
+        Returns
+        -------
+        dict
+            JSON-safe data (lists, numbers, str, None).
+        """
         from ..results import jsonable
         from ..units import frequency_fields, speed_fields
 

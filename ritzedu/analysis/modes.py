@@ -126,21 +126,49 @@ def _normalizing_factor(system, q, normalize):
 class ModeShape(Result):
     """One natural mode along the shaft at one spin speed.
 
+    Made by :func:`~ritzedu.mode_shape` (theory: docs/theory/mode_functions.md, the paper's
+    Eq. 30). Dimensionless throughout; arrays are read-only.
+
     Attributes
     ----------
     system : RitzSystem
-    speed : spin speed Omega (dimensionless)
-    eigenvalue : complex lambda (Im >= 0); frequency = Im(lambda)
-    mode : index of the mode in :func:`~ritzedu.analysis.modal` order (ascending frequency)
-    q : (n,) complex generalized coordinates of the normalized mode
-    x : (m,) stations
-    fields : dict ``"v", "alpha", "w", "beta"`` -> (m,) complex mode functions (Eq. 30)
-    a, b, theta : (m,) whirl ellipse along x (theta in radians)
-    whirl_ratio, whirl : dominant whirl of the whole mode (forward/backward/mixed)
-    normalize : ``"peak"`` (max a = 1 on the shaft) or ``"mass"`` (q^H M q = 1)
-    label : a short legend label
+        The assembled model.
+    speed : float
+        Spin speed Omega (dimensionless), >= 0.
+    eigenvalue : complex
+        lambda (Im >= 0); the frequency is Im(lambda).
+    mode : int
+        0-based index of the mode in :func:`~ritzedu.modal` order (ascending frequency).
+    q : ndarray of complex, shape (n,)
+        Generalized coordinates of the normalized mode.
+    x : ndarray of float, shape (m,)
+        Stations along the shaft, x/L in [0, 1].
+    fields : dict of str to ndarray
+        ``"v"``, ``"alpha"``, ``"w"``, ``"beta"`` -> (m,) complex mode functions (Eq. 30).
+    a, b, theta : ndarray of float, shape (m,)
+        Whirl ellipse along x: semi-axes a >= b >= 0 and orientation theta in radians.
+    whirl_ratio : float
+        Dominant whirl ratio of the whole mode, -1 (backward) to 1 (forward).
+    whirl : str
+        ``"forward"``, ``"backward"`` or ``"mixed"``.
+    normalize : str
+        ``"peak"`` (max a = 1 on the shaft) or ``"mass"`` (q^H M q = 1).
+    label : str
+        A short legend label.
 
-    Arrays are read-only.
+    See Also
+    --------
+    ritzedu.mode_shape, ritzedu.mode_shapes, ritzedu.critical_mode_shapes
+    ritzedu.plotting.plot_mode_orbits : what ``plot()`` draws.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> shape = rz.mode_shape("lee2002", 10.0, 0, terms=6)
+    >>> shape.whirl, shape.normalize, shape.x.shape == shape.a.shape
+    ('backward', 'peak', True)
+    >>> f"{shape.a.max():.3f}"
+    '1.000'
     """
 
     def __init__(self, system, speed, eigenvalue, vector, x=None, normalize="peak", mode=None, label=None):

@@ -128,16 +128,43 @@ def _of_onset(name, doc):
 class StabilityResult(Result):
     """Stability of a model over a speed range: onset speed and the mode that goes unstable.
 
+    Made by :func:`~ritzedu.stability` (theory: docs/theory/stability.md). Speeds and growth
+    rates are dimensionless (units of 1/tau).
+
     Attributes
     ----------
-    campbell : the :class:`~ritzedu.analysis.CampbellResult` the branches come from
-    crossings : tuple of :class:`Crossing`, ascending speed
-    onset_speed : lowest speed at which a branch becomes unstable, or None (stable
-        on the whole range); equals the first speed when unstable from the start
-    mode, whirl, eigenvalue, frequency : of the onset mode (None when stable); ``mode`` is its
-        0-based number among the modes at the onset speed in ascending frequency
-    branch : its 0-based Campbell branch
-    growth_rates : (s, b) Re(lambda) of the tracked branches (read-only)
+    campbell : CampbellResult
+        The tracked branches the crossings come from.
+    crossings : tuple of Crossing
+        Every change of sign of a branch's growth rate, by ascending speed.
+    onset_speed : float or None
+        Lowest speed at which a branch becomes unstable, or None (stable on the whole range);
+        equals the first speed when unstable from the start.
+    mode : int or None
+        0-based number of the onset mode among the modes at the onset speed, ascending
+        frequency (None when stable).
+    whirl : str or None
+        The onset mode's whirl, ``"forward"``, ``"backward"`` or ``"mixed"``.
+    eigenvalue : complex or None
+        The onset mode's eigenvalue lambda.
+    frequency : float or None
+        Its whirl frequency Im(lambda).
+    branch : int or None
+        Its 0-based Campbell branch.
+    growth_rates : ndarray of float, shape (s, b)
+        Re(lambda) of the tracked branches (read-only); > 0 is unstable.
+
+    See Also
+    --------
+    ritzedu.stability : computes it.
+    ritzedu.stability_map : the onset speed over a grid of two parameters.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> result = rz.stability("crosscoupled", max_speed=30, count=31, terms=4)
+    >>> f"{result.onset_speed:.3f}", result.whirl, result.mode
+    ('10.262', 'forward', 1)
     """
 
     def __init__(self, campbell_result, crossings, tolerance):
@@ -357,15 +384,31 @@ def _setter(parameter):
 class StabilityMap(Result):
     """Stability over a grid of one parameter's ``values`` (p,) and ``speeds`` (s,).
 
-    Attributes (arrays read-only)
+    Made by :func:`~ritzedu.stability_map` (theory: docs/theory/stability.md); dimensionless;
+    the arrays are read-only.
+
+    Attributes
     ----------
-    parameter : label of the swept parameter
-    values : (p,) parameter values; speeds : (s,) spin speeds
-    max_real : (p, s) largest Re(lambda) over the non-rigid modes (the growth rate)
-    stable : (p, s) True where no mode grows
-    onset_speeds : (p,) onset speed at each value, refined by Brent's method; NaN when
-        stable over the whole range (the first speed when unstable from the start)
-    onset_whirl : (p,) whirl of the mode that goes unstable ("" when none)
+    parameter : str
+        Label of the swept parameter.
+    values : ndarray of float, shape (p,)
+        Parameter values.
+    speeds : ndarray of float, shape (s,)
+        Spin speeds.
+    max_real : ndarray of float, shape (p, s)
+        Largest Re(lambda) over the non-rigid modes (the growth rate).
+    stable : ndarray of bool, shape (p, s)
+        True where no mode grows.
+    onset_speeds : ndarray of float, shape (p,)
+        Onset speed at each value, refined by Brent's method; NaN when stable over the whole
+        range (the first speed when unstable from the start).
+    onset_whirl : ndarray of str, shape (p,)
+        Whirl of the mode that goes unstable (``""`` when none).
+
+    See Also
+    --------
+    ritzedu.stability_map : computes it.
+    ritzedu.plotting.plot_stability_map : what ``plot()`` draws.
     """
 
     def __init__(self, parameter, values, speeds, max_real, stable, onset_speeds, onset_whirl, label):

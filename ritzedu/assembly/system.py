@@ -50,21 +50,48 @@ class RitzSystem(StateSpace):
     Attributes
     ----------
     rotor : Rotor
-    bases : dict field -> Basis, for fields ``"v", "alpha", "w", "beta"``.
-    basis_names : dict field -> registered family name.
-    sizes : dict field -> int
-    slices : dict field -> slice into q
-    M : (n, n) inertia matrix (Eqs. 9, 10, 18), symmetric positive definite.
-    K_shaft : (n, n) shaft stiffness (Eqs. 13, 20 without bearings), symmetric.
-    C_shaft : (n, n) shaft dissipation: external c_e Int psi psi^T plus internal eta K_shaft
+        The model that was assembled.
+    bases : dict of str to Basis
+        The basis of each field ``"v"``, ``"alpha"``, ``"w"``, ``"beta"``.
+    basis_names : dict of str to str
+        Each field's registered family name.
+    sizes : dict of str to int
+        Number of functions of each field.
+    slices : dict of str to slice
+        Each field's slice into the generalized coordinates q.
+    M : ndarray, shape (n, n)
+        Inertia matrix (Eqs. 9, 10, 18), symmetric positive definite.
+    K_shaft : ndarray, shape (n, n)
+        Shaft stiffness (Eqs. 13, 20 without bearings), symmetric.
+    C_shaft : ndarray, shape (n, n)
+        Shaft dissipation: external c_e Int psi psi^T plus internal eta K_shaft
         (zero unless the Shaft has external_damping or internal_damping; see
         :mod:`ritzedu.assembly.dissipation`).
-    G1 : (n, n) gyroscopic matrix per unit speed (Eq. 19), skew-symmetric; G = Omega G1.
-    K_circ1 : (n, n) circulatory stiffness per unit speed from internal damping,
-        skew-symmetric (zero without internal damping); K(Omega) includes Omega K_circ1.
-    nodes, weights : the quadrature rule used, shapes ``(m,)``.
-    bearing_values : per bearing, (psi_y(x_b), psi_z(x_b)), each (n,) over the full q.
-    bearing_models : per bearing, the model object giving its coefficients at a speed.
+    G1 : ndarray, shape (n, n)
+        Gyroscopic matrix per unit speed (Eq. 19), skew-symmetric; G = Omega G1.
+    K_circ1 : ndarray, shape (n, n)
+        Circulatory stiffness per unit speed from internal damping, skew-symmetric (zero
+        without internal damping); K(Omega) includes Omega K_circ1.
+    nodes, weights : ndarray, shape (m,)
+        The quadrature rule used on [0, 1].
+    bearing_values : tuple of tuple of ndarray
+        Per bearing, (psi_y(x_b), psi_z(x_b)), each (n,) over the full q.
+    bearing_models : tuple of BearingModel
+        Per bearing, the model object giving its coefficients at a speed.
+
+    See Also
+    --------
+    ritzedu.assemble : builds it (theory: docs/theory/matrices.md).
+    ritzedu.modal : its eigenproblem at one speed.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> system = rz.assemble(rz.load("lee2002"), terms=4)
+    >>> system.n, system.sizes["v"], system.label
+    (16, 4, 'free-free-eb N=4')
+    >>> bool(abs(system.M - system.M.T).max() == 0), bool(abs(system.G1 + system.G1.T).max() == 0)
+    (True, True)
     """
 
     rotor: object = system_field("shared")

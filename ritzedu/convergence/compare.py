@@ -23,12 +23,20 @@ __all__ = ["ErrorComparison", "compare_with_fem"]
 class ErrorComparison(Result):
     """Errors of Ritz families and of FE meshes against one reference.
 
-    Attributes (arrays read-only)
+    The arrays are read-only.
+
+    Attributes
     ----------
-    model : rotor name
-    reference : (c,) reference critical speeds; reference_label : str
-    ritz : dict family -> ``(dofs (t,), errors (t, c))``
-    fem : ``(dofs (e,), errors (e, c))``
+    model : str
+        The rotor's name.
+    reference : ndarray of float, shape (c,)
+        Reference critical speeds (dimensionless).
+    reference_label : str
+        Where the reference comes from.
+    ritz : dict of str to tuple
+        Family -> ``(dofs (t,), errors (t, c))``, relative errors.
+    fem : tuple of ndarray
+        ``(dofs (e,), errors (e, c))`` of the FE meshes.
     """
 
     def __init__(self, model, reference, reference_label, ritz, fem):

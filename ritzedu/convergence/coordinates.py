@@ -53,12 +53,18 @@ def mode_coordinates(system, q, normalize="field"):
 class CoordinateStudy(Result):
     """Relative magnitudes of the generalized coordinates at each critical speed.
 
-    Attributes (arrays read-only)
+    The arrays are read-only.
+
+    Attributes
     ----------
-    system : the RitzSystem (size N)
-    critical : CriticalSpeeds analysed
-    normalize : ``"field"`` or ``"mode"``
-    magnitudes : dict field -> (c, N_f) array, row k for critical speed k
+    system : RitzSystem
+        The system (size N).
+    critical : CriticalSpeeds
+        The critical speeds analysed.
+    normalize : str
+        ``"field"`` or ``"mode"``.
+    magnitudes : dict of str to ndarray
+        Field -> (c, N_f) array, row k for critical speed k.
     """
 
     def __init__(self, system, critical, magnitudes, normalize):

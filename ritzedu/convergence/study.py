@@ -68,17 +68,27 @@ def check_study_work(what, sizes, count):
 class ConvergenceResult(Result):
     """Critical speeds and log decrements of several families against N.
 
-    Attributes (arrays read-only)
+    Dimensionless speeds (theory: docs/theory/convergence.md); the arrays are read-only.
+
+    Attributes
     ----------
     rotor : Rotor
-    bases : tuple of family names
-    terms : (t,) int, the N values
-    speeds, log_decrements : dict family -> (t, c) arrays (NaN where a run has no
-        crossing in that column, or the family could not be built)
-    whirl : dict family -> (t, c) object array of labels
-    columns : (c,) speeds that define the columns (the reference, or the last run)
-    reference : (c,) reference critical speeds or None
-    failures : dict (family, N) -> message of the BasisError that stopped that run
+        The model studied.
+    bases : tuple of str
+        The family names.
+    terms : ndarray of int, shape (t,)
+        The N values.
+    speeds, log_decrements : dict of str to ndarray
+        Family -> (t, c) arrays (NaN where a run has no crossing in that column, or the
+        family could not be built).
+    whirl : dict of str to ndarray
+        Family -> (t, c) object array of whirl labels.
+    columns : ndarray of float, shape (c,)
+        Speeds that define the columns (the reference, or the last run).
+    reference : ndarray of float, shape (c,), or None
+        Reference critical speeds.
+    failures : dict of tuple to str
+        (family, N) -> message of the BasisError that stopped that run.
     """
 
     def __init__(self, rotor, bases, terms, speeds, log_decrements, whirl, columns, reference, failures,

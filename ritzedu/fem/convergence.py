@@ -28,15 +28,24 @@ __all__ = ["FEMConvergence", "fem_convergence"]
 class FEMConvergence(Result):
     """Critical speeds of the FE model against mesh size.
 
-    Attributes (arrays read-only)
+    Dimensionless speeds; the arrays are read-only.
+
+    Attributes
     ----------
     rotor : Rotor
-    elements, dofs : (t,) int, numbers of elements and of degrees of freedom (system.n)
-    speeds, log_decrements : (t, c) arrays (NaN where a mesh has no crossing in a column)
-    columns : (c,) the speeds that define the columns (the reference, or the finest mesh)
-    reference : (c,) reference critical speeds, or None (errors are then against the finest mesh)
-    seconds : (t,) wall time of assembly plus critical-speed search per mesh
-    found : per mesh, all the critical speeds it found, (k,) arrays (before alignment)
+        The model meshed.
+    elements, dofs : ndarray of int, shape (t,)
+        Numbers of elements and of degrees of freedom (system.n) of each mesh.
+    speeds, log_decrements : ndarray of float, shape (t, c)
+        Critical speeds and their log decrements (NaN where a mesh has no crossing in a column).
+    columns : ndarray of float, shape (c,)
+        The speeds that define the columns (the reference, or the finest mesh).
+    reference : ndarray of float, shape (c,), or None
+        Reference critical speeds, or None (errors are then against the finest mesh).
+    seconds : ndarray of float, shape (t,)
+        Wall time in s of assembly plus critical-speed search per mesh.
+    found : list of ndarray
+        Per mesh, all the critical speeds it found, (k,) arrays (before alignment).
     """
 
     def __init__(self, rotor, elements, dofs, speeds, log_decrements, columns, reference, seconds,

@@ -49,25 +49,52 @@ class Shaft:
     layer sets the scales, and ``kappa_prime`` and ``radius`` are that reference section's;
     :meth:`properties` gives mass, rotary inertia, bending and shear stiffness along the shaft.
 
-    kappa_prime : kappa G A L^2 / (E I) (Eq. 5), the dimensionless shear stiffness;
+    Parameters
+    ----------
+    kappa_prime : float
+        kappa G A L^2 / (E I) (Eq. 5), the dimensionless shear stiffness;
         0 < kappa_prime <= limits.MAX_KAPPA_PRIME (1e12).
-    radius : r, the cross-section radius of gyration scaled so that rotary inertia per
+    radius : float
+        r, the cross-section radius of gyration scaled so that rotary inertia per
         length is r^2/4 and polar inertia r^2/2 (for a solid circle, r = radius/L);
         0 < r <= limits.MAX_RADIUS (1).
-    external_damping : c_e >= 0, viscous damping per unit length on the shaft's
+    external_damping : float, default 0
+        c_e >= 0, viscous damping per unit length on the shaft's
         translations in the fixed frame (e.g. a surrounding fluid): the force per
         length is -c_e (v_t, w_t). Scaled: c_e = c_E tau / (rho A), c_E in N s/m^2.
-        Adds c_e Int psi psi^T to the v and w blocks of C. Default 0; at most
+        Adds c_e Int psi psi^T to the v and w blocks of C. At most
         limits.MAX_EXTERNAL_DAMPING (1e6).
-    internal_damping : eta >= 0, the retardation time of a Kelvin-Voigt shaft material
+    internal_damping : float, default 0
+        eta >= 0, the retardation time of a Kelvin-Voigt shaft material
         (stress = E (strain + eta strain_t), G likewise) scaled by tau. The damping
         acts on the strain rate seen in the rotating shaft; in the fixed frame it adds
         eta K_shaft to C and the circulatory, skew-symmetric Omega K_circ1 to K, which
         destabilises forward whirl above a critical speed (see
-        :mod:`ritzedu.assembly.dissipation`). Default 0; at most
-        limits.MAX_INTERNAL_DAMPING (10).
-    sections : tuple of Section, empty for a uniform shaft.
-    reference : int, the reference section's index (0 for a uniform shaft).
+        :mod:`ritzedu.assembly.dissipation`). At most limits.MAX_INTERNAL_DAMPING (10).
+    sections : tuple of Section, default ()
+        The sections, empty for a uniform shaft (build a stepped one with :meth:`stepped`).
+    reference : int, default 0
+        The reference section's 0-based index (0 for a uniform shaft).
+
+    Raises
+    ------
+    ModelError
+        A value out of its range, naming the field (``shaft.radius = -1: ...``).
+
+    See Also
+    --------
+    Rotor, ritzedu.Section, ritzedu.Layer
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> shaft = rz.Shaft(kappa_prime=100.0, radius=0.05)
+    >>> shaft.is_stepped, shaft.damped, f"{shaft.properties(0.5).rotary:.6f}"  # r^2/4
+    (False, False, '0.000625')
+    >>> rz.Shaft(kappa_prime=100.0, radius=-0.05)
+    Traceback (most recent call last):
+    ...
+    ritzedu.errors.ModelError: shaft.radius = -0.05: ...
     """
 
     kappa_prime: float
@@ -194,7 +221,34 @@ def _reference_index(reference, count):
 class Disk:
     """Rigid disk at x in [0, 1]: mass ratio mu = m/(rho A L) (0 < mu <= limits.MAX_MASS_RATIO,
     1e6), polar (r_L) and transverse (r_T) radii of gyration scaled by L (Eq. 3; 0 to
-    limits.MAX_GYRATION, 10); ``name``: printable text (limits.MAX_NAME_LENGTH characters)."""
+    limits.MAX_GYRATION, 10); ``name``: printable text (limits.MAX_NAME_LENGTH characters).
+
+    Theory: docs/theory/energies.md (the disk's kinetic energy) and docs/theory/matrices.md.
+
+    Parameters
+    ----------
+    x : float
+        Position x/L, 0 to 1.
+    mass_ratio : float
+        mu = m/(rho A L), 0 < mu <= 1e6.
+    polar_gyration : float, default 0
+        r_L, the polar radius of gyration scaled by L, 0 to 10.
+    transverse_gyration : float, default 0
+        r_T, the transverse radius of gyration scaled by L, 0 to 10.
+    name : str, default ""
+        One line of printable text.
+
+    Raises
+    ------
+    ModelError
+        A value out of its range, naming the field.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> rz.Disk(x=1.0, mass_ratio=0.4775, polar_gyration=0.07303, transverse_gyration=0.05164)
+    Disk(x=1.0, mass_ratio=0.4775, polar_gyration=0.07303, transverse_gyration=0.05164, name='')
+    """
 
     x: float
     mass_ratio: float
@@ -226,6 +280,38 @@ class Bearing:
     ``name``: printable text (limits.MAX_NAME_LENGTH characters). ``role``: ``"bearing"``
     or ``"seal"`` (a model file's ``[[seals]]``; the analyses treat both alike, a seal is a
     bearing model at a station, often with an added mass), kept in :attr:`Rotor.bearings`.
+
+    Theory: docs/theory/energies.md (the bearing's virtual work) and docs/theory/matrices.md.
+
+    Parameters
+    ----------
+    x : float
+        The station x/L in [0, 1] where the bearing acts on the shaft.
+    model : str
+        A registered bearing model name (``"linear"``, ``"isotropic"``, ``"tabulated"``, ...;
+        see ``ritzedu.registry.bearings``).
+    params : dict, default {}
+        The model's parameters, dimensionless (stiffness by EI/L^3, damping by tau EI/L^3);
+        missing ones take the model's defaults.
+    name : str, default ""
+        One line of printable text.
+    role : str, default "bearing"
+        ``"bearing"`` or ``"seal"``.
+
+    Raises
+    ------
+    ModelError
+        An unknown model, a parameter the model refuses, or a value beyond its limit.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> bearing = rz.Bearing(0.0, "linear", {"kyy": 407.4, "kzz": 651.9})
+    >>> bearing.params["kzz"], bearing.params["cyy"]
+    (651.9, 0.0)
+    >>> bearing.model_instance().coefficients(0.0)[0]
+    array([[407.4,   0. ],
+           [  0. , 651.9]])
     """
 
     x: float
@@ -281,7 +367,27 @@ class Bearing:
 
 @dataclass(frozen=True)
 class EndSupport:
-    """Geometric end condition at one end, per plane (y: v, alpha; z: w, beta)."""
+    """Geometric end condition at one end, per plane (y: v, alpha; z: w, beta).
+
+    Theory: docs/theory/ritz_series.md (the geometric end conditions the basis must meet).
+
+    Parameters
+    ----------
+    y, z : str, default "free"
+        The condition in each plane: ``"free"``, ``"pinned"`` (no displacement),
+        ``"clamped"`` (no displacement, no rotation) or ``"guided"`` (no rotation).
+
+    Raises
+    ------
+    ModelError
+        Another name.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> rz.EndSupport.both("pinned")
+    EndSupport(y='pinned', z='pinned')
+    """
 
     y: str = "free"
     z: str = "free"
@@ -296,12 +402,31 @@ class EndSupport:
 
     @classmethod
     def both(cls, condition: str) -> "EndSupport":
+        """The same ``condition`` (an end condition name) in both planes."""
         return cls(condition, condition)
 
 
 @dataclass(frozen=True)
 class Supports:
-    """End conditions at x = 0 (left) and x = 1 (right); free by default."""
+    """End conditions at x = 0 (left) and x = 1 (right); free by default.
+
+    Parameters
+    ----------
+    left, right : EndSupport, str or dict, default free
+        Each end's condition: an :class:`EndSupport`, one name for both planes
+        (``"pinned"``) or a ``{"y": ..., "z": ...}`` table.
+
+    Raises
+    ------
+    ModelError
+        An unknown condition or plane, naming the end.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> rz.Supports("pinned", {"z": "clamped"}).plane("z")
+    ('pinned', 'clamped')
+    """
 
     left: EndSupport = field(default_factory=EndSupport)
     right: EndSupport = field(default_factory=EndSupport)
@@ -351,7 +476,31 @@ def _end_support(field_name, value):
 class Scales:
     """Dimensional scales: tau = sqrt(rho A L^4/(E I)) in s; length L in m and
     flexural rigidity E I in N m^2 when known (needed to convert forces and
-    displacements; speeds need tau only). Each lies in limits.SCALE_RANGE (1e-100 to 1e100)."""
+    displacements; speeds need tau only). Each lies in limits.SCALE_RANGE (1e-100 to 1e100).
+
+    Theory: docs/theory/scaling.md, Eq. (1.1): Omega = omega tau.
+
+    Parameters
+    ----------
+    tau : float
+        The time scale sqrt(rho A L^4/(E I)), in s.
+    length : float, optional
+        L, in m.
+    flexural_rigidity : float, optional
+        E I, in N m^2.
+
+    Raises
+    ------
+    ModelError
+        A value out of limits.SCALE_RANGE.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> scales = rz.Scales(tau=0.0016)
+    >>> f"{scales.rad_per_s(4.0):.1f}", f"{scales.hz(4.0):.2f}", f"{scales.rpm(4.0):.0f}"
+    ('2500.0', '397.89', '23873')
+    """
 
     tau: float
     length: float | None = None
@@ -364,13 +513,28 @@ class Scales:
                 object.__setattr__(self, name, _scale(f"scales.{name}", value))
 
     def rad_per_s(self, omega):
-        """Dimensionless speed or frequency -> rad/s."""
+        """Dimensionless speed or frequency -> rad/s: omega / tau.
+
+        Parameters
+        ----------
+        omega : float or ndarray
+            Dimensionless speed or frequency.
+
+        Returns
+        -------
+        float or ndarray
+            The same in rad/s.
+        """
         return omega / self.tau
 
     def hz(self, omega):
+        """Dimensionless speed or frequency -> Hz: omega / (2 pi tau); ``omega`` and the
+        result as in :meth:`rad_per_s` (float or array)."""
         return omega / (2.0 * math.pi * self.tau)
 
     def rpm(self, omega):
+        """Dimensionless speed or frequency -> revolutions per minute: 60 omega / (2 pi tau);
+        ``omega`` and the result as in :meth:`rad_per_s` (float or array)."""
         return omega * 60.0 / (2.0 * math.pi * self.tau)
 
 
@@ -379,7 +543,46 @@ class Rotor:
     """A shaft with disks and bearings, the seed paper's system (theory: docs/theory/scaling.md, docs/theory/energies.md).
 
     Use :meth:`from_si` to build one from SI quantities; :func:`ritzedu.load`
-    reads a TOML file or a built-in example by name.
+    reads a TOML file or a built-in example by name. Dimensionless throughout (module
+    docstring); :meth:`plot` draws it.
+
+    Parameters
+    ----------
+    shaft : Shaft
+        The shaft on [0, 1].
+    disks : sequence of Disk, default ()
+        Rigid disks.
+    bearings : sequence of Bearing, default ()
+        Bearings and seals; disks and bearings together at most limits.MAX_STATIONS.
+    supports : Supports, str or dict, default free-free
+        Geometric end conditions (a name or table applies to both ends).
+    name : str, default "rotor"
+        One line of printable text.
+    scales : Scales, optional
+        The dimensional scales, when known (SI results).
+
+    Raises
+    ------
+    ModelError
+        A part of the wrong kind or a value out of its range, naming the field.
+
+    See Also
+    --------
+    ritzedu.load : a rotor from a model file or an example.
+    ritzedu.assemble : its Ritz matrices.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> rotor = rz.Rotor(rz.Shaft(kappa_prime=2738.0, radius=0.02499),
+    ...                  disks=[rz.Disk(1.0, 0.4775, 0.07303, 0.05164)],
+    ...                  bearings=[rz.Bearing(0.0, "isotropic", {"k": 400.0}),
+    ...                            rz.Bearing(0.5, "isotropic", {"k": 400.0})])
+    >>> rotor.stations, rotor.supports.plane("y")
+    ((0.0, 0.5, 1.0), ('free', 'free'))
+    >>> stiffer = rotor.with_bearing(0, k=800.0)
+    >>> stiffer.bearings[0].params["k"], rotor.bearings[0].params["k"]
+    (800.0, 400.0)
     """
 
     shaft: Shaft
@@ -416,7 +619,23 @@ class Rotor:
 
     # convenience -------------------------------------------------------------
     def replace(self, **changes) -> "Rotor":
-        """A copy with some fields changed (``dataclasses.replace``)."""
+        """A copy with some fields changed (``dataclasses.replace``).
+
+        Parameters
+        ----------
+        **changes
+            New values of fields (``name="rig"``, ``disks=(...)``), checked like the constructor's.
+
+        Returns
+        -------
+        Rotor
+            A new rotor with ``changes`` applied, validated as a whole (this one is unchanged).
+
+        Raises
+        ------
+        UsageError
+            A keyword that is not a field (the message lists the fields).
+        """
         from dataclasses import fields
 
         from .._validate import check_keywords
@@ -425,7 +644,27 @@ class Rotor:
         return replace(self, **changes)
 
     def with_bearing(self, index: int, **params) -> "Rotor":
-        """A copy with bearing ``index``'s (0-based) parameters updated."""
+        """A copy with bearing ``index``'s (0-based) parameters updated.
+
+        Parameters
+        ----------
+        index : int
+            0-based bearing index.
+        **params
+            New values of the bearing model's parameters (dimensionless).
+
+        Returns
+        -------
+        Rotor
+            The copy; this rotor is unchanged.
+
+        Raises
+        ------
+        UsageError
+            ``index`` out of range.
+        ModelError
+            A parameter the model refuses.
+        """
         from .._validate import index as checked
 
         index = checked(index, len(self.bearings), "index", "bearings")
@@ -435,7 +674,20 @@ class Rotor:
         return replace(self, bearings=tuple(bearings))
 
     def plot(self, ax=None, **kwargs):
-        """Draw the rotor (shaft outline, disks, bearings): :func:`ritzedu.plotting.rotor.plot_rotor`."""
+        """Draw the rotor (shaft outline, disks, bearings): :func:`ritzedu.plotting.rotor.plot_rotor`.
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on (default: a new figure).
+        **kwargs
+            Passed to :func:`~ritzedu.plotting.rotor.plot_rotor`.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+            The axes drawn on.
+        """
         from ..plotting.rotor import plot_rotor
 
         return plot_rotor(self, ax=ax, **kwargs)

@@ -11,7 +11,7 @@ material as ratios to the *reference material*: ``youngs`` = E/E_ref, ``density`
 The scales are those of the *reference section* (``Shaft.reference``, default 0): its base layer at
 the section's left end has area A_ref and second moment I_ref and is made of the reference
 material, so tau = sqrt(rho_ref A_ref L^4 / (E_ref I_ref)) as for a uniform shaft. Along the
-shaft (theory: docs/theory/sections.md, Eqs. (s.1)-(s.4)):
+shaft (theory: docs/theory/sections.md, Eqs. (5.1)-(5.4)):
 
     mass(x)    = sum_k density_k A_k(x) / A_ref                (rho A / (rho A)_ref)
     rotary(x)  = sum_k density_k I_k(x) / A_ref                (rho I / ((rho A)_ref L^2))

@@ -118,20 +118,54 @@ def _mass_norm(system, q):
 class UnbalanceResponse(SampledFields):
     """Steady unbalance response over speeds.
 
+    Made by :func:`~ritzedu.unbalance_response` (theory: docs/theory/unbalance.md, Eqs.
+    (10.1)-(10.5)). Dimensionless: speeds in units of 1/tau, amplitudes scaled by L (the
+    model's unbalance eccentricities are dimensionless the same way).
+
     Attributes
     ----------
-    system : the RitzSystem used (damping already scaled)
-    speeds : (s,) spin speeds (read-only)
-    q : (s, n) complex generalized amplitudes qhat (read-only)
-    unbalances : tuple of :class:`Unbalance`
-    method : ``"direct"`` or ``"modal"``; modes : modes kept (None: all)
-    damping_scale : factor applied to C
-    truncation_error : (s,) relative mass-norm error of a truncated modal solution (None otherwise)
-    at : the station x whose |v| and |w| the peaks (and table, JSON) refer to
-    sweep : ``"adaptive"`` (speeds chosen to resolve every peak) or ``"given"``
-    peaks : :class:`~ritzedu.response.peaks.Peaks`, {"v": [Peak, ...], "w": [...]} at ``at``:
-        refined maxima with half-power points and amplification factors for an adaptive
-        sweep; for given speeds the largest samples, not refined (no half-power points)
+    system : RitzSystem
+        The system used (damping already scaled).
+    speeds : ndarray of float, shape (s,)
+        Spin speeds Omega, increasing (read-only).
+    q : ndarray of complex, shape (s, n)
+        Generalized amplitudes qhat at each speed (read-only).
+    unbalances : tuple of Unbalance
+        The unbalances driving the response.
+    method : str
+        ``"direct"`` (Eq. (10.3)) or ``"modal"`` (Eq. (10.4)).
+    modes : int or None
+        Number of modes kept by the modal route (None: all).
+    damping_scale : float
+        Factor applied to C, >= 0.
+    truncation_error : ndarray of float, shape (s,), or None
+        Relative mass-norm error of a truncated modal solution (None otherwise).
+    at : float
+        The station x in [0, 1] whose abs(v) and abs(w) the peaks (and table, JSON) refer to.
+    sweep : str
+        ``"adaptive"`` (speeds chosen to resolve every peak) or ``"given"``.
+    peaks : Peaks
+        {"v": [Peak, ...], "w": [...]} at ``at``: refined maxima with half-power points and
+        amplification factors for an adaptive sweep; for given speeds the largest samples,
+        not refined (no half-power points).
+
+    See Also
+    --------
+    ritzedu.unbalance_response : computes it.
+    ritzedu.run_up_response : the transient response during a run-up.
+    ritzedu.plotting.plot_unbalance_response : what ``plot()`` draws.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> response = rz.unbalance_response("lee2002", speeds="2:6:41", terms=6)
+    >>> response.method, response.sweep, response.at, response.q.shape
+    ('direct', 'given', 1.0, (41, 24))
+    >>> print(response.table(rows=2))  # inherited from ritzedu.results.Result
+    speed          |v|  phase v (deg)          |w|  phase w (deg)
+    -----  -----------  -------------  -----------  -------------
+        2  0.000237577      -0.250588  0.000222184     -0.0999906
+      2.1  0.000270544      -0.272699  0.000252406      -0.108367
     """
 
     def __init__(self, system, speeds, q, unbalances, method, damping_scale=1.0, modes=None,

@@ -169,19 +169,47 @@ def resolve_parameters(rotor, parameters):
 class SensitivityResult(Result):
     """d lambda_j / dp for the modes at one speed (one per conjugate pair, ascending frequency).
 
+    Made by :func:`~ritzedu.sensitivity` from the left and right eigenvectors (theory:
+    docs/theory/state_space.md, Eq. (7.7)). Dimensionless, like the parameters themselves.
+
     Attributes
     ----------
-    speed : float, dimensionless spin speed
-    parameters : list of paths (P,); values : (P,) their current values
-    eigenvalues : (m,) complex lambda_j
-    derivatives : (m, P) complex d lambda_j / dp
-    speed_derivatives : (m,) complex d lambda_j / dOmega
-    whirl : (m,) labels
-    relative : (m, P) complex p d lambda_j / dp (the change of lambda per unit relative change of p)
-    methods : (P,) how each dR/dp was obtained ("analytic", "same-basis difference", ...)
-    repeated : list of lists of mode numbers (1-based) sharing a repeated eigenvalue: their rows
-        are the one-sided derivatives of the branches that split from it for an increase of p,
-        sorted by (Im, Re) per parameter (module docstring), not of one mode each
+    speed : float
+        Dimensionless spin speed Omega, >= 0.
+    parameters : list of str
+        The P parameter paths (``"bearings[0].kyy"``).
+    values : ndarray of float, shape (P,)
+        Their current values.
+    eigenvalues : ndarray of complex, shape (m,)
+        lambda_j, one per conjugate pair, ascending frequency.
+    derivatives : ndarray of complex, shape (m, P)
+        d lambda_j / dp.
+    speed_derivatives : ndarray of complex, shape (m,)
+        d lambda_j / dOmega.
+    whirl : ndarray of str, shape (m,)
+        Each mode's whirl label.
+    relative : ndarray of complex, shape (m, P)
+        p d lambda_j / dp, the change of lambda per unit relative change of p.
+    methods : list of str
+        How each dR/dp was obtained (``"analytic"``, ``"same-basis difference"``, ...).
+    repeated : list of list of int
+        Mode numbers (1-based) sharing a repeated eigenvalue: their rows are the one-sided
+        derivatives of the branches that split from it for an increase of p, sorted by
+        (Im, Re) per parameter (module docstring), not of one mode each.
+
+    See Also
+    --------
+    ritzedu.sensitivity : computes it.
+    ritzedu.critical_speed_sensitivity : derivatives of the critical speeds instead.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> result = rz.sensitivity("lee2002", 10.0, ["bearings[0].kyy"], terms=6)
+    >>> result.methods, list(result.whirl[:2]), result.repeated
+    (['analytic'], ['backward', 'forward'], [])
+    >>> f"{result.relative[0, 0].imag:.4f}"
+    '0.0397'
     """
 
     def __init__(self, system, speed, parameters, values, eigenvalues, derivatives, speed_derivatives, whirl,

@@ -54,12 +54,45 @@ def _partials(system, derivs, speed, eigenvalue):
 class SpeedSensitivity(Result):
     """d(speed)/dp of critical speeds (``kind="critical"``) or of the onset speed (``"onset"``).
 
+    Made by :func:`~ritzedu.critical_speed_sensitivity` or
+    :func:`~ritzedu.onset_speed_sensitivity` from one eigen-solve at each speed (theory:
+    docs/theory/state_space.md, Eqs. (7.7)-(7.8)). Dimensionless.
+
     Attributes
     ----------
-    speeds : (K,) the speeds; orders : (K,) nX order (critical), whirl : (K,) labels
-    parameters : (P,) paths; values : (P,) their values
-    derivatives : (K, P) dOmega/dp; relative : (K, P) p dOmega/dp
-    eigenvalues : (K,) lambda at each speed; vectors : (2n, K) the modes (state vectors)
+    speeds : ndarray of float, shape (K,)
+        The critical speeds (or the one onset speed).
+    orders : ndarray of int, shape (K,)
+        nX order of each critical speed.
+    whirl : ndarray of str, shape (K,)
+        Each speed's mode whirl.
+    parameters : list of str
+        The P parameter paths.
+    values : ndarray of float, shape (P,)
+        Their values.
+    derivatives : ndarray of float, shape (K, P)
+        dOmega/dp.
+    relative : ndarray of float, shape (K, P)
+        p dOmega/dp, the change of speed per unit relative change of p.
+    eigenvalues : ndarray of complex, shape (K,)
+        lambda at each speed.
+    vectors : ndarray of complex, shape (2n, K)
+        The modes (state vectors).
+
+    See Also
+    --------
+    ritzedu.critical_speed_sensitivity, ritzedu.onset_speed_sensitivity
+    ritzedu.sensitivity : derivatives of the eigenvalues at one speed.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> result = rz.onset_speed_sensitivity("crosscoupled", ["bearings[0].kyz[1]"], max_speed=15,
+    ...                                     count=11, terms=6)
+    >>> print(result.table())  # inherited from ritzedu.results.Result
+    #  onset speed    whirl           parameter  value  dOmega/dp  p dOmega/dp
+    -  -----------  -------  ------------------  -----  ---------  -----------
+    1      10.0239  forward  bearings[0].kyz[1]     25  -0.100298     -2.50746
     """
 
     def __init__(self, system, kind, speeds, orders, whirl, eigenvalues, vectors, parameters, values, derivatives):

@@ -25,17 +25,47 @@ __all__ = ["study", "StudyResult"]
 class StudyResult(Result):
     """The rows of a study and what its plots need.
 
+    Made by :func:`~ritzedu.study`. Values are dimensionless unless an output's name says
+    otherwise.
+
     Attributes
     ----------
-    frame : pandas DataFrame, one row per sample (sample, parameters..., outputs..., error)
-    parameters : list of paths; outputs : list of output columns
-    nominal : dict output -> nominal value (the unperturbed rotor)
-    nominal_values : dict path -> nominal parameter value
-    curves : dict name -> (samples, ...) arrays (NaN for failed samples), e.g. "campbell", "unbalance"
-    curve_x : dict name -> the abscissa of each curve (speeds)
-    sensitivity : the nominal speed sensitivities (critical / stability analyses), or None
-    interrupted : True when a KeyboardInterrupt stopped the study (the rows so far are kept)
-    seconds : wall time of the sample evaluations
+    frame : pandas.DataFrame
+        One row per sample (sample, parameters..., outputs..., error).
+    parameters : list of str
+        The parameter paths.
+    outputs : list of str
+        The output columns.
+    nominal : dict of str to float
+        Output -> nominal value (the unperturbed rotor).
+    nominal_values : dict of str to float
+        Parameter path -> nominal parameter value.
+    curves : dict of str to ndarray
+        Name -> (samples, ...) arrays (NaN for failed samples), e.g. ``"campbell"``,
+        ``"unbalance"``.
+    curve_x : dict of str to ndarray
+        Name -> the abscissa of each curve (speeds).
+    sensitivity : SpeedSensitivity or None
+        The nominal speed sensitivities (critical / stability analyses), or None.
+    interrupted : bool
+        True when a KeyboardInterrupt stopped the study (the rows so far are kept).
+    seconds : float
+        Wall time of the sample evaluations, in s.
+
+    See Also
+    --------
+    ritzedu.study : runs it.
+    ritzedu.sensitivity : local derivatives instead of samples.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> result = rz.study("lee2002", {"bearings[0].kyy": [380.0, 430.0]}, design="grid", terms=6,
+    ...                   max_speed=20)
+    >>> result.parameters, result.interrupted
+    (['bearings[0].kyy'], False)
+    >>> [f"{s:.3f}" for s in result.frame["critical_speed_1"]]
+    ['4.045', '4.051']
     """
 
     def __init__(self, frame, parameters, outputs, nominal, nominal_values, curves, curve_x, sensitivity, design,
