@@ -64,7 +64,16 @@ PUBLIC_CLASSES = _public_classes()
 
 #: classes whose docstrings have the full numpydoc sections (Parameters or Attributes, See Also, Examples)
 DOCUMENTED_CLASSES = [
-    "ritzedu.analysis.campbell.CampbellResult",
+    "ritzedu.analysis.campbell.CampbellResult", "ritzedu.analysis.critical.CriticalSpeeds",
+    "ritzedu.analysis.modal.ModalResult", "ritzedu.analysis.modes.ModeShape",
+    "ritzedu.analysis.stability.StabilityResult", "ritzedu.assembly.system.RitzSystem",
+    "ritzedu.bases.base.Basis", "ritzedu.bases.base.BasisFamily", "ritzedu.bearings.base.BearingModel",
+    "ritzedu.bearings.base.Parameter", "ritzedu.model.rotor.Bearing", "ritzedu.model.rotor.Disk",
+    "ritzedu.model.rotor.EndSupport", "ritzedu.model.rotor.Rotor", "ritzedu.model.rotor.Scales",
+    "ritzedu.model.rotor.Shaft", "ritzedu.model.rotor.Supports", "ritzedu.model.sections.Layer",
+    "ritzedu.model.sections.Section", "ritzedu.response.forcing.Unbalance",
+    "ritzedu.response.unbalance.UnbalanceResponse", "ritzedu.studies.sensitivity.SensitivityResult",
+    "ritzedu.studies.speeds.SpeedSensitivity", "ritzedu.studies.study.StudyResult",
 ]
 
 

@@ -10,6 +10,7 @@ re-run only lessons whose code changed, or all of them when the ritzedu package 
 hash is in the hidden cell).
 """
 
+import ast
 import functools
 import hashlib
 import json
@@ -58,15 +59,34 @@ def _note(name, source=None):
     )
 
 
+def _code_only(source: bytes) -> bytes:
+    """A Python module's code without its docstrings (module, class and function), as a canonical
+    dump of its syntax tree: editing a docstring does not change the lessons' outputs, so it must
+    not make the cache re-run every lesson. A file that does not parse is taken as it is."""
+    try:
+        tree = ast.parse(source)
+    except SyntaxError:
+        return source
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef)):
+            body = node.body
+            if body and isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant) \
+                    and isinstance(body[0].value.value, str):
+                del body[0]
+    return ast.dump(tree).encode()
+
+
 @functools.lru_cache(maxsize=None)
 def package_hash(package: Path) -> str:
-    """A hash of the package's Python sources and data files: part of each copy's hidden cell, so
-    that the execution cache (keyed on the notebook's code) re-runs the lessons when ritzedu changes."""
+    """A hash of the package's Python code (docstrings left out, :func:`_code_only`) and data files:
+    part of each copy's hidden cell, so that the execution cache (keyed on the notebook's code)
+    re-runs the lessons when ritzedu's behaviour may have changed."""
     digest = hashlib.sha256()
     for path in sorted(package.rglob("*")):
         if path.is_file() and path.suffix in (".py", ".toml", ".csv") and "__pycache__" not in path.parts:
             digest.update(path.relative_to(package).as_posix().encode())
-            digest.update(path.read_bytes())
+            data = path.read_bytes()
+            digest.update(_code_only(data) if path.suffix == ".py" else data)
     return digest.hexdigest()[:16]
 
 

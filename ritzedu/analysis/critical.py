@@ -104,7 +104,45 @@ def critical_speed(system, speed, order, branch, eigenvalue, vector) -> Critical
 
 class CriticalSpeeds(Result, Sequence):
     """The :class:`CriticalSpeed` s of a model in ascending speed: a read-only sequence
-    (``len``, iteration, indexing) with the result protocol (table, JSON, HTML)."""
+    (``len``, iteration, indexing) with the result protocol (table, JSON, HTML).
+
+    Made by :func:`~ritzedu.find_critical_speeds` or :meth:`CampbellResult.critical_speeds
+    <ritzedu.analysis.campbell.CampbellResult.critical_speeds>` (theory: docs/theory/whirl.md;
+    the rule of what counts is in the module docstring). Speeds are dimensionless;
+    :meth:`speeds_in` converts them.
+
+    Parameters
+    ----------
+    items : iterable of CriticalSpeed
+        The critical speeds (sorted by speed here).
+    system : RitzSystem
+        The model they belong to.
+
+    Attributes
+    ----------
+    speeds : ndarray of float, shape (k,)
+        The critical speeds, ascending.
+    scales : Scales or None
+        The rotor's scales (None: dimensionless only).
+
+    See Also
+    --------
+    ritzedu.find_critical_speeds : computes them.
+    ritzedu.critical_speeds_with_errors : with convergence error estimates.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> critical = rz.find_critical_speeds("lee2002", max_speed=20, terms=6)
+    >>> print(critical)
+    Critical speeds of 'lee2002' (free-free-eb N=6)
+    #    speed    rad/s      rpm  log dec.  damping ratio  amplification     whirl
+    -  -------  -------  -------  --------  -------------  -------------  --------
+    1  4.04882  2530.51  24164.6  0.021162     0.00336802        148.455  backward
+    2  4.19342  2620.88  25027.6  0.011327     0.00180274        277.356   forward
+    >>> len(critical), critical[0].whirl, [f"{s:.0f}" for s in critical.speeds_in("rpm")]
+    (2, 'backward', ['24165', '25028'])
+    """
 
     def __init__(self, items, system):
         self._items = tuple(sorted(items, key=lambda c: c.speed))
@@ -125,14 +163,32 @@ class CriticalSpeeds(Result, Sequence):
 
     @property
     def speeds(self):
+        """The critical speeds, ascending (dimensionless, ndarray of float)."""
         return np.array([c.speed for c in self], dtype=float)
 
     @property
     def scales(self):
+        """The rotor's :class:`~ritzedu.Scales`, or None."""
         return self.system.rotor.scales
 
     def speeds_in(self, unit: str):
-        """Critical speeds in ``"rad/s"``, ``"Hz"`` or ``"rpm"`` (needs the rotor's scales)."""
+        """Critical speeds in ``"rad/s"``, ``"Hz"`` or ``"rpm"`` (needs the rotor's scales).
+
+        Parameters
+        ----------
+        unit : str
+            ``"rad/s"``, ``"Hz"``, ``"rpm"`` or ``"dimensionless"``.
+
+        Returns
+        -------
+        ndarray of float
+            The speeds in that unit.
+
+        Raises
+        ------
+        AnalysisError
+            Another unit, or a rotor without scales.
+        """
         from .modal import convert
 
         return convert(self.speeds, self.scales, unit)

@@ -44,30 +44,72 @@ def neutral_note(exact, neutral, roundoff):
 class ModalResult(Result, EigenvalueQuantities):
     """Eigen-analysis of a Ritz system at spin speed ``speed`` (dimensionless).
 
-    One mode per conjugate pair, ascending whirl frequency. Attributes
-    (arrays of shape ``(n,)`` unless stated):
+    Made by :func:`~ritzedu.modal`: the first-order eigenproblem (theory:
+    docs/theory/state_space.md, Eq. (7.3)), one mode per conjugate pair, ascending whirl
+    frequency; log decrements and damping ratios as in Eq. (7.6) (the paper's Eq. 29). Arrays
+    have shape (n,) unless stated and are read-only.
 
-    eigenvalues : complex lambda_j with Im >= 0
-    frequencies : Im(lambda), whirl frequency (units of 1/tau)
-    log_decrements, damping_ratios : Eq. 29
-    whirl_ratios : mass-weighted forward/backward balance in [-1, 1]
-    whirl : ``"forward" | "backward" | "mixed"`` per mode
-    vectors : (2n, n) right eigenvectors (state [q; q_t]), q^H M q = 1
-    left_vectors : (2n, n) bi-orthonormal left eigenvectors (computed on first use)
-    all_eigenvalues, all_vectors, all_left_vectors : the full 2n set
-    rigid_body : (n,) True for rigid-body modes (no strain energy within round-off)
-    conservative : True when the rotor is conservative at this speed (no damping, no circulatory
-        stiffness: :func:`~ritzedu.analysis.eigen.conservative`); its eigenvalues are then exactly
-        imaginary and every log decrement exactly zero
-    roundoff : (n,) the round-off bound on each Re(lambda_j): 2n eps |B~| cond_j, the solver's
+    Parameters
+    ----------
+    system : RitzSystem
+        The assembled model.
+    speed : float
+        Spin speed Omega, dimensionless, >= 0.
+    form : str, default "auto"
+        Which first-order form to solve (``"auto"`` chooses; see
+        :meth:`RitzSystem.resolve_form <ritzedu.assembly.state_space.StateSpace.resolve_form>`).
+
+    Attributes
+    ----------
+    eigenvalues : ndarray of complex
+        lambda_j with Im >= 0.
+    frequencies : ndarray of float
+        Im(lambda), whirl frequency (units of 1/tau).
+    log_decrements, damping_ratios : ndarray of float
+        -2 pi Re(lambda)/Im(lambda) and -Re(lambda)/abs(lambda).
+    whirl_ratios : ndarray of float
+        Mass-weighted forward/backward balance in [-1, 1].
+    whirl : ndarray of str
+        ``"forward"``, ``"backward"`` or ``"mixed"`` per mode.
+    vectors : ndarray of complex, shape (2n, n)
+        Right eigenvectors (state [q; q_t]), q^H M q = 1.
+    left_vectors : ndarray of complex, shape (2n, n)
+        Bi-orthonormal left eigenvectors (computed on first use).
+    all_eigenvalues, all_vectors, all_left_vectors : ndarray of complex
+        The full set of 2n.
+    rigid_body : ndarray of bool
+        True for rigid-body modes (no strain energy within round-off).
+    conservative : bool
+        True when the rotor is conservative at this speed (no damping, no circulatory
+        stiffness: :func:`~ritzedu.analysis.eigen.conservative`); its eigenvalues are then
+        exactly imaginary and every log decrement exactly zero.
+    roundoff : ndarray of float
+        The round-off bound on each Re(lambda_j): 2n eps abs(B~) cond_j, the solver's
         backward error (B~ the balanced matrix it works on) times the eigenvalue's condition
         number from its left and right eigenvectors (0 for a conservative rotor: exact;
-        :func:`~ritzedu.analysis.eigen.real_part_roundoff`)
-    neutral : (n,) True for modes whose |Re(lambda)| is within ``roundoff``: neutral within
-        round-off; their log decrement and damping ratio are reported as 0, and they are not
-        unstable
+        :func:`~ritzedu.analysis.eigen.real_part_roundoff`).
+    neutral : ndarray of bool
+        True for modes whose abs(Re(lambda)) is within ``roundoff``: neutral within round-off;
+        their log decrement and damping ratio are reported as 0, and they are not unstable.
 
-    Arrays are read-only.
+    See Also
+    --------
+    ritzedu.modal : computes it from a model.
+    ritzedu.campbell : the same over a speed range, branches tracked.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> result = rz.modal("lee2002", 10.0, terms=6)
+    >>> print(result.table(rows=2))  # inherited from ritzedu.results.Result
+    mode  frequency    rad/s       Hz   log dec.  damping ratio     whirl
+    ----  ---------  -------  -------  ---------  -------------  --------
+       1    3.99726  2498.28  397.614  0.0184308     0.00293334  backward
+       2    4.24438  2652.74  422.196  0.0140043     0.00222884   forward
+    >>> [f"{f:.3f}" for f in result.frequencies_in("Hz")[:2]], result.stable
+    (['397.614', '422.196'], True)
+    >>> result.biorthogonality_residual() < 1e-10
+    True
     """
 
     def __init__(self, system, speed, form="auto"):
@@ -87,7 +129,9 @@ class ModalResult(Result, EigenvalueQuantities):
 
     # -- derived quantities -----------------------------------------------------
     def frequencies_in(self, unit: str):
-        """Whirl frequencies in ``"rad/s"``, ``"Hz"`` or ``"rpm"`` (needs the rotor's scales)."""
+        """Whirl frequencies in ``"rad/s"``, ``"Hz"`` or ``"rpm"`` (needs the rotor's scales);
+        ``unit``, the result and the errors as in :meth:`CriticalSpeeds.speeds_in
+        <ritzedu.analysis.critical.CriticalSpeeds.speeds_in>`."""
         return convert(self.frequencies, self.system.rotor.scales, unit)
 
     @property

@@ -73,6 +73,21 @@ class Basis:
         the assembler splits its quadrature there.
     label : str
         Human-readable description, e.g. ``"free-free-eb (displacement, N=10)"``.
+
+    See Also
+    --------
+    BasisFamily.build : how a family makes one (theory: docs/theory/ritz_series.md).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import ritzedu as rz
+    >>> basis = rz.registry.bases.get("free-free-eb")().build(4, "displacement", "free", "free")
+    >>> basis.label, basis.n
+    ('free-free-eb (displacement, N=4)', 4)
+    >>> basis.values(np.array([0.0, 1.0])).round(4)
+    array([[ 1.    , -1.7321,  2.    ,  2.    ],
+           [ 1.    ,  1.7321,  2.    , -2.    ]])
     """
 
     n: int
@@ -138,7 +153,37 @@ class BasisFamily(ABC):
     Subclasses set :attr:`name`, :attr:`description`, :attr:`max_terms`,
     :attr:`hierarchical` and implement :meth:`functions` (or override
     :meth:`build_plane` when displacement and rotation functions come in pairs,
-    as for Timoshenko beam modes).
+    as for Timoshenko beam modes). Theory: docs/theory/ritz_series.md; writing one: the
+    plugin guide.
+
+    Attributes
+    ----------
+    name, description : str
+        What a subclass sets: the registered name and a one-line description.
+    max_terms : int or None
+        The most terms it delivers reliably.
+    hierarchical : bool
+        Whether smaller series are leading blocks of larger ones.
+    convergence : str
+        ``"algebraic"`` or ``"geometric"``, for the error estimates.
+    any_end_conditions : bool
+        Whether every combination of end conditions is served.
+    end_conditions : tuple of str
+        Otherwise the conditions served at either end.
+
+    See Also
+    --------
+    ritzedu.testing.BasisFamilyContract : the contract tests a family must pass.
+    ritzedu.registry.register : registering a family under its name.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> family = rz.registry.bases.get("free-free-eb")()
+    >>> family.supports("displacement", "free", "free")
+    True
+    >>> family.build(3, "rotation", "free", "free").label
+    'free-free-eb (rotation, N=3)'
     """
 
     #: registry name

@@ -107,6 +107,45 @@ class Parameter:
     an array. ``type`` is one of :data:`TYPES` (default ``"number"``); a
     ``"text"`` parameter may list its allowed ``choices``; a ``"path"`` given in a
     model file is read relative to that file's folder.
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name in a model file.
+    meaning : str
+        What it is, in a few words (listings, errors).
+    kind : str, default "dimensionless"
+        Its physical kind (above): how it is scaled and its SI unit.
+    default : float, tuple, str or None, default None
+        Its default value (None: required).
+    minimum, maximum : float or None, default None
+        Inclusive bounds on the dimensionless value (None: unbounded).
+    type : str, default "number"
+        One of :data:`TYPES`.
+    choices : tuple of str, default ()
+        Allowed values of a ``"text"`` parameter.
+    si_scale : mapping or callable, optional
+        For a kind of the plugin's own: exponents of the built-in multipliers, or
+        ``si_scale(scales) -> float``.
+    unit : str, optional
+        The SI unit shown in listings.
+
+    Raises
+    ------
+    TypeError
+        An unknown ``type`` or ``kind``, or an ``si_scale`` of the wrong form (a plugin's
+        programming error, raised when the plugin's class is defined).
+
+    See Also
+    --------
+    BearingModel : declares its parameters as a tuple of these.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> k = rz.Parameter("k", "direct stiffness", kind="stiffness", minimum=0.0)
+    >>> k.si_unit, k.default is None
+    ('N/m', True)
     """
 
     name: str
@@ -183,6 +222,38 @@ class BearingModel(ABC):
     keyword parameters; they are checked against the declarations (unknown names,
     missing required ones, non-finite or out-of-range values raise
     :class:`~ritzedu.errors.ModelError` naming the bearing and the field).
+
+    Everything is dimensionless: stiffness scaled by EI/L^3, damping by tau EI/L^3, mass by
+    rho A L (theory: docs/theory/scaling.md; the bearing's virtual work:
+    docs/theory/energies.md). ``K[0, 1]`` is k_yz, the y-force per unit w displacement.
+
+    Parameters
+    ----------
+    label : str, optional
+        Names the bearing in error messages (default ``"bearing '<name>'"``).
+    **params
+        The model's declared parameters (:attr:`parameters`), dimensionless.
+
+    Raises
+    ------
+    ModelError
+        An unknown or missing parameter, or a value out of its declared range.
+
+    See Also
+    --------
+    ritzedu.Bearing : a bearing of a rotor, by model name.
+    ritzedu.testing.BearingModelContract : the contract tests a model must pass.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> isotropic = rz.registry.bearings.get("isotropic")
+    >>> [p.name for p in isotropic.parameters], isotropic.speed_dependent
+    (['k', 'c'], False)
+    >>> stiffness, damping = isotropic(k=400.0, c=1.0).coefficients(0.0)
+    >>> stiffness
+    array([[400.,   0.],
+           [  0., 400.]])
     """
 
     name: str = ""

@@ -241,7 +241,12 @@ class Disk:
     Raises
     ------
     ModelError
-        A value out of its range, naming the field.
+        x outside [0, 1], mass_ratio <= 0 or above 1e6, or a gyration radius out of
+        [0, 10]; the message names the field (``disk.x = 1.5: ...``).
+
+    See Also
+    --------
+    Rotor, ritzedu.Unbalance.on_disk
 
     Examples
     --------
@@ -302,6 +307,10 @@ class Bearing:
     ------
     ModelError
         An unknown model, a parameter the model refuses, or a value beyond its limit.
+
+    See Also
+    --------
+    ritzedu.BearingModel : the model behind a name.
 
     Examples
     --------
@@ -382,6 +391,10 @@ class EndSupport:
     ModelError
         Another name.
 
+    See Also
+    --------
+    Supports : both ends.
+
     Examples
     --------
     >>> import ritzedu as rz
@@ -420,6 +433,10 @@ class Supports:
     ------
     ModelError
         An unknown condition or plane, naming the end.
+
+    See Also
+    --------
+    EndSupport : one end.
 
     Examples
     --------
@@ -493,6 +510,10 @@ class Scales:
     ------
     ModelError
         A value out of limits.SCALE_RANGE.
+
+    See Also
+    --------
+    ritzedu.rpm, ritzedu.hz, ritzedu.rad_per_s : speeds given in units.
 
     Examples
     --------

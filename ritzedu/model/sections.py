@@ -73,10 +73,33 @@ def _pair(where, value):
 class Layer:
     """One concentric annulus of a :class:`Section` (dimensionless; module docstring).
 
-    outer, inner : (left, right) diameters scaled by L, 0 <= inner < outer (inner may be 0).
-    youngs, density : E/E_ref and rho/rho_ref, >= 0 (a sleeve that adds mass but no
-        stiffness has youngs = shear = 0).
-    shear : kappa G / E_ref of the layer, >= 0.
+    Parameters
+    ----------
+    outer : tuple of float
+        (left, right) outer diameters scaled by L, > 0 (different: a taper).
+    inner : tuple of float, default (0, 0)
+        (left, right) inner diameters scaled by L, 0 <= inner < outer (0: solid).
+    youngs, density : float, default 1
+        E/E_ref and rho/rho_ref, >= 0 (a sleeve that adds mass but no stiffness has
+        youngs = shear = 0).
+    shear : float, default 0
+        kappa G / E_ref of the layer, >= 0.
+
+    Raises
+    ------
+    ModelError
+        A diameter <= 0, inner >= outer, or a negative modulus ratio; the message names
+        the field (``layer.outer``).
+
+    See Also
+    --------
+    Section : a length of shaft made of layers.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> rz.Layer(outer=(0.06, 0.04)).tapered
+    True
     """
 
     outer: tuple
@@ -112,7 +135,37 @@ class Layer:
 @dataclass(frozen=True)
 class Section:
     """A length of shaft (a fraction of L, > 0) made of concentric :class:`Layer` s; ``layers[0]``
-    is the base annulus, the others are sleeves over it (module docstring)."""
+    is the base annulus, the others are sleeves over it (module docstring).
+
+    Theory: docs/theory/sections.md, Eqs. (5.1)-(5.4).
+
+    Parameters
+    ----------
+    length : float
+        The section's length as a fraction of L, 0 < length <= 1; a shaft's sections add up to 1.
+    layers : tuple of Layer
+        The base annulus first, then any sleeves; at least one.
+    name : str, default ""
+        One line of printable text.
+
+    Raises
+    ------
+    ModelError
+        A length outside (0, 1] or no layers; the message names the field.
+
+    See Also
+    --------
+    ritzedu.Shaft.stepped : a shaft from its sections.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> thick = rz.Section(0.5, (rz.Layer((0.06, 0.06), shear=0.35),))
+    >>> thin = rz.Section(0.5, (rz.Layer((0.04, 0.04), shear=0.35),))
+    >>> shaft = rz.Shaft.stepped([thick, thin])
+    >>> shaft.breaks, thick.tapered, f"{shaft.radius:.3f}"
+    ((0.5,), False, '0.030')
+    """
 
     length: float
     layers: tuple = field(default=())

@@ -30,7 +30,37 @@ __all__ = ["Unbalance", "disk_unbalances", "unbalance_vector", "scale_damping"]
 class Unbalance:
     """An unbalance at station ``x``: mass ratio, eccentricity (scaled by L), phase (radians).
 
-    Use :meth:`on_disk` for the paper's case, an eccentric disk (m = mu_d).
+    Use :meth:`on_disk` for the paper's case, an eccentric disk (m = mu_d). Theory:
+    docs/theory/unbalance.md, Eq. (10.1): the force has magnitude m eps Omega^2 and turns with
+    the shaft.
+
+    Parameters
+    ----------
+    x : float
+        Station x/L, 0 to 1.
+    mass_ratio : float
+        m/(rho A L) of the unbalance mass, > 0.
+    eccentricity : float
+        eps, its distance from the axis scaled by L, 0 or within limits.ECCENTRICITY_RANGE.
+    phase : float, default 0
+        Angular position at t = 0, in radians.
+
+    Raises
+    ------
+    AnalysisError
+        x outside [0, 1], mass_ratio <= 0, an eccentricity out of its range or a
+        non-finite phase; the message names the field (``unbalance.x``).
+
+    See Also
+    --------
+    ritzedu.unbalance_response, ritzedu.run_up_response
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> unbalance = rz.Unbalance.on_disk(rz.load("lee2002"), 0, 1e-3)
+    >>> unbalance.x, unbalance.mass_ratio, f"{unbalance.amplitude:.4e}"
+    (1.0, 0.4775, '4.7750e-04')
     """
 
     x: float
