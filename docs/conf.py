@@ -86,7 +86,9 @@ autosummary_generate = True
 autosummary_imported_members = True
 # module pages leave out what the top-level list already documents (no duplicate descriptions)
 autosummary_context = {"toplevel": sorted(n for n in ritzedu.__all__ if not n.startswith("_"))}
-autodoc_default_options = {"members": True, "inherited-members": False}
+# no "inherited-members" key: under Sphinx 9 a default of False overrides the class template's
+# :inherited-members: (the result classes would not show the table()/plot() they inherit)
+autodoc_default_options = {"members": True}
 autodoc_typehints = "none"
 numpydoc_show_class_members = False
 numpydoc_class_members_toctree = False
@@ -107,7 +109,34 @@ html_css_files = ["rz.css"]  # wide display equations scroll sideways instead of
 copybutton_prompt_text = r">>> |\.\.\. |\$ "
 copybutton_prompt_is_regexp = True
 
-nitpicky = False
+# every cross-reference must resolve (-W makes a dangling one an error). No intersphinx: the book
+# builds without a network and the standard library's, numpy's and matplotlib's inventories are
+# not packaged for an offline build, so the few external names (the base classes show-inheritance
+# prints) are listed here, each as what it is; every ritzedu name resolves (rz_links finds an
+# object documented under another name than the one a docstring writes).
+nitpicky = True
+nitpick_ignore = [
+    # external bases of ritzedu classes, from the standard library (no offline inventory)
+    ("py:class", "abc.ABC"),
+    ("py:class", "collections.abc.Sequence"),
+    ("py:class", "collections.abc.Mapping"),
+    ("py:class", "Exception"),
+    ("py:class", "UserWarning"),
+    ("py:class", "ValueError"),
+    ("py:class", "TypeError"),
+    ("py:class", "KeyError"),
+    ("py:class", "LookupError"),
+    ("py:class", "RuntimeError"),
+    # internal mixins that show-inheritance prints as bases; their members are on the class pages
+    # (inherited-members), and the mixins themselves are not part of the API
+    ("py:class", "ritzedu.response._fields.SampledFields"),
+    ("py:class", "ritzedu.analysis.eigen.EigenvalueQuantities"),
+    ("py:class", "ritzedu.assembly.state_space.StateSpace"),
+]
+nitpick_ignore_regex = [
+    # numpy, matplotlib, pandas, scipy, ipywidgets names in signatures and bases (no offline inventory)
+    ("py:.*", r"(numpy|np|matplotlib|pandas|scipy|ipywidgets|traitlets)\..*"),
+]
 # primes (kappa', v') and quoted TOML values must stay as typed
 smartquotes = False
 suppress_warnings = ["myst.header"]

@@ -1,5 +1,5 @@
 """The budgets (one place for the limits) and the cost checks of the input layer: assembly memory
-and speeds per sweep. :mod:`ritzedu.analysis.budget` estimates and checks the sweeps themselves.
+and speeds per sweep. ``ritzedu.analysis.budget`` estimates and checks the sweeps themselves.
 
 * memory: ``MEMORY_LIMIT`` (2 GiB; environment variable ``RITZEDU_MEMORY_LIMIT`` in bytes,
   ``ritzedu --max-memory 8G`` on the command line, or ``budget.set_limits(memory=...)``);

@@ -45,7 +45,7 @@ class AnalysisError(RitzeduError, ValueError):
 
 class BudgetError(AnalysisError):
     """A request would take more memory or work than the stated budget (the message names the
-    limit and how to raise it, see :mod:`ritzedu.analysis.budget`)."""
+    limit and how to raise it, see ``ritzedu.analysis.budget``)."""
 
 
 class UsageError(RitzeduError, TypeError, ValueError):

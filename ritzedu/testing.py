@@ -24,7 +24,7 @@ The smoke assembly uses end conditions the family supports (it asks
 ``supports``): a pinned-only family is assembled pinned-pinned.
 
 Bearing models get :class:`BearingModelContract` (from
-:mod:`ritzedu.bearings.contract`): shapes, finiteness, added mass, declared parameters,
+``ritzedu.bearings.contract``): shapes, finiteness, added mass, declared parameters,
 speed dependence, SI and TOML round trips, validation errors::
 
     from ritzedu.testing import BearingModelContract

@@ -2,7 +2,7 @@
 
 Every case pairs a *reference* (a closed form computed here from its formula with numpy/scipy only,
 a statement of the paper, or an independent method: the Timoshenko finite-element model
-:mod:`ritzedu.fem`) with a *computation* through ritzedu's public API, and says how they are
+``ritzedu.fem``) with a *computation* through ritzedu's public API, and says how they are
 compared. The test suite runs every case (``tests/test_validation.py``) and the documentation's
 validation page renders the same runs, so the page shows the values the tests check.
 
@@ -115,7 +115,7 @@ class ValidationReport(Result):
 
 
 def run_all(group: str | None = None) -> ValidationReport:
-    """Run every case (or those of one ``group``, a key of :data:`GROUPS`)."""
+    """Run every case (or those of one ``group``, a key of ``GROUPS``)."""
     if group is not None and group not in GROUPS:
         raise ValueError(f"group = {group!r}: expected one of {', '.join(GROUPS)}")
     return ValidationReport(run(c) for c in CASES if group is None or c.group == group)

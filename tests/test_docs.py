@@ -224,3 +224,53 @@ def test_lesson_copies_draw_svg_figures_with_alt_text():
                 assert alt.startswith(f"Figure of Lesson {number}"), (source.name, alt)
     css = (DOCS / "_static" / "rz.css").read_text(encoding="utf-8")
     assert re.search(r"div\.cell_input div\.highlight pre\s*\{[^}]*white-space:\s*pre-wrap", css)
+
+
+@pytest.mark.slow
+def test_api_page_is_grouped_by_task(built):
+    import rz_api
+
+    page = _text(built / "api" / "index.html")
+    positions = [page.find(title) for title, *_ in rz_api.GROUPS]
+    assert -1 not in positions, [t for (t, *_), p in zip(rz_api.GROUPS, positions) if p == -1]
+    assert positions == sorted(positions), "the task groups are not in GROUPS order"
+    for module in ("ritzedu.widgets", "ritzedu.plotting", "ritzedu.exercises", "ritzedu.testing"):
+        assert (built / "api" / "generated" / f"{module}.html").is_file(), module
+    # the exercises' checking mechanism, not the lessons' own checks
+    assert not list((built / "api" / "generated").glob("ritzedu.exercises.lesson*.html"))
+
+
+_LINK = re.compile(r'<a [^>]*href="(?P<href>[^"]*theory/(?P<page>\w+)\.html(?:#(?P<id>[\w-]+))?)"[^>]*>(?P<text>.*?)</a>',
+                   re.S)
+
+
+@pytest.mark.slow
+def test_api_pages_link_the_theory_pages_and_equations_their_docstrings_cite(built):
+    """docs/_ext/rz_links.py: "docs/theory/x.md" in a docstring is a link to the page, "Eq. (4.1)" a
+    link to the equation the theory page numbers (4.1); no plain-text citation is left."""
+    pages = sorted((built / "api" / "generated").glob("*.html"))
+    plain = [p.name for p in pages if "docs/theory/" in _text(p)]
+    assert not plain, f"API pages with a plain-text theory citation: {plain}"
+    links = [(p, m) for p in pages for m in _LINK.finditer(p.read_text(encoding="utf-8"))]
+    cited_pages = {m["page"] for _, m in links}
+    assert {"matrices", "state_space", "scaling", "unbalance", "whirl", "stability"} <= cited_pages, cited_pages
+    equations = [(p, m) for p, m in links if m["id"] and m["id"].startswith("equation-")]
+    assert len(equations) >= 20, f"only {len(equations)} equation links on the API pages"
+    for page, m in equations:
+        number = re.sub(r"<[^>]+>", "", m["text"]).strip()
+        theory = (built / "theory" / f"{m['page']}.html").read_text(encoding="utf-8")
+        # the equation's own number on its page: <span class="eqno">(4.1)<a ... href="#equation-...">
+        shown = re.search(r'<span class="eqno">(\([\d.]+\))<a class="headerlink" href="#' + re.escape(m["id"]) + '"',
+                          theory)
+        assert shown and shown[1] == number, (page.name, m["href"], number, shown and shown[1])
+
+
+@pytest.mark.slow
+def test_gallery_pages_are_in_the_book(built):
+    index = (built / "gallery" / "index.html").read_text(encoding="utf-8")
+    pages = sorted(p.stem for p in (DOCS / "gallery").glob("*.md") if p.stem != "index")
+    assert len(pages) >= 3
+    for name in pages:
+        assert (built / "gallery" / f"{name}.html").is_file(), name
+        assert f"{name}.html" in index, name
+    assert "gallery/index.html" in (built / "index.html").read_text(encoding="utf-8")

@@ -10,7 +10,7 @@ The sweep is streamed: per speed it keeps the eigenvalues, whirl ratios and labe
 rigid-body mask (:func:`~ritzedu.analysis.eigen.rigid_body_mask`); the eigenvectors of every
 speed are kept only with ``keep_vectors=True`` (otherwise :meth:`CampbellResult.vectors_at`
 recomputes one speed's exactly). The cost is estimated and checked against the budget of
-:mod:`ritzedu.analysis.budget` before anything is allocated.
+``ritzedu.analysis.budget`` before anything is allocated.
 """
 
 from __future__ import annotations
@@ -168,7 +168,7 @@ class CampbellResult(Result, EigenvalueQuantities):
 
     def critical_speeds(self, orders=(1,), branches=None, xtol=1e-10, all_modes=False):
         """Crossings of the branches with the lines Im(lambda) = order * Omega (see
-        :func:`ritzedu.analysis.critical.critical_speeds`: overdamped modes only with ``all_modes``).
+        ``ritzedu.analysis.critical.critical_speeds``: overdamped modes only with ``all_modes``).
 
         Parameters
         ----------

@@ -80,7 +80,7 @@ class CriticalSpeed:
 
     @property
     def overdamped(self) -> bool:
-        """True when the damping ratio is >= :data:`OVERDAMPED_RATIO` (no resonance)."""
+        """True when the damping ratio is >= ``OVERDAMPED_RATIO`` (no resonance)."""
         return self.damping_ratio >= OVERDAMPED_RATIO
 
 

@@ -136,10 +136,13 @@ class EigenvalueQuantities:
 
     @property
     def log_decrements(self):
+        """Logarithmic decrements -2 pi Re(lambda)/abs(Im(lambda)) (the paper's Eq. 29; inf where
+        Im(lambda) = 0: a mode that does not oscillate)."""
         return log_decrement(self.eigenvalues)
 
     @property
     def damping_ratios(self):
+        """Damping ratios zeta = -Re(lambda)/abs(lambda) (dimensionless; > 0 decays)."""
         return damping_ratio(self.eigenvalues)
 
 

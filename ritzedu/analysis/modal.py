@@ -56,8 +56,8 @@ class ModalResult(Result, EigenvalueQuantities):
     speed : float
         Spin speed Omega, dimensionless, >= 0.
     form : str, default "auto"
-        Which first-order form to solve (``"auto"`` chooses; see
-        :meth:`RitzSystem.resolve_form <ritzedu.assembly.state_space.StateSpace.resolve_form>`).
+        Which first-order form to solve (``"auto"`` chooses by the system's structure at this
+        speed: ``RitzSystem.resolve_form``; theory: docs/theory/state_space.md).
 
     Attributes
     ----------
@@ -81,13 +81,13 @@ class ModalResult(Result, EigenvalueQuantities):
         True for rigid-body modes (no strain energy within round-off).
     conservative : bool
         True when the rotor is conservative at this speed (no damping, no circulatory
-        stiffness: :func:`~ritzedu.analysis.eigen.conservative`); its eigenvalues are then
+        stiffness: ``conservative``); its eigenvalues are then
         exactly imaginary and every log decrement exactly zero.
     roundoff : ndarray of float
         The round-off bound on each Re(lambda_j): 2n eps abs(B~) cond_j, the solver's
         backward error (B~ the balanced matrix it works on) times the eigenvalue's condition
         number from its left and right eigenvectors (0 for a conservative rotor: exact;
-        :func:`~ritzedu.analysis.eigen.real_part_roundoff`).
+        ``real_part_roundoff``).
     neutral : ndarray of bool
         True for modes whose abs(Re(lambda)) is within ``roundoff``: neutral within round-off;
         their log decrement and damping ratio are reported as 0, and they are not unstable.
@@ -136,12 +136,12 @@ class ModalResult(Result, EigenvalueQuantities):
 
     @property
     def log_decrements(self):
-        """Eq. 29, exactly 0 for the modes neutral within round-off (:attr:`neutral`)."""
+        """Eq. 29, exactly 0 for the modes neutral within round-off (``neutral``)."""
         return np.where(self.neutral, 0.0, log_decrement(self.eigenvalues))
 
     @property
     def damping_ratios(self):
-        """Eq. 29, exactly 0 for the modes neutral within round-off (:attr:`neutral`)."""
+        """Eq. 29, exactly 0 for the modes neutral within round-off (``neutral``)."""
         return np.where(self.neutral, 0.0, damping_ratio(self.eigenvalues))
 
     @property

@@ -7,7 +7,7 @@ through zero as the spin speed rises.
 
 * :func:`stability` follows the branches of a Campbell diagram by mode identity
   (MAC), finds where Re(lambda) of a branch changes sign on the grid and refines
-  each crossing with :func:`~ritzedu.analysis.crossing.onset_crossing` (Brent's
+  each crossing with ``onset_crossing`` (Brent's
   method, the branch re-identified at every trial speed by its eigenvector). The
   *onset speed* is the lowest speed at which a branch becomes unstable; the mode is
   described as a student would look it up: its whirl frequency and direction at the
@@ -261,7 +261,7 @@ def stability(model, max_speed=50.0, count=201, speeds=None, basis=DEFAULT_BASIS
 
     Branches are tracked over ``speeds`` (default ``linspace(0, max_speed, count)``) as in
     :func:`campbell`; each sign change of Re(lambda) is refined to ``xtol`` by Brent's method
-    (:func:`~ritzedu.analysis.crossing.onset_crossing`). A mode counts as unstable when
+    (``onset_crossing``). A mode counts as unstable when
     Re(lambda) > ``tolerance`` * max(1, abs(lambda)), so that the round-off of an undamped model
     is not an instability. Rigid-body branches are skipped. The mechanisms are those of
     docs/theory/stability.md: cross-coupled bearings, Eq. (11.1), and the circulatory term of
@@ -471,7 +471,7 @@ def stability_map(model, parameter, values, speeds=None, max_speed=50.0, count=1
         A Rotor, file, example name or RitzSystem (whose basis and sizes are then kept).
     parameter : str, dict or callable
         A path (``"bearings[0].kyz"``, ``"bearings[*].kyz"``, ``"shaft.internal_damping"``; see
-        :mod:`ritzedu.model.edit`), a dict ``{path: factor}`` setting several fields from one
+        ``ritzedu.model.edit``), a dict ``{path: factor}`` setting several fields from one
         value (e.g. ``{"bearings[*].kyz": 1, "bearings[*].kzy": -1}`` for a skew cross-coupling
         q), or a function ``(rotor, value) -> rotor``.
     values : sequence of float

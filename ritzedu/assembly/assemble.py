@@ -2,7 +2,7 @@
 
 Coordinate order (Eq. 17): q = [q_v; q_alpha; q_w; q_beta]; the result is a
 :class:`~ritzedu.assembly.system.RitzSystem`. Physics integrands are in
-:mod:`ritzedu.assembly.integrands`, shaft dissipation in :mod:`ritzedu.assembly.dissipation`.
+:mod:`ritzedu.assembly.integrands`, shaft dissipation in ``ritzedu.assembly.dissipation``.
 """
 
 from __future__ import annotations
@@ -63,7 +63,7 @@ def assemble(rotor, basis=DEFAULT_BASIS, terms: int = DEFAULT_TERMS, rotation_ba
 
     A shaft stiff in shear (min s(x)/e(x) >= 1e7, kappa' for a uniform shaft) gives its
     shear-rigid, Euler-Bernoulli form (alpha = v', beta = -w', Eq. (4.8)), a
-    :class:`~ritzedu.assembly.shear_rigid.ShearRigidSystem`: the shear penalty of order kappa'
+    ``ShearRigidSystem``: the shear penalty of order kappa'
     would drown the low modes in round-off (theory: docs/theory/matrices.md, "The shear-rigid
     limit").
 
@@ -89,7 +89,7 @@ def assemble(rotor, basis=DEFAULT_BASIS, terms: int = DEFAULT_TERMS, rotation_ba
     RitzSystem
         The assembled system: ``M``, ``G1``, ``K_shaft``, the bearings' coefficients and the state
         matrices at any speed; ``n`` coordinates (4N for equal series), all dimensionless. A
-        :class:`~ritzedu.assembly.shear_rigid.ShearRigidSystem` for a shear-rigid shaft.
+        ``ShearRigidSystem`` for a shear-rigid shaft.
 
     Raises
     ------
@@ -146,7 +146,7 @@ def assemble_in_basis(system, rotor) -> RitzSystem:
     (element boundaries at the stations, the rotor's own modes, beam modes of its shaft) gives
     matrices in the same coordinates, and a station moved off an element boundary or an end stays
     inside the element it was in. A system in the shear-rigid form
-    (:class:`~ritzedu.assembly.shear_rigid.ShearRigidSystem`) keeps that form and its shear-free
+    (``ShearRigidSystem``) keeps that form and its shear-free
     combinations: the rotation functions stay the slopes of the displacement ones of ``system``.
     The quadrature is split at ``rotor``'s stations and steps and at the bases' breakpoints.
     """

@@ -115,7 +115,7 @@ breakpoints at its element boundaries; both are declared (``breakpoints``,
 exactly.
 
 The increments fall faster than any power seen over a few sizes, so the family declares
-``convergence = "geometric"`` (:mod:`ritzedu.convergence.tail`); a series of 8 terms or fewer
+``convergence = "geometric"`` (``ritzedu.convergence.tail``); a series of 8 terms or fewer
 is reported unresolved by ``--estimate``, as for every family.
 """
 

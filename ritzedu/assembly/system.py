@@ -45,7 +45,7 @@ class RitzSystem(StateSpace):
     Construction is keyword-only and the system is immutable: its matrices are read-only and
     attributes cannot be assigned. Derived systems (:meth:`restrict`, :meth:`leading`,
     :meth:`with_damping_scale`) are built by going over every dataclass field by its declared
-    role (see :func:`system_field`), so a field added later is carried along, never dropped.
+    role (see ``system_field``), so a field added later is carried along, never dropped.
 
     Attributes
     ----------
@@ -66,7 +66,7 @@ class RitzSystem(StateSpace):
     C_shaft : ndarray, shape (n, n)
         Shaft dissipation: external c_e Int psi psi^T plus internal eta K_shaft
         (zero unless the Shaft has external_damping or internal_damping; see
-        :mod:`ritzedu.assembly.dissipation`).
+        ``ritzedu.assembly.dissipation``).
     G1 : ndarray, shape (n, n)
         Gyroscopic matrix per unit speed (Eq. 19), skew-symmetric; G = Omega G1.
     K_circ1 : ndarray, shape (n, n)

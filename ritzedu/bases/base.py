@@ -117,7 +117,7 @@ class Basis:
         """df_j/dx at stations ``x`` (1-D), shape ``(m, n)``, with a slope that jumps taken as the mean of
         its two sides.
 
-        At a breakpoint (within :data:`AT_BREAKPOINT`) the functions are only C0, and a point load
+        At a breakpoint (within ``AT_BREAKPOINT``) the functions are only C0, and a point load
         moved off it sees the slope of the side it moves to: a quantity such as f(x_d)^2 of a disk
         at x_d then has two one-sided derivatives, 2 f f'(x-) and 2 f f'(x+), and the central
         derivative is their mean (for the true, converged mode it is the derivative itself: the
@@ -150,7 +150,7 @@ class Basis:
 class BasisFamily(ABC):
     """A family of Ritz functions, registered under a name in ``ritzedu.bases``.
 
-    Subclasses set :attr:`name`, :attr:`description`, :attr:`max_terms`,
+    Subclasses set ``name``, ``description``, :attr:`max_terms`,
     :attr:`hierarchical` and implement :meth:`functions` (or override
     :meth:`build_plane` when displacement and rotation functions come in pairs,
     as for Timoshenko beam modes). Theory: docs/theory/ritz_series.md; writing one: the
@@ -196,7 +196,7 @@ class BasisFamily(ABC):
     #: so smaller series are leading blocks of larger matrices.
     hierarchical: bool = True
     #: how critical speeds converge as N grows, which the error estimates assume
-    #: (:mod:`ritzedu.convergence.tail`): "algebraic" (a global smooth series at the
+    #: (``ritzedu.convergence.tail``): "algebraic" (a global smooth series at the
     #: kinks point forces and moments make, the safe default) or "geometric" (a
     #: series whose element boundaries sit at those points).
     convergence: str = "algebraic"
@@ -217,7 +217,7 @@ class BasisFamily(ABC):
         """``n`` functions for ``field`` ("displacement" or "rotation") in one plane.
 
         ``left`` and ``right`` are that plane's end conditions (one of
-        :data:`END_CONDITIONS`); ``rotor`` is the :class:`~ritzedu.model.Rotor`
+        ``END_CONDITIONS``); ``rotor`` is the :class:`~ritzedu.model.Rotor`
         (families may place breakpoints at its disks and bearings, or use its
         shaft parameters). Arguments have been checked by :meth:`build`.
         """

@@ -104,7 +104,7 @@ class Parameter:
 
     ``default`` None means required. ``minimum`` and ``maximum`` are inclusive
     bounds on the dimensionless value (None: unbounded), applied to every entry of
-    an array. ``type`` is one of :data:`TYPES` (default ``"number"``); a
+    an array. ``type`` is one of ``TYPES`` (default ``"number"``); a
     ``"text"`` parameter may list its allowed ``choices``; a ``"path"`` given in a
     model file is read relative to that file's folder.
 
@@ -121,7 +121,7 @@ class Parameter:
     minimum, maximum : float or None, default None
         Inclusive bounds on the dimensionless value (None: unbounded).
     type : str, default "number"
-        One of :data:`TYPES`.
+        One of ``TYPES``.
     choices : tuple of str, default ()
         Allowed values of a ``"text"`` parameter.
     si_scale : mapping or callable, optional
@@ -215,7 +215,7 @@ class Parameter:
 class BearingModel(ABC):
     """A linear bearing (or seal): 2x2 stiffness and damping at a spin speed, and an optional added mass.
 
-    Subclasses set :attr:`name`, :attr:`description`, :attr:`parameters` and
+    Subclasses set ``name``, ``description``, ``parameters`` and
     :attr:`speed_dependent`, and implement :meth:`coefficients`; a model with an added
     mass (seals, squeeze films) also sets :attr:`has_mass` (and
     :attr:`mass_speed_dependent`) and implements :meth:`mass`. Construct with
@@ -232,7 +232,7 @@ class BearingModel(ABC):
     label : str, optional
         Names the bearing in error messages (default ``"bearing '<name>'"``).
     **params
-        The model's declared parameters (:attr:`parameters`), dimensionless.
+        The model's declared parameters (``parameters``), dimensionless.
 
     Raises
     ------
@@ -331,7 +331,7 @@ class BearingModel(ABC):
         """Convert SI parameters to dimensionless ones by their declared kind (or ``si_scale``).
 
         ``scales`` is a :class:`~ritzedu.model.Scales` with ``length``, ``tau`` and
-        ``flexural_rigidity`` set (see :func:`si_factors`). Numbers and lists of
+        ``flexural_rigidity`` set (see ``si_factors``). Numbers and lists of
         numbers are converted; text, and names the model does not declare, are
         passed through. The result is validated here, so that a rejected value is
         reported as the user wrote it (in SI units, see :meth:`validate_si`).

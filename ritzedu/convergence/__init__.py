@@ -9,7 +9,7 @@ One place for everything that asks "how good is this N?" (theory: docs/theory/co
   study from one assembly per family (:func:`rezoning_study`, same result);
 - :mod:`~ritzedu.convergence.reference`: reference critical speeds and the one alignment of
   computed speeds with them, shared by the Ritz and the finite-element studies;
-- :mod:`~ritzedu.convergence.estimate` and :mod:`~ritzedu.convergence.tail`: error estimates
+- :mod:`~ritzedu.convergence.estimate` and ``tail``: error estimates
   from one assembly (leading blocks), from the observed convergence rate;
 - :mod:`~ritzedu.convergence.coordinates`: the generalized-coordinate study (Fig. 5);
 - :mod:`~ritzedu.convergence.compare`: Ritz families and the FE model against one reference.

@@ -33,7 +33,7 @@ The estimate is infinite (reported as unresolved, never a number that could
 mislead) when the last coordinates are not below TAIL_UNRESOLVED = 0.1 of the
 largest (the series does not resolve the mode), when too few sizes remain once
 the smaller series have lost the mode, or for N < 9 (see
-:mod:`ritzedu.convergence.tail`).
+``ritzedu.convergence.tail``).
 
 Eigenvalues at one speed (:func:`eigenvalues_with_errors`) use the same rule
 on the complex sequence lambda_n. Non-hierarchical families have no leading

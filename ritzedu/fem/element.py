@@ -23,7 +23,7 @@ degree-6 products), using the integrands of :mod:`ritzedu.assembly.integrands`:
   gamma = N_v' - N_alpha the shear strain,
 * polar (Eq. 11): (r^2/2) Int N_alpha^T N_beta ds, from the y-plane dofs (rows) to the
   z-plane dofs (columns);
-* shaft dissipation (theory: docs/theory/energies.md, :mod:`ritzedu.assembly.dissipation`): the
+* shaft dissipation (theory: docs/theory/energies.md, ``ritzedu.assembly.dissipation``): the
   translational gram Int N_v^T N_v ds (external damping c_e) and the strain cross
   term Int kappa_y^T kappa_z + kappa' gamma_y^T gamma_z ds (internal damping), with the
   fixed-frame strain vectors curvature (alpha', -beta') and shear (v' - alpha, w' + beta).

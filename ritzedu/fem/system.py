@@ -20,7 +20,7 @@ their nodes' v and w dofs (Eqs. 15, 20-21). The gyroscopic matrix is
 G1 = A^T - A with A = (r^2/2) Int alpha beta dx + disks (theory: docs/theory/matrices.md), from
 T = ... - (r^2/2) Omega Int alpha_t beta dx; because the element's rotation
 depends on its nodal displacements too, G1 also couples v and w dofs.
-Shaft dissipation follows :mod:`ritzedu.assembly.dissipation`: C_shaft =
+Shaft dissipation follows ``ritzedu.assembly.dissipation``: C_shaft =
 c_e Int N_v^T N_v + eta K_shaft, K_circ1 = eta (X - X^T) from the elements' strain
 cross terms (so K(Omega) = K_shaft + Omega K_circ1 + bearings).
 

@@ -1,7 +1,7 @@
 """Rotor files saved by ROSS (``ross.Rotor.save``), read into ritzedu's SI model (no ROSS needed).
 
 A ROSS rotor file is a TOML (or JSON) file with a ``ross_version`` key, a ``[parameters]`` table and
-one table per element, named ``"<Class>_<tag>"``. :func:`to_si` maps it onto the SI model file of
+one table per element, named ``"<Class>_<tag>"``. ``to_si`` maps it onto the SI model file of
 docs/reference/model_files.rst (``units = "SI"``, ``[[shaft.sections]]``, ``[[disks]]``,
 ``[[bearings]]``, ``[[seals]]``); :func:`read` does so for a path; ``ritzedu.load`` and every command
 line sub-command accept such a file directly, and ``ritzedu convert FILE -o MODEL.toml`` writes the
@@ -339,7 +339,7 @@ def to_si(data: dict, name: str = "rotor") -> dict:
 
 
 def read(path) -> dict:
-    """:func:`to_si` of the ROSS rotor file at ``path`` (TOML, or JSON as ROSS also writes)."""
+    """``to_si`` of the ROSS rotor file at ``path`` (TOML, or JSON as ROSS also writes)."""
     import json
     import tomllib
     from pathlib import Path
@@ -389,7 +389,7 @@ def from_ross(rotor, name="rotor"):
 
     Reads the element objects (so bearings whose files keep only their physical inputs, e.g.
     ``BallBearingElement``, convert too, through the coefficients ROSS computed) into the
-    layout of a ROSS file and maps it as :func:`to_si` does: the SI shaft, disks and bearings
+    layout of a ROSS file and maps it as ``to_si`` does: the SI shaft, disks and bearings
     are made dimensionless by the scales of docs/theory/scaling.md, Eq. (1.1), which the rotor
     keeps (``rotor.scales``), so speeds in units work on it.
 

@@ -70,7 +70,7 @@ class Shaft:
         acts on the strain rate seen in the rotating shaft; in the fixed frame it adds
         eta K_shaft to C and the circulatory, skew-symmetric Omega K_circ1 to K, which
         destabilises forward whirl above a critical speed (see
-        :mod:`ritzedu.assembly.dissipation`). At most limits.MAX_INTERNAL_DAMPING (10).
+        ``ritzedu.assembly.dissipation``). At most limits.MAX_INTERNAL_DAMPING (10).
     sections : tuple of Section, default ()
         The sections, empty for a uniform shaft (build a stepped one with :meth:`stepped`).
     reference : int, default 0
@@ -172,7 +172,7 @@ class Shaft:
 
     def properties(self, x) -> ShaftProperties:
         """Mass, rotary inertia, bending and shear stiffness along the shaft at ``x`` (module
-        :mod:`ritzedu.model.sections`): floats (1, r^2/4, 1, kappa') for a uniform shaft, else
+        ``ritzedu.model.sections``): floats (1, r^2/4, 1, kappa') for a uniform shaft, else
         arrays shaped like ``x``. A point on a boundary takes the section to its right (the last
         section at x = 1); the assembly only asks at interior Gauss points."""
         if not self.sections:
@@ -284,7 +284,7 @@ class Bearing:
     not a huge bearing). :meth:`model_instance` gives the :class:`BearingModel`.
     ``name``: printable text (limits.MAX_NAME_LENGTH characters). ``role``: ``"bearing"``
     or ``"seal"`` (a model file's ``[[seals]]``; the analyses treat both alike, a seal is a
-    bearing model at a station, often with an added mass), kept in :attr:`Rotor.bearings`.
+    bearing model at a station, often with an added mass), kept in ``Rotor.bearings``.
 
     Theory: docs/theory/energies.md (the bearing's virtual work) and docs/theory/matrices.md.
 
@@ -367,7 +367,7 @@ class Bearing:
     def model_instance(self, label=None):
         """The :class:`~ritzedu.bearings.BearingModel` for this bearing (``label`` names it in
         errors, e.g. ``"seals[0] 'inlet' (model 'tabulated')"``; default: the bearing's name), behind
-        :class:`~ritzedu.bearings.checked.Checked`: whatever the model raises or returns that is not
+        ``Checked``: whatever the model raises or returns that is not
         a real, finite (2, 2) array is an :class:`~ritzedu.errors.AnalysisError` naming it."""
         from ..bearings.checked import checked_instance
 
@@ -725,14 +725,14 @@ class Rotor:
 
     @classmethod
     def from_si(cls, **kwargs) -> "Rotor":
-        """Build a rotor from SI quantities; see :func:`ritzedu.model.si.rotor_from_si`."""
+        """Build a rotor from SI quantities; see ``ritzedu.model.si.rotor_from_si``."""
         from .si import rotor_from_si
 
         return rotor_from_si(**kwargs)
 
 
 def places(bearings) -> list[str]:
-    """Where each of ``bearings`` (a :attr:`Rotor.bearings`) is written in a model file:
+    """Where each of ``bearings`` (a ``Rotor.bearings``) is written in a model file:
     ``"bearings[j]"`` or ``"seals[j]"``, counted per role, for error messages."""
     count = {role: 0 for role in ROLES}
     out = []

@@ -1,6 +1,6 @@
 """The model-file schema: every TOML key, in both forms, declared once.
 
-The TOML loader (:mod:`ritzedu.model.io`) and the SI constructor (:mod:`ritzedu.model.si`) take
+The TOML loader (``ritzedu.model.io``) and the SI constructor (``ritzedu.model.si``) take
 their lists of allowed keys from here, and the documentation's model-file reference is generated
 from it, so the three cannot disagree (``tests/test_docs_schema.py`` checks that every key
 declared here is accepted and every key the loader accepts is declared).
@@ -51,7 +51,7 @@ class Key:
     allowed : str
         Allowed values or range, as text.
     forms : tuple of str
-        The file forms that accept it (:data:`FORMS`).
+        The file forms that accept it (``FORMS``).
     """
 
     table: str

@@ -1,7 +1,7 @@
 """Shafts of sections in model files: the ``[[shaft.sections]]`` tables, dimensionless and SI.
 
 Dimensionless form (diameters scaled by L, materials as ratios to the reference material;
-:mod:`ritzedu.model.sections`)::
+``ritzedu.model.sections``)::
 
     [shaft]
     reference = 0                     # the section whose base layer sets the scales (default 0)

@@ -260,7 +260,7 @@ def run_up_response(model, start, stop, acceleration, **kwargs) -> TransientResu
     then stays at ``stop``; the unbalance load of docs/theory/unbalance.md, Eq. (10.1), at the
     running angle (with the terms of the angular acceleration unless ``acceleration_terms=False``)
     drives the equations of motion (docs/theory/matrices.md, Eq. (4.7)), integrated by Newmark's
-    method (:func:`~ritzedu.response.transient.unbalance_transient`) up to the end of the ramp.
+    method (``unbalance_transient``) up to the end of the ramp.
 
     Parameters
     ----------
@@ -274,7 +274,7 @@ def run_up_response(model, start, stop, acceleration, **kwargs) -> TransientResu
     acceleration : float
         dOmega/dt, > 0 (dimensionless, units of 1/tau^2).
     **kwargs
-        Passed to :func:`~ritzedu.response.transient.unbalance_transient`: ``dt``,
+        Passed to ``unbalance_transient``: ``dt``,
         ``unbalances``, ``eccentricity`` (default 1e-3 on every disk), ``damping_scale``,
         ``acceleration_terms``, ``every``, ``points_per_revolution`` (default 200, for the
         default ``dt``), ``initial`` (``"rest"`` or ``"steady"``), ``basis``, ``terms`` and the

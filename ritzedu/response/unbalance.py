@@ -256,13 +256,13 @@ class UnbalanceResponse(SampledFields):
 
     def table(self, rows=None, x=None, *, at=None) -> str:
         """All speeds (or the first ``rows`` >= 0) with |v|, |w| and phases at station ``x`` (also
-        spelt ``at``, as the attribute; default :attr:`at`)."""
+        spelt ``at``, as the attribute; default ``at``)."""
         rows, x = table_rows(rows), _station_keyword(x, at)
         body = self._rows(x)
         return text_table(self._columns(), body if rows is None else body[:rows])
 
     def to_dict(self, x=None, *, at=None) -> dict:
-        """Strict JSON data at station ``x`` (also spelt ``at``; default :attr:`at`; the peaks are
+        """Strict JSON data at station ``x`` (also spelt ``at``; default ``at``; the peaks are
         included at ``at``); with the model's scales also speeds_rad_s and speeds_rpm, and each
         peak's speed_rad_s and speed_rpm."""
         return jsonable(self._data(_station_keyword(x, at)))
@@ -322,7 +322,7 @@ def unbalance_response(model, speeds, unbalances=None, eccentricity=1e-3, method
     station ``at`` (each peak's speed and magnitude to a relative ``rtol``, the speed certified
     against round-off: a peak whose top is flat within round-off over more than that says
     ``refined`` False and gives its ``speed_error``; on top of a ``coarse``-point uniform grid;
-    see :mod:`ritzedu.response.sweep`), with the half-power points and amplification factor of
+    see ``ritzedu.response.sweep``), with the half-power points and amplification factor of
     Eq. (10.5); it chooses its speeds by the direct route either way.
 
     Parameters

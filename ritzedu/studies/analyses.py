@@ -15,7 +15,7 @@ curve per sample, for percentile bands; e.g. the Campbell branches).
   ``onset_frequency``, ``method`` (NaN: stable up to ``max_speed``).
 * ``"unbalance"``: the unbalance response magnitude |v| at ``x`` (default: the first disk);
   ``peak_amplitude`` and ``peak_speed``, the highest peak of |v| refined by the adaptive sweep
-  (:mod:`ritzedu.response.sweep`) over ``speeds`` read as :func:`~ritzedu.unbalance_response`
+  (``ritzedu.response.sweep``) over ``speeds`` read as :func:`~ritzedu.unbalance_response`
   reads them (``(start, stop)`` or ``"START:STOP"``: that range; explicit speeds: their range;
   default 0.5 to ``max_speed``), and the curve ``"unbalance"`` on ``count`` speeds over that
   range (the explicit speeds, when given), the same for every sample.

@@ -1,6 +1,6 @@
 """Derivatives of the assembled matrices with respect to one model parameter (a path).
 
-For a parameter p named by a path (see :mod:`ritzedu.model.edit`) this gives
+For a parameter p named by a path (see ``ritzedu.model.edit``) this gives
 dM/dp, dC/dp, dG1/dp, dK/dp of the Ritz model (theory: docs/theory/matrices.md,
 Eqs. 9-21), split as the assembly splits them: shaft parts (dK_shaft, dC_shaft,
 dK_circ1), the gyroscopic matrix per unit speed (dG1) and the bearing sums

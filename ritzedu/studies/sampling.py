@@ -1,6 +1,6 @@
 """What a study varies and how it samples it: parameter variables, distributions, designs.
 
-A variable is a parameter path (see :mod:`ritzedu.model.edit`) with either a list
+A variable is a parameter path (see ``ritzedu.model.edit``) with either a list
 of values or a distribution: a frozen ``scipy.stats`` distribution, or text:
 
     normal(MEAN, SD)              truncnormal(MEAN, SD, LOW, HIGH)

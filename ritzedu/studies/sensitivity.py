@@ -300,7 +300,7 @@ def sensitivity(model, speed, parameters=None, basis="free-free-eb", terms=10, f
         N, functions per displacement series.
     form : {None, "paper", "identity", "auto"}, default None
         None: the left eigenvectors from the inverse of the right ones
-        (:mod:`ritzedu.studies.modes`); otherwise the left eigenvectors of that state-space
+        (``ritzedu.studies.modes``); otherwise the left eigenvectors of that state-space
         pencil (:class:`~ritzedu.analysis.ModalResult`).
 
     Returns

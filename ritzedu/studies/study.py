@@ -123,7 +123,7 @@ class StudyResult(Result):
         return out
 
     def to_csv(self, path):
-        """Write :attr:`frame` (one row per sample, no index) to the CSV file ``path``, atomically: a
+        """Write ``frame`` (one row per sample, no index) to the CSV file ``path``, atomically: a
         failed write (a full disk) leaves a previous file as it was. Returns the path."""
         from .._files import writing
         from .._validate import _show
@@ -254,7 +254,7 @@ def study(rotor, vary, design="monte-carlo", samples=100, seed=None, analysis="c
           basis="free-free-eb", terms=10, batch_size=None, progress=None, **options) -> StudyResult:
     """Run ``analysis`` on samples of the parameters in ``vary`` (see the module docstring).
 
-    Each sample sets the parameters (paths as in :mod:`ritzedu.model.edit`), reassembles the
+    Each sample sets the parameters (paths as in ``ritzedu.model.edit``), reassembles the
     rotor with the nominal system's basis and sizes and runs the analysis (critical speeds,
     docs/theory/whirl.md, Eq. (8.3); Campbell; stability, docs/theory/stability.md; unbalance,
     docs/theory/unbalance.md); the critical and stability analyses also give the nominal speed
@@ -266,7 +266,7 @@ def study(rotor, vary, design="monte-carlo", samples=100, seed=None, analysis="c
         A Rotor, model file, example name or RitzSystem (whose basis and sizes are kept).
     vary : dict
         Path -> values (a list), a frozen scipy.stats distribution, or text such as
-        ``"normal(407.4, 20)"`` (see :mod:`ritzedu.studies.sampling`); at least one path.
+        ``"normal(407.4, 20)"`` (see ``ritzedu.studies.sampling``); at least one path.
     design : {"grid", "monte-carlo", "latin-hypercube"}, default "monte-carlo"
         How the samples are drawn.
     samples : int, default 100

@@ -48,7 +48,7 @@ class CampbellExplorer(Explorer):
 
     Attributes
     ----------
-    rotor, system : the current model; result : :class:`~ritzedu.analysis.reduced.CampbellSweep`
+    rotor, system : the current model; result : ``CampbellSweep``
     critical : the current :class:`~ritzedu.analysis.CriticalSpeeds`
     lines : branch ``Line2D`` s; line_1x; markers (critical speeds); table : ``ipywidgets.HTML``
     """
