@@ -230,10 +230,10 @@ def test_lesson_copies_draw_svg_figures_with_alt_text():
 def test_api_page_is_grouped_by_task(built):
     import rz_api
 
-    page = _text(built / "api" / "index.html")
-    positions = [page.find(title) for title, *_ in rz_api.GROUPS]
-    assert -1 not in positions, [t for (t, *_), p in zip(rz_api.GROUPS, positions) if p == -1]
-    assert positions == sorted(positions), "the task groups are not in GROUPS order"
+    source = (built / "api" / "index.html").read_text(encoding="utf-8")
+    headings = [html.unescape(re.sub(r"<[^>]+>", "", h)).strip()
+                for h in re.findall(r"<h2[^>]*>(.*?)<a class=\"headerlink\"", source, re.S)]
+    assert headings == [title for title, *_ in rz_api.GROUPS], headings
     for module in ("ritzedu.widgets", "ritzedu.plotting", "ritzedu.exercises", "ritzedu.testing"):
         assert (built / "api" / "generated" / f"{module}.html").is_file(), module
     # the exercises' checking mechanism, not the lessons' own checks

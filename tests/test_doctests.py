@@ -154,3 +154,25 @@ def test_numpydoc_sections(name):
         documented = {n.strip() for p in doc["Parameters"] for n in p.name.split(",")}
         named = {p.name for p in inspect.signature(func).parameters.values() if p.kind is not p.VAR_KEYWORD}
         assert named <= documented, f"{name}: parameters not documented: {sorted(named - documented)}"
+
+
+def _plot_and_widget_functions():
+    import ritzedu.plotting
+    import ritzedu.widgets
+
+    return {f"{mod.__name__}.{n}": getattr(mod, n) for mod in (ritzedu.plotting, ritzedu.widgets)
+            for n in mod.__all__ if inspect.isfunction(getattr(mod, n))}
+
+
+PLOT_AND_WIDGET_FUNCTIONS = _plot_and_widget_functions()
+
+
+@pytest.mark.parametrize("name", sorted(PLOT_AND_WIDGET_FUNCTIONS))
+def test_plotting_and_widget_functions_have_numpydoc_sections(name):
+    func = PLOT_AND_WIDGET_FUNCTIONS[name]
+    doc = numpydoc.FunctionDoc(func)
+    missing = [section for section in ("Summary", "Parameters", "Returns") if not doc[section]]
+    assert not missing, f"{name}: its docstring has no {', '.join(missing)} section"
+    documented = {n.strip().lstrip("*") for p in doc["Parameters"] for n in p.name.split(",")}
+    named = {p.name for p in inspect.signature(func).parameters.values()}
+    assert named <= documented, f"{name}: parameters not documented: {sorted(named - documented)}"

@@ -22,6 +22,36 @@ def plot_campbell(result, ax=None, orders=(1,), max_frequency=None, branches=Non
     are marked when ``critical``. ``units="rpm"`` (speed) with Hz (frequency)
     needs the rotor's scales. Only branches below ``max_frequency`` (default 1.1
     times the largest nX line) are drawn.
+
+    Parameters
+    ----------
+    result : CampbellResult
+        The tracked branches (:func:`~ritzedu.campbell`).
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw on (default: a new figure).
+    orders : sequence of int, default (1,)
+        Orders n of the lines frequency = n speed, each >= 1.
+    max_frequency : float, optional
+        Highest frequency drawn (dimensionless, or in Hz with ``units="rpm"``).
+    branches : sequence of int, optional
+        0-based branches to draw (default all below ``max_frequency``).
+    critical : bool, default True
+        Mark the critical speeds.
+    units : str, default "dimensionless"
+        ``"dimensionless"`` or ``"rpm"`` (speed in rpm, frequency in Hz).
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes, speed across and whirl frequency up.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> from ritzedu.plotting import plot_campbell
+    >>> ax = plot_campbell(rz.campbell("lee2002", max_speed=10, count=11, terms=4), branches=range(4))
+    >>> print(ax.get_xlabel())
+    spin speed $\\Omega$ (dimensionless)
     """
     import matplotlib.pyplot as plt
 

@@ -29,6 +29,22 @@ def plot_ellipse_parameters(shapes, ax=None, degrees=True, x=None):
     ``ax``: three axes (created if None); ``x``: stations (default each shape's own).
     b > 0 is forward whirl; theta is the tilt of the major axis from +Y towards +Z.
     Returns the three axes.
+
+    Parameters
+    ----------
+    shapes : ModeShape or sequence of ModeShape
+        The modes (:func:`~ritzedu.mode_shapes`).
+    ax : sequence of three matplotlib.axes.Axes, optional
+        Axes for a, b and theta (default: a new figure).
+    degrees : bool, default True
+        theta in degrees (else radians).
+    x : array_like of float, optional
+        Stations x/L in [0, 1] (default: each shape's own).
+
+    Returns
+    -------
+    ndarray of matplotlib.axes.Axes
+        The three axes.
     """
     from .campbell import WHIRL_COLORS
 
@@ -73,7 +89,26 @@ def _mark_stations(ax, rotor):
 def plot_mode_3d(shape, ax=None, stations=21, snapshots=8, count=73):
     """3D view of a mode: the orbits at ``stations`` points along the shaft (x horizontal,
     v and w across) and the deflected shaft line at ``snapshots`` instants of one period.
-    Returns the 3D axes."""
+    Returns the 3D axes.
+
+    Parameters
+    ----------
+    shape : ModeShape
+        The mode (:func:`~ritzedu.mode_shape`).
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D, optional
+        3D axes to draw on (default: a new figure).
+    stations : int, default 21
+        Number of stations along [0, 1] whose orbits are drawn, >= 2.
+    snapshots : int, default 8
+        Instants of one period at which the shaft line is drawn.
+    count : int, default 73
+        Points per orbit.
+
+    Returns
+    -------
+    mpl_toolkits.mplot3d.axes3d.Axes3D
+        The axes drawn on.
+    """
     import matplotlib.pyplot as plt
 
     if ax is None:
@@ -108,7 +143,24 @@ def plot_mode_orbits(shape, stations=(0.0, 0.25, 0.5, 0.75, 1.0), ax=None, count
 
     Each orbit is drawn to the same size, so that its shape and sense show even where the mode barely
     moves; its semi-major axis a (the mode's scale: largest a on the shaft = 1 for "peak"
-    normalization) is written under it. A dot marks t = 0."""
+    normalization) is written under it. A dot marks t = 0.
+
+    Parameters
+    ----------
+    shape : ModeShape
+        The mode (:func:`~ritzedu.mode_shape`).
+    stations : sequence of float, default (0, 0.25, 0.5, 0.75, 1)
+        Stations x/L in [0, 1].
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw on (default: a new figure).
+    count : int, default 73
+        Points per orbit.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes drawn on.
+    """
     import matplotlib.pyplot as plt
 
     if ax is None:

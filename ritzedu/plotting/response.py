@@ -24,6 +24,39 @@ def plot_unbalance_response(responses, x=1.0, ax=None, labels=None, log=True, cr
     if None. ``critical``: speeds (or critical-speed records) to mark with vertical
     lines. ``peaks``: mark the refined peaks of an adaptive sweep computed at ``x``.
     Returns the axes.
+
+    Parameters
+    ----------
+    responses : sequence of UnbalanceResponse
+        The responses (:func:`~ritzedu.unbalance_response`), drawn over each other (one
+        response alone: ``response.plot()``).
+    x : float, default 1.0
+        Station x/L in [0, 1].
+    ax : 2x2 array of matplotlib.axes.Axes, optional
+        Magnitude row, phase row; v column, w column (default: a new figure).
+    labels : sequence of str, optional
+        A legend label per response.
+    log : bool, default True
+        Logarithmic magnitude axis.
+    critical : sequence of float or of CriticalSpeed, optional
+        Speeds to mark with vertical lines.
+    unwrap : bool, default True
+        Unwrap the phase (no jumps of 360 degrees).
+    peaks : bool, default True
+        Mark the refined peaks of an adaptive sweep computed at ``x``.
+
+    Returns
+    -------
+    ndarray of matplotlib.axes.Axes
+        The 2x2 axes.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> from ritzedu.plotting import plot_unbalance_response
+    >>> axes = plot_unbalance_response([rz.unbalance_response("lee2002", "2:6:21", terms=4)])
+    >>> axes.shape
+    (2, 2)
     """
     import matplotlib.pyplot as plt
 
@@ -55,7 +88,26 @@ def plot_unbalance_response(responses, x=1.0, ax=None, labels=None, log=True, cr
 
 @_a.checked(stations=_a.stations)
 def plot_response_orbits(response, speed, stations=(0.0, 0.25, 0.5, 0.75, 1.0), ax=None, count=73):
-    """Steady unbalance orbits at ``stations`` at the grid speed nearest ``speed`` (common scale)."""
+    """Steady unbalance orbits at ``stations`` at the grid speed nearest ``speed`` (common scale).
+
+    Parameters
+    ----------
+    response : UnbalanceResponse
+        The steady response (:func:`~ritzedu.unbalance_response`).
+    speed : float
+        Spin speed (dimensionless); the nearest grid speed is drawn.
+    stations : sequence of float, default (0, 0.25, 0.5, 0.75, 1)
+        Where along the shaft (x/L in [0, 1]) an orbit is drawn.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw on (default: a new figure).
+    count : int, default 73
+        Samples of one revolution per orbit.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes, one orbit per station on a common scale.
+    """
     import matplotlib.pyplot as plt
 
     if ax is None:
@@ -82,6 +134,22 @@ def plot_transient(result, x=1.0, ax=None, steady=None):
     ``steady``: an :class:`~ritzedu.response.UnbalanceResponse` whose semi-major
     axis a at ``x`` is drawn for comparison. ``ax``: two axes (created when None).
     Returns the two axes.
+
+    Parameters
+    ----------
+    result : TransientResult
+        The run-up (:func:`~ritzedu.run_up_response`).
+    x : float, default 1.0
+        Station x/L in [0, 1].
+    ax : sequence of two matplotlib.axes.Axes, optional
+        Envelope and orbit axes (default: a new figure).
+    steady : UnbalanceResponse, optional
+        A steady response to compare with.
+
+    Returns
+    -------
+    sequence of matplotlib.axes.Axes
+        The two axes.
     """
     import matplotlib.pyplot as plt
 

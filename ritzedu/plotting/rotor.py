@@ -38,7 +38,34 @@ def _polygon(x0, x1, top, bottom, sign):
 def plot_rotor(rotor, ax=None, si=False, aspect=None, labels=True):
     """Draw ``rotor``: shaft sections (grey; bores white; sleeves lighter), disks (dark bars) and
     bearings (triangles under the shaft). ``aspect``: how much the diameters are magnified
-    (default: so that the thickest part is a sixth of the length). Returns the axes."""
+    (default: so that the thickest part is a sixth of the length). Returns the axes.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The model.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw on (default: a new figure).
+    si : bool, default False
+        Axes in metres (needs the rotor's scales with a length) instead of x/L.
+    aspect : float, optional
+        Magnification of the diameters.
+    labels : bool, default True
+        Write the disks' and bearings' names.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes, the shaft's axis horizontal.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> from ritzedu.plotting import plot_rotor
+    >>> ax = plot_rotor(rz.load("lee2002"))
+    >>> bool(ax.get_xlim()[0] <= 0.0 <= 1.0 <= ax.get_xlim()[1])  # the shaft, x/L from 0 to 1
+    True
+    """
     import matplotlib.pyplot as plt
     from matplotlib.patches import Polygon
 

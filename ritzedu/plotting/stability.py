@@ -16,6 +16,22 @@ def plot_stability(result, ax=None, branches=None, max_frequency=None):
     against speed, coloured by whirl; the onset speed is marked. Returns ``ax``.
 
     Only branches whose frequency stays below ``max_frequency`` (default: all) are drawn.
+
+    Parameters
+    ----------
+    result : StabilityResult
+        The stability analysis (:func:`~ritzedu.stability`).
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw on (default: a new figure).
+    branches : sequence of int, optional
+        0-based branches to draw (default all below ``max_frequency``).
+    max_frequency : float, optional
+        Highest frequency of a branch drawn (dimensionless).
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes drawn on.
     """
     import matplotlib.pyplot as plt
 
@@ -50,7 +66,24 @@ def plot_stability_map(smap, ax=None, cmap="RdBu_r", label=None):
     """The growth rate max Re(lambda) of a :class:`~ritzedu.analysis.StabilityMap` over
     (speed, parameter), diverging about zero, with the boundary Re = 0 and the onset speeds.
     ``label``: the parameter's name on the axis and in the title (default: its path, e.g. a swept q
-    shows as its fields, "bearings[*].kyz, bearings[*].kzy (x -1)")."""
+    shows as its fields, "bearings[*].kyz, bearings[*].kzy (x -1)").
+
+    Parameters
+    ----------
+    smap : StabilityMap
+        The map (:func:`~ritzedu.stability_map`).
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw on (default: a new figure).
+    cmap : str, default "RdBu_r"
+        A matplotlib colormap name (diverging: growth red, decay blue).
+    label : str, optional
+        The parameter's name on the axis and in the title.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes drawn on.
+    """
     import matplotlib.pyplot as plt
     from matplotlib.colors import TwoSlopeNorm
 

@@ -180,5 +180,18 @@ class CampbellExplorer(Explorer):
 
 
 def campbell_explorer(rotor="lee2002", **kwargs) -> CampbellExplorer:
-    """A :class:`CampbellExplorer` for ``rotor`` (display it as the last expression of a cell)."""
+    """A :class:`CampbellExplorer` for ``rotor`` (display it as the last expression of a cell).
+
+    Parameters
+    ----------
+    rotor : Rotor, str or path-like, default "lee2002"
+        The model of the Campbell diagram (the paper's Fig. 3) with the critical speeds of Table 1.
+    **kwargs
+        basis, terms, max_speed, count, bearings: the Campbell diagram's grid and the bearing sliders.
+
+    Returns
+    -------
+    CampbellExplorer
+        Sliders and figure, live in JupyterLab (a static figure of its default state in the book).
+    """
     return CampbellExplorer(rotor, **kwargs)

@@ -156,5 +156,18 @@ class ConvergenceExplorer(Explorer):
 
 
 def convergence_explorer(rotor="lee2002", **kwargs) -> ConvergenceExplorer:
-    """A :class:`ConvergenceExplorer` for ``rotor`` (display it as the last expression of a cell)."""
+    """A :class:`ConvergenceExplorer` for ``rotor`` (display it as the last expression of a cell).
+
+    Parameters
+    ----------
+    rotor : Rotor, str or path-like, default "lee2002"
+        The model of critical speeds against N (the paper's Fig. 4).
+    **kwargs
+        bases, options, terms, step, max_terms, max_speed, count, reference: the families compared and the N range.
+
+    Returns
+    -------
+    ConvergenceExplorer
+        Sliders and figure, live in JupyterLab (a static figure of its default state in the book).
+    """
     return ConvergenceExplorer(rotor, **kwargs)

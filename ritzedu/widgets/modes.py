@@ -130,5 +130,18 @@ class ModeExplorer(Explorer):
 
 
 def mode_explorer(rotor="lee2002", **kwargs) -> ModeExplorer:
-    """A :class:`ModeExplorer` for ``rotor`` (display it as the last expression of a cell)."""
+    """A :class:`ModeExplorer` for ``rotor`` (display it as the last expression of a cell).
+
+    Parameters
+    ----------
+    rotor : Rotor, str or path-like, default "lee2002"
+        The model of whirl ellipses along x and orbits (the paper's Figs. 6-8).
+    **kwargs
+        basis, terms, speed, max_speed, mode, modes, stations, points: the mode and where its orbits are drawn.
+
+    Returns
+    -------
+    ModeExplorer
+        Sliders and figure, live in JupyterLab (a static figure of its default state in the book).
+    """
     return ModeExplorer(rotor, **kwargs)

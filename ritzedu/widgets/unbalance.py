@@ -133,5 +133,18 @@ def _number(value):
 
 
 def unbalance_explorer(rotor="lee2002", **kwargs) -> UnbalanceExplorer:
-    """An :class:`UnbalanceExplorer` for ``rotor`` (display it as the last expression of a cell)."""
+    """An :class:`UnbalanceExplorer` for ``rotor`` (display it as the last expression of a cell).
+
+    Parameters
+    ----------
+    rotor : Rotor, str or path-like, default "lee2002"
+        The model of the unbalance response (the paper's Fig. 9).
+    **kwargs
+        basis, terms, max_speed, count, damping_scale, position, at, eccentricity, mass_ratio: the sweep and the unbalance.
+
+    Returns
+    -------
+    UnbalanceExplorer
+        Sliders and figure, live in JupyterLab (a static figure of its default state in the book).
+    """
     return UnbalanceExplorer(rotor, **kwargs)
