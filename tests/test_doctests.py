@@ -53,7 +53,7 @@ EXAMPLE_MODULES = sorted({m.__name__ for m in rz_api._modules()} | {"ritzedu", "
 def _public_classes():
     named = [f"ritzedu.{n}" for n in rz_api.public_names() if inspect.isclass(getattr(rz, n))]
     found = {}
-    for q in named + rz_api.result_classes():
+    for q in named + rz_api.result_classes() + rz_api.RECORDS:
         module, _, name = q.rpartition(".")
         obj = getattr(importlib.import_module(module), name)
         found.setdefault(f"{obj.__module__}.{obj.__qualname__}", obj)
@@ -176,3 +176,16 @@ def test_plotting_and_widget_functions_have_numpydoc_sections(name):
     documented = {n.strip().lstrip("*") for p in doc["Parameters"] for n in p.name.split(",")}
     named = {p.name for p in inspect.signature(func).parameters.values()}
     assert named <= documented, f"{name}: parameters not documented: {sorted(named - documented)}"
+
+
+def test_every_public_method_and_property_of_a_public_class_has_a_docstring():
+    # autodoc leaves out a member without a docstring: on the book's class pages it would not exist
+    missing = []
+    for qualname, cls in PUBLIC_CLASSES.items():
+        for name, member in vars(cls).items():
+            if name.startswith("_"):
+                continue
+            func = member.__func__ if isinstance(member, (classmethod, staticmethod)) else member
+            if (inspect.isfunction(func) or isinstance(func, property)) and not inspect.getdoc(func):
+                missing.append(f"{qualname}.{name}")
+    assert not missing, f"public members without a docstring: {missing}"

@@ -42,11 +42,13 @@ def _link_segment(text):
 
 def theory_links(app, what, name, obj, options, lines):
     """autodoc-process-docstring: rewrite the plain-text theory citations of one docstring."""
-    for i, line in enumerate(lines):
-        if "docs/theory/" not in line and "Eq" not in line:
-            continue
-        parts = _LITERAL.split(line)
-        lines[i] = "".join(p if p.startswith("``") else _link_segment(p) for p in parts)
+    # the whole docstring at once: a citation may wrap ("Eqs." at the end of a line, "(7.1)" on the
+    # next); the number of lines stays the same (a role never spans a line)
+    text = "\n".join(lines)
+    if "docs/theory/" not in text and "Eq" not in text:
+        return
+    parts = _LITERAL.split(text)
+    lines[:] = "".join(p if p.startswith("``") else _link_segment(p) for p in parts).split("\n")
 
 
 def eq_role(name, rawtext, text, lineno, inliner, options=None, content=None):

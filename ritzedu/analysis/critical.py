@@ -76,6 +76,7 @@ class CriticalSpeed:
 
     @property
     def frequency(self) -> float:
+        """The whirl frequency Im(lambda) at the crossing (dimensionless; order * speed)."""
         return self.eigenvalue.imag
 
     @property

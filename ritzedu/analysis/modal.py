@@ -1,4 +1,5 @@
-"""Modal analysis at one spin speed: the result object of the state-space eigenproblem (theory: docs/theory/state_space.md)."""
+"""Modal analysis at one spin speed: the result object of the state-space eigenproblem (theory:
+docs/theory/state_space.md)."""
 
 from __future__ import annotations
 
@@ -154,10 +155,14 @@ class ModalResult(Result, EigenvalueQuantities):
 
     @property
     def S(self):
+        """The state matrix S of the first-order form at this speed (theory: docs/theory/state_space.md,
+        Eqs. (7.1)-(7.2)), (2n, 2n)."""
         return self.system.state_matrices(self.speed, self.form)[0]
 
     @property
     def R(self):
+        """The state matrix R of the first-order form at this speed (theory: docs/theory/state_space.md,
+        Eqs. (7.1)-(7.2)), (2n, 2n)."""
         return self.system.state_matrices(self.speed, self.form)[1]
 
     @cached_property
@@ -167,6 +172,8 @@ class ModalResult(Result, EigenvalueQuantities):
 
     @property
     def left_vectors(self):
+        """Left eigenvectors of the kept modes, (2n, n) complex, bi-orthonormal to ``vectors`` (Eq.
+        (7.4))."""
         return self.all_left_vectors[:, self.index]
 
     def biorthogonality_residual(self) -> float:
@@ -186,6 +193,8 @@ class ModalResult(Result, EigenvalueQuantities):
 
     # -- presentation -----------------------------------------------------------------
     def rows(self, count=None):
+        """The first ``count`` modes (default all) as dicts: frequency (and in rad/s and Hz with scales),
+        log decrement, damping ratio, whirl; what ``table()`` and ``to_dict()`` show."""
         from .._validate import whole
 
         if count is not None:

@@ -192,10 +192,12 @@ class ModeShape(Result):
 
     @property
     def frequency(self) -> float:
+        """The whirl frequency Im(lambda) (dimensionless)."""
         return self.eigenvalue.imag
 
     @property
     def theta_deg(self):
+        """The ellipse orientation theta along x, in degrees (ndarray)."""
         return np.degrees(self.theta)
 
     def at(self, x):

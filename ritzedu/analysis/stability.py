@@ -190,6 +190,7 @@ class StabilityResult(Result):
 
     @property
     def growth_rates(self):
+        """Re(lambda) of the tracked branches, (s, b), read-only (> 0: growing)."""
         return freeze(self.campbell.eigenvalues.real.copy())
 
     def _data(self):
@@ -216,6 +217,8 @@ class StabilityResult(Result):
         return [[c.speed, c.mode + 1, c.kind, c.whirl, c.frequency, c.branch + 1] for c in self.crossings]
 
     def summary(self) -> str:
+        """One paragraph in words: stable over the range, or the onset speed (and rpm with scales), its
+        mode, whirl and frequency."""
         top = self.speeds[-1]
         scales = self.system.rotor.scales
         rpm = (lambda speed: f" = {scales.rpm(speed):.6g} rpm") if scales is not None else (lambda speed: "")

@@ -226,10 +226,13 @@ class RitzSystem(StateSpace):
     # -- sizes ---------------------------------------------------------------
     @property
     def sizes(self) -> dict:
+        """Number of functions of each field ``"v"``, ``"alpha"``, ``"w"``, ``"beta"`` (dict of str to
+        int)."""
         return {f: self.bases[f].n for f in FIELDS}
 
     @property
     def slices(self) -> dict:
+        """Each field's slice into the generalized coordinates q (dict of str to slice)."""
         out, start = {}, 0
         for f in FIELDS:
             out[f] = slice(start, start + self.bases[f].n)
@@ -243,6 +246,7 @@ class RitzSystem(StateSpace):
 
     @property
     def label(self) -> str:
+        """A short description of the bases, e.g. ``"free-free-eb N=10"``."""
         names = {self.basis_names[f] for f in FIELDS}
         sizes = {self.bases[f].n for f in FIELDS}
         name = "/".join(sorted(names))

@@ -239,6 +239,9 @@ class BasisFamily(ABC):
         )
 
     def check_request(self, n, field, left, right) -> None:
+        """Raise :class:`~ritzedu.errors.BasisError` unless ``field`` is a field name, ``left`` and
+        ``right`` are end condition names and the family serves them, and ``n`` is a whole number of
+        terms within :attr:`max_terms`."""
         if field not in FIELDS:
             raise BasisError(f"field = {field!r}: expected one of {', '.join(FIELDS)}")
         for side, end in (("left", left), ("right", right)):

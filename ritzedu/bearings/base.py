@@ -274,6 +274,7 @@ class BearingModel(ABC):
     # -- declared parameters ------------------------------------------------------
     @classmethod
     def parameter_names(cls) -> list[str]:
+        """The declared parameters' names, in declaration order (list of str)."""
         return [p.name for p in cls.parameters]
 
     @classmethod

@@ -75,6 +75,7 @@ class CoordinateStudy(Result):
 
     @property
     def speeds(self):
+        """The analysed critical speeds, ascending (dimensionless, ndarray of float)."""
         return np.array([c.speed for c in self.critical])
 
     def last_ratio(self, last=2):

@@ -130,10 +130,12 @@ class CriticalSpeedEstimate:
 
     @property
     def relative_error(self) -> float:
+        """error / abs(speed) (inf for a zero speed)."""
         return self.error / abs(self.speed) if self.speed else math.inf
 
     @property
     def resolved(self) -> bool:
+        """True when the error bound is finite (the series' tail could be estimated)."""
         return math.isfinite(self.error)
 
     def __str__(self):
@@ -151,6 +153,7 @@ class CriticalSpeedEstimates(CriticalSpeeds):
 
     @property
     def errors(self):
+        """Each estimate's error bound on its speed (dimensionless, ndarray of float; inf when unresolved)."""
         return np.array([e.error for e in self], dtype=float)
 
     # -- the result protocol ------------------------------------------------------

@@ -106,6 +106,7 @@ class ConvergenceResult(Result):
 
     @property
     def n_critical(self) -> int:
+        """Number of columns c, the critical speeds followed (int)."""
         return self.columns.size
 
     def errors(self, basis):

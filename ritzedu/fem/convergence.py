@@ -65,6 +65,7 @@ class FEMConvergence(Result):
 
     @property
     def n_critical(self) -> int:
+        """Number of columns c, the critical speeds followed (int)."""
         return self.columns.size
 
     def errors(self, reference=None):

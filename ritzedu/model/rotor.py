@@ -360,6 +360,7 @@ class Bearing:
         object.__setattr__(self, "params", FrozenDict(params))
 
     def model_class(self):
+        """The registered :class:`~ritzedu.bearings.BearingModel` subclass named by ``model``."""
         from ..registry import bearings
 
         return bearings.get(self.model)

@@ -129,6 +129,7 @@ class Layer:
 
     @property
     def tapered(self) -> bool:
+        """True when a diameter differs between the layer's two ends."""
         return self.outer[0] != self.outer[1] or self.inner[0] != self.inner[1]
 
 
@@ -192,6 +193,7 @@ class Section:
 
     @property
     def tapered(self) -> bool:
+        """True when any layer of the section is tapered."""
         return any(layer.tapered for layer in self.layers)
 
 

@@ -95,6 +95,8 @@ class Peak:
         return None if bw is None or bw <= 0 else self.speed / bw
 
     def to_dict(self):
+        """The peak as plain data: speed, magnitude, half-power speeds, bandwidth, amplification factor,
+        refined, speed_error."""
         return {"speed": self.speed, "magnitude": self.magnitude, "half_power": [self.lower, self.upper],
                 "bandwidth": self.bandwidth, "amplification_factor": self.amplification_factor,
                 "refined": self.refined, "speed_error": self.speed_error}

@@ -194,9 +194,12 @@ class UnbalanceResponse(SampledFields):
 
     @property
     def reference_phase(self) -> float:
+        """The phase of the first unbalance (radians), the zero of the phases reported."""
         return self.unbalances[0].phase
 
     def magnitude(self, x, name="v"):
+        """abs of field ``name`` (``"v"``, ``"w"``, ``"alpha"`` or ``"beta"``) at station ``x`` in [0, 1]
+        over the speeds, (s,), scaled by L like the unbalance eccentricity."""
         return np.abs(self.field(x, name))
 
     def phase_deg(self, x, name="v", unwrap=False):

@@ -227,6 +227,8 @@ class SensitivityResult(Result):
 
     @property
     def relative(self):
+        """p d lambda_j / dp, (m, P) complex: the change of lambda per unit relative change of each
+        parameter."""
         return self.derivatives * self.values[None, :]
 
     def frame(self):

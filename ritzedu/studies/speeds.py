@@ -35,7 +35,8 @@ def mode_at(system, speed, eigenvalue):
 
 
 def _partials(system, derivs, speed, eigenvalue):
-    """``(lambda, d lambda/dp (P,), d lambda/dOmega, vector)`` of the mode nearest ``eigenvalue`` at ``speed``."""
+    """``(lambda, d lambda/dp (P,), d lambda/dOmega, vector)`` of the mode nearest ``eigenvalue`` at
+    ``speed``."""
     modal, k = mode_at(system, speed, eigenvalue)
     both = eigenvalue_derivatives(modal, [d.at(speed) for d in derivs] + [speed_derivative(system, speed)], [k])[0]
     if repeated_groups(modal, [k]):
@@ -109,6 +110,7 @@ class SpeedSensitivity(Result):
 
     @property
     def relative(self):
+        """p dOmega/dp, (K, P): the change of each speed per unit relative change of each parameter."""
         return self.derivatives * self.values[None, :]
 
     def predict(self, changes: dict):

@@ -93,9 +93,11 @@ class StudyResult(Result):
 
     @property
     def samples_per_second(self):
+        """Samples evaluated per second of wall time (inf when no time was measured)."""
         return len(self.frame) / self.seconds if self.seconds > 0 else float("inf")
 
     def numeric_outputs(self):
+        """The output columns that hold numbers (list of str): those the plots and ``first_order`` use."""
         return [c for c in self.outputs if self.frame[c].dtype.kind in "fiu"]
 
     def first_order(self):
