@@ -65,6 +65,10 @@ class CoordinateStudy(Result):
         ``"field"`` or ``"mode"``.
     magnitudes : dict of str to ndarray
         Field -> (c, N_f) array, row k for critical speed k.
+
+    See Also
+    --------
+    ritzedu.coordinate_study : computes it (its Examples show one).
     """
 
     def __init__(self, system, critical, magnitudes, normalize):

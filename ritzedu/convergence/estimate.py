@@ -149,6 +149,11 @@ class CriticalSpeedEstimates(CriticalSpeeds):
     """The :class:`CriticalSpeedEstimate` of one system, in ascending speed: a read-only sequence
     with the result protocol, as :class:`~ritzedu.analysis.critical.CriticalSpeeds` (``speeds``,
     ``speeds_in(unit)``, ``scales``) plus ``errors``, (c,) dimensionless.
+
+    See Also
+    --------
+    ritzedu.critical_speeds_with_errors : computes them (its Examples show some).
+    CriticalSpeedEstimate : one of them.
     """
 
     @property

@@ -89,6 +89,11 @@ class ConvergenceResult(Result):
         Reference critical speeds.
     failures : dict of tuple to str
         (family, N) -> message of the BasisError that stopped that run.
+
+    See Also
+    --------
+    ritzedu.convergence_study : computes it (its Examples show one).
+    ritzedu.plotting : the figures behind every ``plot()``.
     """
 
     def __init__(self, rotor, bases, terms, speeds, log_decrements, whirl, columns, reference, failures,

@@ -46,6 +46,10 @@ class FEMConvergence(Result):
         Wall time in s of assembly plus critical-speed search per mesh.
     found : list of ndarray
         Per mesh, all the critical speeds it found, (k,) arrays (before alignment).
+
+    See Also
+    --------
+    ritzedu.assemble_fem : the FE model of one mesh.
     """
 
     def __init__(self, rotor, elements, dofs, speeds, log_decrements, columns, reference, seconds,

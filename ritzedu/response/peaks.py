@@ -104,7 +104,13 @@ class Peak:
 
 class Peaks(Result, Mapping):
     """The peaks of an unbalance response: a mapping ``"v"`` / ``"w"`` -> list of :class:`Peak`
-    in ascending speed, with a table (``print(peaks)``) and JSON ``{"v": [...], "w": [...]}``."""
+    in ascending speed, with a table (``print(peaks)``) and JSON ``{"v": [...], "w": [...]}``.
+
+    See Also
+    --------
+    ritzedu.response.unbalance.UnbalanceResponse : holds them as ``peaks``.
+    Peak : one of them.
+    """
 
     def __init__(self, peaks, at, refined, local=None):
         self._peaks = {name: tuple(sorted(peaks.get(name, ()), key=lambda p: p.speed)) for name in NAMES}

@@ -138,7 +138,13 @@ def integrate(system, duration, dt, force=None, speed=0.0, q0=None, qdot0=None, 
 class TransientResult(SampledFields):
     """A time history. Attributes (read-only arrays): ``times`` (T,), ``speeds`` (T,) Omega(t),
     ``angles`` (T,) theta(t), ``q`` and ``qdot`` (T, n) real; ``system``. The table and JSON list
-    v and w at x = 1 against time."""
+    v and w at x = 1 against time.
+
+    See Also
+    --------
+    ritzedu.run_up_response : computes it (its Examples show one).
+    ritzedu.plotting.plot_transient : what ``plot()`` draws.
+    """
 
     def __init__(self, system, times, speeds, angles, q, qdot):
         self.system = system
