@@ -201,16 +201,42 @@ class ModeShape(Result):
         return np.degrees(self.theta)
 
     def at(self, x):
-        """Mode functions at other stations: dict field -> complex array like ``x``."""
+        """Mode functions at other stations: dict field -> complex array like ``x``.
+
+        Parameters
+        ----------
+        x : float or array_like of float
+            Stations x/L in [0, 1].
+
+        Returns
+        -------
+        dict of str to ndarray
+            ``"v"``, ``"alpha"``, ``"w"``, ``"beta"`` -> complex values shaped like ``x``
+            (theory: docs/theory/mode_functions.md).
+        """
         return mode_functions(self.system, self.q, x)
 
     def ellipse_at(self, x):
-        """(a, b, theta) at other stations."""
+        """(a, b, theta) at other stations: semi-axes a >= abs(b), b > 0 forward whirl, and the
+        orientation theta in radians; each shaped like ``x`` (stations x/L in [0, 1])."""
         f = self.at(x)
         return ellipse_parameters(f["v"], f["w"])
 
     def orbit(self, x, count=73):
-        """Orbit (y, z) of the cross-section at ``x`` over one period: two arrays ``(m, count)``."""
+        """Orbit (y, z) of the cross-section at ``x`` over one period: two arrays ``(m, count)``.
+
+        Parameters
+        ----------
+        x : float or array_like of float
+            The m stations x/L in [0, 1].
+        count : int, default 73
+            Samples of one period, >= 2.
+
+        Returns
+        -------
+        tuple of ndarray
+            (y, z), each of shape (m, count), in the mode's normalization.
+        """
         f = self.at(x)
         return orbit_points(f["v"], f["w"], count)
 

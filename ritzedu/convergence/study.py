@@ -115,13 +115,42 @@ class ConvergenceResult(Result):
         return self.columns.size
 
     def errors(self, basis):
-        """Relative errors |Omega_N - Omega_ref| / Omega_ref, shape (t, c); needs a reference."""
+        """Relative errors |Omega_N - Omega_ref| / Omega_ref, shape (t, c); needs a reference.
+
+        Parameters
+        ----------
+        basis : str
+            One of ``bases``.
+
+        Returns
+        -------
+        ndarray of float, shape (t, c)
+            NaN where a run has no crossing in a column.
+
+        Raises
+        ------
+        AnalysisError
+            The study has no reference.
+        """
         if self.reference is None:
             raise AnalysisError("errors need a reference: pass reference= to convergence_study")
         return np.abs(self.speeds[basis] - self.reference) / np.abs(self.reference)
 
     def terms_to_reach(self, basis, tolerance):
-        """Smallest N from which every critical speed stays within ``tolerance`` of the reference."""
+        """Smallest N from which every critical speed stays within ``tolerance`` of the reference.
+
+        Parameters
+        ----------
+        basis : str
+            One of ``bases``.
+        tolerance : float
+            Relative error, > 0 (0.01: one per cent).
+
+        Returns
+        -------
+        int or None
+            That N, or None when no N of the study reaches it for good.
+        """
         err = np.nanmax(np.where(np.isnan(self.errors(basis)), np.inf, self.errors(basis)), axis=1)
         ok = err <= tolerance
         for i in range(ok.size):

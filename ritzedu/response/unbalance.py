@@ -211,11 +211,27 @@ class UnbalanceResponse(SampledFields):
         return np.degrees(np.unwrap(ph, axis=0) if unwrap else ph)
 
     def ellipse(self, x):
-        """Orbit ellipse (a, b, theta) at ``x`` against speed (b > 0: forward whirl)."""
+        """Orbit ellipse (a, b, theta) at ``x`` against speed (b > 0: forward whirl); ``x`` a
+        station x/L in [0, 1], each array of shape (s,), theta in radians."""
         return ellipse_parameters(self.v(x), self.w(x))
 
     def orbit(self, x, speed, count=73):
-        """Orbit (y, z) over one revolution at ``x`` at the grid speed nearest ``speed``."""
+        """Orbit (y, z) over one revolution at ``x`` at the grid speed nearest ``speed``.
+
+        Parameters
+        ----------
+        x : float
+            Station x/L in [0, 1].
+        speed : float
+            Spin speed (dimensionless); the nearest speed of ``speeds`` is taken.
+        count : int, default 73
+            Samples of the revolution.
+
+        Returns
+        -------
+        tuple of ndarray
+            (y, z), each of shape (count,), scaled by L.
+        """
         i = int(np.argmin(np.abs(self.speeds - speed)))
         return orbit_points(self.v(x)[i], self.w(x)[i], count)
 

@@ -114,7 +114,18 @@ class SpeedSensitivity(Result):
         return self.derivatives * self.values[None, :]
 
     def predict(self, changes: dict):
-        """First-order estimate of the speeds for parameter changes ``{path: delta}``: shape (K,)."""
+        """First-order estimate of the speeds for parameter changes ``{path: delta}``: shape (K,).
+
+        Parameters
+        ----------
+        changes : dict of str to float
+            Absolute change of each parameter, by path (a path not given: no change).
+
+        Returns
+        -------
+        ndarray of float, shape (K,)
+            speeds + derivatives @ delta (dimensionless).
+        """
         delta = np.array([float(changes.get(p, 0.0)) for p in self.parameters])
         return self.speeds + self.derivatives @ delta
 
