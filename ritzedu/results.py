@@ -103,17 +103,54 @@ class Result:
 
     # -- derived ---------------------------------------------------------------
     def table(self, rows: int | None = None) -> str:
-        """The result as a plain-text table (all rows, or the first ``rows`` >= 0)."""
+        """The result as a plain-text table (all rows, or the first ``rows`` >= 0).
+
+        Parameters
+        ----------
+        rows : int, optional
+            How many rows to show, >= 0 (default: all).
+
+        Returns
+        -------
+        str
+            Column headings, a rule and the rows; numbers as the analysis gives them
+            (dimensionless, with SI columns when the rotor has scales).
+
+        Raises
+        ------
+        UsageError
+            ``rows`` is not a whole number >= 0.
+        """
         rows = table_rows(rows)
         body = self._rows()
         return text_table(self._columns(), body if rows is None else body[:rows])
 
     def to_dict(self) -> dict:
-        """The result as strict JSON data (``json.dumps(result.to_dict())`` always works)."""
+        """The result as strict JSON data (``json.dumps(result.to_dict())`` always works).
+
+        Returns
+        -------
+        dict
+            Lists, finite numbers, str, bool and None only: NaN and infinities become None,
+            arrays become lists, complex numbers ``{"re", "im"}`` (:func:`jsonable`).
+        """
         return jsonable(self._data())
 
     def plot(self, ax=None, **kwargs):
-        """Draw the result on ``ax`` (a new figure when ``None``); returns the axes."""
+        """Draw the result on ``ax`` (a new figure when ``None``); returns the axes.
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on (some results draw on several; see :mod:`ritzedu.plotting`).
+        **kwargs
+            Options of the result's plotting function (e.g. ``branches`` for a Campbell diagram).
+
+        Returns
+        -------
+        matplotlib.axes.Axes or ndarray of Axes
+            The axes drawn on.
+        """
         return self._plot(ax, **kwargs)
 
     def __str__(self):
