@@ -74,6 +74,7 @@ DOCUMENTED_CLASSES = [
     "ritzedu.model.sections.Section", "ritzedu.response.forcing.Unbalance",
     "ritzedu.response.unbalance.UnbalanceResponse", "ritzedu.studies.sensitivity.SensitivityResult",
     "ritzedu.studies.speeds.SpeedSensitivity", "ritzedu.studies.study.StudyResult",
+    "ritzedu.analysis.stability.StabilityMap", "ritzedu.response.transient.TransientResult",
 ]
 
 

@@ -412,6 +412,14 @@ class StabilityMap(Result):
     --------
     ritzedu.stability_map : computes it.
     ritzedu.plotting.plot_stability_map : what ``plot()`` draws.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> skew = {"bearings[*].kyz[1]": 1, "bearings[*].kzy[1]": -1}
+    >>> result = rz.stability_map("crosscoupled", skew, [15, 25], max_speed=20, count=11, terms=6)
+    >>> result.stable.shape, [str(w) for w in result.onset_whirl]
+    ((2, 11), ['forward', 'forward'])
     """
 
     def __init__(self, parameter, values, speeds, max_real, stable, onset_speeds, onset_whirl, label):

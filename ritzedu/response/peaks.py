@@ -110,6 +110,16 @@ class Peaks(Result, Mapping):
     --------
     ritzedu.response.unbalance.UnbalanceResponse : holds them as ``peaks``.
     Peak : one of them.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> peaks = rz.unbalance_response("lee2002", speeds=(1, 10), terms=6).peaks
+    >>> top = peaks["w"][-1]  # the largest w peak: the forward critical speed
+    >>> f"{top.speed:.3f}", f"{top.amplification_factor:.0f}", top.refined
+    ('4.193', '275', True)
+    >>> len(peaks.all())
+    5
     """
 
     def __init__(self, peaks, at, refined, local=None):

@@ -140,10 +140,34 @@ class TransientResult(SampledFields):
     ``angles`` (T,) theta(t), ``q`` and ``qdot`` (T, n) real; ``system``. The table and JSON list
     v and w at x = 1 against time.
 
+    Made by :func:`~ritzedu.run_up_response` (theory: docs/theory/unbalance.md and
+    docs/theory/matrices.md, Eq. (4.7)); dimensionless: times in units of tau, displacements
+    scaled by L.
+
+    Attributes
+    ----------
+    system : RitzSystem
+        The system integrated.
+    times : ndarray of float, shape (T,)
+        Time t.
+    speeds : ndarray of float, shape (T,)
+        Spin speed Omega(t).
+    angles : ndarray of float, shape (T,)
+        Spin angle theta(t) in radians.
+    q, qdot : ndarray of float, shape (T, n)
+        Generalized coordinates and their rates.
+
     See Also
     --------
-    ritzedu.run_up_response : computes it (its Examples show one).
+    ritzedu.run_up_response : computes it.
     ritzedu.plotting.plot_transient : what ``plot()`` draws.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> run = rz.run_up_response("lee2002", 2.0, 6.0, 2.0, terms=6)
+    >>> run.q.shape[1], f"{run.speeds[-1]:.1f}"
+    (24, '6.0')
     """
 
     def __init__(self, system, times, speeds, angles, q, qdot):
