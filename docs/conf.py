@@ -42,7 +42,7 @@ extensions = [
     "sphinx_copybutton",
     "rz_lessons",     # copies ../lessons/*.ipynb in, with a download/open note on top
     "rz_api",         # writes api/generated.md from ritzedu.__all__
-    "rz_links",       # "docs/theory/x.md" and "Eq. (4.1)" in docstrings become links
+    "rz_links",       # "docs/theory/matrices.md" and "Eq. (4.1)" in docstrings become links
     "rz_cli",         # .. ritzedu-cli:: renders every sub-command's help from the parser
     "rz_schema",      # .. ritzedu-model-schema:: renders ritzedu.model.schema
     "rz_validation",  # .. ritzedu-validation:: runs the validation cases the tests check

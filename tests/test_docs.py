@@ -246,7 +246,7 @@ _LINK = re.compile(r'<a [^>]*href="(?P<href>[^"]*theory/(?P<page>\w+)\.html(?:#(
 
 @pytest.mark.slow
 def test_api_pages_link_the_theory_pages_and_equations_their_docstrings_cite(built):
-    """docs/_ext/rz_links.py: "docs/theory/x.md" in a docstring is a link to the page, "Eq. (4.1)" a
+    """docs/_ext/rz_links.py: "docs/theory/matrices.md" in a docstring is a link to the page, "Eq. (4.1)" a
     link to the equation the theory page numbers (4.1); no plain-text citation is left."""
     pages = sorted((built / "api" / "generated").glob("*.html"))
     plain = [p.name for p in pages if "docs/theory/" in _text(p)]
