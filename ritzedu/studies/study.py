@@ -169,7 +169,26 @@ class StudyResult(Result):
         """Histograms of the critical / onset speeds (or ``columns``), with the first-order normal
         estimate (the first-order speeds of the same samples: their mean and spread) drawn dashed
         when ``estimate``. ``relative`` (default: when several columns) draws each as its change
-        from the nominal value in %."""
+        from the nominal value in %.
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on (default: a new figure).
+        columns : sequence of str, optional
+            Output columns (default: the speed outputs).
+        bins : int, default 30
+            Histogram bins.
+        estimate : bool, default True
+            Draw the first-order normal estimate.
+        relative : bool, optional
+            Changes from nominal in % (default: when several columns).
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+            The axes drawn on.
+        """
         from ..plotting.studies import plot_histograms
 
         columns = columns or self.numeric_outputs()
@@ -186,7 +205,24 @@ class StudyResult(Result):
 
     def plot_bands(self, ax=None, name=None, percentiles=(5, 50, 95), **kwargs):
         """Percentile bands of the per-sample curves: the Campbell branches (``"campbell"``) or the
-        unbalance response (``"unbalance"``)."""
+        unbalance response (``"unbalance"``).
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on (default: a new figure).
+        name : str, optional
+            ``"campbell"`` or ``"unbalance"`` (default: the study's first curve).
+        percentiles : sequence of float, default (5, 50, 95)
+            The percentiles drawn, each in [0, 100].
+        **kwargs
+            Passed to the plotting function.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+            The axes drawn on.
+        """
         from ..plotting.studies import plot_bands
 
         if not self.curves:
@@ -208,13 +244,50 @@ class StudyResult(Result):
         return ax
 
     def plot_tornado(self, ax=None, index=0, change=0.1, **kwargs):
-        """Tornado chart of the nominal sensitivities of speed ``index`` (critical or onset)."""
+        """Tornado chart of the nominal sensitivities of speed ``index`` (critical or onset).
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on (default: a new figure).
+        index : int, default 0
+            0-based index of the speed.
+        change : float, default 0.1
+            Relative change of each parameter the bars show (0.1: +-10 %).
+        **kwargs
+            Passed to the plotting function.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+            The axes, one bar per parameter.
+
+        Raises
+        ------
+        StudyError
+            The study's analysis has no sensitivities (not a critical or stability study).
+        """
         if self.sensitivity is None:
             raise StudyError(f"analysis {self.analysis!r} has no sensitivities for a tornado chart")
         return self.sensitivity._plot(ax, index=index, change=change, **kwargs)
 
     def plot_scatter(self, ax=None, x=None, y=None):
-        """Output ``y`` against parameter ``x`` (defaults: the first of each), with the first-order line."""
+        """Output ``y`` against parameter ``x`` (defaults: the first of each), with the first-order line.
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on (default: a new figure).
+        x : str, optional
+            A parameter path of the study.
+        y : str, optional
+            An output column of the study.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+            The axes drawn on.
+        """
         from ..plotting.studies import plot_scatter
 
         x = one_of("x", x or self.parameters[0], self.parameters, StudyError)
