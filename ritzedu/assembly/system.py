@@ -349,11 +349,32 @@ class RitzSystem(StateSpace):
         return out
 
     def G(self, speed: float) -> np.ndarray:
-        """Gyroscopic matrix G = Omega G1 (Eq. 19)."""
+        """Gyroscopic matrix G = Omega G1 (Eq. 19), skew-symmetric (n, n), at ``speed`` (Omega,
+        dimensionless)."""
         return float(speed) * self.G1
 
     def matrices(self, speed: float = 0.0):
-        """``(M, C, G, K)`` at ``speed`` for M q'' + (C + G) q' + K q = Q (Eq. 16)."""
+        """``(M, C, G, K)`` at ``speed`` for M q'' + (C + G) q' + K q = Q (Eq. 16).
+
+        Theory: docs/theory/matrices.md, Eq. (4.7).
+
+        Parameters
+        ----------
+        speed : float, default 0
+            Spin speed Omega (dimensionless), >= 0; the bearings' coefficients are taken there.
+
+        Returns
+        -------
+        tuple of ndarray
+            M, C, G and K, each (n, n), dimensionless.
+
+        Examples
+        --------
+        >>> import ritzedu as rz
+        >>> M, C, G, K = rz.assemble(rz.load("lee2002"), terms=4).matrices(10.0)
+        >>> M.shape, bool(abs(G + G.T).max() == 0)
+        ((16, 16), True)
+        """
         return self.M, self.C(speed), self.G(speed), self.K(speed)
 
     # -- fields ------------------------------------------------------------------------

@@ -85,7 +85,29 @@ class Unbalance:
 
     @classmethod
     def on_disk(cls, rotor, index: int, eccentricity: float, phase: float = 0.0) -> "Unbalance":
-        """The eccentricity ``eccentricity`` of disk ``index`` of ``rotor`` (mass ratio mu_d)."""
+        """The eccentricity ``eccentricity`` of disk ``index`` of ``rotor`` (mass ratio mu_d).
+
+        Parameters
+        ----------
+        rotor : Rotor
+            The model.
+        index : int
+            0-based disk index.
+        eccentricity : float
+            The disk's mass centre's distance from the axis, scaled by L.
+        phase : float, default 0
+            Angular position at t = 0, in radians.
+
+        Returns
+        -------
+        Unbalance
+            At the disk's x, with its mass ratio.
+
+        Raises
+        ------
+        AnalysisError
+            ``index`` is not a disk of ``rotor``, or a value is out of range.
+        """
         disks = rotor.disks
         if isinstance(index, bool) or not isinstance(index, (int, np.integer)) or not 0 <= index < len(disks):
             raise AnalysisError(f"disk index = {index!r}: the rotor has {len(disks)} disk(s) "
