@@ -7,7 +7,7 @@ through zero as the spin speed rises.
 
 * :func:`stability` follows the branches of a Campbell diagram by mode identity
   (MAC), finds where Re(lambda) of a branch changes sign on the grid and refines
-  each crossing with :func:`~ritzedu.analysis.crossing.onset_crossing` (Brent's
+  each crossing with ``onset_crossing`` (Brent's
   method, the branch re-identified at every trial speed by its eigenvector). The
   *onset speed* is the lowest speed at which a branch becomes unstable; the mode is
   described as a student would look it up: its whirl frequency and direction at the
@@ -128,16 +128,43 @@ def _of_onset(name, doc):
 class StabilityResult(Result):
     """Stability of a model over a speed range: onset speed and the mode that goes unstable.
 
+    Made by :func:`~ritzedu.stability` (theory: docs/theory/stability.md). Speeds and growth
+    rates are dimensionless (units of 1/tau).
+
     Attributes
     ----------
-    campbell : the :class:`~ritzedu.analysis.CampbellResult` the branches come from
-    crossings : tuple of :class:`Crossing`, ascending speed
-    onset_speed : lowest speed at which a branch becomes unstable, or None (stable
-        on the whole range); equals the first speed when unstable from the start
-    mode, whirl, eigenvalue, frequency : of the onset mode (None when stable); ``mode`` is its
-        0-based number among the modes at the onset speed in ascending frequency
-    branch : its 0-based Campbell branch
-    growth_rates : (s, b) Re(lambda) of the tracked branches (read-only)
+    campbell : CampbellResult
+        The tracked branches the crossings come from.
+    crossings : tuple of Crossing
+        Every change of sign of a branch's growth rate, by ascending speed.
+    onset_speed : float or None
+        Lowest speed at which a branch becomes unstable, or None (stable on the whole range);
+        equals the first speed when unstable from the start.
+    mode : int or None
+        0-based number of the onset mode among the modes at the onset speed, ascending
+        frequency (None when stable).
+    whirl : str or None
+        The onset mode's whirl, ``"forward"``, ``"backward"`` or ``"mixed"``.
+    eigenvalue : complex or None
+        The onset mode's eigenvalue lambda.
+    frequency : float or None
+        Its whirl frequency Im(lambda).
+    branch : int or None
+        Its 0-based Campbell branch.
+    growth_rates : ndarray of float, shape (s, b)
+        Re(lambda) of the tracked branches (read-only); > 0 is unstable.
+
+    See Also
+    --------
+    ritzedu.stability : computes it.
+    ritzedu.stability_map : the onset speed over a grid of two parameters.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> result = rz.stability("crosscoupled", max_speed=30, count=31, terms=4)
+    >>> f"{result.onset_speed:.3f}", result.whirl, result.mode
+    ('10.262', 'forward', 1)
     """
 
     def __init__(self, campbell_result, crossings, tolerance):
@@ -163,6 +190,7 @@ class StabilityResult(Result):
 
     @property
     def growth_rates(self):
+        """Re(lambda) of the tracked branches, (s, b), read-only (> 0: growing)."""
         return freeze(self.campbell.eigenvalues.real.copy())
 
     def _data(self):
@@ -189,6 +217,8 @@ class StabilityResult(Result):
         return [[c.speed, c.mode + 1, c.kind, c.whirl, c.frequency, c.branch + 1] for c in self.crossings]
 
     def summary(self) -> str:
+        """One paragraph in words: stable over the range, or the onset speed (and rpm with scales), its
+        mode, whirl and frequency."""
         top = self.speeds[-1]
         scales = self.system.rotor.scales
         rpm = (lambda speed: f" = {scales.rpm(speed):.6g} rpm") if scales is not None else (lambda speed: "")
@@ -234,7 +264,7 @@ def stability(model, max_speed=50.0, count=201, speeds=None, basis=DEFAULT_BASIS
 
     Branches are tracked over ``speeds`` (default ``linspace(0, max_speed, count)``) as in
     :func:`campbell`; each sign change of Re(lambda) is refined to ``xtol`` by Brent's method
-    (:func:`~ritzedu.analysis.crossing.onset_crossing`). A mode counts as unstable when
+    (``onset_crossing``). A mode counts as unstable when
     Re(lambda) > ``tolerance`` * max(1, abs(lambda)), so that the round-off of an undamped model
     is not an instability. Rigid-body branches are skipped. The mechanisms are those of
     docs/theory/stability.md: cross-coupled bearings, Eq. (11.1), and the circulatory term of
@@ -357,15 +387,39 @@ def _setter(parameter):
 class StabilityMap(Result):
     """Stability over a grid of one parameter's ``values`` (p,) and ``speeds`` (s,).
 
-    Attributes (arrays read-only)
+    Made by :func:`~ritzedu.stability_map` (theory: docs/theory/stability.md); dimensionless;
+    the arrays are read-only.
+
+    Attributes
     ----------
-    parameter : label of the swept parameter
-    values : (p,) parameter values; speeds : (s,) spin speeds
-    max_real : (p, s) largest Re(lambda) over the non-rigid modes (the growth rate)
-    stable : (p, s) True where no mode grows
-    onset_speeds : (p,) onset speed at each value, refined by Brent's method; NaN when
-        stable over the whole range (the first speed when unstable from the start)
-    onset_whirl : (p,) whirl of the mode that goes unstable ("" when none)
+    parameter : str
+        Label of the swept parameter.
+    values : ndarray of float, shape (p,)
+        Parameter values.
+    speeds : ndarray of float, shape (s,)
+        Spin speeds.
+    max_real : ndarray of float, shape (p, s)
+        Largest Re(lambda) over the non-rigid modes (the growth rate).
+    stable : ndarray of bool, shape (p, s)
+        True where no mode grows.
+    onset_speeds : ndarray of float, shape (p,)
+        Onset speed at each value, refined by Brent's method; NaN when stable over the whole
+        range (the first speed when unstable from the start).
+    onset_whirl : ndarray of str, shape (p,)
+        Whirl of the mode that goes unstable (``""`` when none).
+
+    See Also
+    --------
+    ritzedu.stability_map : computes it.
+    ritzedu.plotting.plot_stability_map : what ``plot()`` draws.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> skew = {"bearings[*].kyz[1]": 1, "bearings[*].kzy[1]": -1}
+    >>> result = rz.stability_map("crosscoupled", skew, [15, 25], max_speed=20, count=11, terms=6)
+    >>> result.stable.shape, [str(w) for w in result.onset_whirl]
+    ((2, 11), ['forward', 'forward'])
     """
 
     def __init__(self, parameter, values, speeds, max_real, stable, onset_speeds, onset_whirl, label):
@@ -428,7 +482,7 @@ def stability_map(model, parameter, values, speeds=None, max_speed=50.0, count=1
         A Rotor, file, example name or RitzSystem (whose basis and sizes are then kept).
     parameter : str, dict or callable
         A path (``"bearings[0].kyz"``, ``"bearings[*].kyz"``, ``"shaft.internal_damping"``; see
-        :mod:`ritzedu.model.edit`), a dict ``{path: factor}`` setting several fields from one
+        ``ritzedu.model.edit``), a dict ``{path: factor}`` setting several fields from one
         value (e.g. ``{"bearings[*].kyz": 1, "bearings[*].kzy": -1}`` for a skew cross-coupling
         q), or a function ``(rotor, value) -> rotor``.
     values : sequence of float

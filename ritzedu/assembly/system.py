@@ -45,26 +45,53 @@ class RitzSystem(StateSpace):
     Construction is keyword-only and the system is immutable: its matrices are read-only and
     attributes cannot be assigned. Derived systems (:meth:`restrict`, :meth:`leading`,
     :meth:`with_damping_scale`) are built by going over every dataclass field by its declared
-    role (see :func:`system_field`), so a field added later is carried along, never dropped.
+    role (see ``system_field``), so a field added later is carried along, never dropped.
 
     Attributes
     ----------
     rotor : Rotor
-    bases : dict field -> Basis, for fields ``"v", "alpha", "w", "beta"``.
-    basis_names : dict field -> registered family name.
-    sizes : dict field -> int
-    slices : dict field -> slice into q
-    M : (n, n) inertia matrix (Eqs. 9, 10, 18), symmetric positive definite.
-    K_shaft : (n, n) shaft stiffness (Eqs. 13, 20 without bearings), symmetric.
-    C_shaft : (n, n) shaft dissipation: external c_e Int psi psi^T plus internal eta K_shaft
+        The model that was assembled.
+    bases : dict of str to Basis
+        The basis of each field ``"v"``, ``"alpha"``, ``"w"``, ``"beta"``.
+    basis_names : dict of str to str
+        Each field's registered family name.
+    sizes : dict of str to int
+        Number of functions of each field.
+    slices : dict of str to slice
+        Each field's slice into the generalized coordinates q.
+    M : ndarray, shape (n, n)
+        Inertia matrix (Eqs. 9, 10, 18), symmetric positive definite.
+    K_shaft : ndarray, shape (n, n)
+        Shaft stiffness (Eqs. 13, 20 without bearings), symmetric.
+    C_shaft : ndarray, shape (n, n)
+        Shaft dissipation: external c_e Int psi psi^T plus internal eta K_shaft
         (zero unless the Shaft has external_damping or internal_damping; see
-        :mod:`ritzedu.assembly.dissipation`).
-    G1 : (n, n) gyroscopic matrix per unit speed (Eq. 19), skew-symmetric; G = Omega G1.
-    K_circ1 : (n, n) circulatory stiffness per unit speed from internal damping,
-        skew-symmetric (zero without internal damping); K(Omega) includes Omega K_circ1.
-    nodes, weights : the quadrature rule used, shapes ``(m,)``.
-    bearing_values : per bearing, (psi_y(x_b), psi_z(x_b)), each (n,) over the full q.
-    bearing_models : per bearing, the model object giving its coefficients at a speed.
+        ``ritzedu.assembly.dissipation``).
+    G1 : ndarray, shape (n, n)
+        Gyroscopic matrix per unit speed (Eq. 19), skew-symmetric; G = Omega G1.
+    K_circ1 : ndarray, shape (n, n)
+        Circulatory stiffness per unit speed from internal damping, skew-symmetric (zero
+        without internal damping); K(Omega) includes Omega K_circ1.
+    nodes, weights : ndarray, shape (m,)
+        The quadrature rule used on [0, 1].
+    bearing_values : tuple of tuple of ndarray
+        Per bearing, (psi_y(x_b), psi_z(x_b)), each (n,) over the full q.
+    bearing_models : tuple of BearingModel
+        Per bearing, the model object giving its coefficients at a speed.
+
+    See Also
+    --------
+    ritzedu.assemble : builds it (theory: docs/theory/matrices.md).
+    ritzedu.modal : its eigenproblem at one speed.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> system = rz.assemble(rz.load("lee2002"), terms=4)
+    >>> system.n, system.sizes["v"], system.label
+    (16, 4, 'free-free-eb N=4')
+    >>> bool(abs(system.M - system.M.T).max() == 0), bool(abs(system.G1 + system.G1.T).max() == 0)
+    (True, True)
     """
 
     rotor: object = system_field("shared")
@@ -199,10 +226,13 @@ class RitzSystem(StateSpace):
     # -- sizes ---------------------------------------------------------------
     @property
     def sizes(self) -> dict:
+        """Number of functions of each field ``"v"``, ``"alpha"``, ``"w"``, ``"beta"`` (dict of str to
+        int)."""
         return {f: self.bases[f].n for f in FIELDS}
 
     @property
     def slices(self) -> dict:
+        """Each field's slice into the generalized coordinates q (dict of str to slice)."""
         out, start = {}, 0
         for f in FIELDS:
             out[f] = slice(start, start + self.bases[f].n)
@@ -216,6 +246,7 @@ class RitzSystem(StateSpace):
 
     @property
     def label(self) -> str:
+        """A short description of the bases, e.g. ``"free-free-eb N=10"``."""
         names = {self.basis_names[f] for f in FIELDS}
         sizes = {self.bases[f].n for f in FIELDS}
         name = "/".join(sorted(names))
@@ -318,11 +349,32 @@ class RitzSystem(StateSpace):
         return out
 
     def G(self, speed: float) -> np.ndarray:
-        """Gyroscopic matrix G = Omega G1 (Eq. 19)."""
+        """Gyroscopic matrix G = Omega G1 (Eq. 19), skew-symmetric (n, n), at ``speed`` (Omega,
+        dimensionless)."""
         return float(speed) * self.G1
 
     def matrices(self, speed: float = 0.0):
-        """``(M, C, G, K)`` at ``speed`` for M q'' + (C + G) q' + K q = Q (Eq. 16)."""
+        """``(M, C, G, K)`` at ``speed`` for M q'' + (C + G) q' + K q = Q (Eq. 16).
+
+        Theory: docs/theory/matrices.md, Eq. (4.7).
+
+        Parameters
+        ----------
+        speed : float, default 0
+            Spin speed Omega (dimensionless), >= 0; the bearings' coefficients are taken there.
+
+        Returns
+        -------
+        tuple of ndarray
+            M, C, G and K, each (n, n), dimensionless.
+
+        Examples
+        --------
+        >>> import ritzedu as rz
+        >>> M, C, G, K = rz.assemble(rz.load("lee2002"), terms=4).matrices(10.0)
+        >>> M.shape, bool(abs(G + G.T).max() == 0)
+        ((16, 16), True)
+        """
         return self.M, self.C(speed), self.G(speed), self.K(speed)
 
     # -- fields ------------------------------------------------------------------------

@@ -73,6 +73,21 @@ class Basis:
         the assembler splits its quadrature there.
     label : str
         Human-readable description, e.g. ``"free-free-eb (displacement, N=10)"``.
+
+    See Also
+    --------
+    BasisFamily.build : how a family makes one (theory: docs/theory/ritz_series.md).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import ritzedu as rz
+    >>> basis = rz.registry.bases.get("free-free-eb")().build(4, "displacement", "free", "free")
+    >>> basis.label, basis.n
+    ('free-free-eb (displacement, N=4)', 4)
+    >>> basis.values(np.array([0.0, 1.0])).round(4)
+    array([[ 1.    , -1.7321,  2.    ,  2.    ],
+           [ 1.    ,  1.7321,  2.    , -2.    ]])
     """
 
     n: int
@@ -102,7 +117,7 @@ class Basis:
         """df_j/dx at stations ``x`` (1-D), shape ``(m, n)``, with a slope that jumps taken as the mean of
         its two sides.
 
-        At a breakpoint (within :data:`AT_BREAKPOINT`) the functions are only C0, and a point load
+        At a breakpoint (within ``AT_BREAKPOINT``) the functions are only C0, and a point load
         moved off it sees the slope of the side it moves to: a quantity such as f(x_d)^2 of a disk
         at x_d then has two one-sided derivatives, 2 f f'(x-) and 2 f f'(x+), and the central
         derivative is their mean (for the true, converged mode it is the derivative itself: the
@@ -135,10 +150,40 @@ class Basis:
 class BasisFamily(ABC):
     """A family of Ritz functions, registered under a name in ``ritzedu.bases``.
 
-    Subclasses set :attr:`name`, :attr:`description`, :attr:`max_terms`,
+    Subclasses set ``name``, ``description``, :attr:`max_terms`,
     :attr:`hierarchical` and implement :meth:`functions` (or override
     :meth:`build_plane` when displacement and rotation functions come in pairs,
-    as for Timoshenko beam modes).
+    as for Timoshenko beam modes). Theory: docs/theory/ritz_series.md; writing one: the
+    plugin guide.
+
+    Attributes
+    ----------
+    name, description : str
+        What a subclass sets: the registered name and a one-line description.
+    max_terms : int or None
+        The most terms it delivers reliably.
+    hierarchical : bool
+        Whether smaller series are leading blocks of larger ones.
+    convergence : str
+        ``"algebraic"`` or ``"geometric"``, for the error estimates.
+    any_end_conditions : bool
+        Whether every combination of end conditions is served.
+    end_conditions : tuple of str
+        Otherwise the conditions served at either end.
+
+    See Also
+    --------
+    ritzedu.testing.BasisFamilyContract : the contract tests a family must pass.
+    ritzedu.registry.register : registering a family under its name.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> family = rz.registry.bases.get("free-free-eb")()
+    >>> family.supports("displacement", "free", "free")
+    True
+    >>> family.build(3, "rotation", "free", "free").label
+    'free-free-eb (rotation, N=3)'
     """
 
     #: registry name
@@ -151,7 +196,7 @@ class BasisFamily(ABC):
     #: so smaller series are leading blocks of larger matrices.
     hierarchical: bool = True
     #: how critical speeds converge as N grows, which the error estimates assume
-    #: (:mod:`ritzedu.convergence.tail`): "algebraic" (a global smooth series at the
+    #: (``ritzedu.convergence.tail``): "algebraic" (a global smooth series at the
     #: kinks point forces and moments make, the safe default) or "geometric" (a
     #: series whose element boundaries sit at those points).
     convergence: str = "algebraic"
@@ -172,7 +217,7 @@ class BasisFamily(ABC):
         """``n`` functions for ``field`` ("displacement" or "rotation") in one plane.
 
         ``left`` and ``right`` are that plane's end conditions (one of
-        :data:`END_CONDITIONS`); ``rotor`` is the :class:`~ritzedu.model.Rotor`
+        ``END_CONDITIONS``); ``rotor`` is the :class:`~ritzedu.model.Rotor`
         (families may place breakpoints at its disks and bearings, or use its
         shaft parameters). Arguments have been checked by :meth:`build`.
         """
@@ -194,6 +239,9 @@ class BasisFamily(ABC):
         )
 
     def check_request(self, n, field, left, right) -> None:
+        """Raise :class:`~ritzedu.errors.BasisError` unless ``field`` is a field name, ``left`` and
+        ``right`` are end condition names and the family serves them, and ``n`` is a whole number of
+        terms within :attr:`max_terms`."""
         if field not in FIELDS:
             raise BasisError(f"field = {field!r}: expected one of {', '.join(FIELDS)}")
         for side, end in (("left", left), ("right", right)):

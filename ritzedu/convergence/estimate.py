@@ -33,7 +33,7 @@ The estimate is infinite (reported as unresolved, never a number that could
 mislead) when the last coordinates are not below TAIL_UNRESOLVED = 0.1 of the
 largest (the series does not resolve the mode), when too few sizes remain once
 the smaller series have lost the mode, or for N < 9 (see
-:mod:`ritzedu.convergence.tail`).
+``ritzedu.convergence.tail``).
 
 Eigenvalues at one speed (:func:`eigenvalues_with_errors`) use the same rule
 on the complex sequence lambda_n. Non-hierarchical families have no leading
@@ -130,10 +130,12 @@ class CriticalSpeedEstimate:
 
     @property
     def relative_error(self) -> float:
+        """error / abs(speed) (inf for a zero speed)."""
         return self.error / abs(self.speed) if self.speed else math.inf
 
     @property
     def resolved(self) -> bool:
+        """True when the error bound is finite (the series' tail could be estimated)."""
         return math.isfinite(self.error)
 
     def __str__(self):
@@ -147,10 +149,16 @@ class CriticalSpeedEstimates(CriticalSpeeds):
     """The :class:`CriticalSpeedEstimate` of one system, in ascending speed: a read-only sequence
     with the result protocol, as :class:`~ritzedu.analysis.critical.CriticalSpeeds` (``speeds``,
     ``speeds_in(unit)``, ``scales``) plus ``errors``, (c,) dimensionless.
+
+    See Also
+    --------
+    ritzedu.critical_speeds_with_errors : computes them (its Examples show some).
+    CriticalSpeedEstimate : one of them.
     """
 
     @property
     def errors(self):
+        """Each estimate's error bound on its speed (dimensionless, ndarray of float; inf when unresolved)."""
         return np.array([e.error for e in self], dtype=float)
 
     # -- the result protocol ------------------------------------------------------

@@ -68,17 +68,32 @@ def check_study_work(what, sizes, count):
 class ConvergenceResult(Result):
     """Critical speeds and log decrements of several families against N.
 
-    Attributes (arrays read-only)
+    Dimensionless speeds (theory: docs/theory/convergence.md); the arrays are read-only.
+
+    Attributes
     ----------
     rotor : Rotor
-    bases : tuple of family names
-    terms : (t,) int, the N values
-    speeds, log_decrements : dict family -> (t, c) arrays (NaN where a run has no
-        crossing in that column, or the family could not be built)
-    whirl : dict family -> (t, c) object array of labels
-    columns : (c,) speeds that define the columns (the reference, or the last run)
-    reference : (c,) reference critical speeds or None
-    failures : dict (family, N) -> message of the BasisError that stopped that run
+        The model studied.
+    bases : tuple of str
+        The family names.
+    terms : ndarray of int, shape (t,)
+        The N values.
+    speeds, log_decrements : dict of str to ndarray
+        Family -> (t, c) arrays (NaN where a run has no crossing in that column, or the
+        family could not be built).
+    whirl : dict of str to ndarray
+        Family -> (t, c) object array of whirl labels.
+    columns : ndarray of float, shape (c,)
+        Speeds that define the columns (the reference, or the last run).
+    reference : ndarray of float, shape (c,), or None
+        Reference critical speeds.
+    failures : dict of tuple to str
+        (family, N) -> message of the BasisError that stopped that run.
+
+    See Also
+    --------
+    ritzedu.convergence_study : computes it (its Examples show one).
+    ritzedu.plotting : the figures behind every ``plot()``.
     """
 
     def __init__(self, rotor, bases, terms, speeds, log_decrements, whirl, columns, reference, failures,
@@ -96,16 +111,46 @@ class ConvergenceResult(Result):
 
     @property
     def n_critical(self) -> int:
+        """Number of columns c, the critical speeds followed (int)."""
         return self.columns.size
 
     def errors(self, basis):
-        """Relative errors |Omega_N - Omega_ref| / Omega_ref, shape (t, c); needs a reference."""
+        """Relative errors |Omega_N - Omega_ref| / Omega_ref, shape (t, c); needs a reference.
+
+        Parameters
+        ----------
+        basis : str
+            One of ``bases``.
+
+        Returns
+        -------
+        ndarray of float, shape (t, c)
+            NaN where a run has no crossing in a column.
+
+        Raises
+        ------
+        AnalysisError
+            The study has no reference.
+        """
         if self.reference is None:
             raise AnalysisError("errors need a reference: pass reference= to convergence_study")
         return np.abs(self.speeds[basis] - self.reference) / np.abs(self.reference)
 
     def terms_to_reach(self, basis, tolerance):
-        """Smallest N from which every critical speed stays within ``tolerance`` of the reference."""
+        """Smallest N from which every critical speed stays within ``tolerance`` of the reference.
+
+        Parameters
+        ----------
+        basis : str
+            One of ``bases``.
+        tolerance : float
+            Relative error, > 0 (0.01: one per cent).
+
+        Returns
+        -------
+        int or None
+            That N, or None when no N of the study reaches it for good.
+        """
         err = np.nanmax(np.where(np.isnan(self.errors(basis)), np.inf, self.errors(basis)), axis=1)
         ok = err <= tolerance
         for i in range(ok.size):

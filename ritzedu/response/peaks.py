@@ -95,6 +95,8 @@ class Peak:
         return None if bw is None or bw <= 0 else self.speed / bw
 
     def to_dict(self):
+        """The peak as plain data: speed, magnitude, half-power speeds, bandwidth, amplification factor,
+        refined, speed_error."""
         return {"speed": self.speed, "magnitude": self.magnitude, "half_power": [self.lower, self.upper],
                 "bandwidth": self.bandwidth, "amplification_factor": self.amplification_factor,
                 "refined": self.refined, "speed_error": self.speed_error}
@@ -102,7 +104,23 @@ class Peak:
 
 class Peaks(Result, Mapping):
     """The peaks of an unbalance response: a mapping ``"v"`` / ``"w"`` -> list of :class:`Peak`
-    in ascending speed, with a table (``print(peaks)``) and JSON ``{"v": [...], "w": [...]}``."""
+    in ascending speed, with a table (``print(peaks)``) and JSON ``{"v": [...], "w": [...]}``.
+
+    See Also
+    --------
+    ritzedu.response.unbalance.UnbalanceResponse : holds them as ``peaks``.
+    Peak : one of them.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> peaks = rz.unbalance_response("lee2002", speeds=(1, 10), terms=6).peaks
+    >>> top = peaks["w"][-1]  # the largest w peak: the forward critical speed
+    >>> f"{top.speed:.3f}", f"{top.amplification_factor:.0f}", top.refined
+    ('4.193', '275', True)
+    >>> len(peaks.all())
+    5
+    """
 
     def __init__(self, peaks, at, refined, local=None):
         self._peaks = {name: tuple(sorted(peaks.get(name, ()), key=lambda p: p.speed)) for name in NAMES}

@@ -138,7 +138,37 @@ def integrate(system, duration, dt, force=None, speed=0.0, q0=None, qdot0=None, 
 class TransientResult(SampledFields):
     """A time history. Attributes (read-only arrays): ``times`` (T,), ``speeds`` (T,) Omega(t),
     ``angles`` (T,) theta(t), ``q`` and ``qdot`` (T, n) real; ``system``. The table and JSON list
-    v and w at x = 1 against time."""
+    v and w at x = 1 against time.
+
+    Made by :func:`~ritzedu.run_up_response` (theory: docs/theory/unbalance.md and
+    docs/theory/matrices.md, Eq. (4.7)); dimensionless: times in units of tau, displacements
+    scaled by L.
+
+    Attributes
+    ----------
+    system : RitzSystem
+        The system integrated.
+    times : ndarray of float, shape (T,)
+        Time t.
+    speeds : ndarray of float, shape (T,)
+        Spin speed Omega(t).
+    angles : ndarray of float, shape (T,)
+        Spin angle theta(t) in radians.
+    q, qdot : ndarray of float, shape (T, n)
+        Generalized coordinates and their rates.
+
+    See Also
+    --------
+    ritzedu.run_up_response : computes it.
+    ritzedu.plotting.plot_transient : what ``plot()`` draws.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> run = rz.run_up_response("lee2002", 2.0, 6.0, 2.0, terms=6)
+    >>> run.q.shape[1], f"{run.speeds[-1]:.1f}"
+    (24, '6.0')
+    """
 
     def __init__(self, system, times, speeds, angles, q, qdot):
         self.system = system
@@ -260,7 +290,7 @@ def run_up_response(model, start, stop, acceleration, **kwargs) -> TransientResu
     then stays at ``stop``; the unbalance load of docs/theory/unbalance.md, Eq. (10.1), at the
     running angle (with the terms of the angular acceleration unless ``acceleration_terms=False``)
     drives the equations of motion (docs/theory/matrices.md, Eq. (4.7)), integrated by Newmark's
-    method (:func:`~ritzedu.response.transient.unbalance_transient`) up to the end of the ramp.
+    method (``unbalance_transient``) up to the end of the ramp.
 
     Parameters
     ----------
@@ -274,7 +304,7 @@ def run_up_response(model, start, stop, acceleration, **kwargs) -> TransientResu
     acceleration : float
         dOmega/dt, > 0 (dimensionless, units of 1/tau^2).
     **kwargs
-        Passed to :func:`~ritzedu.response.transient.unbalance_transient`: ``dt``,
+        Passed to ``unbalance_transient``: ``dt``,
         ``unbalances``, ``eccentricity`` (default 1e-3 on every disk), ``damping_scale``,
         ``acceleration_terms``, ``every``, ``points_per_revolution`` (default 200, for the
         default ``dt``), ``initial`` (``"rest"`` or ``"steady"``), ``basis``, ``terms`` and the

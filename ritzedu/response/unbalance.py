@@ -118,20 +118,54 @@ def _mass_norm(system, q):
 class UnbalanceResponse(SampledFields):
     """Steady unbalance response over speeds.
 
+    Made by :func:`~ritzedu.unbalance_response` (theory: docs/theory/unbalance.md, Eqs.
+    (10.1)-(10.5)). Dimensionless: speeds in units of 1/tau, amplitudes scaled by L (the
+    model's unbalance eccentricities are dimensionless the same way).
+
     Attributes
     ----------
-    system : the RitzSystem used (damping already scaled)
-    speeds : (s,) spin speeds (read-only)
-    q : (s, n) complex generalized amplitudes qhat (read-only)
-    unbalances : tuple of :class:`Unbalance`
-    method : ``"direct"`` or ``"modal"``; modes : modes kept (None: all)
-    damping_scale : factor applied to C
-    truncation_error : (s,) relative mass-norm error of a truncated modal solution (None otherwise)
-    at : the station x whose |v| and |w| the peaks (and table, JSON) refer to
-    sweep : ``"adaptive"`` (speeds chosen to resolve every peak) or ``"given"``
-    peaks : :class:`~ritzedu.response.peaks.Peaks`, {"v": [Peak, ...], "w": [...]} at ``at``:
-        refined maxima with half-power points and amplification factors for an adaptive
-        sweep; for given speeds the largest samples, not refined (no half-power points)
+    system : RitzSystem
+        The system used (damping already scaled).
+    speeds : ndarray of float, shape (s,)
+        Spin speeds Omega, increasing (read-only).
+    q : ndarray of complex, shape (s, n)
+        Generalized amplitudes qhat at each speed (read-only).
+    unbalances : tuple of Unbalance
+        The unbalances driving the response.
+    method : str
+        ``"direct"`` (Eq. (10.3)) or ``"modal"`` (Eq. (10.4)).
+    modes : int or None
+        Number of modes kept by the modal route (None: all).
+    damping_scale : float
+        Factor applied to C, >= 0.
+    truncation_error : ndarray of float, shape (s,), or None
+        Relative mass-norm error of a truncated modal solution (None otherwise).
+    at : float
+        The station x in [0, 1] whose abs(v) and abs(w) the peaks (and table, JSON) refer to.
+    sweep : str
+        ``"adaptive"`` (speeds chosen to resolve every peak) or ``"given"``.
+    peaks : Peaks
+        {"v": [Peak, ...], "w": [...]} at ``at``: refined maxima with half-power points and
+        amplification factors for an adaptive sweep; for given speeds the largest samples,
+        not refined (no half-power points).
+
+    See Also
+    --------
+    ritzedu.unbalance_response : computes it.
+    ritzedu.run_up_response : the transient response during a run-up.
+    ritzedu.plotting.plot_unbalance_response : what ``plot()`` draws.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> response = rz.unbalance_response("lee2002", speeds="2:6:41", terms=6)
+    >>> response.method, response.sweep, response.at, response.q.shape
+    ('direct', 'given', 1.0, (41, 24))
+    >>> print(response.table(rows=2))  # inherited from ritzedu.results.Result
+    speed          |v|  phase v (deg)          |w|  phase w (deg)
+    -----  -----------  -------------  -----------  -------------
+        2  0.000237577      -0.250588  0.000222184     -0.0999906
+      2.1  0.000270544      -0.272699  0.000252406      -0.108367
     """
 
     def __init__(self, system, speeds, q, unbalances, method, damping_scale=1.0, modes=None,
@@ -160,9 +194,12 @@ class UnbalanceResponse(SampledFields):
 
     @property
     def reference_phase(self) -> float:
+        """The phase of the first unbalance (radians), the zero of the phases reported."""
         return self.unbalances[0].phase
 
     def magnitude(self, x, name="v"):
+        """abs of field ``name`` (``"v"``, ``"w"``, ``"alpha"`` or ``"beta"``) at station ``x`` in [0, 1]
+        over the speeds, (s,), scaled by L like the unbalance eccentricity."""
         return np.abs(self.field(x, name))
 
     def phase_deg(self, x, name="v", unwrap=False):
@@ -174,11 +211,27 @@ class UnbalanceResponse(SampledFields):
         return np.degrees(np.unwrap(ph, axis=0) if unwrap else ph)
 
     def ellipse(self, x):
-        """Orbit ellipse (a, b, theta) at ``x`` against speed (b > 0: forward whirl)."""
+        """Orbit ellipse (a, b, theta) at ``x`` against speed (b > 0: forward whirl); ``x`` a
+        station x/L in [0, 1], each array of shape (s,), theta in radians."""
         return ellipse_parameters(self.v(x), self.w(x))
 
     def orbit(self, x, speed, count=73):
-        """Orbit (y, z) over one revolution at ``x`` at the grid speed nearest ``speed``."""
+        """Orbit (y, z) over one revolution at ``x`` at the grid speed nearest ``speed``.
+
+        Parameters
+        ----------
+        x : float
+            Station x/L in [0, 1].
+        speed : float
+            Spin speed (dimensionless); the nearest speed of ``speeds`` is taken.
+        count : int, default 73
+            Samples of the revolution.
+
+        Returns
+        -------
+        tuple of ndarray
+            (y, z), each of shape (count,), scaled by L.
+        """
         i = int(np.argmin(np.abs(self.speeds - speed)))
         return orbit_points(self.v(x)[i], self.w(x)[i], count)
 
@@ -222,13 +275,13 @@ class UnbalanceResponse(SampledFields):
 
     def table(self, rows=None, x=None, *, at=None) -> str:
         """All speeds (or the first ``rows`` >= 0) with |v|, |w| and phases at station ``x`` (also
-        spelt ``at``, as the attribute; default :attr:`at`)."""
+        spelt ``at``, as the attribute; default ``at``)."""
         rows, x = table_rows(rows), _station_keyword(x, at)
         body = self._rows(x)
         return text_table(self._columns(), body if rows is None else body[:rows])
 
     def to_dict(self, x=None, *, at=None) -> dict:
-        """Strict JSON data at station ``x`` (also spelt ``at``; default :attr:`at`; the peaks are
+        """Strict JSON data at station ``x`` (also spelt ``at``; default ``at``; the peaks are
         included at ``at``); with the model's scales also speeds_rad_s and speeds_rpm, and each
         peak's speed_rad_s and speed_rpm."""
         return jsonable(self._data(_station_keyword(x, at)))
@@ -288,7 +341,7 @@ def unbalance_response(model, speeds, unbalances=None, eccentricity=1e-3, method
     station ``at`` (each peak's speed and magnitude to a relative ``rtol``, the speed certified
     against round-off: a peak whose top is flat within round-off over more than that says
     ``refined`` False and gives its ``speed_error``; on top of a ``coarse``-point uniform grid;
-    see :mod:`ritzedu.response.sweep`), with the half-power points and amplification factor of
+    see ``ritzedu.response.sweep``), with the half-power points and amplification factor of
     Eq. (10.5); it chooses its speeds by the direct route either way.
 
     Parameters

@@ -25,17 +25,47 @@ __all__ = ["study", "StudyResult"]
 class StudyResult(Result):
     """The rows of a study and what its plots need.
 
+    Made by :func:`~ritzedu.study`. Values are dimensionless unless an output's name says
+    otherwise.
+
     Attributes
     ----------
-    frame : pandas DataFrame, one row per sample (sample, parameters..., outputs..., error)
-    parameters : list of paths; outputs : list of output columns
-    nominal : dict output -> nominal value (the unperturbed rotor)
-    nominal_values : dict path -> nominal parameter value
-    curves : dict name -> (samples, ...) arrays (NaN for failed samples), e.g. "campbell", "unbalance"
-    curve_x : dict name -> the abscissa of each curve (speeds)
-    sensitivity : the nominal speed sensitivities (critical / stability analyses), or None
-    interrupted : True when a KeyboardInterrupt stopped the study (the rows so far are kept)
-    seconds : wall time of the sample evaluations
+    frame : pandas.DataFrame
+        One row per sample (sample, parameters..., outputs..., error).
+    parameters : list of str
+        The parameter paths.
+    outputs : list of str
+        The output columns.
+    nominal : dict of str to float
+        Output -> nominal value (the unperturbed rotor).
+    nominal_values : dict of str to float
+        Parameter path -> nominal parameter value.
+    curves : dict of str to ndarray
+        Name -> (samples, ...) arrays (NaN for failed samples), e.g. ``"campbell"``,
+        ``"unbalance"``.
+    curve_x : dict of str to ndarray
+        Name -> the abscissa of each curve (speeds).
+    sensitivity : SpeedSensitivity or None
+        The nominal speed sensitivities (critical / stability analyses), or None.
+    interrupted : bool
+        True when a KeyboardInterrupt stopped the study (the rows so far are kept).
+    seconds : float
+        Wall time of the sample evaluations, in s.
+
+    See Also
+    --------
+    ritzedu.study : runs it.
+    ritzedu.sensitivity : local derivatives instead of samples.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> result = rz.study("lee2002", {"bearings[0].kyy": [380.0, 430.0]}, design="grid", terms=6,
+    ...                   max_speed=20)
+    >>> result.parameters, result.interrupted
+    (['bearings[0].kyy'], False)
+    >>> [f"{s:.3f}" for s in result.frame["critical_speed_1"]]
+    ['4.045', '4.051']
     """
 
     def __init__(self, frame, parameters, outputs, nominal, nominal_values, curves, curve_x, sensitivity, design,
@@ -63,9 +93,11 @@ class StudyResult(Result):
 
     @property
     def samples_per_second(self):
+        """Samples evaluated per second of wall time (inf when no time was measured)."""
         return len(self.frame) / self.seconds if self.seconds > 0 else float("inf")
 
     def numeric_outputs(self):
+        """The output columns that hold numbers (list of str): those the plots and ``first_order`` use."""
         return [c for c in self.outputs if self.frame[c].dtype.kind in "fiu"]
 
     def first_order(self):
@@ -93,7 +125,7 @@ class StudyResult(Result):
         return out
 
     def to_csv(self, path):
-        """Write :attr:`frame` (one row per sample, no index) to the CSV file ``path``, atomically: a
+        """Write ``frame`` (one row per sample, no index) to the CSV file ``path``, atomically: a
         failed write (a full disk) leaves a previous file as it was. Returns the path."""
         from .._files import writing
         from .._validate import _show
@@ -137,7 +169,26 @@ class StudyResult(Result):
         """Histograms of the critical / onset speeds (or ``columns``), with the first-order normal
         estimate (the first-order speeds of the same samples: their mean and spread) drawn dashed
         when ``estimate``. ``relative`` (default: when several columns) draws each as its change
-        from the nominal value in %."""
+        from the nominal value in %.
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on (default: a new figure).
+        columns : sequence of str, optional
+            Output columns (default: the speed outputs).
+        bins : int, default 30
+            Histogram bins.
+        estimate : bool, default True
+            Draw the first-order normal estimate.
+        relative : bool, optional
+            Changes from nominal in % (default: when several columns).
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+            The axes drawn on.
+        """
         from ..plotting.studies import plot_histograms
 
         columns = columns or self.numeric_outputs()
@@ -154,7 +205,24 @@ class StudyResult(Result):
 
     def plot_bands(self, ax=None, name=None, percentiles=(5, 50, 95), **kwargs):
         """Percentile bands of the per-sample curves: the Campbell branches (``"campbell"``) or the
-        unbalance response (``"unbalance"``)."""
+        unbalance response (``"unbalance"``).
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on (default: a new figure).
+        name : str, optional
+            ``"campbell"`` or ``"unbalance"`` (default: the study's first curve).
+        percentiles : sequence of float, default (5, 50, 95)
+            The percentiles drawn, each in [0, 100].
+        **kwargs
+            Passed to the plotting function.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+            The axes drawn on.
+        """
         from ..plotting.studies import plot_bands
 
         if not self.curves:
@@ -176,13 +244,50 @@ class StudyResult(Result):
         return ax
 
     def plot_tornado(self, ax=None, index=0, change=0.1, **kwargs):
-        """Tornado chart of the nominal sensitivities of speed ``index`` (critical or onset)."""
+        """Tornado chart of the nominal sensitivities of speed ``index`` (critical or onset).
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on (default: a new figure).
+        index : int, default 0
+            0-based index of the speed.
+        change : float, default 0.1
+            Relative change of each parameter the bars show (0.1: +-10 %).
+        **kwargs
+            Passed to the plotting function.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+            The axes, one bar per parameter.
+
+        Raises
+        ------
+        StudyError
+            The study's analysis has no sensitivities (not a critical or stability study).
+        """
         if self.sensitivity is None:
             raise StudyError(f"analysis {self.analysis!r} has no sensitivities for a tornado chart")
         return self.sensitivity._plot(ax, index=index, change=change, **kwargs)
 
     def plot_scatter(self, ax=None, x=None, y=None):
-        """Output ``y`` against parameter ``x`` (defaults: the first of each), with the first-order line."""
+        """Output ``y`` against parameter ``x`` (defaults: the first of each), with the first-order line.
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on (default: a new figure).
+        x : str, optional
+            A parameter path of the study.
+        y : str, optional
+            An output column of the study.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+            The axes drawn on.
+        """
         from ..plotting.studies import plot_scatter
 
         x = one_of("x", x or self.parameters[0], self.parameters, StudyError)
@@ -224,7 +329,7 @@ def study(rotor, vary, design="monte-carlo", samples=100, seed=None, analysis="c
           basis="free-free-eb", terms=10, batch_size=None, progress=None, **options) -> StudyResult:
     """Run ``analysis`` on samples of the parameters in ``vary`` (see the module docstring).
 
-    Each sample sets the parameters (paths as in :mod:`ritzedu.model.edit`), reassembles the
+    Each sample sets the parameters (paths as in ``ritzedu.model.edit``), reassembles the
     rotor with the nominal system's basis and sizes and runs the analysis (critical speeds,
     docs/theory/whirl.md, Eq. (8.3); Campbell; stability, docs/theory/stability.md; unbalance,
     docs/theory/unbalance.md); the critical and stability analyses also give the nominal speed
@@ -236,7 +341,7 @@ def study(rotor, vary, design="monte-carlo", samples=100, seed=None, analysis="c
         A Rotor, model file, example name or RitzSystem (whose basis and sizes are kept).
     vary : dict
         Path -> values (a list), a frozen scipy.stats distribution, or text such as
-        ``"normal(407.4, 20)"`` (see :mod:`ritzedu.studies.sampling`); at least one path.
+        ``"normal(407.4, 20)"`` (see ``ritzedu.studies.sampling``); at least one path.
     design : {"grid", "monte-carlo", "latin-hypercube"}, default "monte-carlo"
         How the samples are drawn.
     samples : int, default 100
