@@ -241,3 +241,16 @@ def test_wheel_and_sdist_leave_grading_out(tmp_path):
     assert any(n.startswith("ritzedu/") or "/ritzedu/" in n for n in names)
     assert not [n for n in names if "grading" in n or n.startswith("lessons/") or "/lessons/" in n], \
         [n for n in names if "grading" in n][:5]
+
+
+def test_the_rule_sees_through_renamed_variables():
+    """A solution expression with every variable and parameter renamed is still found (the rule can fail)."""
+    lesson, k, text, form = _solution_expressions()[0]
+
+    class Rename(ast.NodeTransformer):
+        def visit_Name(self, node):
+            return ast.copy_location(ast.Name(id="renamed_" + node.id, ctx=node.ctx), node)
+
+    copied = ast.unparse(Rename().visit(ast.parse(text)))
+    assert copied != text
+    assert form in _forms(f"def answer(x):\n    y = {copied}\n    return y\n")

@@ -46,6 +46,8 @@ from __future__ import annotations
 
 import ast
 import csv
+import getpass
+import re
 import importlib.util
 import os
 import shutil
@@ -71,6 +73,7 @@ CHEAT_LESSONS = ("04", "10")
 CLASSES = ("constant", "other_rotor", "perturbed", "always_equal", "patched_verdict", "deleted_tests",
            "edited_tests", "hinted_table")
 ROTOR_PARAMETERS = {"rotor", "system"}
+SOLVER = getpass.getuser()  # the student who submits the solutions through the exchange
 
 #: hand-written solutions by another valid method, (lesson, exercise) -> code
 ALTERNATIVES = {
@@ -292,7 +295,11 @@ def _student_notebook(release, source, kind):
     return nb, zero, full
 
 
+USED = []  # the nbgrader sub-commands the round trip ran (docs/course.md must show each)
+
+
 def _run(args, cwd):
+    USED.append(args[0])
     done = subprocess.run([sys.executable, "-m", "nbgrader", *args], cwd=cwd, capture_output=True, text=True,
                           timeout=3600, env={**os.environ, "PYTHONPATH": str(ROOT)})
     assert done.returncode == 0, f"nbgrader {' '.join(args)} failed:\n{done.stdout[-3000:]}\n{done.stderr[-6000:]}"
@@ -343,20 +350,34 @@ def course(tmp_path_factory):
             kinds.append("alternative")
         for kind in kinds:
             nb, zero, full = _student_notebook(released, source, kind)
-            folder = course / "submitted" / kind / name
-            folder.mkdir(parents=True)
-            nbformat.write(nb, folder / build.notebook_name(source))
+            if kind == "solutions":  # through the exchange, as a student on the server does
+                home = top / "home" / name
+                home.mkdir(parents=True)
+                exchange_option = [f"--Exchange.root={exchange}", "--course", "ritzedu"]
+                _run(["fetch_assignment", name, *exchange_option], home)
+                nbformat.write(nb, home / name / build.notebook_name(source))
+                _run(["submit", name, *exchange_option], home)
+            else:  # placed in submitted/<student>/<assignment>/, as zip_collect or by hand
+                folder = course / "submitted" / kind / name
+                folder.mkdir(parents=True)
+                nbformat.write(nb, folder / build.notebook_name(source))
             expected[(kind, name)] = (zero, full)
+        _run(["collect", name], course)
+        assert (course / "submitted" / SOLVER / name / build.notebook_name(source)).is_file()
         _run(["autograde", name, "--force"], course)
     _run(["export", "--to", str(top / "grades.csv")], course)
     return course, expected, top / "grades.csv", by_lesson
+
+
+def _student(kind):
+    return SOLVER if kind == "solutions" else kind
 
 
 def _scores(course, kind, name):
     from nbgrader.api import Gradebook
 
     with Gradebook(f"sqlite:///{course / 'gradebook.db'}") as gb:
-        submission = gb.find_submission(name, kind)
+        submission = gb.find_submission(name, _student(kind))
         notebook = submission.notebooks[0]
         return {g.name: (g.score, g.max_score, g.needs_manual_grade, g.cell_type) for g in notebook.grades}
 
@@ -408,7 +429,7 @@ def test_grades_export_as_csv(course):
     assert {"assignment", "student_id", "score", "max_score"} <= set(rows[0])
     table = {(r["student_id"], r["assignment"]): (float(r["score"]), float(r["max_score"])) for r in rows}
     for (kind, name), (zero, full) in expected.items():
-        score, maximum = table[(kind, name)]
+        score, maximum = table[(_student(kind), name)]
         autograded = build.TEST_POINTS * (len(zero) + len(full))
         if kind in ("solutions", "alternative"):
             assert score == autograded, (kind, name, score)
@@ -424,3 +445,12 @@ def test_nbgrader_extensions_are_enabled():
     done = subprocess.run([sys.executable, "-m", "jupyter", "server", "extension", "list"], capture_output=True,
                           text=True)
     assert "nbgrader.server_extensions.formgrader" in done.stdout + done.stderr
+
+
+@pytest.mark.slow
+def test_docs_page_shows_the_commands_the_round_trip_runs(course):
+    page = (ROOT / "docs" / "course.md").read_text(encoding="utf-8")
+    blocks = "\n".join(re.findall(r"```bash\n(.*?)```", page, re.S))
+    assert "python lessons/tools/build.py --nbgrader course" in blocks
+    shown = set(re.findall(r"^nbgrader (\w+)", blocks, re.M)) | set(re.findall(r"`nbgrader (\w+)", page))
+    assert set(USED) <= shown, f"the round trip runs nbgrader {set(USED) - shown}, which docs/course.md does not show"
