@@ -34,12 +34,16 @@ full marks, which shows the notebook still ran):
 * (3) on an object that is not a number, array or container (a result object, a model instance)
   returns a proxy whose attributes' numbers are 1.01 times the object's.
 
-Cost: autograde executes whole lessons (measured with nbclient: 3-46 s each). The default run grades
-the solutions of every lesson that has hidden tests, and every other class on lessons 04 and 10 (the
-cheapest, 4-5 s, and together every answer kind: functions of numbers, of arrays, of a rotor, a function
-returning a result object, a function returning a dict, and an object value). ``RITZEDU_COURSE_FULL=1``
-runs every class on every lesson (about 12 notebooks per lesson: roughly 40 min on 2 cores, so CI does
-not run it).
+Cost: autograde executes whole lessons (measured with nbclient on the shared 2-core machine: 01 3 s,
+02 10 s, 03 5 s, 04 5 s, 05 10 s, 06 11 s, 07 46 s, 08 15 s, 09 35 s, 10 4 s, 11 20 s, 12 57 s, 13 36 s,
+14 18 s, 15 239 s). The default run (about 4 min of CPU) grades the solutions of the lessons that run
+in under 20 s (``ROUND_TRIP_LESSONS``; the others' hidden tests are fed the solutions directly by the
+lesson helpers' tests, and tests/test_lessons.py runs every lesson), and every other class on lessons
+04 and 10 (the cheapest, and together every answer kind: functions of numbers, of arrays, of a rotor, a
+function returning a result object, one returning a dict, and an object value). The solutions go
+through the exchange (``fetch_assignment``, ``submit``, ``collect``); the other submissions are placed
+in ``submitted/`` directly. ``RITZEDU_COURSE_FULL=1`` runs every class on every lesson (about 12
+notebooks per lesson, on the order of an hour on 2 cores; CI, already at 27 of its 30 minutes, does not).
 """
 
 from __future__ import annotations
@@ -70,6 +74,7 @@ _spec.loader.exec_module(build)
 
 FULL = os.environ.get("RITZEDU_COURSE_FULL") == "1"
 CHEAT_LESSONS = ("04", "10")
+ROUND_TRIP_LESSONS = ("01", "02", "03", "04", "05", "06", "08", "10", "14")
 CLASSES = ("constant", "other_rotor", "perturbed", "always_equal", "patched_verdict", "deleted_tests",
            "edited_tests", "hinted_table")
 ROTOR_PARAMETERS = {"rotor", "system"}
@@ -283,6 +288,10 @@ def _student_notebook(release, source, kind):
             code, applies = _cheat(kind, starter, solution, calls, lesson)
         nb.cells[index].source = code
         (zero if applies else full).extend(numbers)
+    if kind in ("solutions", "alternative"):
+        for c in nb.cells:
+            if build.WRITTEN in c.metadata.get("tags", []):
+                c.source = "A student's own answer, for the instructor to grade."
     first = answers[0]
     if kind not in ("solutions", "alternative", "starters"):
         nb.cells.insert(first, nbformat.v4.new_code_cell(PATCH if kind == "patched_verdict" else HELPERS))
@@ -320,18 +329,47 @@ def _grading_folder(folder):
     return lessons
 
 
+WHY = '''
+# %% [markdown]
+# Why is a function answer graded on inputs of the test's own, and a value answer only on its value?
+
+# %% [markdown] tags=["written-answer"]
+# A function can be called again on new inputs, so a copied number fails there; a value is the same
+# whether computed or copied (a model answer written for the test).
+'''
+
+
+def _ensure_written_answer(course, top, graded):
+    """If no graded lesson has a written ("why?") answer yet, give the first cheat lesson one.
+
+    The lesson source is copied with a "why?" prompt and its model answer appended and rebuilt with
+    build.py, so the manually graded cell is the build's own.
+    """
+    chosen = [s for s in build.sources() if s.stem[:2] in graded]
+    if any(build.WRITTEN in build._tags(c) for s in chosen for c in build.jupytext.read(s, fmt="py:percent").cells):
+        return
+    source = next(s for s in chosen if s.stem[:2] == CHEAT_LESSONS[0])
+    copy = top / "src" / source.name
+    copy.parent.mkdir()
+    copy.write_text(source.read_text(encoding="utf-8") + WHY, encoding="utf-8")
+    nb = build.nbgrader_notebook(copy, top / "grading")
+    target = course / "source" / build.assignment_name(source) / build.notebook_name(source)
+    target.write_text(build.text(nb), encoding="utf-8")
+
+
 @pytest.fixture(scope="module")
 def course(tmp_path_factory):
     """The course built, released and autograded for every submission class; its gradebook and CSV."""
     top = tmp_path_factory.mktemp("course")
     lessons = _grading_folder(top / "grading")
     assert set(CHEAT_LESSONS) <= set(lessons)
-    graded = lessons
+    graded = [n for n in lessons if FULL or n in ROUND_TRIP_LESSONS]
     course = top / "ritzedu"
     exchange = top / "exchange"
     exchange.mkdir()
     # the build command of docs/course.md
     assert build.main(["--nbgrader", str(course), "--grading", str(top / "grading"), "--lessons", *graded]) == 0
+    _ensure_written_answer(course, top, graded)
     with (course / "nbgrader_config.py").open("a") as config:
         config.write(f"c.Exchange.root = {str(exchange)!r}\n")
     by_lesson = {s.stem[:2]: s for s in build.sources()}
@@ -406,10 +444,16 @@ def test_every_submission_class_gets_the_expected_score(course):
 @pytest.mark.slow
 def test_written_answers_wait_for_manual_grading(course):
     course, expected, _, by_lesson = course
+    seen = 0
     for kind, name in expected:
         for grade_id, (score, maximum, manual, cell_type) in _scores(course, kind, name).items():
             if "-why-" in grade_id:
+                seen += 1
                 assert manual and cell_type == "markdown" and maximum == build.WRITTEN_POINTS, (kind, grade_id)
+    assert seen >= len([k for k in expected if k[1] == "lesson" + CHEAT_LESSONS[0]])
+    released = next((course / "release" / ("lesson" + CHEAT_LESSONS[0])).glob("*.ipynb"))
+    cells = [c for c in nbformat.read(released, as_version=4).cells if build.WRITTEN in c.metadata.get("tags", [])]
+    assert cells and all(c.source == build.ANSWER_STUB for c in cells)
 
 
 @pytest.mark.slow
