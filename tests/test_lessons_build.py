@@ -182,6 +182,8 @@ def test_the_hidden_test_cell_runs_and_fails_a_wrong_answer(tmp_path):
     ("def ex2(double):\n    pass\n", "exercise 1 has no hidden test"),
     ("def ex1(double, other):\n    pass\n", "takes 2 arguments"),
     ("from .other import x\ndef ex1(double):\n    pass\n", "only"),
+    ("def ex1(double):\n    pass\n  x = 1\n", "must be valid Python"),
+    ("from __future__ import annotations\ndef ex1(double):\n    pass\n", "once inlined"),
 ])
 def test_a_missing_or_mismatched_hidden_test_is_a_build_error(tmp_path, body, message):
     with pytest.raises(ValueError, match=message):

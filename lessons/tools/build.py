@@ -193,7 +193,10 @@ def hidden_source(lesson: str, grading: Path = GRADING) -> tuple[str, dict[str, 
             raise ValueError(f"{needed} is missing: every graded lesson needs its hidden tests there "
                              f"(one function exK per exercise; see {grading / '__init__.py'})")
     text = path.read_text(encoding="utf-8")
-    tree = ast.parse(text, filename=str(path))
+    try:
+        tree = ast.parse(text, filename=str(path))
+    except SyntaxError as err:
+        raise ValueError(f"{path} line {err.lineno}: {err.msg} (the hidden tests must be valid Python)") from None
     body = tree.body[1:] if (tree.body and isinstance(tree.body[0], ast.Expr)
                              and isinstance(tree.body[0].value, ast.Constant)) else tree.body
     lines = text.split("\n")
@@ -206,7 +209,11 @@ def hidden_source(lesson: str, grading: Path = GRADING) -> tuple[str, dict[str, 
                              "import (the hidden tests run as one inlined module in the notebook)")
     del lines[body[0].lineno - 1]
     code = common.read_text(encoding="utf-8") + "\n\n" + "\n".join(lines)
-    compile(code, f"{lesson} hidden tests", "exec")
+    try:
+        compile(code, f"{lesson} hidden tests", "exec")
+    except SyntaxError as err:
+        raise ValueError(f"{path}: {err.msg} once inlined after {common.name} (a __future__ import "
+                         "cannot be inlined: leave it out)") from None
     arity = {node.name: len(node.args.posonlyargs) + len(node.args.args)
              for node in tree.body if isinstance(node, ast.FunctionDef)}
     return code, arity
@@ -227,7 +234,7 @@ def _hidden_block(lesson: str, code: str, number: int, args: list[str]) -> str:
         "### BEGIN HIDDEN TESTS",
         f"# the hidden tests of {lesson}, exercise {number}: run in a module of their own, on inputs",
         "# they build themselves; a wrong answer raises AssertionError (zero points for this cell)",
-        f"import types as _hidden_types",
+        "import types as _hidden_types",
         f"{module} = _hidden_types.ModuleType({module!r})",
         f"exec(compile({code!r}, {module!r}, 'exec'), {module}.__dict__)",
         f"{module}.ex{number}({', '.join(args)})",
