@@ -449,7 +449,11 @@ def test_written_answers_wait_for_manual_grading(course):
         for grade_id, (score, maximum, manual, cell_type) in _scores(course, kind, name).items():
             if "-why-" in grade_id:
                 seen += 1
-                assert manual and cell_type == "markdown" and maximum == build.WRITTEN_POINTS, (kind, grade_id)
+                assert cell_type == "markdown" and maximum == build.WRITTEN_POINTS, (kind, grade_id)
+                if kind in ("solutions", "alternative"):  # answered: waits for the instructor
+                    assert manual, (kind, grade_id)
+                else:  # left as "Your answer here.": nbgrader scores an unchanged answer cell 0 itself
+                    assert not manual and score == 0.0, (kind, grade_id, score)
     assert seen >= len([k for k in expected if k[1] == "lesson" + CHEAT_LESSONS[0]])
     released = next((course / "release" / ("lesson" + CHEAT_LESSONS[0])).glob("*.ipynb"))
     cells = [c for c in nbformat.read(released, as_version=4).cells if build.WRITTEN in c.metadata.get("tags", [])]
