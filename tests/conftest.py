@@ -113,9 +113,10 @@ SLOW = {
 # The files that take longest (minutes each on a 2-core machine). The suite runs on every core with one
 # file per worker (pyproject: -n auto --dist loadfile), and a worker takes files in collection order:
 # these go first, so that the run does not end with one long file on one core while the others idle.
-LONGEST_FIRST = ("test_ross_validation.py", "test_rotor_modes.py", "test_shear_rigid.py", "test_lesson_exercises.py",
+LONGEST_FIRST = ("test_nbgrader_course.py", "test_ross_validation.py", "test_rotor_modes.py", "test_shear_rigid.py", "test_lesson_exercises.py",
                  "test_estimate.py", "test_lessons.py", "test_docs.py", "test_sections.py", "test_estimate_random.py",
-                 "test_station_sensitivity.py", "test_inputs_silent_answers.py", "test_widgets_more.py")
+                 "test_station_sensitivity.py", "test_inputs_silent_answers.py", "test_widgets_more.py",
+                 "test_grading_06_10.py", "test_course_release.py", "test_grading_11_15.py", "test_grading_01_05.py")
 
 
 def pytest_collection_modifyitems(config, items):

@@ -196,11 +196,16 @@ def test_no_solution_in_the_release(released):
 def test_release_has_no_solution_region_and_no_hidden_test(released):
     grading_lines = {line.strip() for path in GRADING.glob("*.py")
                      for line in path.read_text(encoding="utf-8").splitlines() if len(line.strip()) >= 30}
+    # a line a hidden test shares with the lesson's own teaching cells (an import, the lesson's formula)
+    # is the lesson's, not a leak: only the other lines of lessons/grading must stay out of the release
+    taught = {source.stem: {line.strip() for cell in _lesson_cells(source)
+                            if not {build.SOLUTION, build.WRITTEN} & set(build._tags(cell))
+                            for line in cell.source.splitlines()} for source in SOURCES}
     for path, nb in released.items():
         text = "\n".join(cell.source for cell in nb.cells)
         for marker in ("BEGIN SOLUTION", "END SOLUTION", "HIDDEN TESTS", "hidden_rotors", "_hidden_"):
             assert marker not in text, f"{path}: {marker!r} reaches the student"
-        lines = {line.strip() for line in text.splitlines()}
+        lines = {line.strip() for line in text.splitlines()} - taught[path.stem]
         assert not grading_lines & lines, f"{path}: lines of lessons/grading: {sorted(grading_lines & lines)[:3]}"
         for cell in nb.cells:
             if build.WRITTEN in cell.metadata.get("tags", []):
