@@ -234,9 +234,9 @@ for s in (-1, +1):
 # $I[\phi'\phi']$ are full matrices ($I[\psi\psi]$ is the Hilbert matrix of lesson 11), and the shaft's
 # stiffness, read off $V$ as in section 4, is built from them block by block (Eq. 20):
 #
-# $$K_{vv} = \kappa' I[\psi'\psi'],\quad K_{v\alpha} = -\kappa' I[\psi'\phi],\quad
-#   K_{\alpha\alpha} = I[\phi'\phi'] + \kappa' I[\phi\phi],\quad K_{ww} = K_{vv},\quad K_{w\beta} = -K_{v\alpha},
-#   \quad K_{\beta\beta} = K_{\alpha\alpha}.$$
+# $$\begin{aligned}K_{vv} &= \kappa' I[\psi'\psi'], & K_{ww} &= K_{vv},\\
+#   K_{v\alpha} &= -\kappa' I[\psi'\phi], & K_{w\beta} &= -K_{v\alpha},\\
+#   K_{\alpha\alpha} &= I[\phi'\phi'] + \kappa' I[\phi\phi], & K_{\beta\beta} &= K_{\alpha\alpha}.\end{aligned}$$
 
 # %%
 general = [sp.Integer(1), x, x**2]
