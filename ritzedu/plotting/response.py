@@ -9,6 +9,22 @@ from . import _arguments as _a
 __all__ = ["plot_unbalance_response", "plot_response_orbits", "plot_transient"]
 
 
+def _responses(responses, labels):
+    """``responses`` as a list of UnbalanceResponse (one alone is wrapped), checked with ``labels``."""
+    from ..errors import UsageError
+    from ..response.unbalance import UnbalanceResponse
+
+    items = [responses] if isinstance(responses, UnbalanceResponse) else (
+        list(responses) if isinstance(responses, (list, tuple)) else None)
+    if not items or not all(isinstance(r, UnbalanceResponse) for r in items):
+        raise UsageError(f"responses = {_a._show(responses)}: expected an UnbalanceResponse "
+                         "(from rz.unbalance_response) or a non-empty list of them")
+    if labels is not None and len(list(labels)) != len(items):
+        raise UsageError(f"labels: {len(list(labels))} given for {len(items)} responses: expected one label "
+                         "per response, or None")
+    return items
+
+
 def _label(response):
     scale = response.damping_scale
     return "nominal damping" if scale == 1.0 else f"damping x {scale:g}"
@@ -27,15 +43,15 @@ def plot_unbalance_response(responses, x=1.0, ax=None, labels=None, log=True, cr
 
     Parameters
     ----------
-    responses : sequence of UnbalanceResponse
-        The responses (:func:`~ritzedu.unbalance_response`), drawn over each other (one
-        response alone: ``response.plot()``).
+    responses : UnbalanceResponse or sequence of UnbalanceResponse
+        One response or several (:func:`~ritzedu.unbalance_response`), drawn over each
+        other (one response alone is also ``response.plot()``).
     x : float, default 1.0
         Station x/L in [0, 1].
     ax : 2x2 array of matplotlib.axes.Axes, optional
         Magnitude row, phase row; v column, w column (default: a new figure).
     labels : sequence of str, optional
-        A legend label per response.
+        A legend label per response (as many as responses; default: the damping scale).
     log : bool, default True
         Logarithmic magnitude axis.
     critical : sequence of float or of CriticalSpeed, optional
@@ -50,16 +66,24 @@ def plot_unbalance_response(responses, x=1.0, ax=None, labels=None, log=True, cr
     ndarray of matplotlib.axes.Axes
         The 2x2 axes.
 
+    Raises
+    ------
+    UsageError
+        ``responses`` is neither an UnbalanceResponse nor a non-empty list of them, or
+        ``labels`` does not give one label per response.
+
     Examples
     --------
     >>> import ritzedu as rz
     >>> from ritzedu.plotting import plot_unbalance_response
-    >>> axes = plot_unbalance_response([rz.unbalance_response("lee2002", "2:6:21", terms=4)])
+    >>> response = rz.unbalance_response("lee2002", "2:6:21", terms=4)
+    >>> axes = plot_unbalance_response(response)  # one response, or a list of several
     >>> axes.shape
     (2, 2)
     """
     import matplotlib.pyplot as plt
 
+    responses = _responses(responses, labels)
     if ax is None:
         _, ax = plt.subplots(2, 2, figsize=(10, 6.5), sharex=True)
     axes = np.asarray(ax).reshape(2, 2)
