@@ -145,7 +145,28 @@ class RitzSystem(StateSpace):
         return replace(self, **changes)
 
     def kept_indices(self, sizes: dict) -> np.ndarray:
-        """Indices into q of the first ``sizes[f]`` coordinates of each field, in the order of Eq. 17."""
+        """Indices into q of the first ``sizes[f]`` coordinates of each field, in the order of Eq. 17.
+
+        Parameters
+        ----------
+        sizes : dict of str to int
+            Functions kept per field ``"v"``, ``"alpha"``, ``"w"``, ``"beta"`` (every field
+            named), each from 1 to the field's size in :attr:`sizes`.
+
+        Returns
+        -------
+        ndarray of int
+            Indices into q of the kept coordinates, ascending.
+
+        Raises
+        ------
+        AnalysisError
+            A field is missing or its size is outside 1 to the field's size.
+
+        See Also
+        --------
+        restrict : the system on these coordinates.
+        """
         sl = self.slices
         for f in FIELDS:
             if f not in sizes or not 1 <= int(sizes[f]) <= self.sizes[f]:
@@ -159,6 +180,26 @@ class RitzSystem(StateSpace):
         Every matrix field keeps the rows and columns of the kept coordinates, the bearing
         values their kept entries, each basis its leading functions; nothing is integrated
         again. For a hierarchical family this *is* the smaller Ritz model (:meth:`leading`).
+
+        Parameters
+        ----------
+        sizes : dict of str to int
+            Functions kept per field ``"v"``, ``"alpha"``, ``"w"``, ``"beta"``, each from 1 to
+            the field's size in :attr:`sizes`.
+
+        Returns
+        -------
+        RitzSystem
+            The restricted system (this one when ``sizes`` equals :attr:`sizes`).
+
+        Raises
+        ------
+        AnalysisError
+            A size is missing or outside 1 to the field's size (:meth:`kept_indices`).
+
+        See Also
+        --------
+        leading : the same number of functions dropped from every field.
         """
         sizes = {f: int(sizes[f]) if f in sizes else None for f in FIELDS}
         if sizes == self.sizes:
@@ -189,6 +230,29 @@ class RitzSystem(StateSpace):
         For a hierarchical family (:attr:`BasisFamily.hierarchical`) the first functions of
         the size-N basis are the size-n basis, so this equals a direct assembly at
         ``terms``; ``check`` raises :class:`~ritzedu.errors.AnalysisError` otherwise.
+
+        Parameters
+        ----------
+        terms : int
+            Functions kept in the v field, 1 <= ``terms`` <= N; every field loses the same
+            number, and each must keep at least one.
+        check : bool, default True
+            Require a hierarchical basis family (:meth:`check_hierarchical`).
+
+        Returns
+        -------
+        RitzSystem
+            The leading-block system.
+
+        Raises
+        ------
+        AnalysisError
+            ``terms`` is not a whole number in range, or (with ``check``) a family is not
+            hierarchical.
+
+        See Also
+        --------
+        restrict, ritzedu.assemble
         """
 
         if check:
@@ -204,7 +268,17 @@ class RitzSystem(StateSpace):
         return self.restrict(sizes)
 
     def check_hierarchical(self):
-        """Raise :class:`AnalysisError` unless every field's family is hierarchical (nested)."""
+        """Raise :class:`AnalysisError` unless every field's family is hierarchical (nested).
+
+        Raises
+        ------
+        AnalysisError
+            A field's basis family is not hierarchical (or not registered).
+
+        See Also
+        --------
+        leading
+        """
         from ..bases import get_family
         from ..errors import AnalysisError, RegistryError
 
@@ -220,7 +294,19 @@ class RitzSystem(StateSpace):
                     "each size separately")
 
     def with_bearing_models(self, models) -> "RitzSystem":
-        """A copy with other bearing models (one per bearing, same stations)."""
+        """A copy with other bearing models (one per bearing, same stations).
+
+        Parameters
+        ----------
+        models : sequence of BearingModel
+            One model instance per bearing of the rotor, in the rotor's order
+            (:meth:`ritzedu.model.rotor.Bearing.model_instance`).
+
+        Returns
+        -------
+        RitzSystem
+            The copy; the shaft matrices are shared, not assembled again.
+        """
         return replace(self, bearing_models=tuple(models))
 
     # -- sizes ---------------------------------------------------------------
@@ -259,6 +345,20 @@ class RitzSystem(StateSpace):
 
         Kb_ij = sum_b k_ij psi_i(x_b) psi_j(x_b)^T, with i the force plane (rows, the v
         or w equations) and j the motion plane (columns).
+
+        Parameters
+        ----------
+        speed : float, default 0
+            Spin speed Omega (dimensionless), >= 0; used by speed-dependent bearings only.
+
+        Returns
+        -------
+        tuple of ndarray
+            ``(Kb, Cb)``, each (n, n), dimensionless.
+
+        See Also
+        --------
+        bearing_blocks : the per-bearing coefficient blocks.
         """
         key = ("bearings", float(speed) if self._bearings_vary else None)
         if key in self._cache:
@@ -293,7 +393,22 @@ class RitzSystem(StateSpace):
 
     def bearing_blocks(self, speed: float = 0.0):
         """blockdiag(k_b) and blockdiag(c_b) at ``speed``: two (2 n_bearings, 2 n_bearings) arrays
-        (rows and columns in the order of :attr:`bearing_rows`), so that Kb = P^T blockdiag(k_b) P."""
+        (rows and columns in the order of :attr:`bearing_rows`), so that Kb = P^T blockdiag(k_b) P.
+
+        Parameters
+        ----------
+        speed : float, default 0
+            Spin speed Omega (dimensionless), >= 0.
+
+        Returns
+        -------
+        tuple of ndarray
+            ``(blockdiag(k_b), blockdiag(c_b))``, each (2 n_bearings, 2 n_bearings), dimensionless.
+
+        See Also
+        --------
+        bearing_matrices, bearing_rows
+        """
         nb = len(self.bearing_models)
         k_blocks, c_blocks = np.zeros((2 * nb, 2 * nb)), np.zeros((2 * nb, 2 * nb))
         for b, model in enumerate(self.bearing_models):
@@ -314,18 +429,59 @@ class RitzSystem(StateSpace):
 
     def K(self, speed: float = 0.0) -> np.ndarray:
         """Stiffness K (Eq. 20) at ``speed``: shaft, bearings and the circulatory
-        Omega K_circ1 of internal damping (nonsymmetric when either is nonconservative)."""
+        Omega K_circ1 of internal damping (nonsymmetric when either is nonconservative).
+
+        Parameters
+        ----------
+        speed : float, default 0
+            Spin speed Omega (dimensionless), >= 0.
+
+        Returns
+        -------
+        ndarray
+            K, (n, n), dimensionless.
+
+        See Also
+        --------
+        matrices : M, C, G and K together.
+        """
         return self.K_shaft + self.bearing_matrices(speed)[0] + float(speed) * self.K_circ1
 
     def C(self, speed: float = 0.0) -> np.ndarray:
-        """Damping C (Eq. 21) at ``speed``: shaft dissipation plus bearings."""
+        """Damping C (Eq. 21) at ``speed``: shaft dissipation plus bearings.
+
+        Parameters
+        ----------
+        speed : float, default 0
+            Spin speed Omega (dimensionless), >= 0.
+
+        Returns
+        -------
+        ndarray
+            C, (n, n), dimensionless.
+
+        See Also
+        --------
+        matrices : M, C, G and K together.
+        """
         return self.C_shaft + self.bearing_matrices(speed)[1]
 
     def with_damping_scale(self, factor: float) -> "RitzSystem":
         """A copy whose whole damping is ``factor`` times this one's: every matrix field marked
         ``damping`` (the shaft dissipation C_shaft, the circulatory K_circ1 that internal
         damping brings) and every bearing's damping coefficients (the paper's 1 % case is
-        ``factor = 0.01``)."""
+        ``factor = 0.01``).
+
+        Parameters
+        ----------
+        factor : float
+            Multiplier of all damping (dimensionless), >= 0; 1 returns this system.
+
+        Returns
+        -------
+        RitzSystem
+            The copy with scaled damping.
+        """
         factor = float(factor)
         if factor == 1.0:
             return self
@@ -342,6 +498,15 @@ class RitzSystem(StateSpace):
         With the gyroscopic kinetic energy T_g = -Omega q_t^T A q (A = Bbar in the alpha
         rows, beta columns; theory: docs/theory/energies.md), Lagrange's equations give G = Omega (A^T - A)
         and the extra term -Omega' A q; so K_acc = -A, here the (alpha, beta) block of G1.
+
+        Returns
+        -------
+        ndarray
+            K_acc, (n, n), dimensionless (nonzero in the (alpha, beta) block only).
+
+        See Also
+        --------
+        ritzedu.run_up_response : where a changing spin is integrated.
         """
         out = np.zeros_like(self.G1)
         a, b = self.slices["alpha"], self.slices["beta"]
@@ -350,7 +515,22 @@ class RitzSystem(StateSpace):
 
     def G(self, speed: float) -> np.ndarray:
         """Gyroscopic matrix G = Omega G1 (Eq. 19), skew-symmetric (n, n), at ``speed`` (Omega,
-        dimensionless)."""
+        dimensionless).
+
+        Parameters
+        ----------
+        speed : float
+            Spin speed Omega (dimensionless).
+
+        Returns
+        -------
+        ndarray
+            G, (n, n), skew-symmetric, dimensionless.
+
+        See Also
+        --------
+        matrices : M, C, G and K together.
+        """
         return float(speed) * self.G1
 
     def matrices(self, speed: float = 0.0):
@@ -379,7 +559,27 @@ class RitzSystem(StateSpace):
 
     # -- fields ------------------------------------------------------------------------
     def field_values(self, x, fieldname: str):
-        """Basis values of ``fieldname`` at ``x`` (stations in [0, 1]): shape ``np.shape(x) + (n_field,)``."""
+        """Basis values of ``fieldname`` at ``x`` (stations in [0, 1]): shape ``np.shape(x) + (n_field,)``.
+
+        Parameters
+        ----------
+        x : float or array_like of float
+            Stations x/L in [0, 1].
+        fieldname : {"v", "alpha", "w", "beta"}
+            The field whose basis is evaluated.
+
+        Returns
+        -------
+        ndarray
+            Basis function values, shape ``np.shape(x) + (n_field,)``, dimensionless.
+
+        Raises
+        ------
+        AnalysisError
+            ``fieldname`` is not one of the fields, or a station is outside [0, 1].
+        UsageError
+            ``x`` is not a number or an array of numbers.
+        """
         from .._validate import stations
 
         if fieldname not in self.bases:

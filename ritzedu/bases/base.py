@@ -106,11 +106,41 @@ class Basis:
         return values.reshape(shape), slopes.reshape(shape)
 
     def values(self, x):
-        """f_j(x), shape ``np.shape(x) + (n,)``."""
+        """f_j(x), shape ``np.shape(x) + (n,)``.
+
+        Parameters
+        ----------
+        x : float or array_like of float
+            Stations x/L in [0, 1] (dimensionless).
+
+        Returns
+        -------
+        ndarray
+            The function values, dimensionless.
+
+        See Also
+        --------
+        slopes, station_slopes
+        """
         return self(x)[0]
 
     def slopes(self, x):
-        """df_j/dx, shape ``np.shape(x) + (n,)``."""
+        """df_j/dx, shape ``np.shape(x) + (n,)``.
+
+        Parameters
+        ----------
+        x : float or array_like of float
+            Stations x/L in [0, 1] (dimensionless).
+
+        Returns
+        -------
+        ndarray
+            The derivatives with respect to x/L, dimensionless.
+
+        See Also
+        --------
+        values, station_slopes : slopes at breakpoints taken as the mean of both sides.
+        """
         return self(x)[1]
 
     def station_slopes(self, x):
@@ -124,6 +154,20 @@ class Basis:
         jump of its slope is made by the load at x_d). Each one-sided limit is extrapolated from
         four points 1e-9 apart on its side (error ~1e-36 |f^(5)|, round-off ~15 eps |f'|). At the
         ends 0 and 1 the slope is the one-sided limit from inside, as the functions give it.
+
+        Parameters
+        ----------
+        x : array_like of float
+            Stations x/L in [0, 1], one-dimensional (m stations).
+
+        Returns
+        -------
+        ndarray
+            df_j/dx, shape (m, n), dimensionless.
+
+        See Also
+        --------
+        slopes
         """
         x = np.atleast_1d(np.asarray(x, dtype=float))
         out = np.array(self.slopes(x), dtype=float).reshape(x.size, self.n)
@@ -209,7 +253,20 @@ class BasisFamily(ABC):
 
     # -- what a family must provide ------------------------------------------
     def supports(self, field: str, left: str, right: str) -> bool:
-        """Whether the family can build ``field`` functions for these end conditions."""
+        """Whether the family can build ``field`` functions for these end conditions.
+
+        Parameters
+        ----------
+        field : {"displacement", "rotation"}
+            Which field the functions are for.
+        left, right : {"free", "pinned", "clamped", "guided"}
+            The end conditions of that plane at x = 0 and x = 1.
+
+        Returns
+        -------
+        bool
+            True when :meth:`functions` can build them.
+        """
         return self.any_end_conditions or (left in self.end_conditions and right in self.end_conditions)
 
     @abstractmethod
@@ -220,11 +277,55 @@ class BasisFamily(ABC):
         ``END_CONDITIONS``); ``rotor`` is the :class:`~ritzedu.model.Rotor`
         (families may place breakpoints at its disks and bearings, or use its
         shaft parameters). Arguments have been checked by :meth:`build`.
+
+        Parameters
+        ----------
+        n : int
+            Number of functions, >= 1 (and at most :attr:`max_terms`).
+        field : {"displacement", "rotation"}
+            Which field the functions are for.
+        left, right : {"free", "pinned", "clamped", "guided"}
+            The end conditions of that plane at x = 0 and x = 1.
+        rotor : Rotor, optional
+            The rotor being assembled (None in the contract check).
+
+        Returns
+        -------
+        Basis
+            ``n`` functions of x/L in [0, 1].
+
+        See Also
+        --------
+        build : the checked entry point that calls this.
         """
 
     # -- what the assembler calls ------------------------------------------------
     def build(self, n: int, field: str, left: str = "free", right: str = "free", rotor=None) -> Basis:
-        """Checked entry point: validates ``n``, ``field`` and the end conditions."""
+        """Checked entry point: validates ``n``, ``field`` and the end conditions.
+
+        Parameters
+        ----------
+        n : int
+            Number of functions, >= 1 (and at most :attr:`max_terms`).
+        field : {"displacement", "rotation"}
+            Which field the functions are for.
+        left, right : {"free", "pinned", "clamped", "guided"}
+            The end conditions of that plane at x = 0 and x = 1.
+            Default ``"free"`` at both ends.
+        rotor : Rotor, optional
+            The rotor being assembled.
+
+        Returns
+        -------
+        Basis
+            The ``n`` functions.
+
+        Raises
+        ------
+        BasisError
+            A bad request (:meth:`check_request`), or the family returned a basis of the
+            wrong size.
+        """
         self.check_request(n, field, left, right)
         basis = self.functions(int(n), field, left, right, rotor)
         if basis.n != int(n):
@@ -232,7 +333,27 @@ class BasisFamily(ABC):
         return basis
 
     def build_plane(self, n_disp: int, n_rot: int, left: str, right: str, rotor=None):
-        """Displacement and rotation bases of one plane: ``(Basis, Basis)``."""
+        """Displacement and rotation bases of one plane: ``(Basis, Basis)``.
+
+        Parameters
+        ----------
+        n_disp, n_rot : int
+            Number of displacement and rotation functions, each >= 1.
+        left, right : {"free", "pinned", "clamped", "guided"}
+            The plane's end conditions at x = 0 and x = 1.
+        rotor : Rotor, optional
+            The rotor being assembled.
+
+        Returns
+        -------
+        tuple of Basis
+            ``(displacement basis, rotation basis)``.
+
+        Raises
+        ------
+        BasisError
+            A bad request (:meth:`check_request`).
+        """
         return (
             self.build(n_disp, "displacement", left, right, rotor),
             self.build(n_rot, "rotation", left, right, rotor),
@@ -241,7 +362,22 @@ class BasisFamily(ABC):
     def check_request(self, n, field, left, right) -> None:
         """Raise :class:`~ritzedu.errors.BasisError` unless ``field`` is a field name, ``left`` and
         ``right`` are end condition names and the family serves them, and ``n`` is a whole number of
-        terms within :attr:`max_terms`."""
+        terms within :attr:`max_terms`.
+
+        Parameters
+        ----------
+        n : int
+            Number of functions requested.
+        field : {"displacement", "rotation"}
+            Which field the functions are for.
+        left, right : {"free", "pinned", "clamped", "guided"}
+            The end conditions of that plane at x = 0 and x = 1.
+
+        Raises
+        ------
+        BasisError
+            What is wrong with the request, and what would be right.
+        """
         if field not in FIELDS:
             raise BasisError(f"field = {field!r}: expected one of {', '.join(FIELDS)}")
         for side, end in (("left", left), ("right", right)):
@@ -260,7 +396,13 @@ class BasisFamily(ABC):
             )
 
     def supported_description(self) -> str:
-        """Which end conditions the family supports, in words (used in errors)."""
+        """Which end conditions the family supports, in words (used in errors).
+
+        Returns
+        -------
+        str
+            A clause such as ``"it supports free ends only ..."``.
+        """
         if self.any_end_conditions:
             return "it supports every combination of free, pinned, clamped and guided ends"
         if tuple(self.end_conditions) == ("free",):
@@ -269,7 +411,19 @@ class BasisFamily(ABC):
 
     @classmethod
     def check_contract(cls) -> None:
-        """Smoke test run when the plugin is loaded: right shapes on a small call."""
+        """Smoke test run when the plugin is loaded: right shapes on a small call.
+
+        Raises
+        ------
+        TypeError
+            The family's functions have the wrong shapes or non-finite values.
+        BasisError
+            The family rejects a small request it claims to support.
+
+        See Also
+        --------
+        ritzedu.testing : the fuller contract tests a plugin runs.
+        """
         family = cls()
         field, left, right = "displacement", "free", "free"
         if not family.supports(field, left, right):

@@ -198,7 +198,24 @@ class Parameter:
         return SI_UNITS.get(self.kind, "-")
 
     def si_factor(self, scales) -> float:
-        """The multiplier taking this parameter's SI value to its dimensionless value."""
+        """The multiplier taking this parameter's SI value to its dimensionless value.
+
+        Parameters
+        ----------
+        scales : Scales
+            The rotor's scales (:class:`~ritzedu.model.Scales`) with ``length``, ``tau`` and
+            ``flexural_rigidity`` set, SI.
+
+        Returns
+        -------
+        float
+            SI value times this factor is the dimensionless value.
+
+        Raises
+        ------
+        ModelError
+            ``scales`` lacks a scale this parameter's kind needs.
+        """
         factors = si_factors(scales)
         if callable(self.si_scale):
             return float(self.si_scale(scales))
@@ -274,12 +291,42 @@ class BearingModel(ABC):
     # -- declared parameters ------------------------------------------------------
     @classmethod
     def parameter_names(cls) -> list[str]:
-        """The declared parameters' names, in declaration order (list of str)."""
+        """The declared parameters' names, in declaration order (list of str).
+
+        Returns
+        -------
+        list of str
+            The names of :attr:`parameters`.
+        """
         return [p.name for p in cls.parameters]
 
     @classmethod
     def validate(cls, params: dict, label: str | None = None) -> dict:
-        """Checked, complete parameters (defaults filled in); raises :class:`ModelError`."""
+        """Checked, complete parameters (defaults filled in); raises :class:`ModelError`.
+
+        Parameters
+        ----------
+        params : dict
+            Parameter name to value, dimensionless (numbers, lists of numbers or text, as
+            each :class:`Parameter` declares).
+        label : str, optional
+            How messages name the bearing (default ``"bearing '<model name>'"``).
+
+        Returns
+        -------
+        dict
+            Every declared parameter, checked, with defaults filled in.
+
+        Raises
+        ------
+        ModelError
+            An unknown or missing parameter, or a value of the wrong type or outside its
+            declared bounds; the message names the bearing and the parameter.
+
+        See Also
+        --------
+        validate_si : the same checks on SI values.
+        """
         label = label or f"bearing {cls.name!r}"
         known = {p.name: p for p in cls.parameters}
         for key in params:
@@ -336,6 +383,27 @@ class BearingModel(ABC):
         numbers are converted; text, and names the model does not declare, are
         passed through. The result is validated here, so that a rejected value is
         reported as the user wrote it (in SI units, see :meth:`validate_si`).
+
+        Parameters
+        ----------
+        params : dict
+            Parameter name to value in SI units (N/m, N s/m, ...).
+        scales : Scales
+            The rotor's scales (:class:`~ritzedu.model.Scales`) with ``length``, ``tau`` and
+            ``flexural_rigidity`` set, SI.
+        label : str, optional
+            How messages name the bearing (default ``"bearing '<model name>'"``).
+
+        Returns
+        -------
+        dict
+            The parameters, dimensionless (not yet completed with defaults).
+
+        Raises
+        ------
+        ModelError
+            A value is not finite, a needed scale is missing, or the converted parameters
+            fail :meth:`validate` (reported with the SI values).
         """
         label = label or f"bearing {cls.name!r}"
         out = {}
@@ -377,6 +445,26 @@ class BearingModel(ABC):
         dimensionless image. Checks that compare parameters of one kind give the
         same verdict in either unit system; :meth:`from_si` calls this only after
         the dimensionless validation has failed, and that failure stands.
+
+        Parameters
+        ----------
+        params : dict
+            Parameter name to value in SI units.
+        scales : Scales
+            The rotor's scales (:class:`~ritzedu.model.Scales`) with ``length``, ``tau`` and
+            ``flexural_rigidity`` set, SI.
+        label : str, optional
+            How messages name the bearing (default ``"bearing '<model name>'"``).
+
+        Returns
+        -------
+        dict
+            The parameters as :meth:`validate` returns them (still SI).
+
+        Raises
+        ------
+        ModelError
+            As :meth:`validate`, with the bounds in SI.
         """
         scaled = []
         for p in cls.parameters:
@@ -394,6 +482,17 @@ class BearingModel(ABC):
         """Dimensionless ``(K, C)`` at spin speed ``speed``, each a (2, 2) float array.
 
         ``K[0, 1]`` is k_yz: the y-force per unit w displacement (theory: docs/theory/energies.md).
+
+        Parameters
+        ----------
+        speed : float
+            Spin speed Omega (dimensionless), >= 0.
+
+        Returns
+        -------
+        tuple of ndarray
+            ``(K, C)``, dimensionless stiffness and damping, each (2, 2); rows are the
+            force directions (y, z), columns the motions (v, w).
         """
 
     def mass(self, speed: float) -> np.ndarray:
@@ -402,6 +501,16 @@ class BearingModel(ABC):
         Scaled by rho A L (the rotor's mass scale; SI kg). The bearing then also exerts
         F_y = -(m_yy v_tt + m_yz w_tt), F_z = -(m_zy v_tt + m_zz w_tt) (theory:
         docs/theory/energies.md). Default: zero (set :attr:`has_mass` when overriding).
+
+        Parameters
+        ----------
+        speed : float
+            Spin speed Omega (dimensionless), >= 0.
+
+        Returns
+        -------
+        ndarray
+            The (2, 2) added mass, dimensionless.
         """
         return np.zeros((2, 2))
 
@@ -411,6 +520,11 @@ class BearingModel(ABC):
         The assembly adds it to M; None (a mass that varies with speed) is refused there.
         A model whose mass may vary (:attr:`mass_speed_dependent`) but is constant for the
         parameters given (a table whose mass columns repeat) overrides this.
+
+        Returns
+        -------
+        ndarray or None
+            The (2, 2) dimensionless added mass, or None when it varies with speed.
         """
         if not self.has_mass:
             return np.zeros((2, 2))
@@ -423,13 +537,28 @@ class BearingModel(ABC):
         """Parameters for a smoke test: defaults, and 1 (or the minimum) for required numbers.
 
         Models with required non-numeric parameters (a table, a file) override this.
+
+        Returns
+        -------
+        dict
+            Parameter name to value, dimensionless, accepted by :meth:`validate`.
         """
         return {p.name: (p.default if p.default is not None else max(1.0, p.minimum or 1.0))
                 for p in cls.parameters}
 
     @classmethod
     def check_contract(cls) -> None:
-        """Smoke test run when the plugin is loaded: two finite (2, 2) arrays at speeds 0.5 and 1."""
+        """Smoke test run when the plugin is loaded: two finite (2, 2) arrays at speeds 0.5 and 1.
+
+        Raises
+        ------
+        TypeError
+            ``coefficients`` or ``mass`` return arrays of the wrong shape or non-finite values.
+
+        See Also
+        --------
+        ritzedu.testing : the fuller contract tests a plugin runs.
+        """
         model = cls(**cls.example_parameters())
         for speed in (0.5, 1.0):
             K, C = model.coefficients(speed)
@@ -445,7 +574,13 @@ class BearingModel(ABC):
 
     @classmethod
     def accepts_label(cls) -> bool:
-        """Whether this model's :meth:`from_si` takes ``label`` (plugins written before it did not)."""
+        """Whether this model's :meth:`from_si` takes ``label`` (plugins written before it did not).
+
+        Returns
+        -------
+        bool
+            True when ``from_si`` has a ``label`` parameter (or takes ``**kwargs``).
+        """
         sig = inspect.signature(cls.from_si).parameters
         return "label" in sig or any(p.kind is inspect.Parameter.VAR_KEYWORD for p in sig.values())
 
