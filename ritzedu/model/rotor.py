@@ -121,7 +121,33 @@ class Shaft:
         """A shaft made of :class:`~ritzedu.model.sections.Section` s (consecutive from x = 0, lengths
         adding up to 1). ``kappa_prime`` and ``radius`` are those of the reference section's base
         layer at its left end (``reference``: a 0-based section index), whose material is the
-        reference material (youngs = density = 1)."""
+        reference material (youngs = density = 1).
+
+        Parameters
+        ----------
+        sections : sequence of Section
+            The sections from x = 0 to x = 1, consecutive, lengths (dimensionless) adding
+            up to 1.
+        reference : int, default 0
+            0-based index of the reference section, 0 <= ``reference`` < len(sections).
+        external_damping, internal_damping : float, default 0
+            Viscous external and internal (rotating) damping coefficients, dimensionless,
+            >= 0.
+
+        Returns
+        -------
+        Shaft
+            The stepped shaft.
+
+        Raises
+        ------
+        ModelError
+            Sections that do not tile [0, 1], or ``reference`` out of range.
+
+        See Also
+        --------
+        ritzedu.model.sections.Section, ritzedu.model.sections.Layer
+        """
         sections = _checked_sections(sections)
         reference = _reference_index(reference, len(sections))
         polys, (a_ref, i_ref) = section_polynomials(sections, reference)
@@ -174,7 +200,19 @@ class Shaft:
         """Mass, rotary inertia, bending and shear stiffness along the shaft at ``x`` (module
         ``ritzedu.model.sections``): floats (1, r^2/4, 1, kappa') for a uniform shaft, else
         arrays shaped like ``x``. A point on a boundary takes the section to its right (the last
-        section at x = 1); the assembly only asks at interior Gauss points."""
+        section at x = 1); the assembly only asks at interior Gauss points.
+
+        Parameters
+        ----------
+        x : float or array_like of float
+            Stations x/L in [0, 1].
+
+        Returns
+        -------
+        ShaftProperties
+            Mass, rotary inertia, bending and shear stiffness per unit length, dimensionless
+            (relative to the reference section).
+        """
         if not self.sections:
             return ShaftProperties(1.0, 0.25 * self.radius * self.radius, 1.0, self.kappa_prime)
         x = np.asarray(x, dtype=float)
@@ -360,7 +398,18 @@ class Bearing:
         object.__setattr__(self, "params", FrozenDict(params))
 
     def model_class(self):
-        """The registered :class:`~ritzedu.bearings.BearingModel` subclass named by ``model``."""
+        """The registered :class:`~ritzedu.bearings.BearingModel` subclass named by ``model``.
+
+        Returns
+        -------
+        type
+            The :class:`~ritzedu.bearings.BearingModel` subclass.
+
+        Raises
+        ------
+        RegistryError
+            No bearing model of that name is registered.
+        """
         from ..registry import bearings
 
         return bearings.get(self.model)
@@ -369,7 +418,25 @@ class Bearing:
         """The :class:`~ritzedu.bearings.BearingModel` for this bearing (``label`` names it in
         errors, e.g. ``"seals[0] 'inlet' (model 'tabulated')"``; default: the bearing's name), behind
         ``Checked``: whatever the model raises or returns that is not
-        a real, finite (2, 2) array is an :class:`~ritzedu.errors.AnalysisError` naming it."""
+        a real, finite (2, 2) array is an :class:`~ritzedu.errors.AnalysisError` naming it.
+
+        Parameters
+        ----------
+        label : str, optional
+            How errors name the bearing (default: the bearing's name).
+
+        Returns
+        -------
+        BearingModel
+            The checked model instance.
+
+        Raises
+        ------
+        ModelError
+            The bearing's parameters are rejected by the model.
+        RegistryError
+            No bearing model of that name is registered.
+        """
         from ..bearings.checked import checked_instance
 
         return checked_instance(self.model_class(), label or self.name or None, self.params)
@@ -416,7 +483,23 @@ class EndSupport:
 
     @classmethod
     def both(cls, condition: str) -> "EndSupport":
-        """The same ``condition`` (an end condition name) in both planes."""
+        """The same ``condition`` (an end condition name) in both planes.
+
+        Parameters
+        ----------
+        condition : {"free", "pinned", "clamped", "guided"}
+            The end condition.
+
+        Returns
+        -------
+        EndSupport
+            ``EndSupport(condition, condition)``.
+
+        Raises
+        ------
+        ModelError
+            ``condition`` is not an end condition name.
+        """
         return cls(condition, condition)
 
 
@@ -460,7 +543,18 @@ class Supports:
                 raise ModelError(f"supports.{side} = {value!r}: expected an end condition name or EndSupport")
 
     def plane(self, plane: str) -> tuple[str, str]:
-        """``(left, right)`` end conditions of plane ``"y"`` or ``"z"``."""
+        """``(left, right)`` end conditions of plane ``"y"`` or ``"z"``.
+
+        Parameters
+        ----------
+        plane : {"y", "z"}
+            The plane (y: v and alpha; z: w and beta).
+
+        Returns
+        -------
+        tuple of str
+            The end conditions at x = 0 and x = 1.
+        """
         return getattr(self.left, plane), getattr(self.right, plane)
 
 
@@ -551,12 +645,42 @@ class Scales:
 
     def hz(self, omega):
         """Dimensionless speed or frequency -> Hz: omega / (2 pi tau); ``omega`` and the
-        result as in :meth:`rad_per_s` (float or array)."""
+        result as in :meth:`rad_per_s` (float or array).
+
+        Parameters
+        ----------
+        omega : float or ndarray
+            Dimensionless speed or frequency.
+
+        Returns
+        -------
+        float or ndarray
+            The same in Hz.
+
+        See Also
+        --------
+        rad_per_s
+        """
         return omega / (2.0 * math.pi * self.tau)
 
     def rpm(self, omega):
         """Dimensionless speed or frequency -> revolutions per minute: 60 omega / (2 pi tau);
-        ``omega`` and the result as in :meth:`rad_per_s` (float or array)."""
+        ``omega`` and the result as in :meth:`rad_per_s` (float or array).
+
+        Parameters
+        ----------
+        omega : float or ndarray
+            Dimensionless speed or frequency.
+
+        Returns
+        -------
+        float or ndarray
+            The same in rev/min.
+
+        See Also
+        --------
+        rad_per_s
+        """
         return omega * 60.0 / (2.0 * math.pi * self.tau)
 
 
@@ -726,7 +850,30 @@ class Rotor:
 
     @classmethod
     def from_si(cls, **kwargs) -> "Rotor":
-        """Build a rotor from SI quantities; see ``ritzedu.model.si.rotor_from_si``."""
+        """Build a rotor from SI quantities; see ``ritzedu.model.si.rotor_from_si``.
+
+        Parameters
+        ----------
+        **kwargs
+            The keyword arguments of ``ritzedu.model.si.rotor_from_si``, in SI units:
+            ``length`` and ``diameter`` (m), ``youngs_modulus`` (Pa), ``density`` (kg/m^3),
+            ``shear_modulus`` (Pa) or ``poisson_ratio``, ``disks``, ``bearings``, ``seals``,
+            ``supports``, ``name``, ...
+
+        Returns
+        -------
+        Rotor
+            The dimensionless rotor, its :class:`Scales` set.
+
+        Raises
+        ------
+        ModelError
+            A missing or invalid SI input, named.
+
+        See Also
+        --------
+        ritzedu.load : the same from a model file.
+        """
         from .si import rotor_from_si
 
         return rotor_from_si(**kwargs)
