@@ -214,7 +214,13 @@ class CriticalSpeeds(Result, Sequence):
         """The rows as strict JSON data: a list of dicts (speed, log_decrement, damping_ratio,
         whirl, amplification_factor, amplification_source, neutral and roundoff (see
         :class:`CriticalSpeed`), order when not 1; speed_rad_s and
-        speed_rpm when the model has scales)."""
+        speed_rpm when the model has scales).
+
+        Returns
+        -------
+        list of dict
+            One dict per critical speed, JSON-serializable.
+        """
         from ..results import jsonable
 
         return jsonable(self._data())

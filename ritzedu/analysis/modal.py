@@ -132,7 +132,23 @@ class ModalResult(Result, EigenvalueQuantities):
     def frequencies_in(self, unit: str):
         """Whirl frequencies in ``"rad/s"``, ``"Hz"`` or ``"rpm"`` (needs the rotor's scales);
         ``unit``, the result and the errors as in :meth:`CriticalSpeeds.speeds_in
-        <ritzedu.analysis.critical.CriticalSpeeds.speeds_in>`."""
+        <ritzedu.analysis.critical.CriticalSpeeds.speeds_in>`.
+
+        Parameters
+        ----------
+        unit : {"rad/s", "Hz", "rpm", "dimensionless"}
+            The unit of the result.
+
+        Returns
+        -------
+        ndarray of float
+            The whirl frequencies of the kept modes in that unit.
+
+        Raises
+        ------
+        AnalysisError
+            Another unit, or a rotor without scales.
+        """
         return convert(self.frequencies, self.system.rotor.scales, unit)
 
     @property
@@ -182,6 +198,11 @@ class ModalResult(Result, EigenvalueQuantities):
         Entry (i, j) is divided by sqrt(c_i c_j), c_j = |S^T PhiL_j| |Phi_j| >= 1 the
         condition number of eigenvalue j (for which round-off is unavoidably amplified),
         and the R residual also by max |lambda|. Well-conditioned modes have c_j ~ 1.
+
+        Returns
+        -------
+        float
+            The largest scaled residual, dimensionless (round-off: ~1e-12 and below).
         """
         S, R = self.system.state_matrices(self.speed, self.form)
         L, P, lam = self.all_left_vectors, self.all_vectors, self.all_eigenvalues
@@ -194,7 +215,24 @@ class ModalResult(Result, EigenvalueQuantities):
     # -- presentation -----------------------------------------------------------------
     def rows(self, count=None):
         """The first ``count`` modes (default all) as dicts: frequency (and in rad/s and Hz with scales),
-        log decrement, damping ratio, whirl; what ``table()`` and ``to_dict()`` show."""
+        log decrement, damping ratio, whirl; what ``table()`` and ``to_dict()`` show.
+
+        Parameters
+        ----------
+        count : int, optional
+            Number of modes, >= 1 (default: all kept modes).
+
+        Returns
+        -------
+        list of dict
+            One dict per mode: frequency, real_part, log_decrement, damping_ratio, whirl,
+            rigid_body, neutral, roundoff (and frequency_rad_s, frequency_hz with scales).
+
+        Raises
+        ------
+        AnalysisError
+            ``count`` is not a whole number >= 1.
+        """
         from .._validate import whole
 
         if count is not None:
@@ -224,7 +262,27 @@ class ModalResult(Result, EigenvalueQuantities):
         zero damping: log_decrement and damping_ratio 0) and roundoff (the bound on |Re lambda|);
         the first ``count`` modes.
         When the model has scales, also speed_rad_s and speed_rpm, and per mode frequency_rad_s
-        and frequency_hz."""
+        and frequency_hz.
+
+        Parameters
+        ----------
+        count : int, optional
+            Number of modes, >= 1 (default: all kept modes).
+
+        Returns
+        -------
+        dict
+            ``{"speed": ..., "modes": [...]}``, JSON-serializable.
+
+        Raises
+        ------
+        AnalysisError
+            ``count`` is not a whole number >= 1.
+
+        See Also
+        --------
+        rows
+        """
         from ..results import jsonable
         from ..units import speed_fields
 

@@ -218,7 +218,22 @@ class ModeShape(Result):
 
     def ellipse_at(self, x):
         """(a, b, theta) at other stations: semi-axes a >= abs(b), b > 0 forward whirl, and the
-        orientation theta in radians; each shaped like ``x`` (stations x/L in [0, 1])."""
+        orientation theta in radians; each shaped like ``x`` (stations x/L in [0, 1]).
+
+        Parameters
+        ----------
+        x : float or array_like of float
+            Stations x/L in [0, 1].
+
+        Returns
+        -------
+        tuple of ndarray
+            ``(a, b, theta)``: semi-axes in the mode's normalization and theta in radians.
+
+        See Also
+        --------
+        orbit
+        """
         f = self.at(x)
         return ellipse_parameters(f["v"], f["w"])
 
@@ -247,7 +262,28 @@ class ModeShape(Result):
 
     def plot(self, kind="ellipse", ax=None, **kwargs):
         """``kind="ellipse"``: a, b, theta along x (the paper's Figs. 6-8); ``"3d"``: the whirling
-        shaft; ``"orbits"``: orbits at a few stations."""
+        shaft; ``"orbits"``: orbits at a few stations.
+
+        Parameters
+        ----------
+        kind : {"ellipse", "3d", "orbits"}, default "ellipse"
+            Which figure.
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on (``"ellipse"``: three axes; default: a new figure).
+        **kwargs
+            Passed on to :func:`~ritzedu.plotting.plot_ellipse_parameters`,
+            :func:`~ritzedu.plotting.plot_mode_3d` or :func:`~ritzedu.plotting.plot_mode_orbits`.
+
+        Returns
+        -------
+        matplotlib.axes.Axes or ndarray of Axes
+            What the plotting function returns.
+
+        Raises
+        ------
+        AnalysisError
+            ``kind`` is not one of the three.
+        """
         from ..plotting import modes as pm
 
         if kind == "ellipse":

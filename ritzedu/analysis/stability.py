@@ -68,7 +68,13 @@ class Crossing:
         return float(self.eigenvalue.imag)
 
     def describe(self) -> str:
-        """The mode in words: "mode 3 (forward whirl, frequency 12.3)"."""
+        """The mode in words: "mode 3 (forward whirl, frequency 12.3)".
+
+        Returns
+        -------
+        str
+            Mode number (1-based), whirl direction and frequency (dimensionless).
+        """
         return f"mode {self.mode + 1} ({self.whirl} whirl, frequency {self.frequency:.6g})"
 
 
@@ -218,7 +224,17 @@ class StabilityResult(Result):
 
     def summary(self) -> str:
         """One paragraph in words: stable over the range, or the onset speed (and rpm with scales), its
-        mode, whirl and frequency."""
+        mode, whirl and frequency.
+
+        Returns
+        -------
+        str
+            The paragraph.
+
+        See Also
+        --------
+        ritzedu.stability
+        """
         top = self.speeds[-1]
         scales = self.system.rotor.scales
         rpm = (lambda speed: f" = {scales.rpm(speed):.6g} rpm") if scales is not None else (lambda speed: "")

@@ -96,7 +96,14 @@ class Peak:
 
     def to_dict(self):
         """The peak as plain data: speed, magnitude, half-power speeds, bandwidth, amplification factor,
-        refined, speed_error."""
+        refined, speed_error.
+
+        Returns
+        -------
+        dict
+            speed, magnitude, half_power, bandwidth, amplification_factor, refined and
+            speed_error; speeds dimensionless.
+        """
         return {"speed": self.speed, "magnitude": self.magnitude, "half_power": [self.lower, self.upper],
                 "bandwidth": self.bandwidth, "amplification_factor": self.amplification_factor,
                 "refined": self.refined, "speed_error": self.speed_error}
@@ -146,7 +153,13 @@ class Peaks(Result, Mapping):
         return self._local(x, name, low, high)
 
     def all(self):
-        """Every peak of both fields, ascending in speed."""
+        """Every peak of both fields, ascending in speed.
+
+        Returns
+        -------
+        list of Peak
+            The peaks of v and w together.
+        """
         return sorted((p for name in NAMES for p in self._peaks[name]), key=lambda p: (p.speed, p.field))
 
     def _title(self):

@@ -175,11 +175,46 @@ class TransientResult(SampledFields):
         self.times, self.speeds, self.angles, self.q, self.qdot = freeze(times, speeds, angles, q, qdot)
 
     def radius(self, x):
-        """Orbit radius sqrt(v^2 + w^2) at ``x``: (T,)."""
+        """Orbit radius sqrt(v^2 + w^2) at ``x``: (T,).
+
+        Parameters
+        ----------
+        x : float
+            Station x/L in [0, 1].
+
+        Returns
+        -------
+        ndarray
+            The radius at every sample time, (T,), scaled by L.
+
+        Raises
+        ------
+        AnalysisError
+            ``x`` outside [0, 1].
+        """
         return np.hypot(self.v(x), self.w(x))
 
     def orbit(self, x, start=None, stop=None):
-        """(v, w) at ``x`` for times in [start, stop] (default: the last revolution)."""
+        """(v, w) at ``x`` for times in [start, stop] (default: the last revolution).
+
+        Parameters
+        ----------
+        x : float
+            Station x/L in [0, 1].
+        start, stop : float, optional
+            Dimensionless times bounding the samples (default: the last revolution up to the
+            end).
+
+        Returns
+        -------
+        tuple of ndarray
+            (v, w) at the samples in [start, stop], scaled by L.
+
+        Raises
+        ------
+        AnalysisError
+            ``x`` outside [0, 1].
+        """
         if start is None:
             start = np.interp(self.angles[-1] - 2 * np.pi, self.angles, self.times)
         stop = self.times[-1] if stop is None else stop
@@ -188,7 +223,24 @@ class TransientResult(SampledFields):
 
     def envelope(self, x):
         """Largest orbit radius at ``x`` in each shaft revolution, with the speed at the moment
-        it occurs: ``(speeds, radii)``, each (r,)."""
+        it occurs: ``(speeds, radii)``, each (r,).
+
+        Parameters
+        ----------
+        x : float
+            Station x/L in [0, 1].
+
+        Returns
+        -------
+        tuple of ndarray
+            ``(speeds, radii)``: spin speeds (dimensionless) and radii (scaled by L), one
+            per complete revolution.
+
+        Raises
+        ------
+        AnalysisError
+            ``x`` outside [0, 1].
+        """
         rev = np.floor(self.angles / (2 * np.pi)).astype(int)
         r = self.radius(x)
         edges = np.flatnonzero(np.diff(rev)) + 1
@@ -198,7 +250,31 @@ class TransientResult(SampledFields):
         return self.speeds[top], r[top]
 
     def harmonic_amplitude(self, x, name="v", revolutions=4):
-        """Complex amplitude A of a fit ``Re(A e^{i theta(t)})`` over the last ``revolutions``."""
+        """Complex amplitude A of a fit ``Re(A e^{i theta(t)})`` over the last ``revolutions``.
+
+        Parameters
+        ----------
+        x : float
+            Station x/L in [0, 1].
+        name : {"v", "w", "alpha", "beta"}, default "v"
+            The field.
+        revolutions : int, default 4
+            Number of final revolutions fitted, >= 1.
+
+        Returns
+        -------
+        complex
+            A, scaled by L (radians for alpha and beta).
+
+        Raises
+        ------
+        AnalysisError
+            ``x`` outside [0, 1], or ``name`` not a field.
+
+        See Also
+        --------
+        ritzedu.response.unbalance.UnbalanceResponse : the steady amplitude to compare with.
+        """
         sel = self.angles >= self.angles[-1] - 2 * np.pi * revolutions
         th = self.angles[sel]
         basis = np.column_stack([np.cos(th), -np.sin(th)])
@@ -207,7 +283,22 @@ class TransientResult(SampledFields):
 
     def plot(self, x=1.0, ax=None, **kwargs):
         """Envelope against speed and the orbit at ``x``; ``ax``: two axes (created when None).
-        See :func:`ritzedu.plotting.response.plot_transient`."""
+        See :func:`ritzedu.plotting.response.plot_transient`.
+
+        Parameters
+        ----------
+        x : float, default 1.0
+            Station x/L in [0, 1].
+        ax : sequence of two matplotlib.axes.Axes, optional
+            Envelope axes and orbit axes (default: a new figure).
+        **kwargs
+            Passed on to :func:`~ritzedu.plotting.plot_transient` (e.g. ``steady``).
+
+        Returns
+        -------
+        sequence of matplotlib.axes.Axes
+            The two axes.
+        """
         return self._plot(ax, x=x, **kwargs)
 
     def _plot(self, ax, x=1.0, **kwargs):

@@ -199,20 +199,86 @@ class UnbalanceResponse(SampledFields):
 
     def magnitude(self, x, name="v"):
         """abs of field ``name`` (``"v"``, ``"w"``, ``"alpha"`` or ``"beta"``) at station ``x`` in [0, 1]
-        over the speeds, (s,), scaled by L like the unbalance eccentricity."""
+        over the speeds, (s,), scaled by L like the unbalance eccentricity.
+
+        Parameters
+        ----------
+        x : float
+            Station x/L in [0, 1].
+        name : {"v", "w", "alpha", "beta"}, default "v"
+            The field.
+
+        Returns
+        -------
+        ndarray
+            The magnitude at every speed, (s,), scaled by L (radians for alpha and beta).
+
+        Raises
+        ------
+        AnalysisError
+            ``x`` outside [0, 1], or ``name`` not a field.
+
+        See Also
+        --------
+        phase_deg
+        """
         return np.abs(self.field(x, name))
 
     def phase_deg(self, x, name="v", unwrap=False):
         """Phase of ``name`` at ``x`` in degrees, (-180, 180] unless ``unwrap``: v and alpha against
         the v component of the force (cos(Omega t + phase_1)), w and beta against the w component
-        (sin(Omega t + phase_1)). Zero where the response is exactly zero (Omega = 0)."""
+        (sin(Omega t + phase_1)). Zero where the response is exactly zero (Omega = 0).
+
+        Parameters
+        ----------
+        x : float
+            Station x/L in [0, 1].
+        name : {"v", "w", "alpha", "beta"}, default "v"
+            The field.
+        unwrap : bool, default False
+            Unwrap the phase along the speeds (no jumps of 360 degrees).
+
+        Returns
+        -------
+        ndarray
+            The phase at every speed, (s,), in degrees.
+
+        Raises
+        ------
+        AnalysisError
+            ``x`` outside [0, 1], or ``name`` not a field.
+
+        See Also
+        --------
+        magnitude
+        """
         ref = np.exp(-1j * self.reference_phase) * (1j if name in ("w", "beta") else 1.0)
         ph = np.angle(self.field(x, name) * ref)
         return np.degrees(np.unwrap(ph, axis=0) if unwrap else ph)
 
     def ellipse(self, x):
         """Orbit ellipse (a, b, theta) at ``x`` against speed (b > 0: forward whirl); ``x`` a
-        station x/L in [0, 1], each array of shape (s,), theta in radians."""
+        station x/L in [0, 1], each array of shape (s,), theta in radians.
+
+        Parameters
+        ----------
+        x : float
+            Station x/L in [0, 1].
+
+        Returns
+        -------
+        tuple of ndarray
+            ``(a, b, theta)``, each (s,): semi-axes scaled by L, theta in radians.
+
+        Raises
+        ------
+        AnalysisError
+            ``x`` outside [0, 1].
+
+        See Also
+        --------
+        orbit
+        """
         return ellipse_parameters(self.v(x), self.w(x))
 
     def orbit(self, x, speed, count=73):
@@ -237,7 +303,31 @@ class UnbalanceResponse(SampledFields):
 
     def local_maxima(self, x, name="v", low=None, high=None):
         """Speeds of the sampled local maxima of the magnitude of ``name`` at ``x`` within [low, high]
-        (no refinement: for resolved peaks see :attr:`peaks`)."""
+        (no refinement: for resolved peaks see :attr:`peaks`).
+
+        Parameters
+        ----------
+        x : float
+            Station x/L in [0, 1].
+        name : {"v", "w", "alpha", "beta"}, default "v"
+            The field.
+        low, high : float, optional
+            Speed range kept (dimensionless; default: all speeds).
+
+        Returns
+        -------
+        ndarray
+            The speeds of the sampled maxima, ascending, dimensionless.
+
+        Raises
+        ------
+        AnalysisError
+            ``x`` outside [0, 1], or ``name`` not a field.
+
+        See Also
+        --------
+        peaks : refined peaks of an adaptive sweep.
+        """
         s = self.speeds[local_maxima(self.magnitude(x, name))]
         keep = np.ones(s.size, bool)
         if low is not None:
@@ -275,7 +365,29 @@ class UnbalanceResponse(SampledFields):
 
     def table(self, rows=None, x=None, *, at=None) -> str:
         """All speeds (or the first ``rows`` >= 0) with |v|, |w| and phases at station ``x`` (also
-        spelt ``at``, as the attribute; default ``at``)."""
+        spelt ``at``, as the attribute; default ``at``).
+
+        Parameters
+        ----------
+        rows : int, optional
+            Number of speeds shown, >= 0 (default: all).
+        x : float, optional
+            Station x/L in [0, 1] (default: :attr:`at`).
+        at : float, optional
+            Another spelling of ``x`` (keyword only; give one of the two).
+
+        Returns
+        -------
+        str
+            The plain-text table.
+
+        Raises
+        ------
+        AnalysisError
+            The station is outside [0, 1], or both ``x`` and ``at`` are given.
+        UsageError
+            ``rows`` is not a whole number >= 0.
+        """
         rows, x = table_rows(rows), _station_keyword(x, at)
         body = self._rows(x)
         return text_table(self._columns(), body if rows is None else body[:rows])
@@ -283,12 +395,50 @@ class UnbalanceResponse(SampledFields):
     def to_dict(self, x=None, *, at=None) -> dict:
         """Strict JSON data at station ``x`` (also spelt ``at``; default ``at``; the peaks are
         included at ``at``); with the model's scales also speeds_rad_s and speeds_rpm, and each
-        peak's speed_rad_s and speed_rpm."""
+        peak's speed_rad_s and speed_rpm.
+
+        Parameters
+        ----------
+        x : float, optional
+            Station x/L in [0, 1] (default: :attr:`at`).
+        at : float, optional
+            Another spelling of ``x`` (keyword only; give one of the two).
+
+        Returns
+        -------
+        dict
+            speeds, at, sweep, v and w (magnitude and phase_deg), peaks; JSON-serializable.
+
+        Raises
+        ------
+        AnalysisError
+            The station is outside [0, 1], or both ``x`` and ``at`` are given.
+        """
         return jsonable(self._data(_station_keyword(x, at)))
 
     def plot(self, x=None, ax=None, **kwargs):
         """Magnitude and phase of v and w at ``x`` (default ``at``) against speed (the paper's Fig. 9);
-        ``ax``: a 2x2 array of axes (created when None). Returns the axes."""
+        ``ax``: a 2x2 array of axes (created when None). Returns the axes.
+
+        Parameters
+        ----------
+        x : float, optional
+            Station x/L in [0, 1] (default: :attr:`at`).
+        ax : 2x2 array of matplotlib.axes.Axes, optional
+            Magnitude row, phase row; v column, w column (default: a new figure).
+        **kwargs
+            Passed on to :func:`~ritzedu.plotting.plot_unbalance_response` (``log``,
+            ``critical``, ``unwrap``, ``peaks``, ``labels``).
+
+        Returns
+        -------
+        ndarray of matplotlib.axes.Axes
+            The 2x2 axes.
+
+        See Also
+        --------
+        ritzedu.plotting.plot_unbalance_response : several responses on one figure.
+        """
         return self._plot(ax, x=x, **kwargs)
 
     def _plot(self, ax, x=None, **kwargs):
