@@ -87,6 +87,20 @@ class CoordinateStudy(Result):
 
         With ``normalize="field"`` this is how far below the field's largest
         coordinate its last ones sit; NaN for a field without motion.
+
+        Parameters
+        ----------
+        last : int, default 2
+            Number of trailing coordinates per field looked at, >= 1.
+
+        Returns
+        -------
+        ndarray
+            (c, 4), dimensionless, one row per critical speed, columns v, alpha, w, beta.
+
+        See Also
+        --------
+        orders_of_magnitude
         """
         out = np.full((len(self.critical), len(FIELDS)), np.nan)
         for i, f in enumerate(FIELDS):
@@ -97,7 +111,22 @@ class CoordinateStudy(Result):
 
     def orders_of_magnitude(self, last=2):
         """(c,) decades between each mode's largest coordinate and its last ones
-        (worst field, -log10 of :meth:`last_ratio` maximised over the fields)."""
+        (worst field, -log10 of :meth:`last_ratio` maximised over the fields).
+
+        Parameters
+        ----------
+        last : int, default 2
+            Number of trailing coordinates per field looked at, >= 1.
+
+        Returns
+        -------
+        ndarray
+            (c,) decades, one per critical speed.
+
+        See Also
+        --------
+        last_ratio
+        """
         return -np.log10(np.nanmax(self.last_ratio(last), axis=1))
 
     # -- the result protocol ------------------------------------------------------

@@ -74,7 +74,24 @@ class FEMConvergence(Result):
 
     def errors(self, reference=None):
         """Relative errors, shape (t, c'), against ``reference`` speeds (c',) if given, else
-        against the study's reference (the finest mesh when it has none)."""
+        against the study's reference (the finest mesh when it has none).
+
+        Parameters
+        ----------
+        reference : array_like of float or CriticalSpeeds, optional
+            Reference critical speeds (c',), dimensionless, ascending; each mesh's speeds are
+            matched to them (default: the study's reference, else the finest mesh).
+
+        Returns
+        -------
+        ndarray
+            Relative errors, (t, c') (or (t, c) without ``reference``), dimensionless; NaN
+            where a mesh has no speed matching a reference speed.
+
+        See Also
+        --------
+        observed_order
+        """
         if reference is None:
             ref = self.reference if self.reference is not None else self.speeds[-1]
             return np.abs(self.speeds - ref) / np.abs(ref)
@@ -85,7 +102,13 @@ class FEMConvergence(Result):
         return out
 
     def log_decrement_errors(self):
-        """|delta_E - delta_finest| / |delta_finest|, shape (t, c)."""
+        """|delta_E - delta_finest| / |delta_finest|, shape (t, c).
+
+        Returns
+        -------
+        ndarray
+            Relative errors of the log decrements, (t, c), dimensionless.
+        """
         ref = self.log_decrements[-1]
         return np.abs(self.log_decrements - ref) / np.abs(ref)
 
@@ -93,6 +116,15 @@ class FEMConvergence(Result):
         """Order p in h from successive meshes, shape (t - 2, c): row k uses meshes k, k+1, k+2.
 
         Needs the same refinement ratio E_{k+1}/E_k = E_{k+2}/E_{k+1} (NaN otherwise).
+
+        Returns
+        -------
+        ndarray
+            (t - 2, c), the observed order p (dimensionless), NaN where the ratios differ.
+
+        See Also
+        --------
+        errors
         """
         s, e = self.speeds, self.elements.astype(float)
         out = np.full((max(s.shape[0] - 2, 0), s.shape[1]), np.nan)

@@ -232,7 +232,13 @@ class SensitivityResult(Result):
         return self.derivatives * self.values[None, :]
 
     def frame(self):
-        """A tidy pandas DataFrame: one row per (mode, parameter)."""
+        """A tidy pandas DataFrame: one row per (mode, parameter).
+
+        Returns
+        -------
+        pandas.DataFrame
+            The rows of ``table()``, one column per key.
+        """
         import pandas as pd
 
         return pd.DataFrame([dict(zip(self._keys, row)) for row in self._rows()])

@@ -130,7 +130,13 @@ class SpeedSensitivity(Result):
         return self.speeds + self.derivatives @ delta
 
     def frame(self):
-        """A tidy pandas DataFrame: one row per (speed, parameter)."""
+        """A tidy pandas DataFrame: one row per (speed, parameter).
+
+        Returns
+        -------
+        pandas.DataFrame
+            The rows of ``table()``, one column per key.
+        """
         import pandas as pd
 
         keys = ["index", "speed", "whirl", "parameter", "value", "derivative", "relative"]

@@ -97,12 +97,33 @@ class StudyResult(Result):
         return len(self.frame) / self.seconds if self.seconds > 0 else float("inf")
 
     def numeric_outputs(self):
-        """The output columns that hold numbers (list of str): those the plots and ``first_order`` use."""
+        """The output columns that hold numbers (list of str): those the plots and ``first_order`` use.
+
+        Returns
+        -------
+        list of str
+            Column names of :attr:`frame`.
+        """
         return [c for c in self.outputs if self.frame[c].dtype.kind in "fiu"]
 
     def first_order(self):
         """The first-order (sensitivity) estimate of the speed outputs for each sample's parameters:
-        a DataFrame with the same index and speed columns (critical and stability analyses only)."""
+        a DataFrame with the same index and speed columns (critical and stability analyses only).
+
+        Returns
+        -------
+        pandas.DataFrame
+            One row per sample, one column per speed output, dimensionless speeds.
+
+        Raises
+        ------
+        StudyError
+            The analysis has no sensitivities, or the nominal rotor has no onset speed.
+
+        See Also
+        --------
+        ritzedu.sensitivity
+        """
         import pandas as pd
 
         sens = self.sensitivity
@@ -118,7 +139,13 @@ class StudyResult(Result):
         return pd.DataFrame(est[:, :len(cols)], columns=cols, index=self.frame.index)
 
     def summary(self):
-        """Mean, standard deviation and the 5/50/95 % percentiles of each numeric output (DataFrame)."""
+        """Mean, standard deviation and the 5/50/95 % percentiles of each numeric output (DataFrame).
+
+        Returns
+        -------
+        pandas.DataFrame
+            One row per numeric output: nominal, count, mean, std, min, 5 %, 50 %, 95 %, max.
+        """
         data = self.frame[self.numeric_outputs()]
         out = data.describe(percentiles=[0.05, 0.5, 0.95]).T
         out.insert(0, "nominal", [self.nominal.get(c, np.nan) for c in out.index])
@@ -126,7 +153,26 @@ class StudyResult(Result):
 
     def to_csv(self, path):
         """Write ``frame`` (one row per sample, no index) to the CSV file ``path``, atomically: a
-        failed write (a full disk) leaves a previous file as it was. Returns the path."""
+        failed write (a full disk) leaves a previous file as it was. Returns the path.
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            The CSV file to write (replaced if it exists).
+
+        Returns
+        -------
+        str or os.PathLike
+            ``path``.
+
+        Raises
+        ------
+        StudyError
+            ``path`` is not a usable file path.
+        OutputError
+            The file cannot be written (a full disk, a folder without write access); a
+            previous file is left unchanged.
+        """
         from .._files import writing
         from .._validate import _show
 
