@@ -89,7 +89,35 @@ def run(case: Case) -> Outcome:
 
 
 class ValidationReport(Result):
-    """Outcomes of a set of validation cases; ``passed`` when all passed."""
+    """Outcomes of a set of validation cases; ``passed`` when all passed.
+
+    Parameters
+    ----------
+    outcomes : iterable of Outcome
+        One per case run (:func:`run`).
+
+    Attributes
+    ----------
+    outcomes : tuple of Outcome
+        The outcomes, in the order given.
+    passed : bool
+        True when every case passed.
+    errors : ndarray of float, shape (k,)
+        Each case's error (relative or absolute, as its check says); NaN for a check
+        without one (``equal``, ``range``).
+
+    See Also
+    --------
+    run_all : runs every case (or one group).
+
+    Examples
+    --------
+    >>> from ritzedu import validation
+    >>> case = next(c for c in validation.CASES if c.id == "pinned-timoshenko")
+    >>> report = validation.ValidationReport([validation.run(case)])
+    >>> report.passed, bool(report.errors[0] < 1e-6)
+    (True, True)
+    """
 
     def __init__(self, outcomes):
         self.outcomes = tuple(outcomes)

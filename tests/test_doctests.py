@@ -11,11 +11,18 @@
   Parameters/Attributes entries whose type slot holds a type (a few words) and whose description is
   in the description slot (the book shows the type slot in italics beside the name); each class of
   ``DOCUMENTED_CLASSES`` also has Parameters or Attributes, See Also and Examples sections.
+* Every public method of those classes (and of :class:`ritzedu.results.Result`, whose ``table``,
+  ``to_dict`` and ``plot`` every result has) that takes arguments besides ``self`` has a Parameters
+  section naming each of them, and every one that returns a value, like every top-level, plotting
+  and widget function, has a Returns section (``METHOD_EXEMPTIONS`` lists the exceptions, each with
+  its reason).
 """
 
+import ast
 import doctest
 import importlib
 import inspect
+import textwrap
 import re
 import sys
 from pathlib import Path
@@ -190,3 +197,97 @@ def test_every_public_method_and_property_of_a_public_class_has_a_docstring():
             if (inspect.isfunction(func) or isinstance(func, property)) and not inspect.getdoc(func):
                 missing.append(f"{qualname}.{name}")
     assert not missing, f"public members without a docstring: {missing}"
+
+
+#: public methods exempt from the Parameters/Returns check, each with the reason. Dunder and
+#: underscore methods are not collected at all: the book leaves them out of the class pages.
+METHOD_EXEMPTIONS = {}
+
+
+def _public_methods():
+    """``"module.Class.method" -> function`` for the public methods defined on the public classes."""
+    from ritzedu.results import Result
+
+    classes = dict(PUBLIC_CLASSES, **{"ritzedu.results.Result": Result})
+    found = {}
+    for qualname, cls in classes.items():
+        for name, member in vars(cls).items():
+            func = member.__func__ if isinstance(member, (classmethod, staticmethod)) else member
+            if not name.startswith("_") and inspect.isfunction(func):
+                found[f"{qualname}.{name}"] = func
+    return found
+
+
+PUBLIC_METHODS = _public_methods()
+
+
+def _arguments(func):
+    """The parameters a caller passes: all but the bound ``self`` / ``cls``."""
+    params = list(inspect.signature(func).parameters.values())
+    return [p for p in params if not (p is params[0] and p.name in ("self", "cls"))]
+
+
+def _returns_a_value(func):
+    """True when ``func`` returns something other than None: a ``return <value>`` in its own body
+    (not in a nested function), or, for an abstract method without a body, a return annotation
+    other than None."""
+    tree = ast.parse(textwrap.dedent(inspect.getsource(func))).body[0]
+    todo, returns = list(tree.body), []
+    while todo:
+        node = todo.pop()
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda, ast.ClassDef)):
+            continue
+        if isinstance(node, ast.Return) and node.value is not None and not (
+                isinstance(node.value, ast.Constant) and node.value.value is None):
+            returns.append(node)
+        todo.extend(ast.iter_child_nodes(node))
+    if returns:
+        return True
+    annotation = tree.returns
+    return annotation is not None and not (isinstance(annotation, ast.Constant) and annotation.value is None) \
+        and all(isinstance(n, ast.Expr) for n in tree.body)  # a body of only a docstring: abstract
+
+
+def test_the_method_check_sees_the_methods():
+    # not vacuous: the collection holds the methods the reference shows, and the return detection
+    # tells a method that returns a value from one that only raises
+    assert len(PUBLIC_METHODS) > 100
+    assert {"ritzedu.assembly.system.RitzSystem.leading", "ritzedu.bearings.base.BearingModel.from_si",
+            "ritzedu.results.Result.table"} <= set(PUBLIC_METHODS)
+    assert _returns_a_value(PUBLIC_METHODS["ritzedu.assembly.system.RitzSystem.leading"])
+    assert _returns_a_value(PUBLIC_METHODS["ritzedu.bearings.base.BearingModel.coefficients"])  # abstract
+    assert not _returns_a_value(PUBLIC_METHODS["ritzedu.assembly.system.RitzSystem.check_hierarchical"])
+    assert not set(METHOD_EXEMPTIONS) - set(PUBLIC_METHODS), "exemptions of methods that do not exist"
+
+
+@pytest.mark.parametrize("qualname", sorted(set(PUBLIC_METHODS) - set(METHOD_EXEMPTIONS)))
+def test_every_public_method_has_parameters_and_returns(qualname):
+    func = PUBLIC_METHODS[qualname]
+    doc = numpydoc.FunctionDoc(func)
+    arguments = _arguments(func)
+    problems = []
+    if arguments and not doc["Parameters"]:
+        problems.append("no Parameters section (it takes " + ", ".join(p.name for p in arguments) + ")")
+    elif arguments:
+        documented = {n.strip().lstrip("*") for p in doc["Parameters"] for n in p.name.split(",")}
+        missing = [p.name for p in arguments if p.name not in documented]
+        if missing:
+            problems.append(f"Parameters does not name {missing}")
+    if _returns_a_value(func) and not doc["Returns"] and not doc["Yields"]:
+        problems.append("no Returns section (it returns a value)")
+    assert not problems, f"{qualname}: " + "; ".join(problems)
+
+
+def _public_functions():
+    found = {f"ritzedu.{n}": getattr(rz, n) for n in rz.__all__ if inspect.isfunction(getattr(rz, n))}
+    return dict(found, **PLOT_AND_WIDGET_FUNCTIONS)
+
+
+PUBLIC_FUNCTIONS = _public_functions()
+
+
+@pytest.mark.parametrize("name", sorted(PUBLIC_FUNCTIONS))
+def test_every_public_function_that_returns_a_value_has_returns(name):
+    func = inspect.unwrap(PUBLIC_FUNCTIONS[name])
+    if _returns_a_value(func):
+        assert numpydoc.FunctionDoc(PUBLIC_FUNCTIONS[name])["Returns"], f"{name}: no Returns section"

@@ -37,6 +37,23 @@ class ErrorComparison(Result):
         Family -> ``(dofs (t,), errors (t, c))``, relative errors.
     fem : tuple of ndarray
         ``(dofs (e,), errors (e, c))`` of the FE meshes.
+
+    See Also
+    --------
+    ritzedu.convergence.compare_with_fem : computes it.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> from ritzedu.convergence import compare_with_fem
+    >>> from ritzedu.fem.convergence import fem_convergence
+    >>> ritz = rz.convergence_study("lee2002", terms=[4, 6], max_speed=10, count=11)
+    >>> fem = fem_convergence("lee2002", elements=(4, 8), max_speed=10, count=11)
+    >>> comparison = compare_with_fem(ritz, fem)  # no reference given: the finest mesh is one
+    >>> comparison.reference_label, comparison.ritz["free-free-eb"][0].tolist()
+    ('FE, 8 elements', [16, 24])
+    >>> [f"{e:.4f}" for e in comparison.ritz["free-free-eb"][1][-1]]
+    ['0.0053', '0.0052']
     """
 
     def __init__(self, model, reference, reference_label, ritz, fem):

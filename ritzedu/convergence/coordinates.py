@@ -69,6 +69,15 @@ class CoordinateStudy(Result):
     See Also
     --------
     ritzedu.coordinate_study : computes it (its Examples show one).
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> study = rz.coordinate_study("lee2002", terms=6, max_speed=10, count=11)
+    >>> [f"{s:.3f}" for s in study.speeds], study.magnitudes["v"].shape
+    (['4.049', '4.193'], (2, 6))
+    >>> [f"{d:.1f}" for d in study.orders_of_magnitude()]  # decades down to the last coordinates
+    ['1.8', '1.9']
     """
 
     def __init__(self, system, critical, magnitudes, normalize):

@@ -154,6 +154,15 @@ class CriticalSpeedEstimates(CriticalSpeeds):
     --------
     ritzedu.critical_speeds_with_errors : computes them (its Examples show some).
     CriticalSpeedEstimate : one of them.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> estimates = rz.critical_speeds_with_errors("lee2002", max_speed=10, count=11, terms=10)
+    >>> [f"{s:.3f}" for s in estimates.speeds], [f"{e:.2f}" for e in estimates.errors]
+    (['4.031', '4.175'], ['0.04', '0.04'])
+    >>> [str(e) for e in estimates]
+    ['4.03 +/- 0.05', '4.17 +/- 0.05']
     """
 
     @property

@@ -94,6 +94,15 @@ class ConvergenceResult(Result):
     --------
     ritzedu.convergence_study : computes it (its Examples show one).
     ritzedu.plotting : the figures behind every ``plot()``.
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> study = rz.convergence_study("lee2002", terms=[4, 6], max_speed=10, count=11)
+    >>> study.bases, study.terms.tolist()
+    (('free-free-eb',), [4, 6])
+    >>> [[f"{s:.3f}" for s in row] for row in study.speeds["free-free-eb"]]
+    [['4.154', '4.309'], ['4.049', '4.193']]
     """
 
     def __init__(self, rotor, bases, terms, speeds, log_decrements, whirl, columns, reference, failures,

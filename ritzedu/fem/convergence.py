@@ -50,6 +50,15 @@ class FEMConvergence(Result):
     See Also
     --------
     ritzedu.assemble_fem : the FE model of one mesh.
+
+    Examples
+    --------
+    >>> from ritzedu.fem.convergence import fem_convergence
+    >>> fem = fem_convergence("lee2002", elements=(4, 8), max_speed=10, count=11)
+    >>> fem.dofs.tolist(), [[f"{s:.4f}" for s in row] for row in fem.speeds]
+    ([20, 36], [['4.0274', '4.1716'], ['4.0274', '4.1716']])
+    >>> fem.reference_label, [f"{e:.1e}" for e in fem.errors()[0]]  # against the finest mesh
+    ('8 elements', ['1.2e-05', '1.3e-05'])
     """
 
     def __init__(self, rotor, elements, dofs, speeds, log_decrements, columns, reference, seconds,
