@@ -82,6 +82,9 @@ DOCUMENTED_CLASSES = [
     "ritzedu.response.unbalance.UnbalanceResponse", "ritzedu.studies.sensitivity.SensitivityResult",
     "ritzedu.studies.speeds.SpeedSensitivity", "ritzedu.studies.study.StudyResult",
     "ritzedu.analysis.stability.StabilityMap", "ritzedu.response.transient.TransientResult",
+    "ritzedu.convergence.coordinates.CoordinateStudy", "ritzedu.convergence.compare.ErrorComparison",
+    "ritzedu.fem.convergence.FEMConvergence", "ritzedu.convergence.study.ConvergenceResult",
+    "ritzedu.validation.ValidationReport",
 ]
 
 
