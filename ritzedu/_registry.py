@@ -138,6 +138,11 @@ class Registry:
         """``(name to write, entry)`` for every registered plugin, sorted; nothing is imported.
 
         The name to write is NAME when it means that entry, else ``"DISTRIBUTION:NAME"``.
+
+        Returns
+        -------
+        list of tuple
+            ``(name to write, Entry)`` pairs, sorted by name.
         """
         rows = []
         for name in sorted(set(self._discover()) | set(self._session)):
@@ -150,11 +155,27 @@ class Registry:
 
     def names(self) -> list[str]:
         """The names to write, sorted: each means one plugin (nothing is imported, so a
-        plugin that fails to load is listed until it is asked for; see :meth:`usable`)."""
+        plugin that fails to load is listed until it is asked for; see :meth:`usable`).
+
+        Returns
+        -------
+        list of str
+            The names to write.
+        """
         return [name for name, _ in self.entries()]
 
     def usable(self) -> list[str]:
-        """The names of the plugins that load and pass the contract (imports each one)."""
+        """The names of the plugins that load and pass the contract (imports each one).
+
+        Returns
+        -------
+        list of str
+            The names of the plugins that load.
+
+        See Also
+        --------
+        failures : those that do not.
+        """
         out = []
         for name, entry in self.entries():
             try:
@@ -165,7 +186,17 @@ class Registry:
         return out
 
     def failures(self) -> list[tuple[str, Entry, str]]:
-        """``(name to write, entry, reason)`` for every plugin that fails to load (imports each one)."""
+        """``(name to write, entry, reason)`` for every plugin that fails to load (imports each one).
+
+        Returns
+        -------
+        list of tuple
+            ``(name to write, Entry, reason)`` triples; empty when every plugin loads.
+
+        See Also
+        --------
+        usable
+        """
         out = []
         for name, entry in self.entries():
             try:
@@ -179,6 +210,21 @@ class Registry:
         """The one entry that ``name`` (``NAME`` or ``DISTRIBUTION:NAME``) means.
 
         Raises :class:`~ritzedu.errors.RegistryError` for an unknown or ambiguous name.
+
+        Parameters
+        ----------
+        name : str
+            ``NAME`` or ``DISTRIBUTION:NAME`` (as :meth:`names` lists them).
+
+        Returns
+        -------
+        Entry
+            The entry (nothing is imported).
+
+        Raises
+        ------
+        RegistryError
+            An unknown or ambiguous name, or one not registered by the distribution named.
         """
         if not isinstance(name, str) or not name.strip():
             raise RegistryError(f"{self.kind} name = {name!r}: expected a registered name "
@@ -213,11 +259,34 @@ class Registry:
                             f"ritzedu will not guess: write {choices}{where}")
 
     def get(self, name: str):
-        """The plugin class that ``name`` means, imported and checked on first use."""
+        """The plugin class that ``name`` means, imported and checked on first use.
+
+        Parameters
+        ----------
+        name : str
+            ``NAME`` or ``DISTRIBUTION:NAME`` (as :meth:`names` lists them).
+
+        Returns
+        -------
+        type
+            The plugin class (a BasisFamily or BearingModel subclass).
+
+        Raises
+        ------
+        RegistryError
+            An unknown or ambiguous name (the message lists the usable ones), or a plugin that
+            fails to load or to pass its contract check.
+        """
         return self.load_entry(self.entry(name))
 
     def load_all(self) -> dict[str, object]:
-        """Every plugin that loads, by name to write; broken ones are skipped with a :class:`PluginWarning`."""
+        """Every plugin that loads, by name to write; broken ones are skipped with a :class:`PluginWarning`.
+
+        Returns
+        -------
+        dict of str to type
+            Name to write -> plugin class, for every plugin that loads.
+        """
         out = {}
         for name, entry in self.entries():
             try:
@@ -227,7 +296,18 @@ class Registry:
         return out
 
     def load_error(self, entry: Entry) -> str | None:
-        """Why ``entry`` failed to load (``"ImportError: ..."``), or None if it loads."""
+        """Why ``entry`` failed to load (``"ImportError: ..."``), or None if it loads.
+
+        Parameters
+        ----------
+        entry : Entry
+            An entry of :meth:`entries`.
+
+        Returns
+        -------
+        str or None
+            The reason, or None when the entry loads.
+        """
         try:
             self.load_entry(entry)
         except RegistryError:
@@ -235,7 +315,24 @@ class Registry:
         return None
 
     def load_entry(self, entry: Entry):
-        """The class behind ``entry``, imported and checked once (RegistryError if it fails)."""
+        """The class behind ``entry``, imported and checked once (RegistryError if it fails).
+
+        Parameters
+        ----------
+        entry : Entry
+            An entry of :meth:`entries`.
+
+        Returns
+        -------
+        type
+            The plugin class.
+
+        Raises
+        ------
+        RegistryError
+            The plugin fails to import, is not a subclass of the registry's base class, or
+            fails its contract check.
+        """
         if entry.key in self._loaded:
             return self._loaded[entry.key]
         if entry.key in self._errors:
@@ -282,7 +379,30 @@ class Registry:
 
     # session registrations ----------------------------------------------------------
     def register(self, name: str, obj) -> Entry | None:
-        """Register class ``obj`` as ``name`` for this session; returns the replaced session entry."""
+        """Register class ``obj`` as ``name`` for this session; returns the replaced session entry.
+
+        Parameters
+        ----------
+        name : str
+            The name to register, non-empty, without ':' or spaces, not one of ritzedu's own.
+        obj : type
+            The plugin class (a subclass of the registry's base class; its contract check
+            runs now).
+
+        Returns
+        -------
+        Entry or None
+            The session entry replaced, or None.
+
+        Raises
+        ------
+        RegistryError
+            A bad or reserved name, or a class that fails its check.
+
+        See Also
+        --------
+        unregister
+        """
         if not isinstance(name, str) or not name.strip() or ":" in name or any(c.isspace() for c in name.strip()):
             raise RegistryError(f"{self.kind} name = {name!r}: expected a non-empty name without ':' or spaces")
         key = _canonical(name)
@@ -306,7 +426,23 @@ class Registry:
         return previous
 
     def unregister(self, name: str) -> Entry:
-        """Remove the session registration of ``name``; returns it."""
+        """Remove the session registration of ``name``; returns it.
+
+        Parameters
+        ----------
+        name : str
+            A name registered in this session (:meth:`register`).
+
+        Returns
+        -------
+        Entry
+            The session entry removed.
+
+        Raises
+        ------
+        RegistryError
+            ``name`` is not registered in this session.
+        """
         key = _canonical(name)
         if key not in self._session:
             registered_here = ", ".join(sorted(self._session)) or "none"

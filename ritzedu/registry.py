@@ -117,6 +117,29 @@ def register(kind: str, name: str, obj=None):
 
         ritzedu.registry.register("bearings", "swirl", SwirlBearing)
         rotor = rotor.replace(bearings=(ritzedu.Bearing(0.0, "swirl", {"k": 100.0}),))
+
+    Parameters
+    ----------
+    kind : {"bases", "bearings"}
+        Which registry: basis families or bearing models.
+    name : str
+        The name to register, non-empty, without ':' or spaces, not one of ritzedu's own.
+    obj : type, optional
+        The plugin class (default: return a class decorator).
+
+    Returns
+    -------
+    type or callable
+        ``obj``, or the decorator when ``obj`` is None.
+
+    Raises
+    ------
+    RegistryError
+        A bad kind or name, or a class that fails its contract check.
+
+    See Also
+    --------
+    unregister, registered
     """
     registry = _registry(kind)
     if obj is None:
@@ -130,13 +153,46 @@ def register(kind: str, name: str, obj=None):
 
 
 def unregister(kind: str, name: str) -> None:
-    """Remove the session registration of ``name`` (RegistryError if there is none)."""
+    """Remove the session registration of ``name`` (RegistryError if there is none).
+
+    Parameters
+    ----------
+    kind : {"bases", "bearings"}
+        Which registry: basis families or bearing models.
+    name : str
+        A name registered in this session.
+
+    Raises
+    ------
+    RegistryError
+        A bad kind, or ``name`` is not registered in this session.
+    """
     _registry(kind).unregister(name)
 
 
 @contextmanager
 def registered(kind: str, name: str, obj):
-    """Register ``obj`` as ``name`` inside a ``with`` block (for tests); restores what was there before."""
+    """Register ``obj`` as ``name`` inside a ``with`` block (for tests); restores what was there before.
+
+    Parameters
+    ----------
+    kind : {"bases", "bearings"}
+        Which registry: basis families or bearing models.
+    name : str
+        The name to register (as :func:`register`).
+    obj : type
+        The plugin class.
+
+    Yields
+    ------
+    type
+        ``obj``, registered until the block ends.
+
+    Raises
+    ------
+    RegistryError
+        As :func:`register`.
+    """
     registry = _registry(kind)
     previous = registry.register(name, obj)
     try:

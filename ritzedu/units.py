@@ -81,7 +81,18 @@ class Speed:
         return self.value * UNITS[self.unit]
 
     def dimensionless(self, tau: float):
-        """Omega = omega[rad/s] * tau (tau in s, the rotor's ``scales.tau``)."""
+        """Omega = omega[rad/s] * tau (tau in s, the rotor's ``scales.tau``).
+
+        Parameters
+        ----------
+        tau : float
+            The rotor's time scale in s (``rotor.scales.tau``), > 0.
+
+        Returns
+        -------
+        float or ndarray
+            The dimensionless speed (shaped like ``value``).
+        """
         return self.rad_per_s * tau
 
     def __eq__(self, other):

@@ -69,7 +69,24 @@ def _max_rel(value, reference):
 
 
 def run(case: Case) -> Outcome:
-    """Run one case."""
+    """Run one case.
+
+    Parameters
+    ----------
+    case : Case
+        One of ``CASES``.
+
+    Returns
+    -------
+    Outcome
+        The reference, the computed value, the error (None for ``equal`` and ``range``
+        checks) and whether the case passed.
+
+    Raises
+    ------
+    ValueError
+        The case's ``check`` is not one of rel, abs, equal or range.
+    """
     reference, value = case.reference(), case.compute()
     if case.check == "rel":
         error = _max_rel(value, reference)
@@ -143,7 +160,28 @@ class ValidationReport(Result):
 
 
 def run_all(group: str | None = None) -> ValidationReport:
-    """Run every case (or those of one ``group``, a key of ``GROUPS``)."""
+    """Run every case (or those of one ``group``, a key of ``GROUPS``).
+
+    Parameters
+    ----------
+    group : str, optional
+        One of ``GROUPS`` (``"closed-form"``, ``"paper"``, ``"fem"``, ``"convergence"``);
+        default: every case.
+
+    Returns
+    -------
+    ValidationReport
+        The outcomes, in the order of ``CASES``.
+
+    Raises
+    ------
+    ValueError
+        ``group`` is not a key of ``GROUPS``.
+
+    See Also
+    --------
+    run : one case.
+    """
     if group is not None and group not in GROUPS:
         raise ValueError(f"group = {group!r}: expected one of {', '.join(GROUPS)}")
     return ValidationReport(run(c) for c in CASES if group is None or c.group == group)
