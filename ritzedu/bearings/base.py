@@ -296,7 +296,7 @@ class BearingModel(ABC):
         Returns
         -------
         list of str
-            The names of :attr:`parameters`.
+            The names of the class's ``parameters``.
         """
         return [p.name for p in cls.parameters]
 

@@ -40,7 +40,9 @@ class ErrorComparison(Result):
 
     See Also
     --------
-    ritzedu.convergence.compare_with_fem : computes it.
+    ritzedu.convergence_study, ritzedu.rezoning_study : the Ritz side
+        (``ritzedu.convergence.compare_with_fem`` computes the comparison).
+    ritzedu.fem.convergence.FEMConvergence : the finite-element side.
 
     Examples
     --------

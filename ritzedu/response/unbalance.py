@@ -372,7 +372,7 @@ class UnbalanceResponse(SampledFields):
         rows : int, optional
             Number of speeds shown, >= 0 (default: all).
         x : float, optional
-            Station x/L in [0, 1] (default: :attr:`at`).
+            Station x/L in [0, 1] (default: the response's ``at``).
         at : float, optional
             Another spelling of ``x`` (keyword only; give one of the two).
 
@@ -400,7 +400,7 @@ class UnbalanceResponse(SampledFields):
         Parameters
         ----------
         x : float, optional
-            Station x/L in [0, 1] (default: :attr:`at`).
+            Station x/L in [0, 1] (default: the response's ``at``).
         at : float, optional
             Another spelling of ``x`` (keyword only; give one of the two).
 
@@ -423,7 +423,7 @@ class UnbalanceResponse(SampledFields):
         Parameters
         ----------
         x : float, optional
-            Station x/L in [0, 1] (default: :attr:`at`).
+            Station x/L in [0, 1] (default: the response's ``at``).
         ax : 2x2 array of matplotlib.axes.Axes, optional
             Magnitude row, phase row; v column, w column (default: a new figure).
         **kwargs

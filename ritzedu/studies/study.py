@@ -102,7 +102,7 @@ class StudyResult(Result):
         Returns
         -------
         list of str
-            Column names of :attr:`frame`.
+            Column names of ``frame``.
         """
         return [c for c in self.outputs if self.frame[c].dtype.kind in "fiu"]
 
