@@ -69,7 +69,24 @@ def _max_rel(value, reference):
 
 
 def run(case: Case) -> Outcome:
-    """Run one case."""
+    """Run one case.
+
+    Parameters
+    ----------
+    case : Case
+        One of ``CASES``.
+
+    Returns
+    -------
+    Outcome
+        The reference, the computed value, the error (None for ``equal`` and ``range``
+        checks) and whether the case passed.
+
+    Raises
+    ------
+    ValueError
+        The case's ``check`` is not one of rel, abs, equal or range.
+    """
     reference, value = case.reference(), case.compute()
     if case.check == "rel":
         error = _max_rel(value, reference)
@@ -89,7 +106,35 @@ def run(case: Case) -> Outcome:
 
 
 class ValidationReport(Result):
-    """Outcomes of a set of validation cases; ``passed`` when all passed."""
+    """Outcomes of a set of validation cases; ``passed`` when all passed.
+
+    Parameters
+    ----------
+    outcomes : iterable of Outcome
+        One per case run (:func:`run`).
+
+    Attributes
+    ----------
+    outcomes : tuple of Outcome
+        The outcomes, in the order given.
+    passed : bool
+        True when every case passed.
+    errors : ndarray of float, shape (k,)
+        Each case's error (relative or absolute, as its check says); NaN for a check
+        without one (``equal``, ``range``).
+
+    See Also
+    --------
+    run_all : runs every case (or one group).
+
+    Examples
+    --------
+    >>> from ritzedu import validation
+    >>> case = next(c for c in validation.CASES if c.id == "pinned-timoshenko")
+    >>> report = validation.ValidationReport([validation.run(case)])
+    >>> report.passed, bool(report.errors[0] < 1e-6)
+    (True, True)
+    """
 
     def __init__(self, outcomes):
         self.outcomes = tuple(outcomes)
@@ -115,7 +160,28 @@ class ValidationReport(Result):
 
 
 def run_all(group: str | None = None) -> ValidationReport:
-    """Run every case (or those of one ``group``, a key of ``GROUPS``)."""
+    """Run every case (or those of one ``group``, a key of ``GROUPS``).
+
+    Parameters
+    ----------
+    group : str, optional
+        One of ``GROUPS`` (``"closed-form"``, ``"paper"``, ``"fem"``, ``"convergence"``);
+        default: every case.
+
+    Returns
+    -------
+    ValidationReport
+        The outcomes, in the order of ``CASES``.
+
+    Raises
+    ------
+    ValueError
+        ``group`` is not a key of ``GROUPS``.
+
+    See Also
+    --------
+    run : one case.
+    """
     if group is not None and group not in GROUPS:
         raise ValueError(f"group = {group!r}: expected one of {', '.join(GROUPS)}")
     return ValidationReport(run(c) for c in CASES if group is None or c.group == group)

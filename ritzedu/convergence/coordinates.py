@@ -69,6 +69,15 @@ class CoordinateStudy(Result):
     See Also
     --------
     ritzedu.coordinate_study : computes it (its Examples show one).
+
+    Examples
+    --------
+    >>> import ritzedu as rz
+    >>> study = rz.coordinate_study("lee2002", terms=6, max_speed=10, count=11)
+    >>> [f"{s:.3f}" for s in study.speeds], study.magnitudes["v"].shape
+    (['4.049', '4.193'], (2, 6))
+    >>> [f"{d:.1f}" for d in study.orders_of_magnitude()]  # decades down to the last coordinates
+    ['1.8', '1.9']
     """
 
     def __init__(self, system, critical, magnitudes, normalize):
@@ -87,6 +96,20 @@ class CoordinateStudy(Result):
 
         With ``normalize="field"`` this is how far below the field's largest
         coordinate its last ones sit; NaN for a field without motion.
+
+        Parameters
+        ----------
+        last : int, default 2
+            Number of trailing coordinates per field looked at, >= 1.
+
+        Returns
+        -------
+        ndarray
+            (c, 4), dimensionless, one row per critical speed, columns v, alpha, w, beta.
+
+        See Also
+        --------
+        orders_of_magnitude
         """
         out = np.full((len(self.critical), len(FIELDS)), np.nan)
         for i, f in enumerate(FIELDS):
@@ -97,7 +120,22 @@ class CoordinateStudy(Result):
 
     def orders_of_magnitude(self, last=2):
         """(c,) decades between each mode's largest coordinate and its last ones
-        (worst field, -log10 of :meth:`last_ratio` maximised over the fields)."""
+        (worst field, -log10 of :meth:`last_ratio` maximised over the fields).
+
+        Parameters
+        ----------
+        last : int, default 2
+            Number of trailing coordinates per field looked at, >= 1.
+
+        Returns
+        -------
+        ndarray
+            (c,) decades, one per critical speed.
+
+        See Also
+        --------
+        last_ratio
+        """
         return -np.log10(np.nanmax(self.last_ratio(last), axis=1))
 
     # -- the result protocol ------------------------------------------------------

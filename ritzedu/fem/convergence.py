@@ -50,6 +50,15 @@ class FEMConvergence(Result):
     See Also
     --------
     ritzedu.assemble_fem : the FE model of one mesh.
+
+    Examples
+    --------
+    >>> from ritzedu.fem.convergence import fem_convergence
+    >>> fem = fem_convergence("lee2002", elements=(4, 8), max_speed=10, count=11)
+    >>> fem.dofs.tolist(), [[f"{s:.4f}" for s in row] for row in fem.speeds]
+    ([20, 36], [['4.0274', '4.1716'], ['4.0274', '4.1716']])
+    >>> fem.reference_label, [f"{e:.1e}" for e in fem.errors()[0]]  # against the finest mesh
+    ('8 elements', ['1.2e-05', '1.3e-05'])
     """
 
     def __init__(self, rotor, elements, dofs, speeds, log_decrements, columns, reference, seconds,
@@ -74,7 +83,24 @@ class FEMConvergence(Result):
 
     def errors(self, reference=None):
         """Relative errors, shape (t, c'), against ``reference`` speeds (c',) if given, else
-        against the study's reference (the finest mesh when it has none)."""
+        against the study's reference (the finest mesh when it has none).
+
+        Parameters
+        ----------
+        reference : array_like of float or CriticalSpeeds, optional
+            Reference critical speeds (c',), dimensionless, ascending; each mesh's speeds are
+            matched to them (default: the study's reference, else the finest mesh).
+
+        Returns
+        -------
+        ndarray
+            Relative errors, (t, c') (or (t, c) without ``reference``), dimensionless; NaN
+            where a mesh has no speed matching a reference speed.
+
+        See Also
+        --------
+        observed_order
+        """
         if reference is None:
             ref = self.reference if self.reference is not None else self.speeds[-1]
             return np.abs(self.speeds - ref) / np.abs(ref)
@@ -85,7 +111,13 @@ class FEMConvergence(Result):
         return out
 
     def log_decrement_errors(self):
-        """|delta_E - delta_finest| / |delta_finest|, shape (t, c)."""
+        """|delta_E - delta_finest| / |delta_finest|, shape (t, c).
+
+        Returns
+        -------
+        ndarray
+            Relative errors of the log decrements, (t, c), dimensionless.
+        """
         ref = self.log_decrements[-1]
         return np.abs(self.log_decrements - ref) / np.abs(ref)
 
@@ -93,6 +125,15 @@ class FEMConvergence(Result):
         """Order p in h from successive meshes, shape (t - 2, c): row k uses meshes k, k+1, k+2.
 
         Needs the same refinement ratio E_{k+1}/E_k = E_{k+2}/E_{k+1} (NaN otherwise).
+
+        Returns
+        -------
+        ndarray
+            (t - 2, c), the observed order p (dimensionless), NaN where the ratios differ.
+
+        See Also
+        --------
+        errors
         """
         s, e = self.speeds, self.elements.astype(float)
         out = np.full((max(s.shape[0] - 2, 0), s.shape[1]), np.nan)
