@@ -83,7 +83,21 @@ def _family(family):
 
 
 def contract_rotor():
-    """A small test rotor: lee2002's shaft, a bearing at 0.3, a disk at 0.7 (interior stations)."""
+    """A small test rotor: lee2002's shaft, a bearing at 0.3, a disk at 0.7 (interior stations).
+
+    Returns
+    -------
+    ritzedu.Rotor
+        A new dimensionless rotor named ``"contract"`` (shaft slenderness 2738, radius 0.02499,
+        linear bearing kyy = 400, kzz = 650 at x = 0.3, a disk at x = 0.7; pinned-pinned).
+
+    Examples
+    --------
+    >>> from ritzedu.testing import contract_rotor
+    >>> rotor = contract_rotor()
+    >>> rotor.name, [b.x for b in rotor.bearings], [d.x for d in rotor.disks]
+    ('contract', [0.3], [0.7])
+    """
     from .model import Bearing, Disk, Rotor, Shaft
 
     return Rotor(Shaft(2738.0, 0.02499), disks=(Disk(0.7, 0.4775, 0.07303, 0.05164),),
@@ -98,12 +112,59 @@ def _combinations():
 
 
 def contract_cases(family):
-    """Every supported ``(field, left, right)``, as a list."""
+    """Every supported ``(field, left, right)``, as a list.
+
+    Parameters
+    ----------
+    family : str or BasisFamily subclass
+        A registered family name or the class itself.
+
+    Returns
+    -------
+    list of tuple of str
+        Each ``(field, left, right)`` that ``family.supports`` accepts.
+
+    Raises
+    ------
+    ritzedu.errors.RegistryError
+        For a name no family is registered under.
+
+    See Also
+    --------
+    unsupported_cases
+
+    Examples
+    --------
+    >>> from ritzedu.testing import contract_cases
+    >>> ("displacement", "pinned", "pinned") in contract_cases("legendre")
+    True
+    """
     fam = _family(family)
     return [c for c in _combinations() if fam.supports(*c)]
 
 
 def unsupported_cases(family):
+    """The ``(field, left, right)`` combinations the family does not support, as a list.
+
+    Parameters
+    ----------
+    family : str or BasisFamily subclass
+        A registered family name or the class itself.
+
+    Returns
+    -------
+    list of tuple of str
+        Each ``(field, left, right)`` that ``family.supports`` refuses (empty for a family that serves any ends).
+
+    Raises
+    ------
+    ritzedu.errors.RegistryError
+        For a name no family is registered under.
+
+    See Also
+    --------
+    contract_cases, check_unsupported_raise
+    """
     fam = _family(family)
     return [c for c in _combinations() if not fam.supports(*c)]
 
@@ -113,7 +174,30 @@ def _where(fam, field, left, right, n):
 
 
 def check_shapes(family, field, left, right, n=6, rotor=None):
-    """``Basis(x)`` gives (values, slopes) of shape ``x.shape + (n,)``, finite; positive quadrature points."""
+    """``Basis(x)`` gives (values, slopes) of shape ``x.shape + (n,)``, finite; positive quadrature points.
+
+    Parameters
+    ----------
+    family : str or BasisFamily subclass
+        The family checked: a registered name (``"legendre"``) or the class itself.
+    field : {"displacement", "rotation"}
+        The series checked.
+    left, right : {"free", "pinned", "clamped", "sliding"}
+        The end conditions at x = 0 and x = 1 (dimensionless axial coordinate).
+    n : int, optional
+        The series size, >= 1.
+    rotor : ritzedu.Rotor or None, optional
+        The rotor the functions are built for; default :func:`contract_rotor`.
+
+    Raises
+    ------
+    AssertionError
+        With a message naming the family, the case and what is wrong.
+
+    See Also
+    --------
+    check_family : every check at once.
+    """
     fam = _family(family)
     rotor = rotor or contract_rotor()
     basis = fam.build(n, field, left, right, rotor)
@@ -129,7 +213,28 @@ def check_shapes(family, field, left, right, n=6, rotor=None):
 
 
 def check_derivatives(family, field, left, right, n=6, rotor=None, rtol=1e-6):
-    """Slopes agree with a 5-point central difference of the values, away from breakpoints."""
+    """Slopes agree with a 5-point central difference of the values, away from breakpoints.
+
+    Parameters
+    ----------
+    family : str or BasisFamily subclass
+        The family checked: a registered name (``"legendre"``) or the class itself.
+    field : {"displacement", "rotation"}
+        The series checked.
+    left, right : {"free", "pinned", "clamped", "sliding"}
+        The end conditions at x = 0 and x = 1 (dimensionless axial coordinate).
+    n : int, optional
+        The series size, >= 1.
+    rotor : ritzedu.Rotor or None, optional
+        The rotor the functions are built for; default :func:`contract_rotor`.
+    rtol : float, optional
+        The largest relative difference accepted, > 0 (dimensionless).
+
+    Raises
+    ------
+    AssertionError
+        With a message naming the family, the case and what is wrong.
+    """
     fam = _family(family)
     rotor = rotor or contract_rotor()
     basis = fam.build(n, field, left, right, rotor)
@@ -149,7 +254,32 @@ def check_derivatives(family, field, left, right, n=6, rotor=None, rtol=1e-6):
 
 
 def check_end_conditions(family, field, left, right, n=6, rotor=None, atol=1e-10):
-    """Functions vanish where the field is held and do not all vanish where it is not (theory: docs/theory/ritz_series.md)."""
+    """Functions vanish where the field is held and do not all vanish where it is not (theory: docs/theory/ritz_series.md).
+
+    Parameters
+    ----------
+    family : str or BasisFamily subclass
+        The family checked: a registered name (``"legendre"``) or the class itself.
+    field : {"displacement", "rotation"}
+        The series checked.
+    left, right : {"free", "pinned", "clamped", "sliding"}
+        The end conditions at x = 0 and x = 1 (dimensionless axial coordinate).
+    n : int, optional
+        The series size, >= 1.
+    rotor : ritzedu.Rotor or None, optional
+        The rotor the functions are built for; default :func:`contract_rotor`.
+    atol : float, optional
+        A held end's largest value accepted, relative to the largest value on [0, 1], >= 0.
+
+    Raises
+    ------
+    AssertionError
+        With a message naming the family, the case and what is wrong.
+
+    See Also
+    --------
+    ritzedu.bases.holds_displacement, ritzedu.bases.holds_rotation
+    """
     from .bases import holds_displacement, holds_rotation
 
     fam = _family(family)
@@ -172,7 +302,28 @@ def check_end_conditions(family, field, left, right, n=6, rotor=None, atol=1e-10
 
 
 def check_independence(family, field, left, right, n=6, rotor=None, max_condition=MAX_GRAM_CONDITION):
-    """The Gram matrix Int f_i f_j dx, scaled to unit diagonal, has condition number <= max_condition."""
+    """The Gram matrix Int f_i f_j dx, scaled to unit diagonal, has condition number <= max_condition.
+
+    Parameters
+    ----------
+    family : str or BasisFamily subclass
+        The family checked: a registered name (``"legendre"``) or the class itself.
+    field : {"displacement", "rotation"}
+        The series checked.
+    left, right : {"free", "pinned", "clamped", "sliding"}
+        The end conditions at x = 0 and x = 1 (dimensionless axial coordinate).
+    n : int, optional
+        The series size, >= 1.
+    rotor : ritzedu.Rotor or None, optional
+        The rotor the functions are built for; default :func:`contract_rotor`.
+    max_condition : float, optional
+        The largest condition number accepted, >= 1 (default ``MAX_GRAM_CONDITION`` = 1e8).
+
+    Raises
+    ------
+    AssertionError
+        With a message naming the family, the case and what is wrong.
+    """
     from .assembly.quadrature import composite_rule
 
     fam = _family(family)
@@ -189,7 +340,26 @@ def check_independence(family, field, left, right, n=6, rotor=None, max_conditio
 
 
 def check_hierarchical(family, field, left, right, n=6, rotor=None):
-    """For ``hierarchical`` families the size-(n-1) functions are the first n-1 of size n."""
+    """For ``hierarchical`` families the size-(n-1) functions are the first n-1 of size n.
+
+    Parameters
+    ----------
+    family : str or BasisFamily subclass
+        The family checked: a registered name (``"legendre"``) or the class itself.
+    field : {"displacement", "rotation"}
+        The series checked.
+    left, right : {"free", "pinned", "clamped", "sliding"}
+        The end conditions at x = 0 and x = 1 (dimensionless axial coordinate).
+    n : int, optional
+        The series size, >= 1.
+    rotor : ritzedu.Rotor or None, optional
+        The rotor the functions are built for; default :func:`contract_rotor`.
+
+    Raises
+    ------
+    AssertionError
+        With a message naming the family, the case and what is wrong.
+    """
     fam = _family(family)
     if not fam.hierarchical or n < 2:
         return
@@ -208,7 +378,26 @@ def check_hierarchical(family, field, left, right, n=6, rotor=None):
 
 
 def check_unsupported_raise(family, n=4, rotor=None):
-    """Every combination the family does not support raises BasisError (never a silent model)."""
+    """Every combination the family does not support raises BasisError (never a silent model).
+
+    Parameters
+    ----------
+    family : str or BasisFamily subclass
+        A registered family name or the class itself.
+    n : int, optional
+        The series size tried, >= 1.
+    rotor : ritzedu.Rotor or None, optional
+        The rotor the functions are built for; default :func:`contract_rotor`.
+
+    Raises
+    ------
+    AssertionError
+        With a message naming the family, the case and what is wrong.
+
+    See Also
+    --------
+    unsupported_cases
+    """
     from .errors import BasisError
 
     fam = _family(family)
@@ -227,6 +416,27 @@ def smoke_supports(family):
     The y plane gets two different ends and the z plane another pair when the
     family allows (free-pinned and free-free for a family that serves free ends);
     a pinned-only family gets pinned-pinned in both planes.
+
+    Parameters
+    ----------
+    family : str or BasisFamily subclass
+        A registered family name or the class itself.
+
+    Returns
+    -------
+    ritzedu.model.Supports
+        The end supports of both planes.
+
+    Raises
+    ------
+    AssertionError
+        When the family supports no pair of end conditions for both fields.
+
+    Examples
+    --------
+    >>> from ritzedu.testing import smoke_supports
+    >>> smoke_supports("legendre").plane("y")
+    ('free', 'pinned')
     """
     from .bases import END_CONDITIONS, FIELDS
     from .model import EndSupport, Supports
@@ -248,6 +458,24 @@ def check_smoke_assembly(family, n=6, rotor=None):
     The ends are ones the family supports (:func:`smoke_supports`; a given
     ``rotor`` keeps its own when the family supports them), and the rotation
     series has one term more than the displacement series.
+
+    Parameters
+    ----------
+    family : str or BasisFamily subclass
+        A registered family name or the class itself.
+    n : int, optional
+        The displacement series size, >= 1 (the rotation series has n + 1 terms).
+    rotor : ritzedu.Rotor or None, optional
+        The rotor assembled; default :func:`contract_rotor`.
+
+    Raises
+    ------
+    AssertionError
+        With a message naming the family, the case and what is wrong.
+
+    See Also
+    --------
+    smoke_supports, ritzedu.assemble
     """
     from .assembly import assemble
     from .bases import FIELDS
@@ -273,7 +501,31 @@ def check_smoke_assembly(family, n=6, rotor=None):
 
 
 def check_family(family, n=6, rotor=None):
-    """Run every check on every supported case; raises AssertionError at the first failure."""
+    """Run every check on every supported case; raises AssertionError at the first failure.
+
+    Parameters
+    ----------
+    family : str or BasisFamily subclass
+        A registered family name or the class itself.
+    n : int, optional
+        The series size, >= 1.
+    rotor : ritzedu.Rotor or None, optional
+        The rotor the functions are built for; default :func:`contract_rotor`.
+
+    Raises
+    ------
+    AssertionError
+        With a message naming the family, the case and what is wrong.
+
+    See Also
+    --------
+    BasisFamilyContract : the same checks as pytest tests.
+
+    Examples
+    --------
+    >>> from ritzedu.testing import check_family
+    >>> check_family("legendre", n=4)  # passes: returns None
+    """
     for case in contract_cases(family):
         for check in (check_shapes, check_derivatives, check_end_conditions, check_independence,
                       check_hierarchical):
@@ -308,24 +560,73 @@ class BasisFamilyContract:
             check(family, *case, n=self.terms, rotor=rotor)
 
     def test_shapes(self):
+        """Run :func:`check_shapes` on every supported case (a pytest test; the class attributes set the family, size and rotor).
+
+        Raises
+        ------
+        AssertionError
+            When ``family`` is not set, or the check fails.
+        """
         self._each(check_shapes)
 
     def test_derivatives(self):
+        """Run :func:`check_derivatives` on every supported case (a pytest test; the class attributes set the family, size and rotor).
+
+        Raises
+        ------
+        AssertionError
+            When ``family`` is not set, or the check fails.
+        """
         self._each(check_derivatives)
 
     def test_end_conditions(self):
+        """Run :func:`check_end_conditions` on every supported case (a pytest test; the class attributes set the family, size and rotor).
+
+        Raises
+        ------
+        AssertionError
+            When ``family`` is not set, or the check fails.
+        """
         self._each(check_end_conditions)
 
     def test_independence(self):
+        """Run :func:`check_independence` on every supported case (a pytest test; the class attributes set the family, size and rotor).
+
+        Raises
+        ------
+        AssertionError
+            When ``family`` is not set, or the check fails.
+        """
         self._each(check_independence)
 
     def test_hierarchical(self):
+        """Run :func:`check_hierarchical` on every supported case (a pytest test; the class attributes set the family, size and rotor).
+
+        Raises
+        ------
+        AssertionError
+            When ``family`` is not set, or the check fails.
+        """
         self._each(check_hierarchical)
 
     def test_unsupported_raise(self):
+        """Run :func:`check_unsupported_raise` once (a pytest test; the class attributes set the family, size and rotor).
+
+        Raises
+        ------
+        AssertionError
+            When ``family`` is not set, or the check fails.
+        """
         family, rotor = self._args()
         check_unsupported_raise(family, rotor=rotor)
 
     def test_smoke_assembly(self):
+        """Run :func:`check_smoke_assembly` once (a pytest test; the class attributes set the family, size and rotor).
+
+        Raises
+        ------
+        AssertionError
+            When ``family`` is not set, or the check fails.
+        """
         family, rotor = self._args()
         check_smoke_assembly(family, n=self.terms, rotor=rotor)

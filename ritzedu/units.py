@@ -225,7 +225,36 @@ def hz(value) -> Speed:
 
 
 def to_rad_per_s(value: float, unit: str) -> float:
-    """``value`` in ``unit`` (rad/s, rpm or Hz) as rad/s."""
+    """``value`` in ``unit`` (rad/s, rpm or Hz) as rad/s.
+
+    Parameters
+    ----------
+    value : float or ndarray
+        The speed in ``unit``; any real value.
+    unit : str
+        ``"rad/s"``, ``"rpm"`` or ``"Hz"`` (case does not matter).
+
+    Returns
+    -------
+    float or ndarray
+        The speed in rad/s (1 rpm = 2 pi / 60 rad/s, 1 Hz = 2 pi rad/s).
+
+    Raises
+    ------
+    ritzedu.errors.UsageError
+        For a unit other than the three accepted ones, or a value that is not a finite number
+        (or array of them).
+
+    See Also
+    --------
+    resolve : speeds in units made dimensionless against a rotor's time scale.
+
+    Examples
+    --------
+    >>> from ritzedu.units import to_rad_per_s
+    >>> f"{to_rad_per_s(60, 'rpm'):.4f}"
+    '6.2832'
+    """
     return Speed(value, unit).rad_per_s
 
 
@@ -234,7 +263,35 @@ def parse(text: str, field: str = "speed"):
 
     ``"4775rpm"``, ``"4775 rpm"``, ``"500rad/s"``, ``"80Hz"``, ``"4.0"``. A malformed text or
     an unknown unit raises :class:`~ritzedu.errors.AnalysisError` naming ``field`` and listing
-    the accepted units."""
+    the accepted units.
+
+    Parameters
+    ----------
+    text : str
+        A number, optionally followed by a unit (rad/s, rpm or Hz, any case, space allowed).
+    field : str, optional
+        The argument's name, for the message of a malformed text.
+
+    Returns
+    -------
+    float or Speed
+        The number (dimensionless) when no unit is written, else a :class:`Speed` in that unit.
+
+    Raises
+    ------
+    ritzedu.errors.AnalysisError
+        When ``text`` is not a finite number with an optional accepted unit.
+
+    See Also
+    --------
+    resolve : the same, made dimensionless against a rotor's scales.
+
+    Examples
+    --------
+    >>> from ritzedu.units import parse
+    >>> parse("4775 rpm"), parse("4.0")
+    (ritzedu.units.Speed(4775.0, 'rpm'), 4.0)
+    """
     match = _NUMBER.fullmatch(text) if isinstance(text, str) else None
     if match is None:
         raise AnalysisError(f"{field} = {text!r}: expected a number, dimensionless, or a number with a unit "
@@ -270,7 +327,24 @@ def parse_range(text: str, field: str = "speeds"):
 
 
 def has_unit(value) -> bool:
-    """True when ``value`` (a Speed, a string, a tuple or list of them) carries a unit."""
+    """True when ``value`` (a Speed, a string, a tuple or list of them) carries a unit.
+
+    Parameters
+    ----------
+    value : object
+        A :class:`Speed`, a string, a tuple or list of them (and numbers), or anything else.
+
+    Returns
+    -------
+    bool
+        True when a unit is written on it or on one of its items; False for numbers and other objects.
+
+    Examples
+    --------
+    >>> from ritzedu.units import has_unit, rpm
+    >>> has_unit("80Hz"), has_unit((0.0, rpm(100))), has_unit(4.0), has_unit("1e3")
+    (True, True, False, False)
+    """
     if isinstance(value, Speed):
         return True
     if isinstance(value, str):
@@ -296,6 +370,43 @@ def resolve(value, scales, field: str = "speed", model_name: str | None = None):
     A :class:`Speed` becomes a float (or array); a string becomes a float (one speed) or a
     dimensionless ``"START:STOP[:COUNT]"`` string (a range); a tuple or list stays a tuple or
     list, its speeds made floats. Values without units are returned as they are (the analyses check them as before).
+
+    Parameters
+    ----------
+    value : Speed, str, float, tuple or list
+        The speed argument as the user gave it (a speed, a ``"START:STOP[:COUNT]"`` range, a
+        sequence of speeds), with or without units.
+    scales : ritzedu.model.Scales or None
+        The rotor's scales; their ``tau`` (s) converts a speed in units, Omega = omega tau.
+    field : str, optional
+        The argument's name, for messages.
+    model_name : str or None, optional
+        The model's name, for the message when a unit meets a model without scales.
+
+    Returns
+    -------
+    object
+        ``value`` with its speeds dimensionless (floats, arrays, a dimensionless range string, or a
+        tuple or list of the same type); a value without units unchanged.
+
+    Raises
+    ------
+    ritzedu.errors.UsageError
+        A speed in units on a model whose scales have no ``tau``.
+    ritzedu.errors.AnalysisError
+        A malformed speed or range string, or an unknown unit.
+
+    See Also
+    --------
+    parse, has_unit
+
+    Examples
+    --------
+    >>> from types import SimpleNamespace
+    >>> from ritzedu.units import resolve
+    >>> scales = SimpleNamespace(tau=0.01)
+    >>> resolve("0:100rad/s:5", scales), resolve(2.0, None)
+    ('0.0:1.0:5', 2.0)
     """
     if isinstance(value, Speed):
         return value.dimensionless(_tau(scales, field, value, model_name))
@@ -341,7 +452,18 @@ def frequency_fields(name: str, values, scales) -> dict:
 def si_scales(rotor):
     """The rotor's :class:`~ritzedu.model.Scales` when they convert forces as well as speeds (length and
     flexural rigidity known: a model given in SI), else None. Messages about such a rotor speak SI;
-    about any other, the dimensionless quantities its model file wrote."""
+    about any other, the dimensionless quantities its model file wrote.
+
+    Parameters
+    ----------
+    rotor : ritzedu.Rotor
+        Any rotor (an object without ``scales`` counts as one without them).
+
+    Returns
+    -------
+    ritzedu.model.Scales or None
+        The rotor's scales when their ``length`` and ``flexural_rigidity`` are known, else None.
+    """
     scales = getattr(rotor, "scales", None)
     if scales is None or scales.length is None or scales.flexural_rigidity is None:
         return None
@@ -350,18 +472,69 @@ def si_scales(rotor):
 
 def stiffness_text(k: float, rotor) -> str:
     """A bearing stiffness ``k`` (dimensionless, k L^3/EI) as the model's user wrote it: N/m for an SI
-    model (:func:`si_scales`), else the dimensionless number."""
+    model (:func:`si_scales`), else the dimensionless number.
+
+    Parameters
+    ----------
+    k : float
+        The stiffness, dimensionless (k L^3 / (E I)).
+    rotor : ritzedu.Rotor
+        The rotor it belongs to; its scales (:func:`si_scales`) decide the unit.
+
+    Returns
+    -------
+    str
+        ``"1.23e+06 N/m"`` for an SI model, else the dimensionless number (3 significant digits).
+
+    See Also
+    --------
+    damping_text, speed_text
+    """
     s = si_scales(rotor)
     return f"{k:.3g}" if s is None else f"{k * s.flexural_rigidity / s.length ** 3:.3g} N/m"
 
 
 def damping_text(c: float, rotor) -> str:
-    """A bearing damping ``c`` (dimensionless, c L^3/(tau EI)) as written: N s/m for an SI model."""
+    """A bearing damping ``c`` (dimensionless, c L^3/(tau EI)) as written: N s/m for an SI model.
+
+    Parameters
+    ----------
+    c : float
+        The damping, dimensionless (c L^3 / (tau E I)).
+    rotor : ritzedu.Rotor
+        The rotor it belongs to; its scales (:func:`si_scales`) decide the unit.
+
+    Returns
+    -------
+    str
+        The damping in N s/m for an SI model, else the dimensionless number (3 significant digits).
+
+    See Also
+    --------
+    stiffness_text, speed_text
+    """
     s = si_scales(rotor)
     return f"{c:.3g}" if s is None else f"{c * s.tau * s.flexural_rigidity / s.length ** 3:.3g} N s/m"
 
 
 def speed_text(speed: float, rotor) -> str:
-    """A spin speed (dimensionless, Omega tau) as written: rad/s for an SI model, else the number."""
+    """A spin speed (dimensionless, Omega tau) as written: rad/s for an SI model, else the number.
+
+    Parameters
+    ----------
+    speed : float
+        The spin speed, dimensionless (Omega = omega tau).
+    rotor : ritzedu.Rotor
+        The rotor it belongs to; its scales (:func:`si_scales`) decide the unit.
+
+    Returns
+    -------
+    str
+        The speed in rad/s (4 significant digits) for an SI model, else the dimensionless number.
+
+    See Also
+    --------
+    stiffness_text, damping_text
+    """
     s = si_scales(rotor)
     return f"{float(speed):g}" if s is None else f"{float(speed) / s.tau:.4g} rad/s"

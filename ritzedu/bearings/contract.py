@@ -33,7 +33,19 @@ LABEL = "bearing 'contract'"
 
 
 def contract_scales():
-    """SI scales of a small steel shaft (L = 0.9 m, EI = 2.6e4 N m^2, tau = 1.6 ms)."""
+    """SI scales of a small steel shaft (L = 0.9 m, EI = 2.6e4 N m^2, tau = 1.6 ms).
+
+    Returns
+    -------
+    ritzedu.model.Scales
+        ``Scales(tau=1.6e-3, length=0.9, flexural_rigidity=2.6e4)`` (s, m, N m^2).
+
+    Examples
+    --------
+    >>> from ritzedu.testing import contract_scales
+    >>> contract_scales().length
+    0.9
+    """
     from ..model import Scales
 
     return Scales(tau=1.6e-3, length=0.9, flexural_rigidity=2.6e4)
@@ -56,7 +68,22 @@ def _same(a, b) -> bool:
 
 
 def check_coefficients(model, params=None, speeds=CONTRACT_SPEEDS):
-    """``coefficients(speed)`` gives two finite (2, 2) float arrays ``(K, C)`` at every speed."""
+    """``coefficients(speed)`` gives two finite (2, 2) float arrays ``(K, C)`` at every speed.
+
+    Parameters
+    ----------
+    model : type
+        The :class:`~ritzedu.bearings.BearingModel` subclass checked.
+    params : dict or None, optional
+        Dimensionless parameters, valid for ``model``; default ``model.example_parameters()``.
+    speeds : sequence of float, optional
+        Dimensionless spin speeds (Omega = omega tau), >= 0; default ``CONTRACT_SPEEDS``.
+
+    Raises
+    ------
+    AssertionError
+        With a message naming the model and what is wrong.
+    """
     bearing = model(label=LABEL, **_params(model, params))
     for speed in speeds:
         out = bearing.coefficients(speed)
@@ -72,7 +99,22 @@ def check_coefficients(model, params=None, speeds=CONTRACT_SPEEDS):
 def check_mass(model, params=None, speeds=CONTRACT_SPEEDS):
     """``mass(speed)`` gives a finite, repeatable (2, 2) real array at every speed, zero unless
     ``has_mass``, the same at every speed unless ``mass_speed_dependent``; ``constant_mass()``
-    is that constant (or None, only for a mass that may vary with speed)."""
+    is that constant (or None, only for a mass that may vary with speed).
+
+    Parameters
+    ----------
+    model : type
+        The :class:`~ritzedu.bearings.BearingModel` subclass checked.
+    params : dict or None, optional
+        Dimensionless parameters, valid for ``model``; default ``model.example_parameters()``.
+    speeds : sequence of float, optional
+        Dimensionless spin speeds (Omega = omega tau), >= 0; default ``CONTRACT_SPEEDS``.
+
+    Raises
+    ------
+    AssertionError
+        With a message naming the model and what is wrong.
+    """
     bearing = model(label=LABEL, **_params(model, params))
     who = _who(model)
     masses = []
@@ -106,6 +148,22 @@ def check_declared_parameters(model, params=None):
     Unique identifier names with a meaning and an SI unit; defaults fill in what is
     not given; validation returns exactly the declared names and is idempotent; the
     caller's dict is not changed.
+
+    Parameters
+    ----------
+    model : type
+        The :class:`~ritzedu.bearings.BearingModel` subclass checked.
+    params : dict or None, optional
+        Dimensionless parameters, valid for ``model``; default ``model.example_parameters()``.
+
+    Raises
+    ------
+    AssertionError
+        With a message naming the model and what is wrong.
+
+    See Also
+    --------
+    ritzedu.bearings.Parameter
     """
     from ..errors import ModelError
     from .base import Parameter
@@ -141,7 +199,22 @@ def check_declared_parameters(model, params=None):
 
 
 def check_speed_dependence(model, params=None, speeds=CONTRACT_SPEEDS):
-    """Coefficients are a function of speed (repeatable) and constant unless ``speed_dependent``."""
+    """Coefficients are a function of speed (repeatable) and constant unless ``speed_dependent``.
+
+    Parameters
+    ----------
+    model : type
+        The :class:`~ritzedu.bearings.BearingModel` subclass checked.
+    params : dict or None, optional
+        Dimensionless parameters, valid for ``model``; default ``model.example_parameters()``.
+    speeds : sequence of float, optional
+        Dimensionless spin speeds (Omega = omega tau), >= 0; default ``CONTRACT_SPEEDS``.
+
+    Raises
+    ------
+    AssertionError
+        With a message naming the model and what is wrong.
+    """
     bearing = model(label=LABEL, **_params(model, params))
     first = [tuple(np.array(m, dtype=float) for m in bearing.coefficients(s)) for s in speeds]
     for s, (K, C) in zip(speeds, first):
@@ -170,7 +243,26 @@ def _to_si(model, params, scales) -> dict:
 
 
 def check_si_round_trip(model, params=None, scales=None):
-    """SI values (dimensionless / the declared scale) convert back by ``from_si`` to the same model."""
+    """SI values (dimensionless / the declared scale) convert back by ``from_si`` to the same model.
+
+    Parameters
+    ----------
+    model : type
+        The :class:`~ritzedu.bearings.BearingModel` subclass checked.
+    params : dict or None, optional
+        Dimensionless parameters, valid for ``model``; default ``model.example_parameters()``.
+    scales : ritzedu.model.Scales or None, optional
+        The SI scales of the conversions; default :func:`contract_scales`.
+
+    Raises
+    ------
+    AssertionError
+        With a message naming the model and what is wrong.
+
+    See Also
+    --------
+    ritzedu.bearings.BearingModel.from_si
+    """
     scales = scales or contract_scales()
     who = _who(model)
     for p in model.parameters:
@@ -185,7 +277,24 @@ def check_si_round_trip(model, params=None, scales=None):
 
 
 def check_toml_round_trip(model, params=None):
-    """A rotor with this bearing saves to TOML and loads back equal (parameters and name)."""
+    """A rotor with this bearing saves to TOML and loads back equal (parameters and name).
+
+    Parameters
+    ----------
+    model : type
+        The :class:`~ritzedu.bearings.BearingModel` subclass checked.
+    params : dict or None, optional
+        Dimensionless parameters, valid for ``model``; default ``model.example_parameters()``.
+
+    Raises
+    ------
+    AssertionError
+        With a message naming the model and what is wrong.
+
+    See Also
+    --------
+    ritzedu.dumps, ritzedu.loads
+    """
     from .. import registry
     from ..model import Bearing, dumps, loads
     from ..testing import contract_rotor
@@ -238,6 +347,20 @@ def check_validation_errors(model, params=None, scales=None):
     An unknown name, each required parameter left out, a non-finite or non-numeric
     number, a value beyond a declared bound, a text outside its choices, a path that
     is not a string; and in an SI file a value beyond a bound is shown as written.
+
+    Parameters
+    ----------
+    model : type
+        The :class:`~ritzedu.bearings.BearingModel` subclass checked.
+    params : dict or None, optional
+        Dimensionless parameters, valid for ``model``; default ``model.example_parameters()``.
+    scales : ritzedu.model.Scales or None, optional
+        The SI scales of the conversions; default :func:`contract_scales`.
+
+    Raises
+    ------
+    AssertionError
+        With a message naming the model and what is wrong.
     """
     base = _params(model, params)
     _rejects(model, {**base, "no_such_parameter": 1.0}, "no_such_parameter", "an unknown parameter")
@@ -279,7 +402,32 @@ def _rejects_si(model, base, p, bad, scales):
 
 
 def check_bearing_model(model, params=None, scales=None):
-    """Every check above; raises AssertionError at the first failure."""
+    """Every check above; raises AssertionError at the first failure.
+
+    Parameters
+    ----------
+    model : type
+        The :class:`~ritzedu.bearings.BearingModel` subclass checked.
+    params : dict or None, optional
+        Dimensionless parameters, valid for ``model``; default ``model.example_parameters()``.
+    scales : ritzedu.model.Scales or None, optional
+        The SI scales of the conversions; default :func:`contract_scales`.
+
+    Raises
+    ------
+    AssertionError
+        With a message naming the model and what is wrong.
+
+    See Also
+    --------
+    BearingModelContract : the same checks as pytest tests.
+
+    Examples
+    --------
+    >>> from ritzedu.bearings import get_model
+    >>> from ritzedu.testing import check_bearing_model
+    >>> check_bearing_model(get_model("linear"))  # passes: returns None
+    """
     for check in (check_declared_parameters, check_coefficients, check_mass, check_speed_dependence,
                   check_validation_errors):
         check(model, params)
@@ -304,22 +452,71 @@ class BearingModelContract:
         return self.model
 
     def test_coefficients(self):
+        """Run :func:`check_coefficients` on ``model`` (a pytest test; the class attributes set the model, parameters and scales).
+
+        Raises
+        ------
+        AssertionError
+            When ``model`` is not set, or the check fails.
+        """
         check_coefficients(self._model(), self.parameters)
 
     def test_mass(self):
+        """Run :func:`check_mass` on ``model`` (a pytest test; the class attributes set the model, parameters and scales).
+
+        Raises
+        ------
+        AssertionError
+            When ``model`` is not set, or the check fails.
+        """
         check_mass(self._model(), self.parameters)
 
     def test_declared_parameters(self):
+        """Run :func:`check_declared_parameters` on ``model`` (a pytest test; the class attributes set the model, parameters and scales).
+
+        Raises
+        ------
+        AssertionError
+            When ``model`` is not set, or the check fails.
+        """
         check_declared_parameters(self._model(), self.parameters)
 
     def test_speed_dependence(self):
+        """Run :func:`check_speed_dependence` on ``model`` (a pytest test; the class attributes set the model, parameters and scales).
+
+        Raises
+        ------
+        AssertionError
+            When ``model`` is not set, or the check fails.
+        """
         check_speed_dependence(self._model(), self.parameters)
 
     def test_si_round_trip(self):
+        """Run :func:`check_si_round_trip` on ``model`` (a pytest test; the class attributes set the model, parameters and scales).
+
+        Raises
+        ------
+        AssertionError
+            When ``model`` is not set, or the check fails.
+        """
         check_si_round_trip(self._model(), self.parameters, self.scales)
 
     def test_toml_round_trip(self):
+        """Run :func:`check_toml_round_trip` on ``model`` (a pytest test; the class attributes set the model, parameters and scales).
+
+        Raises
+        ------
+        AssertionError
+            When ``model`` is not set, or the check fails.
+        """
         check_toml_round_trip(self._model(), self.parameters)
 
     def test_validation_errors(self):
+        """Run :func:`check_validation_errors` on ``model`` (a pytest test; the class attributes set the model, parameters and scales).
+
+        Raises
+        ------
+        AssertionError
+            When ``model`` is not set, or the check fails.
+        """
         check_validation_errors(self._model(), self.parameters, self.scales)
