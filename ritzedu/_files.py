@@ -137,6 +137,20 @@ def read_model_file(path, what: str, limit: int = TABLE_FILE_BYTES) -> bytes:
     terminal or a device is refused, never waited on), of at most ``limit`` bytes (checked
     before reading). ``what`` names the field in the errors, e.g. ``"bearing 'my-model': file"``.
 
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file as the model wrote it (relative to the model file's folder, or absolute).
+    what : str
+        The field, for the messages (``"bearing 'my-model': file"``).
+    limit : int, optional
+        The largest size read, in bytes, >= 0 (default ``TABLE_FILE_BYTES``).
+
+    Returns
+    -------
+    bytes
+        The whole content of the file.
+
     Raises
     ------
     ritzedu.errors.ModelFileError

@@ -182,7 +182,7 @@ def check_shapes(family, field, left, right, n=6, rotor=None):
         The family checked: a registered name (``"legendre"``) or the class itself.
     field : {"displacement", "rotation"}
         The series checked.
-    left, right : {"free", "pinned", "clamped", "sliding"}
+    left, right : {"free", "pinned", "clamped", "guided"}
         The end conditions at x = 0 and x = 1 (dimensionless axial coordinate).
     n : int, optional
         The series size, >= 1.
@@ -221,7 +221,7 @@ def check_derivatives(family, field, left, right, n=6, rotor=None, rtol=1e-6):
         The family checked: a registered name (``"legendre"``) or the class itself.
     field : {"displacement", "rotation"}
         The series checked.
-    left, right : {"free", "pinned", "clamped", "sliding"}
+    left, right : {"free", "pinned", "clamped", "guided"}
         The end conditions at x = 0 and x = 1 (dimensionless axial coordinate).
     n : int, optional
         The series size, >= 1.
@@ -262,7 +262,7 @@ def check_end_conditions(family, field, left, right, n=6, rotor=None, atol=1e-10
         The family checked: a registered name (``"legendre"``) or the class itself.
     field : {"displacement", "rotation"}
         The series checked.
-    left, right : {"free", "pinned", "clamped", "sliding"}
+    left, right : {"free", "pinned", "clamped", "guided"}
         The end conditions at x = 0 and x = 1 (dimensionless axial coordinate).
     n : int, optional
         The series size, >= 1.
@@ -310,7 +310,7 @@ def check_independence(family, field, left, right, n=6, rotor=None, max_conditio
         The family checked: a registered name (``"legendre"``) or the class itself.
     field : {"displacement", "rotation"}
         The series checked.
-    left, right : {"free", "pinned", "clamped", "sliding"}
+    left, right : {"free", "pinned", "clamped", "guided"}
         The end conditions at x = 0 and x = 1 (dimensionless axial coordinate).
     n : int, optional
         The series size, >= 1.
@@ -348,7 +348,7 @@ def check_hierarchical(family, field, left, right, n=6, rotor=None):
         The family checked: a registered name (``"legendre"``) or the class itself.
     field : {"displacement", "rotation"}
         The series checked.
-    left, right : {"free", "pinned", "clamped", "sliding"}
+    left, right : {"free", "pinned", "clamped", "guided"}
         The end conditions at x = 0 and x = 1 (dimensionless axial coordinate).
     n : int, optional
         The series size, >= 1.

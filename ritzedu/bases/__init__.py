@@ -19,7 +19,35 @@ __all__ = [
 
 
 def get_family(name_or_family):
-    """A :class:`BasisFamily` instance from a registered name, a class or an instance."""
+    """A :class:`BasisFamily` instance from a registered name, a class or an instance.
+
+    Parameters
+    ----------
+    name_or_family : str, BasisFamily subclass or BasisFamily
+        A registered name (``ritzedu bases`` lists them), a family class (instantiated without
+        arguments) or an instance (returned as it is).
+
+    Returns
+    -------
+    BasisFamily
+        The family instance.
+
+    Raises
+    ------
+    ritzedu.errors.RegistryError
+        For a name no family is registered under (the message lists those that are), or an
+        argument of another type.
+
+    See Also
+    --------
+    available
+
+    Examples
+    --------
+    >>> from ritzedu.bases import get_family
+    >>> get_family("legendre").name
+    'legendre'
+    """
     from ..errors import RegistryError
     from ..registry import bases
 
@@ -33,7 +61,23 @@ def get_family(name_or_family):
 
 
 def available():
-    """Registered basis-family names, sorted."""
+    """Registered basis-family names, sorted.
+
+    Returns
+    -------
+    list of str
+        The names ``get_family`` accepts.
+
+    See Also
+    --------
+    get_family
+
+    Examples
+    --------
+    >>> from ritzedu.bases import available
+    >>> "legendre" in available()
+    True
+    """
     from ..registry import bases
 
     return bases.names()

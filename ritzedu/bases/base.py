@@ -44,12 +44,54 @@ STATION_STEP = 1e-9
 
 
 def holds_displacement(end: str) -> bool:
-    """True where the end condition holds the transverse displacement (v or w = 0)."""
+    """True where the end condition holds the transverse displacement (v or w = 0).
+
+    Parameters
+    ----------
+    end : str
+        An end condition: ``"free"``, ``"pinned"``, ``"clamped"`` or ``"guided"``.
+
+    Returns
+    -------
+    bool
+        True for ``"pinned"`` and ``"clamped"``; False otherwise.
+
+    See Also
+    --------
+    holds_rotation
+
+    Examples
+    --------
+    >>> from ritzedu.bases import holds_displacement
+    >>> [holds_displacement(e) for e in ("free", "pinned", "clamped", "guided")]
+    [False, True, True, False]
+    """
     return end in ("pinned", "clamped")
 
 
 def holds_rotation(end: str) -> bool:
-    """True where the end condition holds the cross-section rotation (alpha or beta = 0)."""
+    """True where the end condition holds the cross-section rotation (alpha or beta = 0).
+
+    Parameters
+    ----------
+    end : str
+        An end condition: ``"free"``, ``"pinned"``, ``"clamped"`` or ``"guided"``.
+
+    Returns
+    -------
+    bool
+        True for ``"clamped"`` and ``"guided"``; False otherwise.
+
+    See Also
+    --------
+    holds_displacement
+
+    Examples
+    --------
+    >>> from ritzedu.bases import holds_rotation
+    >>> [holds_rotation(e) for e in ("free", "pinned", "clamped", "guided")]
+    [False, False, True, True]
+    """
     return end in ("clamped", "guided")
 
 

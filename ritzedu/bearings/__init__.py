@@ -7,14 +7,56 @@ __all__ = ["BearingModel", "Parameter", "get_model", "available", "resolve", "re
 
 
 def get_model(name: str):
-    """The registered :class:`BearingModel` subclass called ``name`` (``NAME`` or ``DISTRIBUTION:NAME``)."""
+    """The registered :class:`BearingModel` subclass called ``name`` (``NAME`` or ``DISTRIBUTION:NAME``).
+
+    Parameters
+    ----------
+    name : str
+        A registered name, ``NAME`` or ``DISTRIBUTION:NAME`` (``ritzedu bearings`` lists them).
+
+    Returns
+    -------
+    type
+        The :class:`BearingModel` subclass (not an instance).
+
+    Raises
+    ------
+    ritzedu.errors.RegistryError
+        For a name no model is registered under (the message lists those that are).
+
+    See Also
+    --------
+    available, resolve
+
+    Examples
+    --------
+    >>> from ritzedu.bearings import get_model
+    >>> get_model("linear").name
+    'linear'
+    """
     from ..registry import bearings
 
     return bearings.get(name)
 
 
 def available():
-    """Registered bearing-model names, sorted (``DISTRIBUTION:NAME`` where a name is registered twice)."""
+    """Registered bearing-model names, sorted (``DISTRIBUTION:NAME`` where a name is registered twice).
+
+    Returns
+    -------
+    list of str
+        The names :func:`get_model` accepts.
+
+    See Also
+    --------
+    get_model
+
+    Examples
+    --------
+    >>> from ritzedu.bearings import available
+    >>> "linear" in available()
+    True
+    """
     from ..registry import bearings
 
     return bearings.names()
@@ -25,6 +67,28 @@ def resolve(where: str, model):
     naming the bearing (``where``, e.g. ``"bearings[2]"``) and the choices.
 
     ``model`` is required: a bearing never silently becomes ``linear``.
+
+    Parameters
+    ----------
+    where : str
+        The bearing, for the message (``"bearings[2]"``).
+    model : str or None
+        The model name the bearing gives (``NAME`` or ``DISTRIBUTION:NAME``); None or blank is refused.
+
+    Returns
+    -------
+    type
+        The :class:`BearingModel` subclass.
+
+    Raises
+    ------
+    ritzedu.errors.ModelError
+        When ``model`` is missing, not a string, or names no registered model; the message names
+        ``where`` and lists the usable models.
+
+    See Also
+    --------
+    get_model
     """
     from ..errors import ModelError, RegistryError
     from ..registry import bearings
