@@ -29,7 +29,18 @@ __all__ = ["Hint", "Verdict", "exercise", "call", "require", "close", "unanswere
 
 
 class Hint(Exception):
-    """The answer is wrong; the message says what is off and what would be right."""
+    """The answer is wrong; the message says what is off and what would be right.
+
+    Parameters
+    ----------
+    message : str
+        What is off in the answer and where to look (never the value the check computed).
+
+    See Also
+    --------
+    exercise : turns a raised Hint into a "not yet" verdict.
+    require, close, call
+    """
 
 
 class _Unanswered(Exception):
@@ -38,7 +49,29 @@ class _Unanswered(Exception):
 
 @dataclass(frozen=True)
 class Verdict:
-    """Outcome of one self-check: ``status`` is "correct", "hint" or "unanswered"."""
+    """Outcome of one self-check: ``status`` is "correct", "hint" or "unanswered".
+
+    Attributes
+    ----------
+    number : int
+        The exercise's number in its lesson, >= 1.
+    status : str
+        ``"correct"``, ``"hint"`` or ``"unanswered"``.
+    message : str
+        The hint (``"hint"``) or the check's remark (``"correct"``); empty otherwise.
+
+    See Also
+    --------
+    exercise : whose ``.grade(...)`` returns a Verdict.
+
+    Examples
+    --------
+    >>> from ritzedu.exercises import Verdict
+    >>> print(Verdict(2, "hint", "the stiffness is too small"))
+    Exercise 2: not yet - the stiffness is too small
+    >>> Verdict(2, "correct").correct
+    True
+    """
 
     number: int
     status: str
@@ -57,12 +90,67 @@ class Verdict:
 
 
 def unanswered(value) -> bool:
-    """True for the starter's placeholder ``...``."""
+    """True for the starter's placeholder ``...``.
+
+    Parameters
+    ----------
+    value : object
+        An answer as the student left it.
+
+    Returns
+    -------
+    bool
+        True when ``value`` is ``Ellipsis`` (``...``), else False.
+
+    Examples
+    --------
+    >>> from ritzedu.exercises import unanswered
+    >>> unanswered(...), unanswered(0.0)
+    (True, False)
+    """
     return value is Ellipsis
 
 
 def call(function, *args, name: str = "your function", allow_none: bool = False):
-    """Call the student's function; its ``...`` (an unedited starter body) means "not answered"."""
+    """Call the student's function; its ``...`` (an unedited starter body) means "not answered".
+
+    Parameters
+    ----------
+    function : callable
+        The student's function (``...`` for an unanswered exercise).
+    *args : object
+        The arguments it is called with (the lesson's or the check's own inputs).
+    name : str, optional
+        How the hint names the function.
+    allow_none : bool, optional
+        Accept a return value of None (otherwise a hint: "end it with return ...").
+
+    Returns
+    -------
+    object
+        What ``function(*args)`` returned.
+
+    Raises
+    ------
+    Hint
+        When ``function`` is not callable, raises an exception (named in the hint), or returns None
+        where ``allow_none`` is False.
+
+    See Also
+    --------
+    exercise, require, close
+
+    Examples
+    --------
+    >>> from ritzedu.exercises import Hint, call
+    >>> call(lambda k: 2 * k, 3.0)
+    6.0
+    >>> try:
+    ...     call(lambda k: None, 3.0, name="stiffness")
+    ... except Hint as hint:
+    ...     print(hint)
+    stiffness returned None: end it with return ...
+    """
     if unanswered(function):
         raise _Unanswered
     if not callable(function):
@@ -82,6 +170,34 @@ def call(function, *args, name: str = "your function", allow_none: bool = False)
 
 
 def require(condition, message: str) -> None:
+    """Hint unless ``condition`` holds: a structural check of an answer.
+
+    Parameters
+    ----------
+    condition : object
+        What must be true of the answer (any value; its truth is used).
+    message : str
+        The hint when it is not: what is off and what would be right.
+
+    Raises
+    ------
+    Hint
+        With ``message``, when ``condition`` is false.
+
+    See Also
+    --------
+    close, call
+
+    Examples
+    --------
+    >>> from ritzedu.exercises import Hint, require
+    >>> require(3 > 2, "never shown")
+    >>> try:
+    ...     require([], "give the list of critical speeds")
+    ... except Hint as hint:
+    ...     print(hint)
+    give the list of critical speeds
+    """
     if not condition:
         raise Hint(message)
 
@@ -121,6 +237,42 @@ def close(got, want, what: str, rtol: float = 1e-8, atol: float = 0.0) -> np.nda
     ``got`` is converted with ``np.asarray`` to plain numbers first, so an object that claims to be
     equal to everything is not a number here. The hint says which entry is off, in which direction
     and by roughly how much (a band such as "1-10 %"), never the value the check computed.
+
+    Parameters
+    ----------
+    got : array_like
+        The student's value (a number or an array of numbers, real or complex).
+    want : array_like
+        The value the check computed from the student's inputs.
+    what : str
+        How the hint names the value (``"K[0, 0]"``, ``"the first critical speed"``).
+    rtol, atol : float, optional
+        Relative and absolute tolerances of :func:`numpy.allclose`, >= 0 (in ``want``'s units).
+
+    Returns
+    -------
+    ndarray
+        ``got`` as a numpy array of numbers.
+
+    Raises
+    ------
+    Hint
+        When ``got`` is not numeric, has another shape, is not finite or is not close to ``want``.
+
+    See Also
+    --------
+    require, call
+
+    Examples
+    --------
+    >>> from ritzedu.exercises import Hint, close
+    >>> close([1.0, 2.0], [1.0, 2.0], "speeds")
+    array([1., 2.])
+    >>> try:
+    ...     close([1.0, 2.1], [1.0, 2.0], "speeds")
+    ... except Hint as hint:
+    ...     print(hint)
+    speeds[1] is too large in magnitude by 1-10 %
     """
     want = np.asarray(want)
     try:
@@ -139,7 +291,37 @@ def close(got, want, what: str, rtol: float = 1e-8, atol: float = 0.0) -> np.nda
 
 
 def exercise(number: int):
-    """Decorate a check ``f(*answers) -> remark``: calling it prints the verdict, ``.grade`` returns it."""
+    """Decorate a check ``f(*answers) -> remark``: calling it prints the verdict, ``.grade`` returns it.
+
+    Parameters
+    ----------
+    number : int
+        The exercise's number in its lesson, >= 1 (shown in the verdict).
+
+    Returns
+    -------
+    callable
+        A decorator: it turns the check into a function that prints the :class:`Verdict` when
+        called with the answers, and has ``.grade(*answers)`` returning it, and ``.number``.
+
+    See Also
+    --------
+    Verdict, Hint
+
+    Examples
+    --------
+    >>> from ritzedu.exercises import exercise, require
+    >>> @exercise(1)
+    ... def check(answer):
+    ...     require(answer > 0, "the stiffness is positive")
+    ...     return "well done"
+    >>> check(...)
+    Exercise 1: not answered yet - replace ... above and run both cells.
+    >>> check(-1.0)
+    Exercise 1: not yet - the stiffness is positive
+    >>> check.grade(2.0).status
+    'correct'
+    """
 
     def decorate(check):
         @functools.wraps(check)
@@ -169,7 +351,24 @@ def exercise(number: int):
 
 @functools.lru_cache(maxsize=None)
 def lesson_rotor():
-    """The paper's Fig. 2 rotor, as every lesson loads it."""
+    """The paper's Fig. 2 rotor, as every lesson loads it.
+
+    Returns
+    -------
+    ritzedu.Rotor
+        The bundled model ``lee2002`` (dimensionless), loaded once and cached: the same object on
+        every call.
+
+    See Also
+    --------
+    second_rotor
+
+    Examples
+    --------
+    >>> from ritzedu.exercises import lesson_rotor
+    >>> lesson_rotor() is lesson_rotor()
+    True
+    """
     from ritzedu.model import load
 
     return load("lee2002")
@@ -181,6 +380,22 @@ def second_rotor():
 
     Its numbers are the check's choice, not the lesson's, so an answer typed in for the lesson's rotor
     fails here.
+
+    Returns
+    -------
+    ritzedu.Rotor
+        A dimensionless rotor derived from :func:`lesson_rotor` (disk mass ratio 0.31 at x = 0.85,
+        other shaft radius and bearing coefficients), cached.
+
+    See Also
+    --------
+    lesson_rotor
+
+    Examples
+    --------
+    >>> from ritzedu.exercises import second_rotor
+    >>> second_rotor().disks[0].x
+    0.85
     """
     from ritzedu.model.edit import with_parameter
 
