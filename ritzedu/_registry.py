@@ -54,6 +54,25 @@ class Entry:
         return _distribution_key(self.distribution), self.name
 
     def load(self):
+        """The plugin object: the session's ``obj`` when set, else ``value``'s ``module:attr`` imported.
+
+        Returns
+        -------
+        object
+            The registered object (a :class:`~ritzedu.bearings.BearingModel` or
+            :class:`~ritzedu.bases.BasisFamily` subclass, ...); importing it may import the plugin's module.
+
+        Raises
+        ------
+        ImportError
+            When the module named in ``value`` cannot be imported.
+        AttributeError
+            When the module has no attribute ``attr``.
+
+        See Also
+        --------
+        Registry.load_entry : the same, with the plugin's errors turned into a RegistryError.
+        """
         if self.obj is not None:
             return self.obj
         module_name, _, attr = self.value.partition(":")

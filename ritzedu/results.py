@@ -34,6 +34,28 @@ def jsonable(value):
 
     NaN and +-inf become ``None`` (JSON has no such numbers); numpy scalars and arrays
     become Python numbers and (nested) lists; complex numbers become ``{"re", "im"}``.
+
+    Parameters
+    ----------
+    value : object
+        Any result data: dicts, lists, tuples, numpy arrays and scalars, complex numbers, objects
+        with ``to_dict()``; anything else becomes its ``str``.
+
+    Returns
+    -------
+    object
+        The same data as ``json.dumps`` writes it without NaN or Infinity.
+
+    See Also
+    --------
+    Result.to_dict
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from ritzedu.results import jsonable
+    >>> jsonable({"speeds": np.array([1.0, np.inf]), "root": 1 + 2j, "n": np.int64(3)})
+    {'speeds': [1.0, None], 'root': {'re': 1.0, 'im': 2.0}, 'n': 3}
     """
     if value is None or isinstance(value, (str, bool)):
         return value
@@ -58,7 +80,26 @@ def jsonable(value):
 
 
 def freeze(*arrays):
-    """Mark numpy arrays read-only (in place) and return them; ``None`` passes through."""
+    """Mark numpy arrays read-only (in place) and return them; ``None`` passes through.
+
+    Parameters
+    ----------
+    *arrays : ndarray or None
+        The arrays (anything else is passed through unchanged).
+
+    Returns
+    -------
+    ndarray or tuple
+        The one argument, or the tuple of them when there are several (the same objects, now read-only).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from ritzedu.results import freeze
+    >>> a = freeze(np.zeros(2))
+    >>> a.flags.writeable
+    False
+    """
     for a in arrays:
         if isinstance(a, np.ndarray):
             a.flags.writeable = False

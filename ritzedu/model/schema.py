@@ -215,7 +215,35 @@ KEYS = KEYS + tuple(Key("layers", k.name, k.meaning, k.unit, k.default, k.allowe
 
 
 def keys(table: str, form: str | None = None) -> tuple[Key, ...]:
-    """The declared keys of ``table`` for ``form`` (``None``: either form), in file order."""
+    """The declared keys of ``table`` for ``form`` (``None``: either form), in file order.
+
+    Parameters
+    ----------
+    table : str
+        A table of ``TABLES``: ``"top"``, ``"shaft"``, ``"supports"``, ``"scales"``, ``"sections"``, ...
+    form : {"dimensionless", "SI"} or None, optional
+        The file's form; None: keys of either form.
+
+    Returns
+    -------
+    tuple of Key
+        The keys, in the order a model file writes them.
+
+    Raises
+    ------
+    KeyError
+        For a table or form not declared here (the message lists the declared ones).
+
+    See Also
+    --------
+    names
+
+    Examples
+    --------
+    >>> from ritzedu.model.schema import keys
+    >>> [k.name for k in keys("supports")]
+    ['left', 'right']
+    """
     if table not in {t for t, _ in TABLES}:
         raise KeyError(f"unknown model-file table {table!r}; expected one of {', '.join(t for t, _ in TABLES)}")
     if form is not None and form not in FORMS:
@@ -224,12 +252,58 @@ def keys(table: str, form: str | None = None) -> tuple[Key, ...]:
 
 
 def names(table: str, form: str | None = None) -> frozenset[str]:
-    """The key names of ``table`` allowed in ``form`` (``None``: either form)."""
+    """The key names of ``table`` allowed in ``form`` (``None``: either form).
+
+    Parameters
+    ----------
+    table : str
+        A table of ``TABLES``.
+    form : {"dimensionless", "SI"} or None, optional
+        The file's form; None: keys of either form.
+
+    Returns
+    -------
+    frozenset of str
+        The key names.
+
+    Raises
+    ------
+    KeyError
+        For a table or form not declared here.
+
+    See Also
+    --------
+    keys
+
+    Examples
+    --------
+    >>> from ritzedu.model.schema import names
+    >>> sorted(names("supports"))
+    ['left', 'right']
+    """
     return frozenset(k.name for k in keys(table, form))
 
 
 def bearing_parameters() -> dict:
-    """``{model name: (model class, its declared Parameters)}`` for every registered bearing model."""
+    """``{model name: (model class, its declared Parameters)}`` for every registered bearing model.
+
+    Returns
+    -------
+    dict
+        ``{name: (BearingModel subclass, tuple of Parameter)}``, one item per registered name
+        (``DISTRIBUTION:NAME`` where a name is registered twice).
+
+    See Also
+    --------
+    ritzedu.bearings.available, ritzedu.bearings.Parameter
+
+    Examples
+    --------
+    >>> from ritzedu.model.schema import bearing_parameters
+    >>> cls, params = bearing_parameters()["linear"]
+    >>> [p.name for p in params][:3]
+    ['kyy', 'kyz', 'kzy']
+    """
     from ..registry import bearings
 
     out = {}
