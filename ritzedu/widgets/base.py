@@ -81,36 +81,111 @@ class Explorer:
 
     # -- hooks for subclasses ---------------------------------------------------------
     def make_controls(self) -> dict:
+        """The explorer's controls, built once by the constructor (a hook each explorer provides).
+
+        Returns
+        -------
+        dict
+            ``{name: widget}``: ipywidgets value widgets; each change of one runs :meth:`refresh`, and
+            ``name`` is the key of :meth:`values` and :meth:`set`.
+
+        Raises
+        ------
+        NotImplementedError
+            On the base class.
+        """
         raise NotImplementedError
 
     def make_figure(self) -> None:
+        """Create the axes and the artists once, on ``self.figure`` (a hook each explorer provides).
+
+        :meth:`draw` then only updates these artists; the figure is never rebuilt.
+
+        Raises
+        ------
+        NotImplementedError
+            On the base class.
+        """
         raise NotImplementedError
 
     def compute(self, values: dict) -> None:
+        """Recompute the explorer's results from the control values (a hook each explorer provides).
+
+        Parameters
+        ----------
+        values : dict
+            ``{name: value}`` of the controls (:meth:`values`), in the units the controls show.
+
+        Raises
+        ------
+        NotImplementedError
+            On the base class.
+        Exception
+            Any error of the analysis; :meth:`refresh` shows it in the output area.
+        """
         raise NotImplementedError
 
     def draw(self) -> None:
+        """Push the results of :meth:`compute` into the existing artists (a hook each explorer provides).
+
+        Raises
+        ------
+        NotImplementedError
+            On the base class.
+        """
         raise NotImplementedError
 
     def extra_views(self) -> list:
-        """Widgets shown under the picture (tables); none by default."""
+        """Widgets shown under the picture (tables); none by default.
+
+        Returns
+        -------
+        list of ipywidgets.Widget
+            The widgets under the picture, in order (an explorer with tables returns its
+            ``ipywidgets.HTML`` table); empty on the base class.
+        """
         return []
 
     def layout(self):
+        """The whole widget: the title, the controls, the picture, :meth:`extra_views` and the output area.
+
+        Returns
+        -------
+        ipywidgets.VBox
+            The box ``self.widget`` holds (built once by the constructor).
+        """
         controls = W.VBox(list(self.controls.values()))
         return W.VBox([W.HTML(f"<b>{self.title}</b>"), controls, self.image, *self.extra_views(),
                        self.output])
 
     # -- machinery ------------------------------------------------------------------------
     def values(self) -> dict:
-        """Current control values, ``{name: value}``."""
+        """Current control values, ``{name: value}``.
+
+        Returns
+        -------
+        dict
+            ``{name: value}`` for every control of :meth:`make_controls`.
+
+        See Also
+        --------
+        set
+        """
         return {name: control.value for name, control in self.controls.items()}
 
     def _changed(self, change):
         self.refresh()
 
     def refresh(self) -> bool:
-        """Recompute and redraw from the controls; False (and the error shown) on failure."""
+        """Recompute and redraw from the controls; False (and the error shown) on failure.
+
+        Returns
+        -------
+        bool
+            True when compute, draw and render succeeded (``self.timings`` then holds their seconds);
+            False when one raised: the exception is kept in ``self.error`` and shown in the output area,
+            never raised (the last good picture stays).
+        """
         t0 = time.perf_counter()
         try:
             with _one_blas_thread():
@@ -132,7 +207,13 @@ class Explorer:
         return True
 
     def dynamic_artists(self) -> list:
-        """Artists that change on a refresh; the rest of the figure is drawn once and blitted."""
+        """Artists that change on a refresh; the rest of the figure is drawn once and blitted.
+
+        Returns
+        -------
+        list of matplotlib.artist.Artist
+            The artists :meth:`render` redraws on each refresh; empty on the base class (nothing animated).
+        """
         return []
 
     def render(self) -> bytes:
@@ -140,6 +221,11 @@ class Explorer:
 
         The static part (axes, ticks, labels, legend) is rasterised once; each
         refresh restores it and draws only :meth:`dynamic_artists` on top.
+
+        Returns
+        -------
+        bytes
+            The picture as PNG, of ``figsize`` times ``dpi`` pixels.
         """
         from PIL import Image
 
@@ -159,7 +245,29 @@ class Explorer:
         return buffer.getvalue()
 
     def set(self, **values) -> bool:
-        """Set several controls with one refresh (e.g. ``set(kyy=500, terms=8)``)."""
+        """Set several controls with one refresh (e.g. ``set(kyy=500, terms=8)``).
+
+        Parameters
+        ----------
+        **values : object
+            New values by control name (a name of :meth:`values`), each valid for its widget.
+
+        Returns
+        -------
+        bool
+            What :meth:`refresh` returns: True when the explorer redrew, False when it failed.
+
+        Raises
+        ------
+        KeyError
+            For a name that is no control (the message lists the controls).
+        ipywidgets.TraitError
+            For a value the widget refuses.
+
+        See Also
+        --------
+        values, refresh
+        """
         unknown = set(values) - set(self.controls)
         if unknown:
             raise KeyError(f"unknown control {sorted(unknown)[0]!r}; controls: {', '.join(self.controls)}")
@@ -178,6 +286,16 @@ class Explorer:
         with the picture as an inline PNG at ``dpi`` (twice the live resolution by default, so it
         stays sharp on the page), the HTML tables of :meth:`extra_views`, and a caption saying that
         the explorer is live in JupyterLab. Nothing is fetched from the network.
+
+        Parameters
+        ----------
+        dpi : int, optional
+            The resolution of the inline PNG, in dots per inch, > 0.
+
+        Returns
+        -------
+        str
+            One ``<figure>`` element: the picture, the tables and a caption naming the control values.
         """
         import base64
         import html

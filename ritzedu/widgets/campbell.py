@@ -78,7 +78,14 @@ class CampbellExplorer(Explorer):
                 if p.kind in ("stiffness", "damping") and p.minimum is not None]
 
     def families(self):
-        """Registered basis families that can serve this rotor's end conditions (broken plugins skipped)."""
+        """Registered basis families that can serve this rotor's end conditions (broken plugins skipped).
+
+        Returns
+        -------
+        list of str
+            Names of :func:`ritzedu.bases.available` whose family supports the rotor's end conditions
+            in both planes, for both fields (the basis control's options).
+        """
         from ..bases import available, get_family
         from ..errors import RegistryError
 
@@ -141,7 +148,20 @@ class CampbellExplorer(Explorer):
 
     # -- update ----------------------------------------------------------------------------------
     def current_rotor(self, values):
-        """The base rotor with every slider that left its starting value applied."""
+        """The base rotor with every slider that left its starting value applied.
+
+        Parameters
+        ----------
+        values : dict
+            The control values (:meth:`~Explorer.values`); the bearing sliders' entries are dimensionless
+            stiffnesses and dampings (k L^3/(E I), c L^3/(tau E I)).
+
+        Returns
+        -------
+        ritzedu.Rotor
+            ``base_rotor`` itself when no slider moved, else a copy whose bearings (those the explorer
+            edits) carry the changed coefficients.
+        """
         rotor = self.base_rotor
         changed = {p: values[p] for p in self.initial if values[p] != self.initial[p]}
         if changed:

@@ -100,6 +100,18 @@ class ConvergenceExplorer(Explorer):
         return [*self.lines, self.heading]
 
     def terms(self, values):
+        """The series sizes compared: the N-range slider's span, every ``step``-th size.
+
+        Parameters
+        ----------
+        values : dict
+            The control values (:meth:`~Explorer.values`); ``values["terms"]`` is ``(N_min, N_max)``.
+
+        Returns
+        -------
+        tuple of int
+            ``N_min, N_min + step, ...`` up to ``N_max`` (at least ``(N_min,)``).
+        """
         lo, hi = values["terms"]
         return tuple(range(int(lo), int(hi) + 1, self.step)) or (int(lo),)
 
