@@ -16,6 +16,12 @@
   section naming each of them, and every one that returns a value, like every top-level, plotting
   and widget function, has a Returns section (``METHOD_EXEMPTIONS`` lists the exceptions, each with
   its reason).
+* Every public function of every module the API reference documents whole (``WHOLE_MODULES``: units,
+  the model schema, bases, bearings, registry, errors, results, widgets, plotting, exercises,
+  testing, validation), every public method of their public classes, and every top-level function
+  has a docstring (inherited for an override, as autodoc shows it), a Parameters section naming
+  each argument (a ``**name`` that only refuses keywords excepted) and a Returns section when it
+  returns a value (``MEMBER_EXEMPTIONS`` lists the exceptions, each with its reason).
 """
 
 import ast
@@ -263,11 +269,10 @@ def test_the_method_check_sees_the_methods():
     assert not set(METHOD_EXEMPTIONS) - set(PUBLIC_METHODS), "exemptions of methods that do not exist"
 
 
-@pytest.mark.parametrize("qualname", sorted(set(PUBLIC_METHODS) - set(METHOD_EXEMPTIONS)))
-def test_every_public_method_has_parameters_and_returns(qualname):
-    func = PUBLIC_METHODS[qualname]
+def _assert_parameters_and_returns(qualname, func, arguments):
+    """Parameters names each of ``arguments`` (when there are any); Returns (or Yields) is there when
+    ``func`` returns a value."""
     doc = numpydoc.FunctionDoc(func)
-    arguments = _arguments(func)
     problems = []
     if arguments and not doc["Parameters"]:
         problems.append("no Parameters section (it takes " + ", ".join(p.name for p in arguments) + ")")
@@ -279,6 +284,12 @@ def test_every_public_method_has_parameters_and_returns(qualname):
     if _returns_a_value(func) and not doc["Returns"] and not doc["Yields"]:
         problems.append("no Returns section (it returns a value)")
     assert not problems, f"{qualname}: " + "; ".join(problems)
+
+
+@pytest.mark.parametrize("qualname", sorted(set(PUBLIC_METHODS) - set(METHOD_EXEMPTIONS)))
+def test_every_public_method_has_parameters_and_returns(qualname):
+    func = PUBLIC_METHODS[qualname]
+    _assert_parameters_and_returns(qualname, func, _arguments(func))
 
 
 def _public_functions():
@@ -294,3 +305,84 @@ def test_every_public_function_that_returns_a_value_has_returns(name):
     func = inspect.unwrap(PUBLIC_FUNCTIONS[name])
     if _returns_a_value(func):
         assert numpydoc.FunctionDoc(PUBLIC_FUNCTIONS[name])["Returns"], f"{name}: no Returns section"
+
+
+# -- every function and method of the modules the reference documents whole -------------------------------
+#: the modules whose pages list every public member (``GROUPS``' modules, and the exercises' checks)
+WHOLE_MODULES = sorted({m for group in rz_api.GROUPS for m in group[3]} | {"ritzedu.exercises"})
+
+#: functions and methods of those modules exempt from the Parameters/Returns check, each with the
+#: reason (none at present: every one has its sections)
+MEMBER_EXEMPTIONS = {}
+
+
+def _module_members(module):
+    """The public members autodoc's ``automodule :members:`` lists: ``__all__``, else what the module defines."""
+    names = getattr(module, "__all__", None)
+    if names is None:
+        names = [n for n, obj in vars(module).items()
+                 if not n.startswith("_") and getattr(obj, "__module__", None) == module.__name__]
+    return {n: getattr(module, n) for n in names}
+
+
+def _whole_module_callables():
+    """``"module.name" -> function`` and ``"module.Class.method" -> function`` for every public function
+    (a decorated one unwrapped: ``functools.lru_cache``) and every public method of every public class of
+    :data:`WHOLE_MODULES`, and every top-level function of ``ritzedu.__all__``."""
+    found = {}
+    for module_name in WHOLE_MODULES:
+        for name, obj in _module_members(importlib.import_module(module_name)).items():
+            func = inspect.unwrap(obj) if callable(obj) and not inspect.isclass(obj) else obj
+            if inspect.isfunction(func):
+                found[f"{module_name}.{name}"] = func
+            elif inspect.isclass(obj):
+                for attr, member in vars(obj).items():
+                    method = member.__func__ if isinstance(member, (classmethod, staticmethod)) else member
+                    if not attr.startswith("_") and inspect.isfunction(method):
+                        found[f"{module_name}.{name}.{attr}"] = method
+    for name, func in PUBLIC_FUNCTIONS.items():
+        found.setdefault(name, inspect.unwrap(func))
+    return found
+
+
+WHOLE_MODULE_CALLABLES = _whole_module_callables()
+
+
+def test_the_whole_module_check_sees_the_members():
+    # not vacuous: the walk finds the helpers, the contract checks, the widget hooks, a cached function
+    # and an inherited-docstring override, and every exemption names a member that exists
+    assert len(WHOLE_MODULE_CALLABLES) > 150
+    assert {"ritzedu.units.resolve", "ritzedu.testing.check_family", "ritzedu.testing.check_bearing_model",
+            "ritzedu.widgets.Explorer.compute", "ritzedu.exercises.lesson_rotor", "ritzedu.registry.Entry.load",
+            "ritzedu.widgets.ModeExplorer.compute", "ritzedu.results.jsonable",
+            "ritzedu.model.schema.keys", "ritzedu.rpm"} <= set(WHOLE_MODULE_CALLABLES)
+    assert not set(MEMBER_EXEMPTIONS) - set(WHOLE_MODULE_CALLABLES), "exemptions of members that do not exist"
+    # the signature guard is told from a real **kwargs: assemble's **unknown only refuses, set's are controls
+    assert _refused_keywords(WHOLE_MODULE_CALLABLES["ritzedu.assemble"]) == "unknown"
+    assert _refused_keywords(WHOLE_MODULE_CALLABLES["ritzedu.widgets.Explorer.set"]) is None
+
+
+def _refused_keywords(func):
+    """The ``**name`` of ``func`` when it only guards the signature: every use of it is
+    ``check_keywords(name)`` with no allowed keywords (each keyword refused with a message naming the
+    function), so there is no parameter behind it to document."""
+    params = [p for p in inspect.signature(func).parameters.values() if p.kind is p.VAR_KEYWORD]
+    if not params:
+        return None
+    name = params[0].name
+    tree = ast.parse(textwrap.dedent(inspect.getsource(func))).body[0]
+    guards = [n for n in ast.walk(tree) if isinstance(n, ast.Call) and getattr(n.func, "id", None) == "check_keywords"
+              and len(n.args) == 1 and not n.keywords and getattr(n.args[0], "id", None) == name]
+    uses = [n for n in ast.walk(tree) if isinstance(n, ast.Name) and n.id == name]
+    return name if guards and len(uses) == len(guards) else None
+
+
+@pytest.mark.parametrize("qualname", sorted(set(WHOLE_MODULE_CALLABLES) - set(MEMBER_EXEMPTIONS)))
+def test_every_function_and_method_of_the_reference_has_its_sections(qualname):
+    # an override without a docstring of its own inherits its base's (inspect.getdoc, as autodoc does)
+    func = WHOLE_MODULE_CALLABLES[qualname]
+    if not inspect.getdoc(func):
+        pytest.fail(f"{qualname}: no docstring (autodoc leaves it out of the book)")
+    is_method = "." in func.__qualname__
+    arguments = _arguments(func) if is_method else list(inspect.signature(func).parameters.values())
+    _assert_parameters_and_returns(qualname, func, [p for p in arguments if p.name != _refused_keywords(func)])
