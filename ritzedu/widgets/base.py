@@ -261,7 +261,7 @@ class Explorer:
         ------
         KeyError
             For a name that is no control (the message lists the controls).
-        ipywidgets.TraitError
+        traitlets.TraitError
             For a value the widget refuses.
 
         See Also
