@@ -7,7 +7,8 @@
   writing; what the test guards is that the book's examples run as printed.
 * Each function listed in ``DOCUMENTED`` has a docstring with Parameters (where it takes any), Returns
   and Examples sections, parsed by numpydoc's own parser (what the book renders).
-* Every public class (``ritzedu.__all__``'s classes and the result classes the reference lists) has
+* Every public class (``ritzedu.__all__``'s classes, the result classes the reference lists and the
+  classes of the modules it documents whole, such as the explorers) has
   Parameters/Attributes entries whose type slot holds a type (a few words) and whose description is
   in the description slot (the book shows the type slot in italics beside the name); each class of
   ``DOCUMENTED_CLASSES`` also has Parameters or Attributes, See Also and Examples sections.
@@ -130,9 +131,28 @@ def test_every_example_of_the_api_runs(name):
 _TYPE_WORDS = 8
 
 
-@pytest.mark.parametrize("qualname", sorted(PUBLIC_CLASSES))
+def _whole_module_classes():
+    """The public classes of the modules the reference documents whole (the explorers, the contract
+    classes, Verdict, Key, ...), by where they are defined: their pages show their entries too."""
+    import ritzedu.exercises  # noqa: F401  (in the book, not walked by rz_api)
+
+    found = {}
+    for module_name in sorted({m for group in rz_api.GROUPS for m in group[3]} | {"ritzedu.exercises"}):
+        module = importlib.import_module(module_name)
+        names = getattr(module, "__all__", None) or [n for n in vars(module) if not n.startswith("_")]
+        for name in names:
+            obj = getattr(module, name)
+            if inspect.isclass(obj) and obj.__module__.startswith("ritzedu"):
+                found.setdefault(f"{obj.__module__}.{obj.__qualname__}", obj)
+    return found
+
+
+ENTRY_CLASSES = dict(_whole_module_classes(), **PUBLIC_CLASSES)
+
+
+@pytest.mark.parametrize("qualname", sorted(ENTRY_CLASSES))
 def test_class_entries_have_a_type_and_a_description(qualname):
-    doc = numpydoc.ClassDoc(PUBLIC_CLASSES[qualname], config={"show_class_members": False})
+    doc = numpydoc.ClassDoc(ENTRY_CLASSES[qualname], config={"show_class_members": False})
     wrong = [f"{section} {p.name!r}: type {p.type!r}" + ("" if p.desc else ", no description")
              for section in ("Parameters", "Attributes") for p in doc[section]
              if not p.desc or len(re.sub(r"\([^)]*\)", "", p.type).split()) > _TYPE_WORDS
@@ -357,6 +377,8 @@ def test_the_whole_module_check_sees_the_members():
             "ritzedu.widgets.ModeExplorer.compute", "ritzedu.results.jsonable",
             "ritzedu.model.schema.keys", "ritzedu.rpm"} <= set(WHOLE_MODULE_CALLABLES)
     assert not set(MEMBER_EXEMPTIONS) - set(WHOLE_MODULE_CALLABLES), "exemptions of members that do not exist"
+    assert {"ritzedu.widgets.campbell.CampbellExplorer", "ritzedu.widgets.base.Explorer",
+            "ritzedu.exercises.Verdict", "ritzedu.model.schema.Key"} <= set(ENTRY_CLASSES)
     # the signature guard is told from a real **kwargs: assemble's **unknown only refuses, set's are controls
     assert _refused_keywords(WHOLE_MODULE_CALLABLES["ritzedu.assemble"]) == "unknown"
     assert _refused_keywords(WHOLE_MODULE_CALLABLES["ritzedu.widgets.Explorer.set"]) is None

@@ -55,8 +55,10 @@ class Explorer:
 
     Parameters
     ----------
-    figsize : (float, float) inches; dpi : int
-        Size of the rendered picture.
+    figsize : (float, float), optional
+        The picture's width and height in inches.
+    dpi : int, optional
+        Its resolution in dots per inch, > 0 (the live picture is ``figsize * dpi`` pixels).
     """
 
     title = "explorer"

@@ -39,18 +39,32 @@ class CampbellExplorer(Explorer):
 
     Parameters
     ----------
-    rotor : Rotor or example name, default ``"lee2002"``
-    basis : registered basis-family name; terms : N
-    max_speed, count : the speed grid ``linspace(0, max_speed, count)`` (dimensionless)
-    bearings : indices of the bearings the sliders act on (default: every bearing
-        with the first bearing's model). A slider at its starting value leaves each
-        bearing's own value untouched.
+    rotor : Rotor or str, optional
+        The rotor, or the name of a bundled example (default ``"lee2002"``).
+    basis : str, optional
+        A registered basis-family name (the basis control's starting value).
+    terms : int, optional
+        The series size N, >= 1 (the terms control's starting value).
+    max_speed, count : float, int, optional
+        The dimensionless speed grid ``linspace(0, max_speed, count)``: max_speed > 0, count >= 2.
+    bearings : sequence of int or None, optional
+        Indices of the bearings the sliders act on (default: every bearing with the first
+        bearing's model). A slider at its starting value leaves each bearing's own value untouched.
+    **kwargs
+        ``figsize`` and ``dpi`` of :class:`Explorer`.
 
     Attributes
     ----------
-    rotor, system : the current model; result : ``CampbellSweep``
-    critical : the current :class:`~ritzedu.analysis.CriticalSpeeds`
-    lines : branch ``Line2D`` s; line_1x; markers (critical speeds); table : ``ipywidgets.HTML``
+    rotor, system : Rotor, RitzSystem
+        The current model (the sliders applied) and its assembled system.
+    result : CampbellSweep
+        The current sweep of the whirl frequencies over the speed grid.
+    critical : CriticalSpeeds
+        The current critical speeds (:class:`~ritzedu.analysis.CriticalSpeeds`).
+    lines, line_1x, markers : matplotlib artists
+        The branch ``Line2D`` s, the synchronous line and the critical-speed markers.
+    table : ipywidgets.HTML
+        The table of the critical speeds under the picture.
     """
 
     title = "Campbell explorer: critical speed map (Fig. 3) and critical speeds (Table 1)"

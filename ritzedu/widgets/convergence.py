@@ -28,20 +28,33 @@ class ConvergenceExplorer(Explorer):
 
     Parameters
     ----------
-    rotor : Rotor or example name (default ``"lee2002"``)
-    bases : families selected at the start; options : families offered (default: all registered)
-    terms : initial (N_min, N_max); step : spacing of N; max_terms : top of the N slider
-    max_speed, count : the speed grid searched for critical speeds
-    reference : ``(family, N)`` whose critical speeds define the columns and the dashed lines,
-        or those critical speeds themselves (a sequence or a CriticalSpeeds)
+    rotor : Rotor or str, optional
+        The rotor, or a bundled example's name (default ``"lee2002"``).
+    bases, options : sequence of str, optional
+        The families selected at the start, and those offered (default: every registered one).
+    terms : (int, int), optional
+        The starting (N_min, N_max), 2 <= N_min <= N_max <= max_terms.
+    step, max_terms : int, optional
+        The spacing of N (>= 1) and the top of the N slider.
+    max_speed, count : float, int, optional
+        The dimensionless speed grid searched for critical speeds (max_speed > 0, count >= 2).
+    reference : tuple, sequence of float or CriticalSpeeds, optional
+        ``(family, N)`` whose critical speeds define the columns and the dashed lines, or those
+        critical speeds themselves.
+    **kwargs
+        ``figsize`` and ``dpi`` of :class:`Explorer`.
 
     Attributes
     ----------
-    study : dict family -> current :class:`~ritzedu.convergence.study.ConvergenceResult`
-    reference_speeds : (c,) critical speeds of the reference
-    lines : list of Line2D, one per (family, critical speed), in that order: the critical speeds
-        against N, or (``view`` = "relative difference") |Omega_N - Omega_ref| / Omega_ref
-    table : ``ipywidgets.HTML``
+    study : dict
+        ``family -> ConvergenceResult`` (:class:`~ritzedu.convergence.study.ConvergenceResult`), current.
+    reference_speeds : ndarray
+        The critical speeds of the reference, shape (c,), dimensionless.
+    lines : list of matplotlib.lines.Line2D
+        One per (family, critical speed), in that order: the critical speeds against N, or (``view`` =
+        "relative difference") abs(Omega_N - Omega_ref) / Omega_ref.
+    table : ipywidgets.HTML
+        The table of the study under the picture.
     """
 
     title = "Convergence explorer: critical speeds against the number of terms N (rezoning, Fig. 4)"

@@ -26,18 +26,33 @@ class ModeExplorer(Explorer):
 
     Parameters
     ----------
-    rotor : Rotor, RitzSystem or example name (default ``"lee2002"``)
-    basis, terms : the Ritz basis (ignored when a RitzSystem is given)
-    speed : initial spin speed; max_speed : top of the speed slider
-    mode : initial mode number, 1-based; modes : how many modes the selector offers
-    stations : initial orbit stations (text or sequence in [0, 1])
-    points : number of x points along the shaft
+    rotor : Rotor, RitzSystem or str, optional
+        The rotor, its assembled system, or a bundled example's name (default ``"lee2002"``).
+    basis, terms : str, int, optional
+        The Ritz basis and series size N >= 1 (ignored when a RitzSystem is given).
+    speed, max_speed : float, optional
+        The starting spin speed and the top of the speed slider (dimensionless, >= 0).
+    mode, modes : int, optional
+        The starting mode number (1-based) and how many modes the selector offers, >= 1.
+    stations : str or sequence of float, optional
+        The starting orbit stations, x in [0, 1] (text such as ``"0, 0.5, 1"`` or numbers).
+    points : int, optional
+        The number of x points along the shaft, >= 2.
+    **kwargs
+        ``figsize`` and ``dpi`` of :class:`Explorer`.
 
     Attributes
     ----------
-    system : the RitzSystem; shape : the current :class:`~ritzedu.analysis.modes.ModeShape`
-    x : (points,) stations of the a, b, theta curves; stations : (k,) orbit stations
-    line_a, line_b, line_theta : the curves; orbit_lines, orbit_dots : per station
+    system : RitzSystem
+        The assembled system the explorer analyses.
+    shape : ModeShape
+        The current :class:`~ritzedu.analysis.modes.ModeShape`.
+    x, stations : ndarray
+        The x points of the a, b, theta curves, shape (points,), and the orbit stations, shape (k,).
+    line_a, line_b, line_theta : matplotlib.lines.Line2D
+        The curves of the mode functions.
+    orbit_lines, orbit_dots : list of matplotlib.lines.Line2D
+        The whirl ellipse and its marker, one per station.
     """
 
     title = "Mode and whirl viewer: whirl ellipses a, b, theta along x (Figs. 6-8) and orbits"

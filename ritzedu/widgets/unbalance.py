@@ -28,20 +28,35 @@ class UnbalanceExplorer(Explorer):
 
     Parameters
     ----------
-    rotor : Rotor, RitzSystem or example name (default ``"lee2002"``)
-    basis, terms : the Ritz basis (ignored when a RitzSystem is given)
-    max_speed, count : the adaptive sweep over [0, max_speed] on a coarse grid of ``count`` speeds
-    damping_scale, position, at : initial control values (position: the unbalance's
-        x, default the first disk; at: the station shown, default x = 1)
-    eccentricity : eps of the unbalance (scaled by L); mass_ratio: its m (default mu of the first disk)
+    rotor : Rotor, RitzSystem or str, optional
+        The rotor, its assembled system, or a bundled example's name (default ``"lee2002"``).
+    basis, terms : str, int, optional
+        The Ritz basis and series size N >= 1 (ignored when a RitzSystem is given).
+    max_speed, count : float, int, optional
+        The adaptive sweep over [0, max_speed] (dimensionless, > 0) on a coarse grid of ``count``
+        speeds (>= 2).
+    damping_scale, position, at : float, optional
+        The controls' starting values: the factor on every damping (> 0), the unbalance's x in
+        [0, 1] (default the first disk's) and the station shown (default x = 1).
+    eccentricity, mass_ratio : float, optional
+        The unbalance's eps (scaled by L, > 0) and its mass ratio m (default mu of the first disk).
+    **kwargs
+        ``figsize`` and ``dpi`` of :class:`Explorer`.
 
     Attributes
     ----------
-    system : the nominal RitzSystem; response : the current :class:`~ritzedu.response.UnbalanceResponse`
-    speeds : the speeds of the current response (chosen by the adaptive sweep)
-    lines : dict ("v"|"w", "magnitude"|"phase"|"peaks") -> Line2D; peaks : speeds of the refined peaks
-        of |v| at x
-    table : ``ipywidgets.HTML`` listing the peaks
+    system : RitzSystem
+        The nominal system (damping scale 1).
+    response : UnbalanceResponse
+        The current :class:`~ritzedu.response.UnbalanceResponse`.
+    speeds : ndarray
+        The speeds of the current response (chosen by the adaptive sweep), dimensionless.
+    lines : dict
+        ``("v" or "w", "magnitude", "phase" or "peaks") -> Line2D``.
+    peaks : ndarray
+        The speeds of the refined peaks of abs(v) at x.
+    table : ipywidgets.HTML
+        The table listing the peaks.
     """
 
     title = "Unbalance explorer: magnitude and phase of v and w at x against speed (Fig. 9)"
