@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validate import _show, check_keywords, finite, index, limit_text, stations, whole  # noqa: F401
+from ._validate import _show, check_keywords, finite, index, limit_text, speed, stations, whole  # noqa: F401
 from .errors import AnalysisError, UsageError
 from .limits import MAX_SPEED
 from .results import DEFAULT_BASIS, DEFAULT_TERMS
@@ -123,15 +123,6 @@ def _scales_of(model):
     else:
         return None, None
     return getattr(rotor, "scales", None), getattr(rotor, "name", None)
-
-
-def speed(value, field="speed"):
-    """A spin speed Omega: a finite number in [0, limits.MAX_SPEED] (dimensionless)."""
-    value = finite(field, value, AnalysisError)
-    if not 0.0 <= value <= MAX_SPEED:
-        raise AnalysisError(f"{field} = {value!r}: expected a speed from 0 to {limit_text(MAX_SPEED)} "
-                            "(dimensionless; see ritzedu.limits.MAX_SPEED)")
-    return value
 
 
 def speed_grid(spec=None, max_speed=50.0, count=201, before=None):

@@ -12,7 +12,7 @@ from numbers import Integral, Real
 from .errors import AnalysisError, ModelError, UsageError
 
 __all__ = ["finite", "positive", "nonnegative", "unit_interval", "at_most", "whole", "name", "text",
-           "check_keywords", "stations", "index", "one_of", "plot_critical"]
+           "check_keywords", "stations", "index", "one_of", "plot_critical", "speed", "flag", "optional"]
 
 
 def finite(field, value, error=ModelError):
@@ -40,6 +40,33 @@ def nonnegative(field, value, error=ModelError, maximum=None):
     if value < 0.0:
         raise error(f"{field} = {value!r}: must be zero or positive")
     return value
+
+
+def speed(value, field="speed", error=AnalysisError):
+    """A spin speed Omega: a finite number in [0, limits.MAX_SPEED] (dimensionless), as a float;
+    else ``error`` naming ``field`` (what every analysis and every ``RitzSystem`` method checks)."""
+    from .limits import MAX_SPEED
+
+    if type(value) is not float or not 0.0 <= value <= MAX_SPEED:  # a plain float in range: no more checks
+        value = finite(field, value, error)
+        if not 0.0 <= value <= MAX_SPEED:
+            raise error(f"{field} = {value!r}: expected a speed from 0 to {limit_text(MAX_SPEED)} "
+                        "(dimensionless; see ritzedu.limits.MAX_SPEED)")
+    return value
+
+
+def optional(check, field, value, *args, **kwargs):
+    """``None``, or ``check(field, value, *args, **kwargs)`` (e.g. ``optional(finite, "low", low)``)."""
+    return None if value is None else check(field, value, *args, **kwargs)
+
+
+def flag(field, value, error=UsageError):
+    """``value`` if it is True or False (numpy's bool too); 'yes', 1 or None are refused, not read as truth."""
+    import numpy as np
+
+    if not isinstance(value, (bool, np.bool_)):
+        raise error(f"{field} = {_show(value)}: expected True or False")
+    return bool(value)
 
 
 def at_most(field, value, maximum, error=ModelError):
@@ -143,6 +170,8 @@ def stations(x, field="x"):
     """Stations x = X/L in [0, 1]: a float array of ``x``'s shape (a scalar gives a 0-d array)."""
     import numpy as np
 
+    if isinstance(x, (bool, np.bool_)):
+        raise UsageError(f"{field} = {x!r}: expected a station in [0, 1] or an array of them, not a truth value")
     try:
         values = np.asarray(x, dtype=float)
     except (TypeError, ValueError):

@@ -432,3 +432,74 @@ def test_any_bad_plot_argument_is_a_ritzedu_error_never_a_foreign_one(plot_ctx, 
         pytest.fail(f"{which}.plot({keyword}={value!r}) raised a foreign {type(exc).__name__}: {exc}")
     finally:
         plt.close("all")
+
+
+# -- the docs helper's cases: a raw numpy/Python error, or bad input accepted silently -----------------
+CASES_INPUTS = [
+    # the five cases found
+    ("plot_ellipse_parameters a number", lambda c: _plot_ellipse(3.0),
+     "shapes = 3.0: expected a ModeShape (from rz.mode_shape) or a non-empty list of them"),
+    ("local_maxima low text", lambda c: c["resp"].local_maxima(1.0, low="a"), "low = 'a': expected a real number"),
+    ("Supports plane q", lambda c: rz.Supports().plane("q"), "plane = 'q': expected one of 'y', 'z'"),
+    ("RitzSystem K text", lambda c: c["system"].K("a"), "speed = 'a': expected a real number"),
+    ("with_damping_scale -1", lambda c: c["system"].with_damping_scale(-1), "factor = -1.0: must be zero or positive"),
+    # the class: every speed, factor, count, flag, name and result argument of the same kind
+    ("with_damping_scale nan", lambda c: c["system"].with_damping_scale(float("nan")), "factor = nan"),
+    ("K nan", lambda c: c["system"].K(float("nan")), "speed = nan: must be a finite number"),
+    ("C text", lambda c: c["system"].C("a"), "speed = 'a'"),
+    ("matrices -1", lambda c: c["system"].matrices(-1.0), "speed = -1.0: expected a speed from 0 to 1e6"),
+    ("bearing_matrices None", lambda c: c["system"].bearing_matrices(None), "speed = None"),
+    ("state_matrix list", lambda c: c["system"].state_matrix([1.0, 2.0]), "speed = [1.0, 2.0]"),
+    ("has_rigid_body_freedom text", lambda c: c["system"].has_rigid_body_freedom("a"), "speed = 'a'"),
+    ("field_values list", lambda c: c["system"].field_values(0.5, ["v"]), "field = ['v']"),
+    ("field_values x True", lambda c: c["system"].field_values(True, "v"), "x = True"),
+    ("local_maxima high list", lambda c: c["resp"].local_maxima(1.0, high=[1, 2]), "high = [1, 2]"),
+    ("magnitude field list", lambda c: c["resp"].magnitude(1.0, ["v"]), "field = ['v']"),
+    ("phase_deg unwrap text", lambda c: c["resp"].phase_deg(1.0, "v", "yes"), "unwrap = 'yes': expected True or False"),
+    ("response orbit speed text", lambda c: c["resp"].orbit(1.0, "a"), "speed = 'a'"),
+    ("response orbit count -1", lambda c: c["resp"].orbit(1.0, 1.0, -1), "count = -1: must be >= 2"),
+    ("mode orbit count text", lambda c: rz.mode_shape(c["system"], 1.0).orbit(0.5, "a"), "count = 'a'"),
+    ("frequencies_in list", lambda c: c["modal"].frequencies_in(["Hz"]), "unit = ['Hz']"),
+    ("speeds_in list", lambda c: c["cs"].speeds_in(["Hz"]), "unit = ['Hz']"),
+    ("vectors_at 2.5", lambda c: c["camp"].vectors_at(2.5), "i = 2.5"),
+    ("vectors_at 99", lambda c: c["camp"].vectors_at(99), "i = 99"),
+    ("critical_speeds xtol -1", lambda c: c["camp"].critical_speeds(xtol=-1), "xtol = -1.0: must be positive"),
+    ("critical_speeds all_modes text", lambda c: c["camp"].critical_speeds(all_modes="no"), "all_modes = 'no'"),
+    ("plot_campbell a system", lambda c: _plot("plot_campbell", c["system"]), "result = <RitzSystem"),
+    ("plot_mode_3d a number", lambda c: _plot("plot_mode_3d", 3.0), "shape = 3.0: expected a ModeShape"),
+    ("plot_rotor a name", lambda c: _plot("plot_rotor", "lee2002"), "rotor = 'lee2002': expected a Rotor"),
+    ("plot_stability a campbell", lambda c: _plot("plot_stability", c["camp"]), "result = "),
+    ("plot_response_orbits a list", lambda c: _plot("plot_response_orbits", [c["resp"]], 1.0),
+     "response = [<"),
+]
+
+
+def _plot(name, *args):
+    import matplotlib.pyplot as plt
+
+    from ritzedu import plotting
+
+    try:
+        return getattr(plotting, name)(*args)
+    finally:
+        plt.close("all")
+
+
+def _plot_ellipse(shapes):
+    return _plot("plot_ellipse_parameters", shapes)
+
+
+@pytest.mark.parametrize("call, named", [c[1:] for c in CASES_INPUTS], ids=[c[0] for c in CASES_INPUTS])
+def test_method_arguments_raise_a_ritzedu_error_naming_them(ctx, call, named):
+    test_misuse_raises_a_ritzedu_error_naming_the_argument(ctx, call, named)
+
+
+def test_plot_ellipse_parameters_takes_one_shape_as_a_list_of_one(ctx):
+    """As plot_unbalance_response: one ModeShape alone draws exactly what ``[shape]`` draws."""
+    shape = rz.mode_shape(ctx["system"], 1.0)
+    one, listed = _plot_ellipse(shape), _plot_ellipse([shape])
+    lines = [[np.asarray(line.get_ydata()) for line in a.get_lines()] for a in (*one, *listed)]
+    assert len(lines[0]) >= 1 and all(len(a) == len(b) for a, b in zip(lines[:3], lines[3:]))
+    for a, b in zip(lines[:3], lines[3:]):
+        for u, v in zip(a, b):
+            np.testing.assert_array_equal(u, v)

@@ -133,7 +133,15 @@ class CampbellResult(Result, EigenvalueQuantities):
         -------
         ndarray of complex, shape (2n, b)
             Column k is branch k's state eigenvector at ``speeds[i]``.
+
+        Raises
+        ------
+        UsageError
+            ``i`` is not a whole number; AnalysisError: not from 0 to s - 1.
         """
+        from .._api import index
+
+        i = index(i, len(self.speeds), "i", "speeds")
         if self.vectors is not None:
             return self.vectors[i]
         lam, vec = eigensolve(self.system, self.speeds[i])
@@ -185,6 +193,11 @@ class CampbellResult(Result, EigenvalueQuantities):
         -------
         CriticalSpeeds
             The crossings, by increasing speed (theory: docs/theory/whirl.md).
+
+        Raises
+        ------
+        UsageError
+            ``xtol`` is not a positive finite number, or ``all_modes`` not True or False.
         """
         from .critical import critical_speeds
 

@@ -288,6 +288,10 @@ def critical_speeds(result, orders=(1,), branches=None, xtol=1e-10, all_modes=Fa
     system, speeds = result.system, result.speeds
     found, vectors = [], {}
     from .._api import index
+    from .._validate import flag, positive
+    from ..errors import UsageError
+
+    xtol, all_modes = positive("xtol", xtol, UsageError), flag("all_modes", all_modes)
 
     ks = range(result.n_branches) if branches is None else [
         index(k, result.n_branches, "branches", "branches") for k in np.atleast_1d(branches).tolist()]

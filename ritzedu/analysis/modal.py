@@ -26,7 +26,7 @@ def convert(values, scales, unit: str):
         raise AnalysisError(f"unit = {unit!r}: this rotor has no scales (tau); build it with Rotor.from_si "
                             "or give a [scales] table in its model file")
     table = {"rad/s": scales.rad_per_s, "Hz": scales.hz, "rpm": scales.rpm}
-    if unit not in table:
+    if not isinstance(unit, str) or unit not in table:
         raise AnalysisError(f"unit = {unit!r}: expected 'dimensionless', 'rad/s', 'Hz' or 'rpm'")
     return table[unit](np.asarray(values, dtype=float))
 

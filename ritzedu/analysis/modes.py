@@ -72,9 +72,14 @@ def ellipse_parameters(V, W):
 def orbit_points(V, W, count: int = 73):
     """The orbit (y(t), z(t)) = (Re V e^{it}, Re W e^{it}) at ``count`` phases over one period.
 
-    Returns two arrays of shape ``np.shape(V) + (count,)``.
+    Returns two arrays of shape ``np.shape(V) + (count,)``; a ``count`` that is not a whole
+    number from 2 to 1000000 is a :class:`~ritzedu.errors.UsageError` (every orbit method checks here).
     """
-    phase = np.exp(1j * np.linspace(0.0, 2.0 * np.pi, int(count)))
+    from .._validate import whole
+    from ..errors import UsageError
+
+    count = whole("count", count, 2, 1_000_000, UsageError)
+    phase = np.exp(1j * np.linspace(0.0, 2.0 * np.pi, count))
     V = np.asarray(V)[..., None]
     W = np.asarray(W)[..., None]
     return (V * phase).real, (W * phase).real

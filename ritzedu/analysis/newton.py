@@ -18,6 +18,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..limits import MAX_SPEED
+
 __all__ = ["newton_critical_speed"]
 
 
@@ -43,7 +45,7 @@ def newton_critical_speed(system, speed, eigenvalue, q, order=1, xtol=1e-11, max
     q : (n,) complex, first guess of the displacement part of the eigenvector
 
     Returns ``(speed, eigenvalue, q)`` or None when Newton's method does not
-    converge (to ``xtol`` relative in speed and in Re lambda) or leaves Omega >= 0.
+    converge (to ``xtol`` relative in speed and in Re lambda) or leaves 0 <= Omega <= limits.MAX_SPEED.
     """
     n = system.n
     m = float(order)
@@ -83,7 +85,7 @@ def newton_critical_speed(system, speed, eigenvalue, q, order=1, xtol=1e-11, max
         q = q + step[:n] + 1j * step[n:2 * n]
         s += step[2 * n]
         omega += step[2 * n + 1]
-        if not np.isfinite(omega) or omega < 0.0:
+        if not np.isfinite(omega) or not 0.0 <= omega <= MAX_SPEED:  # the speeds K(Omega) takes
             return None
         if (abs(step[2 * n + 1]) <= xtol * max(1.0, omega)
                 and abs(step[2 * n]) <= xtol * max(1.0, abs(s) + m * omega)):

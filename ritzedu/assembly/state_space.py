@@ -15,6 +15,8 @@ from dataclasses import fields
 
 import numpy as np
 
+from .._validate import speed as _speed
+
 __all__ = ["StateSpace"]
 
 
@@ -24,9 +26,12 @@ class StateSpace:
     def require_finite(self, speed: float = 0.0, force: bool = False):
         """Raise :class:`~ritzedu.errors.AnalysisError` naming what is infinite or NaN at ``speed``
         (a shaft matrix, a bearing's coefficients, or their sums), before LAPACK sees it.
-        With ``force`` it raises even when each part is finite (their products overflowed)."""
+        With ``force`` it raises even when each part is finite (their products overflowed);
+        a ``speed`` that is not a number from 0 to ``limits.MAX_SPEED`` is an
+        :class:`~ritzedu.errors.AnalysisError`."""
         from ..errors import AnalysisError
 
+        speed = _speed(speed)
         key = ("finite", float(speed) if self.speed_dependent else None)
         if not force and key in self._cache:
             return
@@ -92,8 +97,10 @@ class StateSpace:
         held displacement at an end removes what moves that end, a held rotation the tilt; the
         bearings' stiffness k (2 x 2 per bearing, at ``speed``) acts on the displacements at their
         stations. Restrained when the bearings' stiffness on the motions the supports leave free
-        has no singular value below ``rcond`` times its largest.
+        has no singular value below ``rcond`` times its largest. Raises
+        :class:`~ritzedu.errors.AnalysisError` when ``speed`` is not a number from 0 to ``limits.MAX_SPEED``.
         """
+        speed = _speed(speed)
         from scipy.linalg import null_space
 
         from ..bases.base import holds_displacement, holds_rotation
@@ -127,8 +134,10 @@ class StateSpace:
         ``form="paper"``: S = [[-K, 0], [0, M]], R = -[[0, K], [K, G + C]] (Eq. 25; K must be
         nonsingular). ``form="identity"``: S = [[I, 0], [0, M]], R = [[0, I], [-K, -(G + C)]],
         valid for rotors with rigid-body freedom. ``"auto"`` chooses ``"paper"`` unless K is
-        singular. Both give the same eigenvalues and right eigenvectors.
+        singular. Both give the same eigenvalues and right eigenvectors. Raises
+        :class:`~ritzedu.errors.AnalysisError` when ``speed`` is not a number from 0 to ``limits.MAX_SPEED``.
         """
+        speed = _speed(speed)
         form = self.resolve_form(speed, form)
         M, C, G, K = self.matrices(speed)
         n = self.n
@@ -158,7 +167,9 @@ class StateSpace:
         return form
 
     def state_matrix(self, speed: float = 0.0) -> np.ndarray:
-        """A = S^{-1} R = [[0, I], [-M^{-1} K, -M^{-1}(C + G)]], the same for both forms."""
+        """A = S^{-1} R = [[0, I], [-M^{-1} K, -M^{-1}(C + G)]], the same for both forms
+        (:class:`~ritzedu.errors.AnalysisError` when ``speed`` is not a number from 0 to ``limits.MAX_SPEED``)."""
+        speed = _speed(speed)
         minv_k, minv_c, minv_g1 = self._minv(speed)
         n = self.n
         A = np.zeros((2 * n, 2 * n))

@@ -13,7 +13,8 @@ from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
 
-from ..errors import AnalysisError
+from .._validate import nonnegative, speed as _speed
+from ..errors import AnalysisError, UsageError
 from .state_space import StateSpace
 
 __all__ = ["FIELDS", "ROLES", "RitzSystem", "system_field", "scaling_note"]
@@ -356,10 +357,16 @@ class RitzSystem(StateSpace):
         tuple of ndarray
             ``(Kb, Cb)``, each (n, n), dimensionless.
 
+        Raises
+        ------
+        AnalysisError
+            ``speed`` is not a number from 0 to ``limits.MAX_SPEED``.
+
         See Also
         --------
         bearing_blocks : the per-bearing coefficient blocks.
         """
+        speed = _speed(speed)
         key = ("bearings", float(speed) if self._bearings_vary else None)
         if key in self._cache:
             return self._cache[key]
@@ -405,10 +412,16 @@ class RitzSystem(StateSpace):
         tuple of ndarray
             ``(blockdiag(k_b), blockdiag(c_b))``, each (2 n_bearings, 2 n_bearings), dimensionless.
 
+        Raises
+        ------
+        AnalysisError
+            ``speed`` is not a number from 0 to ``limits.MAX_SPEED``.
+
         See Also
         --------
         bearing_matrices, bearing_rows
         """
+        speed = _speed(speed)
         nb = len(self.bearing_models)
         k_blocks, c_blocks = np.zeros((2 * nb, 2 * nb)), np.zeros((2 * nb, 2 * nb))
         for b, model in enumerate(self.bearing_models):
@@ -441,10 +454,16 @@ class RitzSystem(StateSpace):
         ndarray
             K, (n, n), dimensionless.
 
+        Raises
+        ------
+        AnalysisError
+            ``speed`` is not a number from 0 to ``limits.MAX_SPEED``.
+
         See Also
         --------
         matrices : M, C, G and K together.
         """
+        speed = _speed(speed)
         return self.K_shaft + self.bearing_matrices(speed)[0] + float(speed) * self.K_circ1
 
     def C(self, speed: float = 0.0) -> np.ndarray:
@@ -460,10 +479,16 @@ class RitzSystem(StateSpace):
         ndarray
             C, (n, n), dimensionless.
 
+        Raises
+        ------
+        AnalysisError
+            ``speed`` is not a number from 0 to ``limits.MAX_SPEED``.
+
         See Also
         --------
         matrices : M, C, G and K together.
         """
+        speed = _speed(speed)
         return self.C_shaft + self.bearing_matrices(speed)[1]
 
     def with_damping_scale(self, factor: float) -> "RitzSystem":
@@ -481,8 +506,13 @@ class RitzSystem(StateSpace):
         -------
         RitzSystem
             The copy with scaled damping.
+
+        Raises
+        ------
+        UsageError
+            ``factor`` is not a finite number >= 0 (negative damping would be a silent wrong answer).
         """
-        factor = float(factor)
+        factor = nonnegative("factor", factor, UsageError)
         if factor == 1.0:
             return self
 
@@ -527,10 +557,16 @@ class RitzSystem(StateSpace):
         ndarray
             G, (n, n), skew-symmetric, dimensionless.
 
+        Raises
+        ------
+        AnalysisError
+            ``speed`` is not a number from 0 to ``limits.MAX_SPEED``.
+
         See Also
         --------
         matrices : M, C, G and K together.
         """
+        speed = _speed(speed)
         return float(speed) * self.G1
 
     def matrices(self, speed: float = 0.0):
@@ -582,7 +618,7 @@ class RitzSystem(StateSpace):
         """
         from .._validate import stations
 
-        if fieldname not in self.bases:
+        if not isinstance(fieldname, str) or fieldname not in self.bases:
             raise AnalysisError(f"field = {fieldname!r}: expected one of {', '.join(self.bases)}")
         return self.bases[fieldname].values(stations(x))
 

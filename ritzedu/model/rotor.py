@@ -554,7 +554,15 @@ class Supports:
         -------
         tuple of str
             The end conditions at x = 0 and x = 1.
+
+        Raises
+        ------
+        UsageError
+            ``plane`` is not ``"y"`` or ``"z"``.
         """
+        from .._validate import one_of
+
+        one_of("plane", plane, ("y", "z"))
         return getattr(self.left, plane), getattr(self.right, plane)
 
 

@@ -7,12 +7,16 @@ an unknown keyword (with a close match suggested) and a bad value of a known arg
 :class:`~ritzedu.errors.UsageError` naming the argument and what would be right. The checks are
 by argument name, the same for every helper that takes the argument (:data:`CHECKS`);
 a helper whose argument of the same name means something else names its own check.
+The result a helper draws (its first argument) is checked by :func:`result`: a value of
+another kind (a number, a name, another result) is a UsageError naming the argument and the
+function that makes the right kind, never an AttributeError from inside the drawing.
 """
 
 from __future__ import annotations
 
 import difflib
 import functools
+import importlib
 import inspect
 import math
 from numbers import Integral, Real
@@ -20,7 +24,7 @@ from numbers import Integral, Real
 from .._validate import _show
 from ..errors import UsageError
 
-__all__ = ["checked", "CHECKS"]
+__all__ = ["checked", "CHECKS", "result", "one_or_many"]
 
 
 def _fail(name, value, expected):
@@ -127,6 +131,29 @@ def stations(name, value):
     items = _sequence(value)
     if not items or not all(isinstance(x, Real) and not isinstance(x, bool) and 0 <= x <= 1 for x in items):
         _fail(name, value, "a tuple of stations x in [0, 1] (dimensionless position x/L), e.g. (0, 0.5, 1)")
+
+
+def result(kind, source, many=False):
+    """The check of a helper's first argument, the result it draws: an instance of ``kind``
+    (``"module:Class"``, imported only when checked) made by ``source`` (e.g. ``"rz.campbell"``);
+    with ``many``, also a non-empty list or tuple of them (see :func:`one_or_many`)."""
+    module, _, class_name = kind.partition(":")
+
+    def check(name, value):
+        cls = getattr(importlib.import_module(module), class_name)
+        items = [value] if isinstance(value, cls) else (list(value) if many and isinstance(value, (list, tuple))
+                                                        else None)
+        if not items or not all(isinstance(v, cls) for v in items):
+            article = "an" if class_name[0] in "AEIOU" else "a"
+            _fail(name, value, f"{article} {class_name} (from {source})" + (" or a non-empty list of them"
+                                                                            if many else ""))
+
+    return check
+
+
+def one_or_many(value):
+    """A checked ``result(..., many=True)`` argument as a list: one result alone is wrapped."""
+    return list(value) if isinstance(value, (list, tuple)) else [value]
 
 
 #: argument name -> check, for every helper that takes it (see :func:`checked` for exceptions)

@@ -12,7 +12,7 @@ __all__ = ["plot_campbell", "WHIRL_COLORS"]
 WHIRL_COLORS = {"forward": "tab:red", "backward": "tab:blue", "mixed": "tab:gray"}
 
 
-@_a.checked()
+@_a.checked(result=_a.result("ritzedu.analysis.campbell:CampbellResult", "rz.campbell"))
 def plot_campbell(result, ax=None, orders=(1,), max_frequency=None, branches=None, critical=True,
                   units="dimensionless"):
     """Draw a :class:`~ritzedu.analysis.CampbellResult` on ``ax`` (created if None); returns ``ax``.

@@ -22,7 +22,7 @@ def _axes(ax, rows, figsize, **kwargs):
     return np.atleast_1d(ax)
 
 
-@_a.checked()
+@_a.checked(shapes=_a.result("ritzedu.analysis.modes:ModeShape", "rz.mode_shape", many=True))
 def plot_ellipse_parameters(shapes, ax=None, degrees=True, x=None):
     """a, b and theta along x for :class:`~ritzedu.analysis.modes.ModeShape` s (Figs. 6-8).
 
@@ -45,9 +45,15 @@ def plot_ellipse_parameters(shapes, ax=None, degrees=True, x=None):
     -------
     ndarray of matplotlib.axes.Axes
         The three axes.
+
+    Raises
+    ------
+    UsageError
+        ``shapes`` is neither a ModeShape nor a non-empty list of them.
     """
     from .campbell import WHIRL_COLORS
 
+    shapes = _a.one_or_many(shapes)
     axes = _axes(ax, 3, (6.5, 7.5))
     styles = ["-", "--", "-.", ":"]
     for i, shape in enumerate(shapes):
@@ -85,7 +91,7 @@ def _mark_stations(ax, rotor):
         ax.axvline(d.x, color="0.3", lw=1.2, ls="-", alpha=0.4)
 
 
-@_a.checked(count=_a.count)
+@_a.checked(shape=_a.result("ritzedu.analysis.modes:ModeShape", "rz.mode_shape"), count=_a.count)
 def plot_mode_3d(shape, ax=None, stations=21, snapshots=8, count=73):
     """3D view of a mode: the orbits at ``stations`` points along the shaft (x horizontal,
     v and w across) and the deflected shaft line at ``snapshots`` instants of one period.
@@ -137,7 +143,7 @@ def plot_mode_3d(shape, ax=None, stations=21, snapshots=8, count=73):
     return ax
 
 
-@_a.checked(stations=_a.stations)
+@_a.checked(shape=_a.result("ritzedu.analysis.modes:ModeShape", "rz.mode_shape"), stations=_a.stations)
 def plot_mode_orbits(shape, stations=(0.0, 0.25, 0.5, 0.75, 1.0), ax=None, count=73):
     """Orbits of the mode at a few stations, side by side on one axes (each centred at its x).
 

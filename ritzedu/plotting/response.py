@@ -10,15 +10,10 @@ __all__ = ["plot_unbalance_response", "plot_response_orbits", "plot_transient"]
 
 
 def _responses(responses, labels):
-    """``responses`` as a list of UnbalanceResponse (one alone is wrapped), checked with ``labels``."""
+    """``responses`` (checked by :func:`_a.result`) as a list, one alone wrapped, checked with ``labels``."""
     from ..errors import UsageError
-    from ..response.unbalance import UnbalanceResponse
 
-    items = [responses] if isinstance(responses, UnbalanceResponse) else (
-        list(responses) if isinstance(responses, (list, tuple)) else None)
-    if not items or not all(isinstance(r, UnbalanceResponse) for r in items):
-        raise UsageError(f"responses = {_a._show(responses)}: expected an UnbalanceResponse "
-                         "(from rz.unbalance_response) or a non-empty list of them")
+    items = _a.one_or_many(responses)
     if labels is not None and len(list(labels)) != len(items):
         raise UsageError(f"labels: {len(list(labels))} given for {len(items)} responses: expected one label "
                          "per response, or None")
@@ -30,7 +25,7 @@ def _label(response):
     return "nominal damping" if scale == 1.0 else f"damping x {scale:g}"
 
 
-@_a.checked(labels=_a.texts_or_none)
+@_a.checked(responses=_a.result("ritzedu.response.unbalance:UnbalanceResponse", "rz.unbalance_response", many=True), labels=_a.texts_or_none)
 def plot_unbalance_response(responses, x=1.0, ax=None, labels=None, log=True, critical=None, unwrap=True,
                             peaks=True):
     """Magnitude and phase of v and w at ``x`` against speed for one or more
@@ -110,7 +105,7 @@ def plot_unbalance_response(responses, x=1.0, ax=None, labels=None, log=True, cr
     return axes
 
 
-@_a.checked(stations=_a.stations)
+@_a.checked(response=_a.result("ritzedu.response.unbalance:UnbalanceResponse", "rz.unbalance_response"), stations=_a.stations)
 def plot_response_orbits(response, speed, stations=(0.0, 0.25, 0.5, 0.75, 1.0), ax=None, count=73):
     """Steady unbalance orbits at ``stations`` at the grid speed nearest ``speed`` (common scale).
 
@@ -151,7 +146,7 @@ def plot_response_orbits(response, speed, stations=(0.0, 0.25, 0.5, 0.75, 1.0), 
     return ax
 
 
-@_a.checked()
+@_a.checked(result=_a.result("ritzedu.response.transient:TransientResult", "rz.run_up_response"))
 def plot_transient(result, x=1.0, ax=None, steady=None):
     """Run-up envelope (largest radius per revolution) against speed and the orbit at ``x``.
 

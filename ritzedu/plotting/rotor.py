@@ -34,7 +34,7 @@ def _polygon(x0, x1, top, bottom, sign):
     return np.array([[x0, sign * bottom[0]], [x1, sign * bottom[1]], [x1, sign * top[1]], [x0, sign * top[0]]])
 
 
-@_a.checked(labels=_a.flag)
+@_a.checked(rotor=_a.result("ritzedu.model.rotor:Rotor", "rz.load or rz.Rotor"), labels=_a.flag)
 def plot_rotor(rotor, ax=None, si=False, aspect=None, labels=True):
     """Draw ``rotor``: shaft sections (grey; bores white; sleeves lighter), disks (dark bars) and
     bearings (triangles under the shaft). ``aspect``: how much the diameters are magnified

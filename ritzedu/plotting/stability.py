@@ -10,7 +10,7 @@ from . import _arguments as _a
 __all__ = ["plot_stability", "plot_stability_map"]
 
 
-@_a.checked()
+@_a.checked(result=_a.result("ritzedu.analysis.stability:StabilityResult", "rz.stability"))
 def plot_stability(result, ax=None, branches=None, max_frequency=None):
     """Re(lambda) of the tracked branches of a :class:`~ritzedu.analysis.StabilityResult`
     against speed, coloured by whirl; the onset speed is marked. Returns ``ax``.
@@ -61,7 +61,7 @@ def plot_stability(result, ax=None, branches=None, max_frequency=None):
     return ax
 
 
-@_a.checked()
+@_a.checked(smap=_a.result("ritzedu.analysis.stability:StabilityMap", "rz.stability_map"))
 def plot_stability_map(smap, ax=None, cmap="RdBu_r", label=None):
     """The growth rate max Re(lambda) of a :class:`~ritzedu.analysis.StabilityMap` over
     (speed, parameter), diverging about zero, with the boundary Re = 0 and the onset speeds.

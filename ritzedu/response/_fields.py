@@ -32,7 +32,7 @@ class SampledFields(Result):
 
     def field(self, x, name="v"):
         """``name`` ("v", "alpha", "w", "beta") at ``x``: ``(samples,)`` for scalar x, else ``(samples, m)``."""
-        if name not in self.system.slices:
+        if not isinstance(name, str) or name not in self.system.slices:
             raise AnalysisError(f"field = {name!r}: expected one of v, alpha, w, beta")
         x = self._station(x)
         values = self.system.field_values(np.atleast_1d(np.asarray(x, dtype=float)), name)

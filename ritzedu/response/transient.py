@@ -21,7 +21,8 @@ import numpy as np
 
 from .._api import speed_arguments
 from ..analysis.modal import as_system
-from ..errors import AnalysisError
+from .._validate import finite, optional, whole
+from ..errors import AnalysisError, UsageError
 from ..results import freeze
 from ._fields import SampledFields
 from .forcing import Unbalance, disk_unbalances, scale_damping, unbalance_vector
@@ -214,7 +215,10 @@ class TransientResult(SampledFields):
         ------
         AnalysisError
             ``x`` outside [0, 1].
+        UsageError
+            ``start`` or ``stop`` is neither None nor a finite real number.
         """
+        start, stop = optional(finite, "start", start, UsageError), optional(finite, "stop", stop, UsageError)
         if start is None:
             start = np.interp(self.angles[-1] - 2 * np.pi, self.angles, self.times)
         stop = self.times[-1] if stop is None else stop
@@ -270,11 +274,14 @@ class TransientResult(SampledFields):
         ------
         AnalysisError
             ``x`` outside [0, 1], or ``name`` not a field.
+        UsageError
+            ``revolutions`` is not a whole number >= 1.
 
         See Also
         --------
         ritzedu.response.unbalance.UnbalanceResponse : the steady amplitude to compare with.
         """
+        revolutions = whole("revolutions", revolutions, 1, error=UsageError)
         sel = self.angles >= self.angles[-1] - 2 * np.pi * revolutions
         th = self.angles[sel]
         basis = np.column_stack([np.cos(th), -np.sin(th)])

@@ -29,8 +29,8 @@ import numpy as np
 from .._api import speed_arguments
 from ..analysis.modal import as_system
 from ..analysis.modes import ellipse_parameters, orbit_points
-from .._validate import finite, positive, unit_interval
-from ..errors import AnalysisError
+from .._validate import finite, flag, optional, positive, speed as _speed, unit_interval
+from ..errors import AnalysisError, UsageError
 from ..results import freeze, jsonable, table_rows
 from ..tables import text_table
 from ._fields import SampledFields
@@ -247,6 +247,8 @@ class UnbalanceResponse(SampledFields):
         ------
         AnalysisError
             ``x`` outside [0, 1], or ``name`` not a field.
+        UsageError
+            ``unwrap`` is not True or False.
 
         See Also
         --------
@@ -254,7 +256,7 @@ class UnbalanceResponse(SampledFields):
         """
         ref = np.exp(-1j * self.reference_phase) * (1j if name in ("w", "beta") else 1.0)
         ph = np.angle(self.field(x, name) * ref)
-        return np.degrees(np.unwrap(ph, axis=0) if unwrap else ph)
+        return np.degrees(np.unwrap(ph, axis=0) if flag("unwrap", unwrap) else ph)
 
     def ellipse(self, x):
         """Orbit ellipse (a, b, theta) at ``x`` against speed (b > 0: forward whirl); ``x`` a
@@ -297,8 +299,15 @@ class UnbalanceResponse(SampledFields):
         -------
         tuple of ndarray
             (y, z), each of shape (count,), scaled by L.
+
+        Raises
+        ------
+        AnalysisError
+            ``x`` outside [0, 1], or ``speed`` not a number from 0 to ``limits.MAX_SPEED``.
+        UsageError
+            ``count`` is not a whole number from 2 to 1000000.
         """
-        i = int(np.argmin(np.abs(self.speeds - speed)))
+        i = int(np.argmin(np.abs(self.speeds - _speed(speed))))
         return orbit_points(self.v(x)[i], self.w(x)[i], count)
 
     def local_maxima(self, x, name="v", low=None, high=None):
@@ -323,11 +332,14 @@ class UnbalanceResponse(SampledFields):
         ------
         AnalysisError
             ``x`` outside [0, 1], or ``name`` not a field.
+        UsageError
+            ``low`` or ``high`` is neither None nor a finite real number.
 
         See Also
         --------
         peaks : refined peaks of an adaptive sweep.
         """
+        low, high = optional(finite, "low", low, UsageError), optional(finite, "high", high, UsageError)
         s = self.speeds[local_maxima(self.magnitude(x, name))]
         keep = np.ones(s.size, bool)
         if low is not None:
