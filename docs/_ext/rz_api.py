@@ -188,9 +188,19 @@ def write_api_page(app, config=None):
             stub.unlink()
 
 
+def skip_toplevel(app, what, name, obj, skip, options):
+    """A module page leaves out the names with a page of their own (``toplevel``), but only as members
+    of the module: a method of the same name (``Entry.load``) stays on its class's page, which a
+    template ``:exclude-members:`` (applied at every level) would drop."""
+    if what == "module" and name in app.config.autosummary_context.get("toplevel", ()):
+        return True
+    return None
+
+
 def setup(app):
     # before Sphinx lists the source files and autosummary scans them for its directives
     app.connect("config-inited", write_api_page)
+    app.connect("autodoc-skip-member", skip_toplevel)
     app.connect("autodoc-process-docstring", qualified_section_headers, priority=400)  # before numpydoc
     # after numpydoc (priority 500) has turned its sections into rST
     app.connect("autodoc-process-docstring", plain_field_lists, priority=900)
