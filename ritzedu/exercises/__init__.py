@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Hint", "Verdict", "exercise", "call", "require", "close", "unanswered", "lesson_rotor",
+__all__ = ["Hint", "Verdict", "exercise", "call", "require", "close", "number", "unanswered", "lesson_rotor",
            "second_rotor"]
 
 
@@ -275,6 +275,14 @@ def close(got, want, what: str, rtol: float = 1e-8, atol: float = 0.0) -> np.nda
     speeds[1] is too large in magnitude by 1-10 %
     """
     want = np.asarray(want)
+    got = _converted(got, want, what)
+    if not np.allclose(got, want, rtol=rtol, atol=atol):
+        raise Hint(_direction(got, want, what))
+    return got
+
+
+def _converted(got, want: np.ndarray, what: str) -> np.ndarray:
+    """``got`` as a finite numeric array of ``want``'s shape; otherwise a hint naming ``what``."""
     try:
         got = np.asarray(got)
         if got.dtype.kind not in "biufc":
@@ -285,9 +293,38 @@ def close(got, want, what: str, rtol: float = 1e-8, atol: float = 0.0) -> np.nda
         raise Hint(f"{what} has shape {got.shape}, expected {want.shape}")
     if not np.all(np.isfinite(got)):
         raise Hint(f"{what} contains inf or nan")
-    if not np.allclose(got, want, rtol=rtol, atol=atol):
-        raise Hint(_direction(got, want, what))
     return got
+
+
+def number(got, what: str) -> float:
+    """``got`` as a plain finite float (converted as :func:`close` converts); otherwise a hint.
+
+    For a check that tests the value by a property rather than against a number of its own.
+
+    Parameters
+    ----------
+    got : object
+        The student's value: one real number.
+    what : str
+        How the hint names the value.
+
+    Returns
+    -------
+    float
+        ``got`` converted.
+
+    Raises
+    ------
+    Hint
+        When ``got`` is not one finite number.
+
+    Examples
+    --------
+    >>> from ritzedu.exercises import number
+    >>> number(0.25, "zeta")
+    0.25
+    """
+    return float(_converted(got, np.asarray(0.0), what))
 
 
 def exercise(number: int):

@@ -8,15 +8,14 @@ the forward critical speed (a Campbell crossing) of the undamped isotropic rotor
 
 import numpy as np
 
-from . import call, close, exercise, lesson_rotor, require
+from . import call, close, exercise, lesson_rotor, number, require
 
 
 @exercise(1)
 def ex1(zeta_from_delta):
     """The returned zeta reproduces delta through Eq. (29), for decrements the check chooses."""
     for delta in (0.02, 0.79, 3.1, 9.0):
-        zeta = close(call(zeta_from_delta, delta, name="zeta_from_delta"), 0.0, f"zeta_from_delta({delta})",
-                     atol=1e300)   # converted to a plain finite number; its value is tested next
+        zeta = number(call(zeta_from_delta, delta, name="zeta_from_delta"), f"zeta_from_delta({delta})")
         require(0.0 < float(zeta) < 1.0, f"zeta_from_delta({delta}) should be a damping ratio between 0 and 1")
         back = 2 * np.pi * float(zeta) / np.sqrt(1 - float(zeta) ** 2)
         close(back, delta, f"2 pi zeta / sqrt(1 - zeta^2) with your zeta_from_delta({delta}) (it should give "

@@ -8,7 +8,7 @@ builds its own explorer on a second rotor and solves the asked N directly.
 
 import numpy as np
 
-from . import call, close, exercise, require, second_rotor
+from . import call, close, exercise, number, require, second_rotor
 
 
 def _study(errors):
@@ -43,7 +43,7 @@ def ex1(terms_to_stay):
                                      "(the prompt says what to return then)")
                 continue
             require(got is not None, f"{where} is None, but the errors do stay below {tol:g} from some N")
-            got = float(close(got, 0.0, where, atol=1e300))    # converted to a plain number
+            got = number(got, where)
             require(got in study.terms, f"{where} should be one of study.terms")
             require(int(got) <= want, f"{where} is too large: the errors already stay below {tol:g} earlier "
                                       "(a missing speed, nan, counts as not converged)")

@@ -9,7 +9,7 @@ import functools
 
 import numpy as np
 
-from . import call, close, exercise, lesson_rotor, require, second_rotor
+from . import call, close, exercise, lesson_rotor, number, require, second_rotor
 
 GRID = "0:50:6"                   # the speeds of exercise 2
 CANDIDATES = (4, 8, 12, 16, 20)   # the k of exercise 2
@@ -60,7 +60,7 @@ def ex2(smallest_k):
         if got is None:
             require(_worst(CANDIDATES[-1]) >= tolerance, f"{where} is None, but one of the k is enough")
             continue
-        k = float(close(got, 0.0, where, atol=1e300))      # converted to a plain number
+        k = number(got, where)
         require(k in CANDIDATES, f"{where} should be one of {CANDIDATES} (or None)")
         require(_worst(int(k)) < tolerance, f"{where} is too small: with k = {int(k)} the truncation error "
                                             "exceeds the tolerance at some speed")
